@@ -1,0 +1,53 @@
+#include "BenchCommand.h"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "CsvFormat.h"
+#include "core/BenchTest.h"
+#include "core/Units.h"
+#include "io/BenchTableReader.h"
+#include "io/InputError.h"
+
+namespace apsida::cli {
+
+using core::units::radpsToDegph;
+using core::units::radToDeg;
+
+int runBench(const std::string& tablePath, core::RateEstimator estimator, std::ostream& out,
+             std::ostream& log) {
+    const auto rows = io::readBenchTable(tablePath);
+    // Everything is computed before anything is printed: no half-written output.
+    std::ostringstream csv;
+    csv << "reference_deg,omega1_degph,omega2_degph,azimuth_deg,error_deg\n";
+    double maxError = 0.0, sumSq = 0.0;
+    int withReference = 0;
+    for (const auto& r : rows) {
+        const auto result = core::evaluateBenchRow(r.row, estimator);
+        if (!result)
+            throw io::InputError(tablePath, r.line, result.error());
+        std::optional<double> reference, error;
+        if (r.row.referenceAzimuth)
+            reference = radToDeg(*r.row.referenceAzimuth);
+        if (result->error) {
+            error = radToDeg(*result->error);
+            maxError = std::max(maxError, std::abs(*error));
+            sumSq += *error * *error;
+            ++withReference;
+        }
+        csv << formatFixed(reference) << ',' << formatFixed(radpsToDegph(result->omega1)) << ','
+            << formatFixed(radpsToDegph(result->omega2)) << ','
+            << formatFixed(radToDeg(result->azimuth)) << ',' << formatFixed(error) << '\n';
+    }
+    out << csv.str();
+    log << "bench: " << rows.size() << " rows, estimator " << core::toString(estimator);
+    if (withReference > 0) {
+        log << ", max |error| " << formatFixed(maxError) << " deg, rms "
+            << formatFixed(std::sqrt(sumSq / withReference)) << " deg";
+    }
+    log << '\n';
+    return 0;
+}
+
+}  // namespace apsida::cli

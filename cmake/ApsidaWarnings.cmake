@@ -1,0 +1,15 @@
+# Warnings, STRICT (-Werror) and sanitizers, applied per target with apsida_target_options().
+add_library(apsida_options INTERFACE)
+target_compile_options(apsida_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wold-style-cast
+  -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  $<$<BOOL:${APSIDA_STRICT}>:-Werror>)
+if(APSIDA_SANITIZE)
+  target_compile_options(apsida_options INTERFACE -fsanitize=${APSIDA_SANITIZE}
+                         -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(apsida_options INTERFACE -fsanitize=${APSIDA_SANITIZE})
+endif()
+
+function(apsida_target_options target)
+  target_link_libraries(${target} PRIVATE apsida_options)
+endfunction()

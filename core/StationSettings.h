@@ -1,0 +1,56 @@
+#pragma once
+// Settings of a station's solution: the estimator, the formula policy, the calibration applied to
+// the gyro, and the error budget beyond the noise measured in the data.
+
+#include <Eigen/Core>
+#include <string_view>
+
+#include "RateSolver.h"
+#include "Result.h"
+#include "Units.h"
+
+namespace apsida::core {
+
+/// Which azimuth formula a station uses (conventions §4).
+enum class FormulaPolicy {
+    Auto,  ///< the one of sin and tg with the smaller full-budget σ (ties go to tg)
+    Rule,  ///< the paper's rule: sin when |tan A| < 1/cos θ, else tg
+    Sin,
+    Tg,
+    Ml,
+};
+
+enum class AzimuthFormula { Sin, Tg, Ml, Vertical };
+
+std::string_view toString(FormulaPolicy policy);
+std::string_view toString(AzimuthFormula formula);
+Result<FormulaPolicy> formulaPolicyFromString(std::string_view name);
+
+/// Factory calibration of the gyro, removed before the rate model (conventions §2).
+struct GyroCalibration {
+    /// g-dependent drift per specific force along x, y, z [rad/s per g0] (the log's GKX..GKZ).
+    Eigen::Vector3d gSensitivity = Eigen::Vector3d::Zero();
+    /// Scale-factor error: true rate = logged / (1 + scaleFactor) (the log's GSF × 1e-6).
+    double scaleFactor = 0.0;
+};
+
+/// The 1σ of the error sources that the data of one station cannot show.
+struct ErrorBudget {
+    double gyroScaleSigma = 200.0 * units::kPpm;   ///< residual gyro scale-factor error [1]
+    double accelBiasSigma = 1.5e-4;                ///< accelerometer bias [g0]; x, y are fitted
+    double accelScaleSigma = 300.0 * units::kPpm;  ///< accelerometer scale factor [1]
+    double latitudeSigma = 1e-4 * units::kDegree;  ///< latitude [rad]
+    /// Frame-angle sensor [rad]: 0.05° quantisation, σ = q/√12.
+    double frameAngleSigma = 0.05 * units::kDegree / 3.4641016151377544;
+};
+
+struct StationSettings {
+    RateEstimator estimator = RateEstimator::LeastSquares;
+    FormulaPolicy formula = FormulaPolicy::Auto;
+    /// Below this inclination the azimuth is not reported: formula `vertical`, heading only.
+    double verticalInclination = 0.5 * units::kDegree;
+    GyroCalibration gyro;
+    ErrorBudget budget;
+};
+
+}  // namespace apsida::core

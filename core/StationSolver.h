@@ -1,0 +1,56 @@
+#pragma once
+// One multi-position station, from its position means to its azimuth, inclination, housing-mark
+// toolface and heading, each with the σ of the whole predicted budget (conventions §3–§5).
+
+#include <span>
+#include <string>
+
+#include "AccelerometerFit.h"
+#include "EarthModel.h"
+#include "PositionMean.h"
+#include "RateSolver.h"
+#include "Result.h"
+#include "StationSettings.h"
+#include "StationState.h"
+
+namespace apsida::core {
+
+/// An angle with its predicted 1σ [rad].
+struct AngleEstimate {
+    double value = 0.0;
+    double sigma = 0.0;
+};
+
+struct StationResult {
+    RateSolution rates;  ///< ω1, ω2, b, ḃ with the covariance of (ω1, ω2)
+    AccelerometerFit accelerometers;
+    StateVector state = StateVector::Zero();
+    StateCovariance covariance = StateCovariance::Zero();
+
+    AngleEstimate inclination;
+    bool azimuthDefined = false;  ///< false for a `vertical` station
+    AngleEstimate azimuth;        ///< by the chosen formula, true north, [0, 2π)
+    AzimuthFormula formula = AzimuthFormula::Vertical;
+    std::string reason;                              ///< why that formula
+    AngleEstimate azimuthSin, azimuthTg, azimuthMl;  ///< every formula, shown beside
+
+    bool toolfaceDefined = false;      ///< false for a `vertical` station
+    AngleEstimate housingToolface;     ///< gravity toolface of the housing mark, trade's sense
+    AngleEstimate housingHeading;      ///< housing-mark heading A + TF, clockwise from true north
+    double housingHeadingPaper = 0.0;  ///< the paper's small-tilt form F_1 − Φ0 [rad]
+    double earthRateCheck = 0.0;       ///< measured minus expected horizontal Earth rate [rad/s]
+};
+
+/// Calibrates the positions' rates (scale factor, g-dependent drift), solves the rate model with
+/// the chosen estimator, fits the accelerometers and derives every angle with its σ.
+Result<StationResult> solveStation(std::span<const PositionMean> positions, const EarthModel& earth,
+                                   const StationSettings& settings);
+
+/// The state covariance of §4: the estimator's (ω1, ω2) block, the accelerometer fit with the
+/// unobservable z bias and the scale factors, the gyro scale factor, latitude and frame angle.
+/// The frame-angle noise enters twice: F_1 itself, and ψ1 through the increments F_k − F_1 of the
+/// fit, so that ψ_h = ψ1 − F_1 keeps only the mean of the K readings' errors (σ²/K).
+StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
+                                  const ErrorBudget& budget, std::size_t positions);
+
+}  // namespace apsida::core

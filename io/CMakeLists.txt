@@ -1,0 +1,11 @@
+# apsida_io: files in and out (CSV, later LAS, WITSML, project files). Plain C++: no Qt, no VTK.
+add_library(apsida_io STATIC
+  BenchTableReader.cpp
+  CsvTable.cpp
+  InputError.cpp
+  NumberParsing.cpp
+)
+add_library(apsida::io ALIAS apsida_io)
+target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float)
+apsida_target_options(apsida_io)

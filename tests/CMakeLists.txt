@@ -1,0 +1,40 @@
+# One GoogleTest executable per layer; every test its own CTest entry with the layer's label.
+# Long Monte Carlo runs carry the label `accuracy` and are left to `ctest -L accuracy`.
+include(GoogleTest)
+
+set(APSIDA_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(APSIDA_RESOURCES_DIR ${PROJECT_SOURCE_DIR}/resources)
+# shared/ lies beside the repository (CI clones main next to a copy of it).
+get_filename_component(APSIDA_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
+
+function(apsida_add_gtest target label)
+  gtest_discover_tests(${target}
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60
+    ${ARGN})
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(cli)
+if(APSIDA_BUILD_VIEWS)
+  add_subdirectory(views)
+endif()
+if(APSIDA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# The layers' direction: core and io include no Qt and no VTK (shared/design.md).
+add_test(NAME layering.core_io_include_no_qt_or_vtk
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
+set_tests_properties(layering.core_io_include_no_qt_or_vtk PROPERTIES LABELS "core;io")
+
+# Formatting: CI fails on unformatted code.
+find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
+if(CLANG_FORMAT)
+  add_test(NAME lint.clang_format
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake)
+  set_tests_properties(lint.clang_format PROPERTIES LABELS lint)
+endif()

@@ -1,0 +1,19 @@
+# apsida_cli_tests: runs the real apsida-cli on files and checks its output and exit codes
+# (shared/spec/cli.md). Label `cli`.
+add_executable(apsida_cli_tests
+  CliRunner.cpp
+  BenchCommandTest.cpp
+  BadInputTest.cpp
+  VersionTest.cpp
+)
+target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apsida_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(apsida_cli_tests PRIVATE
+  APSIDA_CLI="$<TARGET_FILE:apsida-cli>"
+  APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
+  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}"
+  APSIDA_SHARED_DIR="${APSIDA_SHARED_DIR}"
+  APSIDA_VERSION="${PROJECT_VERSION}")
+add_dependencies(apsida_cli_tests apsida-cli)
+apsida_target_options(apsida_cli_tests)
+apsida_add_gtest(apsida_cli_tests cli)

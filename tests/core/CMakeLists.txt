@@ -1,0 +1,22 @@
+add_executable(apsida_core_tests
+  AccelerometerFitTest.cpp
+  AzimuthFormulasTest.cpp
+  BenchTestTest.cpp
+  ConventionsTest.cpp
+  EarthModelTest.cpp
+  MonteCarloTest.cpp
+  NearVerticalTest.cpp
+  PositionStatisticsTest.cpp
+  RateSolverTest.cpp
+  StationSolverTest.cpp
+  SyntheticStation.cpp
+)
+target_link_libraries(apsida_core_tests PRIVATE apsida_core GTest::gtest_main)
+apsida_target_options(apsida_core_tests)
+apsida_add_gtest(apsida_core_tests core)
+
+# The long Monte Carlo of the station budget: 20000 draws per case (`ctest -L accuracy`).
+add_test(NAME accuracy.station_monte_carlo
+         COMMAND apsida_core_tests --gtest_filter=*MonteCarlo*)
+set_tests_properties(accuracy.station_monte_carlo PROPERTIES
+  LABELS accuracy ENVIRONMENT APSIDA_MC_DRAWS=20000 TIMEOUT 1800)

@@ -1,0 +1,13 @@
+# apsida_io_tests: the readers of io/ on strings, on the shipped sample and on the bad tables of
+# tests/data/bench/. Label `io`.
+add_executable(apsida_io_tests
+  BenchTableReaderTest.cpp
+  CsvTableTest.cpp
+  NumberParsingTest.cpp
+)
+target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
+target_compile_definitions(apsida_io_tests PRIVATE
+  APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
+  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}")
+apsida_target_options(apsida_io_tests)
+apsida_add_gtest(apsida_io_tests io)

@@ -1,0 +1,12 @@
+# apsida_views: Qt6 widgets, VTK scenes, table models and the report. VTK stays inside views/*.cpp
+# and is linked privately; never VTK::GUISupportQt (Debian builds it against Qt5).
+add_library(apsida_views STATIC
+  DependencyInfo.cpp
+)
+add_library(apsida::views ALIAS apsida_views)
+target_include_directories(apsida_views PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(apsida_views
+  PUBLIC apsida_io apsida_core Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS apsida_views MODULES ${VTK_LIBRARIES})
+apsida_target_options(apsida_views)
