@@ -5,8 +5,11 @@ target_compile_options(apsida_options INTERFACE
   -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
   $<$<BOOL:${APSIDA_STRICT}>:-Werror>)
 if(APSIDA_SANITIZE)
+  # GCC 12 warns falsely of maybe-uninitialized std::function state inside std::regex once the
+  # sanitizers instrument it; the release build keeps that warning.
   target_compile_options(apsida_options INTERFACE -fsanitize=${APSIDA_SANITIZE}
-                         -fno-omit-frame-pointer -fno-sanitize-recover=all)
+                         -fno-omit-frame-pointer -fno-sanitize-recover=all
+                         -Wno-maybe-uninitialized)
   target_link_options(apsida_options INTERFACE -fsanitize=${APSIDA_SANITIZE})
 endif()
 
