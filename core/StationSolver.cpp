@@ -150,7 +150,9 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
                    formatDeg(settings.verticalInclination) + " deg: housing-mark heading only";
         r.housingHeading =
             estimate([](const StateVector& s) { return exactAttitude(s).housingHeading; }, x, x, p);
-        r.earthRateCheck = earthRateCheck(x, exactAttitude(x).azimuth);
+        // Near vertical A is not defined, but atan2(S, C / cos θ) still points the horizontal
+        // rate the station measured, whose magnitude is what the check compares.
+        r.earthRateCheck = earthRateCheck(x, azimuthTg(x));
         return r;
     }
 

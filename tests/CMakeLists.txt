@@ -29,6 +29,11 @@ add_test(NAME layering.core_io_include_no_qt_or_vtk
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering.core_io_include_no_qt_or_vtk PROPERTIES LABELS "core;io")
+# … and the build itself fails on a violation, before any test runs.
+add_custom_target(check_layering ALL
+                  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake
+                  COMMENT "Checking that core/ and io/ include no Qt or VTK")
 
 # Formatting: CI fails on unformatted code.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)

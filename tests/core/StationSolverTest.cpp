@@ -100,6 +100,7 @@ TEST(StationSolver, VerticalStationsGiveTheHeadingOnly) {
     EXPECT_NE(r->reason.find("below"), std::string::npos);
     EXPECT_NEAR(angleDiff(r->housingHeading.value, trueHousingHeading(t)), 0.0, 1e-9);
     EXPECT_GT(r->housingHeading.sigma, 0.0);
+    EXPECT_NEAR(r->earthRateCheck, 0.0, 1e-15);
 }
 
 TEST(StationSolver, FormulaPoliciesChooseAsSection4Says) {
