@@ -142,7 +142,8 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
             return units::wrapTwoPi(azimuth(s) - psi + s(kFrameAngle));
         };
     };
-    r.housingHeadingPaper = housingHeadingPaper(x);
+    r.housingHeadingPaper =
+        estimate([](const StateVector& s) { return housingHeadingPaper(s); }, x, x, p);
 
     if (r.inclination.value < settings.verticalInclination) {
         r.formula = AzimuthFormula::Vertical;

@@ -34,11 +34,11 @@ struct StationResult {
     std::string reason;                              ///< why that formula
     AngleEstimate azimuthSin, azimuthTg, azimuthMl;  ///< every formula, shown beside
 
-    bool toolfaceDefined = false;      ///< false for a `vertical` station
-    AngleEstimate housingToolface;     ///< gravity toolface of the housing mark, trade's sense
-    AngleEstimate housingHeading;      ///< housing-mark heading A + TF, clockwise from true north
-    double housingHeadingPaper = 0.0;  ///< the paper's small-tilt form F_1 − Φ0 [rad]
-    double earthRateCheck = 0.0;       ///< measured minus expected horizontal Earth rate [rad/s]
+    bool toolfaceDefined = false;       ///< false for a `vertical` station
+    AngleEstimate housingToolface;      ///< gravity toolface of the housing mark, trade's sense
+    AngleEstimate housingHeading;       ///< housing-mark heading A + TF, clockwise from true north
+    AngleEstimate housingHeadingPaper;  ///< the paper's small-tilt form F_1 − Φ0 (eq. 13, 15)
+    double earthRateCheck = 0.0;        ///< measured minus expected horizontal Earth rate [rad/s]
 };
 
 /// Calibrates the positions' rates (scale factor, g-dependent drift), solves the rate model with

@@ -69,7 +69,10 @@ TEST(NearVertical, PaperFormWithinATenthOfADegreeBelow3Degrees) {
         const StateVector& x = solvedState(p, t, keep);
         const double err = std::abs(angleDiff(housingHeadingPaper(x), trueHousingHeading(t)));
         worst = std::max(worst, err);
-        EXPECT_NEAR(keep.housingHeadingPaper, housingHeadingPaper(x), 1e-15);
+        EXPECT_NEAR(keep.housingHeadingPaper.value, housingHeadingPaper(x), 1e-15);
+        // Its σ per Earth-rate component is σ_ω / (Ω cos φ) (paper eq. 15): close to the exact
+        // form's near vertical.
+        EXPECT_NEAR(keep.housingHeadingPaper.sigma / keep.housingHeading.sigma, 1.0, 0.05);
     }
     EXPECT_LT(units::radToDeg(worst), 0.1);
     // It is a small-tilt form: at 3° it is not exact (so this test can tell the two apart).
