@@ -1,9 +1,13 @@
-# apsida_io: files in and out (CSV, later LAS, WITSML, project files). Plain C++: no Qt, no VTK.
+# apsida_io: files in and out (CSV, LAS; later WITSML and project files). Plain C++: no Qt, no VTK.
 add_library(apsida_io STATIC
   BenchTableReader.cpp
   CsvTable.cpp
+  FileBytes.cpp
   InputError.cpp
+  LasFile.cpp
+  LasReader.cpp
   NumberParsing.cpp
+  TextEncoding.cpp
 )
 add_library(apsida::io ALIAS apsida_io)
 target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})

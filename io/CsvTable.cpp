@@ -1,9 +1,7 @@
 #include "CsvTable.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
 
@@ -45,17 +43,7 @@ std::vector<std::string> splitFields(std::string_view line, char delimiter, cons
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path, char delimiter) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, "is a directory, not a file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path, "cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad())
-        throw InputError(path, "cannot read the file");
-    return parse(text.str(), path, delimiter);
+    return parse(readFileBytes(path), path, delimiter);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& path, char delimiter) {

@@ -3,11 +3,13 @@
 add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
   CsvTableTest.cpp
+  LasReaderTest.cpp
   NumberParsingTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
 target_compile_definitions(apsida_io_tests PRIVATE
   APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
-  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}")
+  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}"
+  APSIDA_SHARED_DIR="${APSIDA_SHARED_DIR}")
 apsida_target_options(apsida_io_tests)
 apsida_add_gtest(apsida_io_tests io)

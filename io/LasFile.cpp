@@ -1,0 +1,47 @@
+#include "LasFile.h"
+
+#include <algorithm>
+
+#include "NumberParsing.h"
+
+namespace apsida::io {
+
+bool LasSection::equalsIgnoreCase(std::string_view a, std::string_view b) {
+    const auto lower = [](char c) {
+        return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+    };
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                              [&](char x, char y) { return lower(x) == lower(y); });
+}
+
+const LasHeaderItem* LasSection::find(std::string_view mnemonic) const {
+    for (const LasHeaderItem& item : items) {
+        if (equalsIgnoreCase(item.mnemonic, mnemonic))
+            return &item;
+    }
+    return nullptr;
+}
+
+const LasCurve* LasFile::curve(std::string_view mnemonic) const {
+    for (const LasCurve& c : curves) {
+        if (LasSection::equalsIgnoreCase(c.info.mnemonic, mnemonic))
+            return &c;
+    }
+    return nullptr;
+}
+
+std::optional<double> LasFile::numberOf(const LasHeaderItem* item) const {
+    if (item == nullptr)
+        return std::nullopt;
+    if (auto v = parseDouble(item->value))
+        return v;
+    if (decimalMark == ',' && std::count(item->value.begin(), item->value.end(), ',') == 1 &&
+        item->value.find('.') == std::string::npos) {
+        std::string text = item->value;
+        std::replace(text.begin(), text.end(), ',', '.');
+        return parseDouble(text);
+    }
+    return std::nullopt;
+}
+
+}  // namespace apsida::io
