@@ -1,6 +1,5 @@
 #include "CsvTable.h"
 
-
 #include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
