@@ -7,6 +7,7 @@ add_library(apsida_io STATIC
   LasFile.cpp
   LasReader.cpp
   NumberParsing.cpp
+  Text.cpp
   TextEncoding.cpp
 )
 add_library(apsida::io ALIAS apsida_io)

@@ -3,6 +3,7 @@
 #include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
+#include "Text.h"
 
 namespace apsida::io {
 
@@ -53,14 +54,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& path, char 
         rest.remove_prefix(3);
     if (trim(rest).empty())
         throw InputError(path, "the file is empty");
-    std::size_t lineNo = 0;
-    while (!rest.empty()) {
-        const auto eol = rest.find('\n');
-        std::string_view line = rest.substr(0, eol);
-        rest = eol == std::string_view::npos ? std::string_view{} : rest.substr(eol + 1);
-        ++lineNo;
-        if (!line.empty() && line.back() == '\r')
-            line.remove_suffix(1);
+    for (const TextLine& textLine : splitLines(rest)) {
+        const std::string_view line = textLine.text;
+        const std::size_t lineNo = textLine.number;
         const std::string_view content = trim(line);
         if (content.empty() || content.front() == '#')
             continue;

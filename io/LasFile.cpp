@@ -3,15 +3,12 @@
 #include <algorithm>
 
 #include "NumberParsing.h"
+#include "Text.h"
 
 namespace apsida::io {
 
 bool LasSection::equalsIgnoreCase(std::string_view a, std::string_view b) {
-    const auto lower = [](char c) {
-        return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-    };
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
-                                              [&](char x, char y) { return lower(x) == lower(y); });
+    return equalsIgnoreCaseAscii(a, b);
 }
 
 const LasHeaderItem* LasSection::find(std::string_view mnemonic) const {

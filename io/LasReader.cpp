@@ -12,6 +12,7 @@
 #include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
+#include "Text.h"
 #include "TextEncoding.h"
 
 namespace apsida::io {
@@ -20,44 +21,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-char lowerAscii(char c) {
-    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-}
-
-std::string lower(std::string_view text) {
-    std::string out(text);
-    std::transform(out.begin(), out.end(), out.begin(), lowerAscii);
-    return out;
-}
-
 bool isBlank(char c) {
     return c == ' ' || c == '\t';
 }
 bool isDigit(char c) {
     return c >= '0' && c <= '9';
-}
-
-struct Line {
-    std::string_view text;
-    std::size_t number = 0;
-};
-
-/// Lines ended by LF, CRLF or a lone CR (old Mac files), numbered from 1.
-std::vector<Line> splitLines(std::string_view text) {
-    std::vector<Line> lines;
-    std::size_t start = 0;
-    std::size_t number = 1;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        if (text[i] != '\n' && text[i] != '\r')
-            continue;
-        lines.push_back({text.substr(start, i - start), number++});
-        if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n')
-            ++i;
-        start = i + 1;
-    }
-    if (start < text.size())
-        lines.push_back({text.substr(start), number});
-    return lines;
 }
 
 /// Tokens that stand for a missing value whatever the declared NULL.
@@ -66,7 +34,7 @@ bool isNullWord(std::string_view token) {
         return false;
     if (std::all_of(token.begin(), token.end(), [](char c) { return c == '-'; }))
         return true;  // "-", "--": a dash for no value
-    const std::string t = lower(token);
+    const std::string t = toLowerAscii(token);
     static const std::vector<std::string> kWords{
         "(null)", "null", "nan",  "-nan", "+nan",     "#n/a",      "n/a",     "na",      "err",
         "error",  "inf",  "-inf", "+inf", "infinity", "-infinity", "#value!", "#div/0!", "#num!"};
@@ -169,7 +137,7 @@ class Parser {
             return Kind::Extra;
         if (isLas3()) {
             // LAS 3.0 names its sections; the log data set is ~Log_Definition / ~Log_Data.
-            std::string name = lower(title.substr(0, title.find_first_of(" \t|[")));
+            std::string name = toLowerAscii(title.substr(0, title.find_first_of(" \t|[")));
             if (name.starts_with("v"))
                 return Kind::Version;
             if (name.starts_with("w"))
@@ -184,7 +152,7 @@ class Parser {
                 return Kind::Other;
             return Kind::Extra;
         }
-        switch (lowerAscii(title.front())) {
+        switch (toLowerAscii(title.front())) {
             case 'v':
                 return Kind::Version;
             case 'w':
@@ -226,7 +194,7 @@ class Parser {
         LasSection* section = nullptr;
         bool dataDone = false;
         bool sawSection = false;
-        for (const Line& line : lines_) {
+        for (const TextLine& line : lines_) {
             const std::string_view t = trim(line.text);
             if (t.starts_with("~")) {
                 sawSection = true;
@@ -345,7 +313,7 @@ class Parser {
         return item;
     }
 
-    void addItem(Kind kind, LasSection& section, const Line& line) {
+    void addItem(Kind kind, LasSection& section, const TextLine& line) {
         auto item = splitItem(line.text, line.number);
         if (!item) {
             if (kind == Kind::Curve)
@@ -358,14 +326,14 @@ class Parser {
         if (item->originalMnemonic.empty())
             item->originalMnemonic = "UNKNOWN";
         std::map<std::string, int>& seen = seen_[&section];
-        const int n = ++seen[lower(item->originalMnemonic)];
+        const int n = ++seen[toLowerAscii(item->originalMnemonic)];
         item->mnemonic =
             n == 1 ? item->originalMnemonic : item->originalMnemonic + ":" + std::to_string(n);
         if (n == 2)
             warn(line.number, "mnemonic '" + item->originalMnemonic + "' repeated; read as '" +
                                   item->mnemonic + "'");
         if (kind == Kind::Version && file_.version.empty() &&
-            lower(item->originalMnemonic) == "vers")
+            toLowerAscii(item->originalMnemonic) == "vers")
             file_.version = item->value;  // decides how later section names are read
         section.items.push_back(std::move(*item));
     }
@@ -382,7 +350,7 @@ class Parser {
             warn(v.line, "no VERS item; read as LAS 2.0");
         }
         if (const LasHeaderItem* wrap = v.find("WRAP")) {
-            const std::string w = lower(wrap->value);
+            const std::string w = toLowerAscii(wrap->value);
             if (w == "yes")
                 file_.wrapped = true;
             else if (w != "no")
@@ -392,7 +360,7 @@ class Parser {
         }
         if (isLas3()) {
             if (const LasHeaderItem* dlm = v.find("DLM")) {
-                const std::string d = lower(dlm->value);
+                const std::string d = toLowerAscii(dlm->value);
                 if (d == "comma")
                     delimiter_ = ',';
                 else if (d == "tab")
@@ -411,7 +379,8 @@ class Parser {
             LasCurve curve;
             curve.info = item;
             file_.curves.push_back(std::move(curve));
-            isText_.push_back(isLas3() && lower(item.description).find("{s}") != std::string::npos);
+            isText_.push_back(isLas3() &&
+                              toLowerAscii(item.description).find("{s}") != std::string::npos);
         }
     }
 
@@ -423,7 +392,7 @@ class Parser {
             // Blank-delimited data with "123,45" and no comma used otherwise: decimal commas.
             bool decimalComma = false;
             bool otherComma = false;
-            for (const Line& line : dataLines_) {
+            for (const TextLine& line : dataLines_) {
                 forEachBlankToken(line.text, [&](std::string_view token) {
                     if (token.find(',') == std::string_view::npos)
                         return;
@@ -556,7 +525,7 @@ class Parser {
         const std::size_t n = file_.curves.size();
         std::vector<std::string> record;
         std::size_t recordLine = 0;
-        for (const Line& line : dataLines_) {
+        for (const TextLine& line : dataLines_) {
             const std::string_view t = trim(line.text);
             if (t.empty() || t.starts_with("#"))
                 continue;
@@ -624,8 +593,8 @@ class Parser {
     const LasReadOptions& options_;
     LasFile file_;
     std::string text_;
-    std::vector<Line> lines_;
-    std::vector<Line> dataLines_;
+    std::vector<TextLine> lines_;
+    std::vector<TextLine> dataLines_;
     std::map<const LasSection*, std::map<std::string, int>> seen_;
     std::vector<bool> isText_;
     char delimiter_ = ' ';

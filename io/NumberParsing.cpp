@@ -4,16 +4,9 @@
 
 #include <cmath>
 
-namespace apsida::io {
+#include "Text.h"
 
-std::string_view trim(std::string_view text) {
-    constexpr std::string_view kBlanks = " \t\r\n";
-    const auto first = text.find_first_not_of(kBlanks);
-    if (first == std::string_view::npos)
-        return {};
-    const auto last = text.find_last_not_of(kBlanks);
-    return text.substr(first, last - first + 1);
-}
+namespace apsida::io {
 
 std::optional<double> parseDouble(std::string_view text) {
     text = trim(text);

@@ -11,7 +11,4 @@ namespace apsida::io {
 /// never returns NaN: "nan" is refused like any other text.
 std::optional<double> parseDouble(std::string_view text);
 
-/// text without leading and trailing blanks (space, tab, CR, LF).
-std::string_view trim(std::string_view text);
-
 }  // namespace apsida::io

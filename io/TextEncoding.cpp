@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "Text.h"
+
 namespace apsida::io {
 
 namespace {
@@ -16,14 +18,6 @@ namespace {
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::string_view kUtf16LeBom = "\xFF\xFE";
 constexpr std::string_view kUtf16BeBom = "\xFE\xFF";
-
-std::string upper(std::string text) {
-    for (char& c : text) {
-        if (c >= 'a' && c <= 'z')
-            c = static_cast<char>(c - 'a' + 'A');
-    }
-    return text;
-}
 
 /// UTF-16 without a mark shows itself by NUL bytes in every other position (the text of a LAS
 /// file is mostly ASCII): NULs at odd offsets mean little-endian, at even offsets big-endian.
@@ -240,7 +234,7 @@ std::string detectEncoding(std::string_view bytes) {
 
 DecodedText decodeToUtf8(std::string_view bytes, const std::string& encoding) {
     DecodedText result;
-    std::string name = encoding.empty() ? detectEncoding(bytes) : upper(encoding);
+    std::string name = encoding.empty() ? detectEncoding(bytes) : toUpperAscii(encoding);
     if (name == "UTF-16") {  // byte order from the mark or the NULs; big-endian by default
         if (bytes.starts_with(kUtf16LeBom))
             name = "UTF-16LE";

@@ -5,6 +5,7 @@ add_executable(apsida_io_tests
   CsvTableTest.cpp
   LasReaderTest.cpp
   NumberParsingTest.cpp
+  TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
 target_compile_definitions(apsida_io_tests PRIVATE

@@ -22,6 +22,7 @@
 #include "TestSupport.h"
 #include "io/InputError.h"
 #include "io/NumberParsing.h"
+#include "io/Text.h"
 #include "io/TextEncoding.h"
 
 namespace apsida::io {

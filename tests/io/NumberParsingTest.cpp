@@ -1,6 +1,7 @@
-// parseDouble and trim (io/NumberParsing.h). The expected values are exact decimal literals written
-// here by hand; what must be refused follows the header's contract: the whole text (blanks around
-// allowed) is one number with a decimal point, "a finite or infinite double, or nothing".
+// parseDouble (io/NumberParsing.h) and trim (io/Text.h). The expected values are exact decimal
+// literals written here by hand; what must be refused follows the header's contract: the whole text
+// (blanks around allowed) is one number with a decimal point, "a finite or infinite double, or
+// nothing".
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <string_view>
 
 #include "io/NumberParsing.h"
+#include "io/Text.h"
 
 namespace apsida::io {
 namespace {
