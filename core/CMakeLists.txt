@@ -7,8 +7,10 @@ add_library(apsida_core STATIC
   EarthModel.cpp
   ErrorPropagation.cpp
   NearVertical.cpp
+  PointSurvey.cpp
   PositionStatistics.cpp
   RateSolver.cpp
+  Segmenter.cpp
   StationSettings.cpp
   StationSolver.cpp
   StationState.cpp

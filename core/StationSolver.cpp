@@ -73,6 +73,12 @@ StateVector modelState(const StateVector& x, double azimuth) {
     return xs;
 }
 
+/// σ of the Earth-rate check at a fixed azimuth: the measured rate moves with the state, the
+/// expected one with the latitude.
+double checkSigma(double azimuth, const StateVector& x, const StateCovariance& p) {
+    return angleSigma([azimuth](const StateVector& s) { return earthRateCheck(s, azimuth); }, x, p);
+}
+
 }  // namespace
 
 StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
@@ -154,6 +160,7 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
         // Near vertical A is not defined, but atan2(S, C / cos θ) still points the horizontal
         // rate the station measured, whose magnitude is what the check compares.
         r.earthRateCheck = earthRateCheck(x, azimuthTg(x));
+        r.earthRateCheckSigma = checkSigma(azimuthTg(x), x, p);
         return r;
     }
 
@@ -217,6 +224,7 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     r.housingToolface = estimate([](const StateVector& s) { return housingToolface(s); }, x, xs, p);
     r.housingHeading = estimate(headingFrom(chosen), x, xs, p);
     r.earthRateCheck = earthRateCheck(x, r.azimuth.value);
+    r.earthRateCheckSigma = checkSigma(r.azimuth.value, xs, p);
     return r;
 }
 

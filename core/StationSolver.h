@@ -39,6 +39,7 @@ struct StationResult {
     AngleEstimate housingHeading;       ///< housing-mark heading A + TF, clockwise from true north
     AngleEstimate housingHeadingPaper;  ///< the paper's small-tilt form F_1 − Φ0 (eq. 13, 15)
     double earthRateCheck = 0.0;        ///< measured minus expected horizontal Earth rate [rad/s]
+    double earthRateCheckSigma = 0.0;   ///< its predicted 1σ [rad/s], at the azimuth used
 };
 
 /// Calibrates the positions' rates (scale factor, g-dependent drift), solves the rate model with

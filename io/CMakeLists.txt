@@ -1,7 +1,10 @@
 # apsida_io: files in and out (CSV, LAS; later WITSML and project files). Plain C++: no Qt, no VTK.
 add_library(apsida_io STATIC
   BenchTableReader.cpp
+  CsvFormat.cpp
   CsvTable.cpp
+  AtomicFile.cpp
+  StationTable.cpp
   FileBytes.cpp
   InputError.cpp
   LasFile.cpp

@@ -4,16 +4,17 @@
 #include <ostream>
 #include <sstream>
 
-#include "CsvFormat.h"
 #include "core/BenchTest.h"
 #include "core/Units.h"
 #include "io/BenchTableReader.h"
+#include "io/CsvFormat.h"
 #include "io/InputError.h"
 
 namespace apsida::cli {
 
 using core::units::radpsToDegph;
 using core::units::radToDeg;
+using io::formatFixed;
 
 int runBench(const std::string& tablePath, core::RateEstimator estimator, std::ostream& out,
              std::ostream& log) {

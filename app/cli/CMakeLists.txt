@@ -1,7 +1,6 @@
 add_executable(apsida-cli
   main.cpp
   BenchCommand.cpp
-  CsvFormat.cpp
 )
 target_include_directories(apsida-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida-cli PRIVATE apsida_io apsida_core apsida_version CLI11::CLI11)

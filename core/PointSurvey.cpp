@@ -1,0 +1,114 @@
+#include "PointSurvey.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "PositionStatistics.h"
+#include "Segmenter.h"
+
+namespace apsida::core {
+
+namespace {
+
+/// Mean and variance of one curve over [begin, end), NULLs skipped.
+MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, std::size_t end,
+                           std::vector<double>& scratch) {
+    scratch.clear();
+    for (std::size_t i = begin; i < end; ++i)
+        if (std::isfinite(curve[i]))
+            scratch.push_back(curve[i]);
+    return meanWithVariance(scratch);
+}
+
+std::string formatFlag(const char* format, double a, double b) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, format, a, b);
+    return buf;
+}
+
+/// The QC flags of a solved station.
+std::vector<std::string> qcFlags(const StationResult& r, const std::vector<PositionMean>& means,
+                                 const PointSurveySettings& cfg) {
+    std::vector<std::string> flags;
+    if (r.earthRateCheckSigma > 0.0 &&
+        std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
+        flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
+                                   units::radpsToDegph(r.earthRateCheck),
+                                   std::abs(r.earthRateCheck) / r.earthRateCheckSigma));
+    const auto& res = r.rates.residuals;
+    for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
+        const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
+        if (sigma > 0.0 && std::abs(res(k)) > cfg.residualSigmas * sigma) {
+            flags.push_back(formatFlag("residual: position %.0f off by %.4f deg/h",
+                                       static_cast<double>(k + 1), units::radpsToDegph(res(k))));
+            break;
+        }
+    }
+    return flags;
+}
+
+}  // namespace
+
+PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
+    std::vector<double> scratch;
+    scratch.reserve(p.end - p.begin);
+    PositionMean m;
+    m.frameAngle = p.frameAngle;
+    const MeanWithVariance time = curveMean(s.time, p.begin, p.end, scratch);
+    m.time = time.mean;
+    const MeanWithVariance rate = curveMean(s.gyroRate, p.begin, p.end, scratch);
+    m.rate = rate.mean;
+    m.rateVariance = rate.varianceOfMean;
+    m.samples = static_cast<int>(scratch.size());
+    const std::vector<double>* axes[3] = {&s.accelX, &s.accelY, &s.accelZ};
+    for (int a = 0; a < 3; ++a) {
+        const MeanWithVariance f = curveMean(*axes[a], p.begin, p.end, scratch);
+        m.specificForce(a) = f.mean;
+        m.specificForceVariance(a) = f.varianceOfMean;
+    }
+    return m;
+}
+
+std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
+                                         const PointSurveySettings& cfg) {
+    StationSettings stationSettings = cfg.station;
+    stationSettings.gyro = log.probe.gyro;
+    const EarthModel earth(log.site.latitude, log.site.groundElevation.value_or(0.0));
+
+    std::vector<StationReport> reports;
+    reports.reserve(segmentation.stations.size());
+    for (const StationSegment& seg : segmentation.stations) {
+        StationReport report;
+        report.segment = seg;
+        if (seg.rejected) {
+            report.reason = seg.reason;
+            reports.push_back(std::move(report));
+            continue;
+        }
+        for (const PositionSegment& p : seg.positions)
+            report.positions.push_back(positionMean(log.samples, p));
+        Result<StationResult> solved = solveStation(report.positions, earth, stationSettings);
+        if (!solved) {
+            report.reason = solved.error();
+        } else {
+            report.ok = true;
+            report.reason = solved->reason;
+            report.flags = qcFlags(*solved, report.positions, cfg);
+            report.result = std::move(solved).value();
+        }
+        reports.push_back(std::move(report));
+    }
+    return reports;
+}
+
+Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& cfg) {
+    Result<Segmentation> seg = segmentRawLog(log.samples, cfg.segmentation);
+    if (!seg)
+        return Error{seg.error()};
+    PointSurvey survey;
+    survey.segmentation = std::move(seg).value();
+    survey.stations = solveStations(log, survey.segmentation, cfg);
+    return survey;
+}
+
+}  // namespace apsida::core

@@ -1,0 +1,51 @@
+#pragma once
+// Point survey of a raw log: every station the segmenter found, solved from its position means,
+// with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md).
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "EarthModel.h"
+#include "PositionMean.h"
+#include "RawLog.h"
+#include "Segmentation.h"
+#include "StationSolver.h"
+
+namespace apsida::core {
+
+struct PointSurveySettings {
+    SegmentationSettings segmentation;
+    StationSettings station;  ///< its gyro calibration is replaced by the log's
+    /// A QC flag is raised when |measured − expected horizontal Earth rate| exceeds this many σ.
+    double earthRateCheckSigmas = 3.0;
+    /// ... or when a least-squares residual exceeds this many σ of its position mean.
+    double residualSigmas = 4.0;
+};
+
+struct StationReport {
+    StationSegment segment;
+    bool ok = false;     ///< solved; false: rejected (segment.reason or the solver's message)
+    std::string reason;  ///< why rejected, or why the formula was chosen
+    std::optional<StationResult> result;
+    std::vector<PositionMean> positions;
+    std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
+};
+
+struct PointSurvey {
+    Segmentation segmentation;
+    std::vector<StationReport> stations;
+};
+
+/// The means and variances of one position's usable samples (NULLs skipped per curve).
+PositionMean positionMean(const RawSamples& samples, const PositionSegment& position);
+
+/// Segments the log and solves every station; fails only on unusable settings.
+Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
+
+/// Solves the stations of an existing segmentation.
+std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
+                                         const PointSurveySettings& settings);
+
+}  // namespace apsida::core
