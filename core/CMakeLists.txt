@@ -6,6 +6,7 @@ add_library(apsida_core STATIC
   BenchTest.cpp
   EarthModel.cpp
   ErrorPropagation.cpp
+  MinimumCurvature.cpp
   NearVertical.cpp
   PointSurvey.cpp
   PositionStatistics.cpp

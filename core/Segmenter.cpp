@@ -226,7 +226,7 @@ std::string checkStation(const RawSamples& s, const StationSegment& st,
                                                       std::atan2(housing[0][0], housing[0][1]))));
         return fmt(
             "the housing turned during the station: transverse gravity moved %.5f g "
-            "(limit %.5f g), up to %.1f deg",
+            "(limit %.5f g); up to %.1f deg",
             spread, limit, turn / deg);
     }
     return {};

@@ -5,6 +5,7 @@ add_executable(apsida_core_tests
   ConventionsTest.cpp
   EarthModelTest.cpp
   MonteCarloTest.cpp
+  MinimumCurvatureTest.cpp
   NearVerticalTest.cpp
   PositionStatisticsTest.cpp
   RateSolverTest.cpp
@@ -13,6 +14,7 @@ add_executable(apsida_core_tests
   SyntheticStation.cpp
 )
 target_link_libraries(apsida_core_tests PRIVATE apsida_core GTest::gtest_main)
+target_compile_definitions(apsida_core_tests PRIVATE APSIDA_SHARED_DIR="${APSIDA_SHARED_DIR}")
 apsida_target_options(apsida_core_tests)
 apsida_add_gtest(apsida_core_tests core)
 
