@@ -12,6 +12,10 @@ add_library(apsida_core STATIC
   StationSettings.cpp
   StationSolver.cpp
   StationState.cpp
+  WellProfile.cpp
+  SensorModel.cpp
+  ProbeSimulator.cpp
+  SimulationScenarios.cpp
 )
 add_library(apsida::core ALIAS apsida_core)
 target_include_directories(apsida_core PUBLIC ${PROJECT_SOURCE_DIR})
