@@ -8,6 +8,7 @@ add_executable(apsida_core_tests
   NearVerticalTest.cpp
   PositionStatisticsTest.cpp
   RateSolverTest.cpp
+  SimulatorTest.cpp
   StationSolverTest.cpp
   SyntheticStation.cpp
 )
