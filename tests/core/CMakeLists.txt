@@ -10,6 +10,7 @@ add_executable(apsida_core_tests
   PositionStatisticsTest.cpp
   RateSolverTest.cpp
   SegmenterTest.cpp
+  SimulatorTest.cpp
   StationSolverTest.cpp
   SyntheticStation.cpp
 )
