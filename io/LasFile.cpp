@@ -19,6 +19,16 @@ const LasHeaderItem* LasSection::find(std::string_view mnemonic) const {
     return nullptr;
 }
 
+std::size_t LasRowLines::lineOf(std::size_t row) const {
+    if (runs_.empty())
+        return 0;
+    auto it = std::upper_bound(runs_.begin(), runs_.end(), row,
+                               [](std::size_t r, const Run& run) { return r < run.row; });
+    if (it != runs_.begin())
+        --it;
+    return it->line + (row - it->row);
+}
+
 const LasCurve* LasFile::curve(std::string_view mnemonic) const {
     for (const LasCurve& c : curves) {
         if (LasSection::equalsIgnoreCase(c.info.mnemonic, mnemonic))

@@ -43,6 +43,28 @@ struct LasCurve {
     std::vector<std::string> text;  ///< LAS 3.0 string channels ({S}) only: the cells as written
 };
 
+/// The source line of each data row, kept cheaply: consecutive rows on consecutive lines make one
+/// run, so a file without blank or comment lines in its data costs one entry.
+class LasRowLines {
+  public:
+    /// Records row (0, 1, 2, ... in order) as read from line.
+    void add(std::size_t row, std::size_t line) {
+        if (!runs_.empty() && line - runs_.back().line == row - runs_.back().row)
+            return;
+        runs_.push_back({row, line});
+    }
+    /// The 1-based line of row; 0 when no row was recorded.
+    [[nodiscard]] std::size_t lineOf(std::size_t row) const;
+    [[nodiscard]] std::size_t runCount() const { return runs_.size(); }
+
+  private:
+    struct Run {
+        std::size_t row = 0;
+        std::size_t line = 0;
+    };
+    std::vector<Run> runs_;
+};
+
 struct LasWarning {
     std::size_t line = 0;  ///< 0 where no line applies
     std::string message;
@@ -66,6 +88,7 @@ struct LasFile {
     std::vector<LasSection> extraSections;  ///< any other section, kept as text
 
     std::vector<LasCurve> curves;  ///< in file order; the first is the index
+    LasRowLines rowLines;          ///< the line of each data row (of its first line when wrapped)
     std::vector<LasWarning> warnings;
 
     [[nodiscard]] std::size_t rowCount() const {

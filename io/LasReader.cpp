@@ -9,6 +9,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include <fast_float/fast_float.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
 #include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
@@ -102,7 +109,57 @@ class Parser {
     Parser(std::string path, const LasReadOptions& options)
         : path_(std::move(path)), options_(options) {}
 
+    /// The whole file at once (parseLas; files that cannot be streamed).
     LasFile parse(std::string_view bytes) {
+        decodeHeader(bytes);
+        for (const TextLine& line : lines_)
+            sectionLine(line);
+        checkSawSection();
+        interpretHeader();
+        detectDecimalMark(dataLines_);
+        beginData();
+        for (const TextLine& line : dataLines_)
+            dataLine(line.text, line.number);
+        finishData();
+        return std::move(file_);
+    }
+
+    /// Streaming, first step: header holds the file up to the end of its ~A line, ASCII-
+    /// compatible. False when the file must be read whole after all (LAS 3.0 data sets).
+    bool streamHeader(std::string_view header) {
+        decodeHeader(header);
+        for (const TextLine& line : lines_)
+            sectionLine(line);
+        if (isLas3() || kind_ != Kind::Data)
+            return false;
+        interpretHeader();
+        nextLine_ = lines_.empty() ? 1 : lines_.back().number + 1;
+        streaming_ = true;
+        return true;
+    }
+
+    /// Streaming, the first data lines: they decide the decimal mark, then are read.
+    void streamFirstLines(const std::vector<TextLine>& lines) {
+        detectDecimalMark(lines);
+        beginData();
+        for (const TextLine& line : lines)
+            sectionLine(line);
+    }
+    void streamLine(const TextLine& line) { sectionLine(line); }
+    /// Room for about rows rows in every curve, so that growing never copies.
+    void reserveRows(std::size_t rows) {
+        for (LasCurve& c : file_.curves)
+            c.values.reserve(rows);
+    }
+    [[nodiscard]] std::size_t rowsSoFar() const { return file_.rowCount(); }
+    [[nodiscard]] std::size_t firstDataLine() const { return nextLine_; }
+    LasFile finishStream() {
+        finishData();
+        return std::move(file_);
+    }
+
+  private:
+    void decodeHeader(std::string_view bytes) {
         file_.path = path_;
         if (bytes.empty())
             throw InputError(path_, "the file is empty");
@@ -115,14 +172,8 @@ class Parser {
         text_ = std::move(decoded.utf8);
         file_.encoding = decoded.encoding;
         lines_ = splitLines(text_);
-        readSections();
-        interpretHeader();
-        readData();
-        checkIndexRange();
-        return std::move(file_);
     }
 
-  private:
     [[noreturn]] void fail(std::size_t line, const std::string& what) const {
         throw InputError(path_, line, what);
     }
@@ -189,71 +240,73 @@ class Parser {
         }
     }
 
-    void readSections() {
-        Kind kind = Kind::None;
-        LasSection* section = nullptr;
-        bool dataDone = false;
-        bool sawSection = false;
-        for (const TextLine& line : lines_) {
-            const std::string_view t = trim(line.text);
-            if (t.starts_with("~")) {
-                sawSection = true;
-                if (kind == Kind::Data)
-                    dataDone = true;
-                const std::string_view title = trim(t.substr(1));
-                kind = kindOf(title);
-                if (dataDone && kind != Kind::Extra) {
-                    if (!isLas3())
-                        warn(line.number, "a section after ~A, kept as text");
-                    kind = Kind::Extra;
-                }
-                section = sectionOf(kind);
-                if (section != nullptr && section->present()) {
-                    if (kind == Kind::Data) {
-                        warn(line.number, "a second ~A section, kept as text");
-                        kind = Kind::Extra;
-                        section = nullptr;
-                    } else {
-                        warn(line.number, "a second ~" + std::string(title.substr(0, 1)) +
-                                              " section, its lines added to the first");
-                    }
-                } else if (section != nullptr) {
-                    section->title = std::string(title);
-                    section->line = line.number;
-                }
-                if (kind == Kind::Extra) {
-                    file_.extraSections.push_back({std::string(title), line.number, {}, {}});
-                    section = &file_.extraSections.back();
-                }
-                continue;
+    /// One line of the file, in order: section lines, header items, text, data. In streaming mode
+    /// a data line is parsed at once, otherwise it is kept until the header is interpreted.
+    void sectionLine(const TextLine& line) {
+        const std::string_view t = trim(line.text);
+        if (t.starts_with("~")) {
+            sawSection_ = true;
+            if (kind_ == Kind::Data)
+                dataDone_ = true;
+            const std::string_view title = trim(t.substr(1));
+            kind_ = kindOf(title);
+            if (dataDone_ && kind_ != Kind::Extra) {
+                if (!isLas3())
+                    warn(line.number, "a section after ~A, kept as text");
+                kind_ = Kind::Extra;
             }
-            switch (kind) {
-                case Kind::None:
-                    if (t.empty() || t.starts_with("#"))
-                        continue;
-                    fail(line.number,
-                         "not a LAS file: text before the first '~' section (a LAS file begins "
-                         "with ~VERSION)");
-                case Kind::Version:
-                case Kind::Well:
-                case Kind::Curve:
-                case Kind::Parameter:
-                    if (t.empty() || t.starts_with("#"))
-                        continue;
-                    addItem(kind, *section, line);
-                    break;
-                case Kind::Other:
-                case Kind::Extra:
-                    if (!section->text.empty())
-                        section->text += '\n';
-                    section->text += std::string(line.text);
-                    break;
-                case Kind::Data:
-                    dataLines_.push_back(line);
-                    break;
+            section_ = sectionOf(kind_);
+            if (section_ != nullptr && section_->present()) {
+                if (kind_ == Kind::Data) {
+                    warn(line.number, "a second ~A section, kept as text");
+                    kind_ = Kind::Extra;
+                    section_ = nullptr;
+                } else {
+                    warn(line.number, "a second ~" + std::string(title.substr(0, 1)) +
+                                          " section, its lines added to the first");
+                }
+            } else if (section_ != nullptr) {
+                section_->title = std::string(title);
+                section_->line = line.number;
             }
+            if (kind_ == Kind::Extra) {
+                file_.extraSections.push_back({std::string(title), line.number, {}, {}});
+                section_ = &file_.extraSections.back();
+            }
+            return;
         }
-        if (!sawSection) {
+        switch (kind_) {
+            case Kind::None:
+                if (t.empty() || t.starts_with("#"))
+                    return;
+                fail(line.number,
+                     "not a LAS file: text before the first '~' section (a LAS file begins "
+                     "with ~VERSION)");
+            case Kind::Version:
+            case Kind::Well:
+            case Kind::Curve:
+            case Kind::Parameter:
+                if (t.empty() || t.starts_with("#"))
+                    return;
+                addItem(kind_, *section_, line);
+                break;
+            case Kind::Other:
+            case Kind::Extra:
+                if (!section_->text.empty())
+                    section_->text += '\n';
+                section_->text += std::string(line.text);
+                break;
+            case Kind::Data:
+                if (streaming_)
+                    dataLine(line.text, line.number);
+                else
+                    dataLines_.push_back(line);
+                break;
+        }
+    }
+
+    void checkSawSection() const {
+        if (!sawSection_) {
             fail(lines_.empty() ? 0 : 1,
                  "not a LAS file: no '~' section (a LAS file begins with ~VERSION)");
         }
@@ -384,7 +437,7 @@ class Parser {
         }
     }
 
-    void detectDecimalMark() {
+    void detectDecimalMark(const std::vector<TextLine>& dataLines) {
         using DM = LasReadOptions::DecimalMark;
         if (options_.decimalMark == DM::Comma) {
             commaDecimal_ = true;
@@ -392,7 +445,7 @@ class Parser {
             // Blank-delimited data with "123,45" and no comma used otherwise: decimal commas.
             bool decimalComma = false;
             bool otherComma = false;
-            for (const TextLine& line : dataLines_) {
+            for (const TextLine& line : dataLines) {
                 forEachBlankToken(line.text, [&](std::string_view token) {
                     if (token.find(',') == std::string_view::npos)
                         return;
@@ -499,6 +552,7 @@ class Parser {
     }
 
     void addRow(std::vector<std::string>& row, std::size_t lineNo) {
+        file_.rowLines.add(file_.curves[0].values.size(), lineNo);
         for (std::size_t k = 0; k < row.size(); ++k) {
             LasCurve& curve = file_.curves[k];
             if (isText_[k]) {
@@ -511,8 +565,8 @@ class Parser {
         }
     }
 
-    void readData() {
-        detectDecimalMark();
+    /// After the header: the NULL value and what the fast path of dataLine may assume.
+    void beginData() {
         if (const LasHeaderItem* null = file_.wellSection.find("NULL")) {
             file_.nullValue = file_.wellNumber("NULL").value_or(kNaN);
             hasNull_ = !std::isnan(file_.nullValue);
@@ -522,41 +576,80 @@ class Parser {
         } else {
             warn(file_.wellSection.line, "no NULL item: no value stands for missing data");
         }
-        const std::size_t n = file_.curves.size();
-        std::vector<std::string> record;
-        std::size_t recordLine = 0;
-        for (const TextLine& line : dataLines_) {
-            const std::string_view t = trim(line.text);
-            if (t.empty() || t.starts_with("#"))
-                continue;
-            std::vector<std::string> row = tokens(line.text);
-            if (!file_.wrapped) {
-                if (row.size() != n && !(mendRunOn(row, line.number) && row.size() == n)) {
-                    fail(line.number, "expected " + std::to_string(n) +
-                                          " values (one per curve), found " +
-                                          std::to_string(row.size()));
-                }
-                addRow(row, line.number);
-                continue;
-            }
-            mendRunOn(row, line.number);
-            if (record.empty())
-                recordLine = line.number;
-            record.insert(record.end(), row.begin(), row.end());
-            if (record.size() > n) {
-                fail(line.number, "wrapped record from line " + std::to_string(recordLine) +
-                                      ": expected " + std::to_string(n) + " values, found " +
-                                      std::to_string(record.size()));
-            }
-            if (record.size() == n) {
-                addRow(record, recordLine);
-                record.clear();
-            }
+        fastRows_ = !file_.wrapped && delimiter_ == ' ' &&
+                    std::find(isText_.begin(), isText_.end(), true) == isText_.end();
+        numberFormat_ =
+            fast_float::parse_options(fast_float::chars_format::general, commaDecimal_ ? ',' : '.');
+        rowValues_.resize(file_.curves.size());
+    }
+
+    /// The common row: exactly one plain number per curve, blank-delimited. Nothing is stored
+    /// unless the whole row reads so; anything else (NULL words, run-on numbers, a '+' sign, a
+    /// wrong count) is left to the general path and its messages.
+    bool fastRow(std::string_view text, std::size_t lineNo) {
+        const char* p = text.data();
+        const char* const end = p + text.size();
+        const std::size_t n = rowValues_.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            while (p < end && isBlank(*p))
+                ++p;
+            if (p == end)
+                return false;
+            double v = 0.0;
+            const auto r = fast_float::from_chars_advanced(p, end, v, numberFormat_);
+            if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr)) || !std::isfinite(v))
+                return false;
+            rowValues_[k] = v;
+            p = r.ptr;
         }
-        if (!record.empty()) {
-            fail(recordLine, "wrapped record incomplete at the end of the data: expected " +
-                                 std::to_string(n) + " values, found " +
-                                 std::to_string(record.size()));
+        while (p < end && isBlank(*p))
+            ++p;
+        if (p != end)
+            return false;
+        file_.rowLines.add(file_.curves[0].values.size(), lineNo);
+        for (std::size_t k = 0; k < n; ++k) {
+            const double v = rowValues_[k];
+            file_.curves[k].values.push_back(hasNull_ && v == nullValue_ ? kNaN : v);
+        }
+        return true;
+    }
+
+    void dataLine(std::string_view text, std::size_t lineNo) {
+        if (fastRows_ && fastRow(text, lineNo))
+            return;
+        const std::string_view t = trim(text);
+        if (t.empty() || t.starts_with("#"))
+            return;
+        const std::size_t n = file_.curves.size();
+        std::vector<std::string> row = tokens(text);
+        if (!file_.wrapped) {
+            if (row.size() != n && !(mendRunOn(row, lineNo) && row.size() == n)) {
+                fail(lineNo, "expected " + std::to_string(n) + " values (one per curve), found " +
+                                 std::to_string(row.size()));
+            }
+            addRow(row, lineNo);
+            return;
+        }
+        mendRunOn(row, lineNo);
+        if (record_.empty())
+            recordLine_ = lineNo;
+        record_.insert(record_.end(), row.begin(), row.end());
+        if (record_.size() > n) {
+            fail(lineNo, "wrapped record from line " + std::to_string(recordLine_) + ": expected " +
+                             std::to_string(n) + " values, found " +
+                             std::to_string(record_.size()));
+        }
+        if (record_.size() == n) {
+            addRow(record_, recordLine_);
+            record_.clear();
+        }
+    }
+
+    void finishData() {
+        if (!record_.empty()) {
+            fail(recordLine_, "wrapped record incomplete at the end of the data: expected " +
+                                  std::to_string(file_.curves.size()) + " values, found " +
+                                  std::to_string(record_.size()));
         }
         if (runOnSplit_ > 1 || runOnLost_ > 1) {
             warn(0, "run-on numbers on " + std::to_string(runOnSplit_ + runOnLost_) +
@@ -564,6 +657,7 @@ class Parser {
         }
         if (file_.rowCount() == 0)
             warn(file_.dataSection.line, "the ~A section holds no data");
+        checkIndexRange();
     }
 
     void checkIndexRange() {
@@ -595,6 +689,17 @@ class Parser {
     std::string text_;
     std::vector<TextLine> lines_;
     std::vector<TextLine> dataLines_;
+    Kind kind_ = Kind::None;
+    LasSection* section_ = nullptr;
+    bool dataDone_ = false;
+    bool sawSection_ = false;
+    bool streaming_ = false;
+    std::size_t nextLine_ = 1;
+    bool fastRows_ = false;
+    fast_float::parse_options numberFormat_;
+    std::vector<double> rowValues_;
+    std::vector<std::string> record_;
+    std::size_t recordLine_ = 0;
     std::map<const LasSection*, std::map<std::string, int>> seen_;
     std::vector<bool> isText_;
     char delimiter_ = ' ';
@@ -611,8 +716,151 @@ LasFile parseLas(std::string_view bytes, const std::string& path, const LasReadO
     return Parser(path, options).parse(bytes);
 }
 
+namespace {
+
+constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
+
+/// Appends up to n bytes of f to buffer; the number read.
+std::size_t readMore(std::FILE* f, std::string& buffer, std::size_t n, const std::string& path) {
+    const std::size_t old = buffer.size();
+    buffer.resize(old + n);
+    const std::size_t got = std::fread(buffer.data() + old, 1, n, f);
+    buffer.resize(old + got);
+    if (got < n && std::ferror(f))
+        throw InputError(path, "cannot read the file");
+    return got;
+}
+
+/// The offset just past the line end of the first line that opens a LAS 2.0 ~A section, if any.
+std::optional<std::size_t> endOfDataSectionLine(std::string_view bytes) {
+    std::size_t start = 0;
+    while (start < bytes.size()) {
+        std::size_t end = bytes.find_first_of("\r\n", start);
+        if (end == std::string_view::npos)
+            return std::nullopt;  // the line may go on in the next chunk
+        const std::string_view t = trim(bytes.substr(start, end - start));
+        if (bytes[end] == '\r') {
+            if (end + 1 == bytes.size())
+                return std::nullopt;  // CR or CRLF: cannot tell yet
+            if (bytes[end + 1] == '\n')
+                ++end;
+        }
+        if (t.size() >= 2 && t[0] == '~' && (t[1] == 'A' || t[1] == 'a'))
+            return end + 1;
+        start = end + 1;
+    }
+    return std::nullopt;
+}
+
+/// Splits buffer[pos...] into lines numbered from *number; the last, unterminated piece stays
+/// unless atEnd. Returns the offset of the first byte not consumed.
+template <class F>
+std::size_t forEachLine(std::string_view buffer, std::size_t& number, bool atEnd, F&& f) {
+    std::size_t start = 0;
+    const char* const data = buffer.data();
+    const std::size_t size = buffer.size();
+    std::size_t i = 0;
+    while (i < size) {
+        const void* hit = std::memchr(data + i, '\n', size - i);
+        std::size_t nl =
+            hit == nullptr ? size : static_cast<std::size_t>(static_cast<const char*>(hit) - data);
+        // a lone CR (old Mac files) ends a line too
+        const void* cr = std::memchr(data + i, '\r', nl - i);
+        if (cr != nullptr) {
+            const std::size_t c = static_cast<std::size_t>(static_cast<const char*>(cr) - data);
+            if (c + 1 == size && !atEnd)
+                break;  // CR or CRLF: cannot tell yet
+            f(TextLine{buffer.substr(start, c - start), number++});
+            i = (c + 1 < size && data[c + 1] == '\n') ? c + 2 : c + 1;
+            start = i;
+            continue;
+        }
+        if (nl == size)
+            break;
+        f(TextLine{buffer.substr(start, nl - start), number++});
+        i = nl + 1;
+        start = i;
+    }
+    if (atEnd && start < size) {
+        f(TextLine{buffer.substr(start), number++});
+        start = size;
+    }
+    return start;
+}
+
+}  // namespace
+
 LasFile readLas(const std::string& path, const LasReadOptions& options) {
-    return parseLas(readFileBytes(path), path, options);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path, "is a directory, not a file");
+    FilePtr f(std::fopen(path.c_str(), "rb"));
+    if (!f)
+        throw InputError(path, "cannot open the file");
+    const auto fileSize = std::filesystem::file_size(path, ec);
+
+    // The header, up to the end of the ~A line, and the first chunk of data after it.
+    std::string buffer;
+    std::optional<std::size_t> dataStart;
+    bool atEnd = false;
+    while (!dataStart && !atEnd) {
+        atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+        if (buffer.find('\0') != std::string::npos)
+            break;  // UTF-16 or binary: the whole-file path decides
+        dataStart = endOfDataSectionLine(buffer);
+    }
+    const bool asciiCompatible = [&] {
+        if (!dataStart || buffer.find('\0') != std::string::npos)
+            return false;
+        if (!options.encoding.empty() && !equalsIgnoreCaseAscii(options.encoding, "UTF-8") &&
+            !equalsIgnoreCaseAscii(options.encoding, "UTF8"))
+            return false;
+        return detectEncoding(std::string_view(buffer).substr(0, *dataStart)) == "UTF-8";
+    }();
+    Parser parser(path, options);
+    if (!asciiCompatible || !parser.streamHeader(std::string_view(buffer).substr(0, *dataStart))) {
+        while (!atEnd)
+            atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+        return parseLas(buffer, path, options);
+    }
+
+    // The data, streamed: the first chunk's lines decide the decimal mark and the row estimate.
+    buffer.erase(0, *dataStart);
+    std::size_t consumed = *dataStart;
+    while (buffer.size() < kChunk && !atEnd) {
+        const std::size_t want = kChunk - buffer.size();
+        atEnd = readMore(f.get(), buffer, want, path) < want;
+    }
+    std::size_t number = parser.firstDataLine();
+    std::vector<TextLine> first;
+    std::size_t used =
+        forEachLine(buffer, number, atEnd, [&](const TextLine& line) { first.push_back(line); });
+    parser.streamFirstLines(first);
+    consumed += used;
+    if (!atEnd && used > 0 && !ec && fileSize > consumed) {
+        const double rowsPerByte =
+            static_cast<double>(parser.rowsSoFar()) / static_cast<double>(used);
+        parser.reserveRows(parser.rowsSoFar() +
+                           static_cast<std::size_t>(rowsPerByte * 1.02 *
+                                                    static_cast<double>(fileSize - consumed)) +
+                           16);
+    }
+    while (!atEnd) {
+        buffer.erase(0, used);
+        atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+        used = forEachLine(buffer, number, atEnd,
+                           [&](const TextLine& line) { parser.streamLine(line); });
+    }
+    if (used < buffer.size()) {
+        buffer.erase(0, used);
+        forEachLine(buffer, number, true, [&](const TextLine& line) { parser.streamLine(line); });
+    }
+    return parser.finishStream();
 }
 
 }  // namespace apsida::io
