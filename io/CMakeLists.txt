@@ -1,12 +1,16 @@
 # apsida_io: files in and out (CSV, LAS; later WITSML and project files). Plain C++: no Qt, no VTK.
 add_library(apsida_io STATIC
+  AtomicFileWriter.cpp
   BenchTableReader.cpp
   CsvTable.cpp
   FileBytes.cpp
   InputError.cpp
   LasFile.cpp
   LasReader.cpp
+  LasWriter.cpp
   NumberParsing.cpp
+  RawLogReader.cpp
+  RawLogWriter.cpp
   Text.cpp
   TextEncoding.cpp
 )

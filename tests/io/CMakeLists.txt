@@ -5,6 +5,9 @@ add_executable(apsida_io_tests
   CsvTableTest.cpp
   LasReaderTest.cpp
   NumberParsingTest.cpp
+  RawLogBadInputTest.cpp
+  RawLogReaderTest.cpp
+  RawLogWriterTest.cpp
   TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
