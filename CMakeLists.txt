@@ -16,6 +16,7 @@ option(APSIDA_BUILD_VIEWS "Build the Qt6/VTK layer (views, desktop app)" ON)
 option(APSIDA_BUILD_TESTS "Build the tests" ON)
 option(APSIDA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(APSIDA_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(APSIDA_FUZZ "Build the libFuzzer targets (clang only; docs/FUZZING.md)" OFF)
 
 # ---------------------------------------------------------------------------------------------
 # Every Debian package is found here, once. Layers link only what is below them.
@@ -59,3 +60,6 @@ if(APSIDA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(installer)
+if(APSIDA_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

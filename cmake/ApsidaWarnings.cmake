@@ -13,6 +13,17 @@ if(APSIDA_SANITIZE)
   target_link_options(apsida_options INTERFACE -fsanitize=${APSIDA_SANITIZE})
 endif()
 
+if(APSIDA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "APSIDA_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Every target instrumented for coverage and the sanitizers; only the fuzz targets link
+  # libFuzzer's main.
+  target_compile_options(apsida_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
+  target_link_options(apsida_options INTERFACE -fsanitize=address,undefined)
+endif()
+
 function(apsida_target_options target)
   target_link_libraries(${target} PRIVATE apsida_options)
 endfunction()

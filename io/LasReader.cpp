@@ -718,7 +718,7 @@ LasFile parseLas(std::string_view bytes, const std::string& path, const LasReadO
 
 namespace {
 
-constexpr std::size_t kChunk = std::size_t{1} << 20;
+constexpr std::size_t kDefaultChunk = std::size_t{1} << 20;
 
 struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
@@ -796,6 +796,12 @@ std::size_t forEachLine(std::string_view buffer, std::size_t& number, bool atEnd
 }  // namespace
 
 LasFile readLas(const std::string& path, const LasReadOptions& options) {
+    return readLasChunked(path, options, kDefaultChunk);
+}
+
+LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
+                       std::size_t chunkBytes, std::size_t detectBytes) {
+    const std::size_t chunk = std::max<std::size_t>(chunkBytes, 1);
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path, "is a directory, not a file");
@@ -809,7 +815,7 @@ LasFile readLas(const std::string& path, const LasReadOptions& options) {
     std::optional<std::size_t> dataStart;
     bool atEnd = false;
     while (!dataStart && !atEnd) {
-        atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+        atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
         if (buffer.find('\0') != std::string::npos)
             break;  // UTF-16 or binary: the whole-file path decides
         dataStart = endOfDataSectionLine(buffer);
@@ -825,15 +831,16 @@ LasFile readLas(const std::string& path, const LasReadOptions& options) {
     Parser parser(path, options);
     if (!asciiCompatible || !parser.streamHeader(std::string_view(buffer).substr(0, *dataStart))) {
         while (!atEnd)
-            atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+            atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
         return parseLas(buffer, path, options);
     }
 
     // The data, streamed: the first chunk's lines decide the decimal mark and the row estimate.
     buffer.erase(0, *dataStart);
     std::size_t consumed = *dataStart;
-    while (buffer.size() < kChunk && !atEnd) {
-        const std::size_t want = kChunk - buffer.size();
+    const std::size_t detect = std::max<std::size_t>(detectBytes, 1);
+    while (buffer.size() < detect && !atEnd) {
+        const std::size_t want = std::min(chunk, detect - buffer.size());
         atEnd = readMore(f.get(), buffer, want, path) < want;
     }
     std::size_t number = parser.firstDataLine();
@@ -852,7 +859,7 @@ LasFile readLas(const std::string& path, const LasReadOptions& options) {
     }
     while (!atEnd) {
         buffer.erase(0, used);
-        atEnd = readMore(f.get(), buffer, kChunk, path) < kChunk;
+        atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
         used = forEachLine(buffer, number, atEnd,
                            [&](const TextLine& line) { parser.streamLine(line); });
     }

@@ -9,7 +9,8 @@
 // * data wrapped or not, blank- or tab-delimited (3.0: its DLM); '#' lines skipped;
 // * NULL compared numerically (-999.25 matches -999.2500), and the common variants ("(null)",
 //   dashes, NaN, #N/A, 1.#INF, 1.#IND, ERR, INF) read as missing: NaN;
-// * comma decimal marks detected from the data (or forced by an option), CR, LF and CRLF lines,
+// * comma decimal marks detected from the data (from its first MiB when a file is streamed; or
+//   forced by an option), CR, LF and CRLF lines,
 //   any encoding of io/TextEncoding.h; all text ends up UTF-8;
 // * run-on numbers: "7.330-19508.961" is split in two; "7.020101130.188" (two points) cannot be
 //   and reads as two missing values. Both leave a warning.
@@ -17,6 +18,7 @@
 //   not parse, no ~C or no ~A, or a file that is not LAS at all throws InputError "FILE:LINE:
 //   what".
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -34,6 +36,12 @@ struct LasReadOptions {
 
 /// Reads the file; throws InputError when it cannot be opened or is not a readable LAS file.
 LasFile readLas(const std::string& path, const LasReadOptions& options = {});
+
+/// readLas with the file read in pieces of chunkBytes (readLas: 1 MiB); the decimal mark is
+/// detected from the first detectBytes of the ~A section (readLas: 1 MiB; parseLas: all of it).
+/// For the tests and the fuzzer, which check that the pieces' boundaries change nothing.
+LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
+                       std::size_t chunkBytes, std::size_t detectBytes = std::size_t{1} << 20);
 
 /// Parses bytes as if read from a file named path.
 LasFile parseLas(std::string_view bytes, const std::string& path,

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 
@@ -145,8 +146,8 @@ class Writer {
             const LasWriteCurve& c = doc_.curves[k];
             std::size_t w = c.mnemonic.size();
             bool anyNull = false;
-            double lo = INFINITY;
-            double hi = -INFINITY;
+            double lo = std::numeric_limits<double>::infinity();
+            double hi = -std::numeric_limits<double>::infinity();
             for (double raw : *c.values) {
                 const double v = raw * c.scale;
                 if (std::isnan(v)) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "LasWriter.h"
@@ -30,12 +31,13 @@ LasHeaderItem item(std::string mnemonic, std::string unit, std::string value,
 /// Digits after the point for time: 3, or enough that the smallest step keeps ten units of the
 /// last digit (so rounding never makes two times equal).
 int timeDecimals(const std::vector<double>& t) {
-    double minStep = INFINITY;
+    double minStep = std::numeric_limits<double>::infinity();
     for (std::size_t i = 1; i < t.size(); ++i)
         minStep = std::min(minStep, t[i] - t[i - 1]);
     if (!(minStep > 0.0) || !std::isfinite(minStep))
         return 3;
-    const int d = static_cast<int>(std::ceil(-std::log10(minStep))) + 1;
+    // 1e-9: a step of 0.01 summed in floating point (0.00999999...) still needs 3 digits
+    const int d = static_cast<int>(std::ceil(-std::log10(minStep) - 1e-9)) + 1;
     return std::clamp(d, 3, 9);
 }
 

@@ -1,8 +1,14 @@
 # Google Benchmark programs; their numbers go into docs/PERFORMANCE.md (not run by ctest).
 add_executable(apsida_bench
   StationBench.cpp
+  LasReadBench.cpp
   ../core/SyntheticStation.cpp
 )
 target_include_directories(apsida_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_link_libraries(apsida_bench PRIVATE apsida_core benchmark::benchmark_main)
+target_link_libraries(apsida_bench PRIVATE apsida_core apsida_io benchmark::benchmark_main)
 apsida_target_options(apsida_bench)
+
+# Peak resident memory of reading a raw log (docs/PERFORMANCE.md).
+add_executable(apsida_rss_probe RssProbe.cpp)
+target_link_libraries(apsida_rss_probe PRIVATE apsida_io)
+apsida_target_options(apsida_rss_probe)

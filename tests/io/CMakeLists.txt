@@ -4,6 +4,7 @@ add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
   CsvTableTest.cpp
   LasReaderTest.cpp
+  LasStreamingTest.cpp
   NumberParsingTest.cpp
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp

@@ -1,0 +1,69 @@
+// apsida_rss_probe: reads a raw log and prints its rows, the seconds taken and the peak resident
+// memory of the process (getrusage ru_maxrss), so that the whole pipeline's memory can be checked
+// against the target (peak < 2x the samples as doubles). The processing stages are to be
+// added after the read.
+//
+//   apsida_rss_probe FILE [--latitude DEG]   read FILE
+//   apsida_rss_probe --make FILE ROWS        write a synthetic raw log of ROWS rows at 100 Hz
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "SyntheticRawLog.h"
+#include "io/InputError.h"
+#include "io/RawLogReader.h"
+#include "io/RawLogWriter.h"
+
+namespace {
+
+double peakRssMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace apsida;
+    try {
+        if (argc == 4 && std::string(argv[1]) == "--make") {
+            const auto rows = static_cast<std::size_t>(std::strtoull(argv[3], nullptr, 10));
+            io::writeRawLog(argv[2], bench::syntheticRawLog(rows));
+            std::printf("wrote %zu rows to %s\n", rows, argv[2]);
+            return 0;
+        }
+        if (argc != 2 && !(argc == 4 && std::string(argv[2]) == "--latitude")) {
+            std::fprintf(stderr, "usage: %s FILE [--latitude DEG] | --make FILE ROWS\n", argv[0]);
+            return 2;
+        }
+        io::RawLogReadOptions options;
+        if (argc == 4)
+            options.latitudeDeg = std::strtod(argv[3], nullptr);
+        const auto start = std::chrono::steady_clock::now();
+        const io::RawLogFile f = io::readRawLog(argv[1], options);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const std::size_t rows = f.log.samples.size();
+        const std::size_t curves =
+            7 + (f.log.samples.temperature.empty() ? 0 : 1) + f.header.extraCurves.size();
+        const double samplesMiB =
+            static_cast<double>(rows * curves * sizeof(double)) / (1024.0 * 1024.0);
+        std::printf(
+            "rows %zu\ncurves %zu\nread_seconds %.3f\npeak_rss_mib %.1f\n"
+            "samples_mib %.1f\npeak_over_samples %.2f\n",
+            rows, curves, seconds, peakRssMiB(), samplesMiB, peakRssMiB() / samplesMiB);
+        return 0;
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+}
