@@ -1,5 +1,6 @@
 # apsida_io: files in and out (CSV, LAS; later WITSML and project files). Plain C++: no Qt, no VTK.
 add_library(apsida_io STATIC
+  AtomicFileWriter.cpp
   BenchTableReader.cpp
   CsvFormat.cpp
   CsvTable.cpp
@@ -9,7 +10,10 @@ add_library(apsida_io STATIC
   InputError.cpp
   LasFile.cpp
   LasReader.cpp
+  LasWriter.cpp
   NumberParsing.cpp
+  RawLogReader.cpp
+  RawLogWriter.cpp
   Text.cpp
   TextEncoding.cpp
 )

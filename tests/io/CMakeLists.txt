@@ -4,7 +4,11 @@ add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
   CsvTableTest.cpp
   LasReaderTest.cpp
+  LasStreamingTest.cpp
   NumberParsingTest.cpp
+  RawLogBadInputTest.cpp
+  RawLogReaderTest.cpp
+  RawLogWriterTest.cpp
   TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
