@@ -87,9 +87,11 @@ void AtomicFileWriter::flushBuffer() {
     buffer_.clear();
 }
 
-void AtomicFileWriter::commit() {
+void AtomicFileWriter::finish() {
+    if (finished_)
+        return;
     if (fd_ < 0)
-        throw std::logic_error(path_ + ": commit after commit or failure");
+        throw std::logic_error(path_ + ": finish after commit or failure");
     flushBuffer();
     if (::fsync(fd_) != 0)
         fail("fsync");
@@ -97,6 +99,13 @@ void AtomicFileWriter::commit() {
     fd_ = -1;
     if (::close(fd) != 0)
         fail("close");
+    finished_ = true;
+}
+
+void AtomicFileWriter::commit() {
+    if (committed_)
+        throw std::logic_error(path_ + ": commit after commit");
+    finish();
     if (std::rename(tempPath_.c_str(), path_.c_str()) != 0)
         fail("rename");
     committed_ = true;

@@ -19,7 +19,10 @@ class AtomicFileWriter {
 
     /// Appends bytes (buffered); throws std::runtime_error on a write error.
     void write(std::string_view bytes);
-    /// Flushes, syncs and renames the temporary file to the path; throws on failure.
+    /// Flushes, syncs and closes the temporary file without renaming it; throws on failure.
+    /// A set of files is finished one by one and then committed, so that all land or none.
+    void finish();
+    /// Finishes (if not yet) and renames the temporary file to the path; throws on failure.
     void commit();
 
     [[nodiscard]] const std::string& path() const { return path_; }
@@ -34,6 +37,7 @@ class AtomicFileWriter {
     std::string tempPath_;
     std::string buffer_;
     int fd_ = -1;
+    bool finished_ = false;
     bool committed_ = false;
 };
 

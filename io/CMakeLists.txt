@@ -16,6 +16,8 @@ add_library(apsida_io STATIC
   RawLogWriter.cpp
   Text.cpp
   TextEncoding.cpp
+  TrajectoryTable.cpp
+  TruthTable.cpp
 )
 add_library(apsida::io ALIAS apsida_io)
 target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,9 @@
 add_executable(apsida-cli
   main.cpp
   BenchCommand.cpp
+  ProcessCommand.cpp
+  SimulateCommand.cpp
+  TrajectoryCommand.cpp
 )
 target_include_directories(apsida-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida-cli PRIVATE apsida_io apsida_core apsida_version CLI11::CLI11)

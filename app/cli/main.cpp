@@ -2,11 +2,16 @@
 // or usage (one line on stderr), 1 any other failure.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "BenchCommand.h"
+#include "ProcessCommand.h"
+#include "SimulateCommand.h"
+#include "TrajectoryCommand.h"
 #include "app/Version.h"
 #include "core/RateSolver.h"
 #include "io/InputError.h"
@@ -28,6 +33,49 @@ int main(int argc, char** argv) {
     bench->add_option("TABLE", benchTable, "CSV with w0_1,w90,w180,w270,w0_2 [deg/h]")->required();
     bench->add_option("--estimator", benchEstimator, "lsq, corrected or paper")
         ->check(CLI::IsMember({"lsq", "corrected", "paper"}));
+
+    apsida::cli::ProcessOptions process;
+    std::string processEstimator = "lsq";
+    std::string processFormula = "auto";
+    std::optional<double> processLatitude;
+    CLI::App* processCmd = app.add_subcommand(
+        "process", "Find and solve the stations of a raw probe log; write stations.csv");
+    processCmd
+        ->add_option("LOG", process.logPath, "raw probe log (LAS 2.0, shared/spec/raw-log.md)")
+        ->required();
+    processCmd->add_option("--out", process.outDir,
+                           "output folder (default: <log name>-apsida/ beside the log)");
+    processCmd->add_option("--latitude", processLatitude, "wellhead latitude [deg], overrides LATI")
+        ->check(CLI::Range(-90.0, 90.0));
+    processCmd->add_option("--estimator", processEstimator, "lsq, corrected or paper")
+        ->check(CLI::IsMember({"lsq", "corrected", "paper"}));
+    processCmd->add_option("--formula", processFormula, "auto, rule, sin, tg or ml")
+        ->check(CLI::IsMember({"auto", "rule", "sin", "tg", "ml"}));
+    processCmd
+        ->add_option("--step", process.step, "metres between output points of a continuous span")
+        ->check(CLI::PositiveNumber);
+    std::string processTieOn;
+    processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
+
+    std::string surveyPath, trajectoryOut, trajectoryTieOn;
+    CLI::App* trajectoryCmd =
+        app.add_subcommand("trajectory", "Minimum curvature on a survey table (MD, inc, az)");
+    trajectoryCmd->add_option("SURVEY", surveyPath, "CSV: MD [m], inclination, azimuth [deg]")
+        ->required();
+    trajectoryCmd->add_option("--out", trajectoryOut, "write the table here instead of stdout");
+    trajectoryCmd->add_option("--tie-on", trajectoryTieOn, "MD,TVD,N,E of the first station");
+
+    apsida::cli::SimulateOptions simulate;
+    std::optional<std::uint64_t> simulateSeed;
+    std::optional<double> simulateRate;
+    CLI::App* simulateCmd = app.add_subcommand(
+        "simulate", "Write the raw log of a simulated run and its truth (<FILE>.truth.csv)");
+    simulateCmd->add_option("SCENARIO", simulate.scenario, "stations, whipstock or bystrinskoye")
+        ->required();
+    simulateCmd->add_option("--out", simulate.outPath, "the log to write (default SCENARIO.las)");
+    simulateCmd->add_option("--seed", simulateSeed, "random seed of the sensor errors and noise");
+    simulateCmd->add_option("--rate", simulateRate, "sampling rate [Hz]")
+        ->check(CLI::Range(0.5, 1000.0));
 
     // CLI11 reports a mistyped command as "a subcommand is required": name the word instead.
     const auto known = [&app](const std::string& name) {
@@ -59,6 +107,25 @@ int main(int argc, char** argv) {
         if (bench->parsed()) {
             const auto estimator = apsida::core::rateEstimatorFromString(benchEstimator);
             return apsida::cli::runBench(benchTable, *estimator, std::cout, std::cerr);
+        }
+        if (processCmd->parsed()) {
+            process.estimator = *apsida::core::rateEstimatorFromString(processEstimator);
+            process.formula = *apsida::core::formulaPolicyFromString(processFormula);
+            process.latitudeDeg = processLatitude;
+            if (!processTieOn.empty())
+                process.tieOn = apsida::cli::parseTieOn(processTieOn);
+            return apsida::cli::runProcess(process, std::cout, std::cerr);
+        }
+        if (simulateCmd->parsed()) {
+            simulate.seed = simulateSeed;
+            simulate.sampleRate = simulateRate;
+            return apsida::cli::runSimulate(simulate, std::cout, std::cerr);
+        }
+        if (trajectoryCmd->parsed()) {
+            std::optional<apsida::core::TieOn> tie;
+            if (!trajectoryTieOn.empty())
+                tie = apsida::cli::parseTieOn(trajectoryTieOn);
+            return apsida::cli::runTrajectory(surveyPath, trajectoryOut, tie, std::cout, std::cerr);
         }
     } catch (const apsida::io::InputError& e) {
         std::cerr << e.what() << '\n';

@@ -4,6 +4,9 @@ add_executable(apsida_cli_tests
   CliRunner.cpp
   BenchCommandTest.cpp
   BadInputTest.cpp
+  ProcessBadInputTest.cpp
+  SampleLogsTest.cpp
+  TrajectoryCommandTest.cpp
   VersionTest.cpp
 )
 target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 // Runs apsida-cli as a child process (posix_spawn), its standard output and error redirected to
 // temporary files, and returns what it printed and how it ended.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,14 @@ CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds = 60);
 /// Splits text into lines at '\n' (a final newline ends the last line, it does not start one).
 std::vector<std::string> splitLines(const std::string& text);
 
-/// Splits one CSV line at commas (the CLI writes no quoted fields).
+/// Splits one CSV line at commas; fields in double quotes may hold commas and doubled quotes.
 std::vector<std::string> splitFields(const std::string& line);
+
+/// The rows of a CSV text (one header row; '#' lines skipped) as column → field maps; the key
+/// "#fields" holds the row's number of fields.
+std::vector<std::map<std::string, std::string>> readCsvRows(const std::string& text);
+
+/// The whole file, or an empty string when it cannot be read.
+std::string readText(const std::string& path);
 
 }  // namespace apsida::cli::test

@@ -1,0 +1,28 @@
+#pragma once
+// `apsida-cli process LOG.las ...` (shared/spec/cli.md): finds the stations of a raw log, solves
+// them, writes stations.csv and trajectory.csv into the output folder and prints a summary.
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "core/RateSolver.h"
+#include "core/RawLog.h"
+#include "core/StationSettings.h"
+
+namespace apsida::cli {
+
+struct ProcessOptions {
+    std::string logPath;
+    std::string outDir;                 ///< empty: `<log name without .las>-apsida/` beside the log
+    std::optional<double> latitudeDeg;  ///< overrides the log's LATI
+    core::RateEstimator estimator = core::RateEstimator::LeastSquares;
+    core::FormulaPolicy formula = core::FormulaPolicy::Auto;
+    double step = 10.0;                ///< between output points of a continuous span [m]
+    std::optional<core::TieOn> tieOn;  ///< overrides the log's TIE* parameters
+};
+
+/// Returns the exit code. Throws io::InputError on a bad log (nothing is written then).
+int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace apsida::cli

@@ -1,0 +1,71 @@
+#include "TrajectoryTable.h"
+
+#include <sstream>
+
+#include "CsvFormat.h"
+#include "CsvTable.h"
+#include "InputError.h"
+#include "core/Units.h"
+
+namespace apsida::io {
+
+using core::units::radToDeg;
+
+namespace {
+
+std::string table(std::span<const core::TrajectoryPoint> points,
+                  const std::span<const std::string_view>* sources) {
+    std::ostringstream csv;
+    csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
+        << (sources ? ",source" : "") << '\n';
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const core::TrajectoryPoint& p = points[i];
+        csv << formatFixed(p.station.measuredDepth, 4) << ','
+            << formatFixed(radToDeg(p.station.inclination), 4) << ','
+            << formatFixed(radToDeg(p.station.azimuth), 4) << ',' << formatFixed(p.verticalDepth, 4)
+            << ',' << formatFixed(p.north, 4) << ',' << formatFixed(p.east, 4) << ','
+            << formatFixed(radToDeg(p.doglegSeverity) * 10.0, 4);
+        if (sources)
+            csv << ',' << (i < sources->size() ? (*sources)[i] : std::string_view{});
+        csv << '\n';
+    }
+    return csv.str();
+}
+
+}  // namespace
+
+std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points) {
+    return table(points, nullptr);
+}
+
+std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
+                          std::span<const std::string_view> sources) {
+    return table(points, &sources);
+}
+
+SurveyTable readSurveyTable(const std::string& path) {
+    const CsvTable table = CsvTable::read(path);
+    if (table.header().size() < 3)
+        throw InputError(path, table.headerLine(),
+                         "a survey needs three columns: MD [m], inclination and azimuth [deg]");
+    SurveyTable out;
+    for (const CsvTable::Row& row : table.rows()) {
+        const double md = table.number(row, 0);
+        const double inc = table.number(row, 1);
+        const double az = table.number(row, 2);
+        if (inc < 0.0 || inc > 180.0)
+            throw InputError(path, row.line,
+                             "inclination " + formatFixed(inc) + " deg outside 0...180");
+        if (!out.stations.empty() && !(md > out.stations.back().measuredDepth))
+            throw InputError(path, row.line,
+                             "measured depth " + formatFixed(md) + " m does not increase");
+        out.stations.push_back(
+            {md, core::units::degToRad(inc), core::units::wrapTwoPi(core::units::degToRad(az))});
+        out.lines.push_back(row.line);
+    }
+    if (out.stations.empty())
+        throw InputError(path, "no survey rows");
+    return out;
+}
+
+}  // namespace apsida::io
