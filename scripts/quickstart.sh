@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs what is needed, builds the release preset and runs apsida-cli on the
-# bundled sample (for now the seed paper's dividing-head bench table, with all three estimators).
+# The main job: installs what is needed, builds the release preset and processes the bundled
+# sample raw log (a simulated point survey of a deviated well, resources/samples/): the station
+# table and the trajectory come out in build/sample-stations-apsida/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -8,8 +9,8 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target apsida-cli
 cli=build/release/app/cli/apsida-cli
-table=resources/samples/paper-bench-table.csv
-for estimator in paper corrected lsq; do
-  echo "== apsida-cli bench $table --estimator $estimator"
-  "$cli" bench "$table" --estimator "$estimator"
-done
+out=build/sample-stations-apsida
+echo "== apsida-cli process resources/samples/sample-stations.las --out $out"
+"$cli" process resources/samples/sample-stations.las --out "$out"
+echo "== $out/stations.csv (first columns) and its truth: resources/samples/sample-stations.truth.csv"
+cut -d, -f1,2,4,7-11 "$out/stations.csv"

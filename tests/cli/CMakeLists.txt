@@ -5,6 +5,7 @@ add_executable(apsida_cli_tests
   BenchCommandTest.cpp
   BadInputTest.cpp
   ProcessBadInputTest.cpp
+  ProcessCommandTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
   VersionTest.cpp

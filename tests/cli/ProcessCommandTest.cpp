@@ -1,0 +1,172 @@
+// apsida-cli process and simulate as a user runs them (shared/spec/cli.md): the bundled sample
+// (resources/samples/sample-stations.las, made by `simulate stations --rate 5 --seed 2026`) is
+// solved within the σ it states; the stations.csv columns are the contract's, in order; the
+// result does not depend on the order of options; simulate is deterministic for a seed and its
+// log goes straight back through process.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "CliRunner.h"
+
+namespace apsida::cli::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSample = std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations";
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+double angleDiffDeg(double a, double b) {
+    return std::remainder(a - b, 360.0);
+}
+
+TEST(ProcessCommand, StationsCsvHasTheContractColumnsInOrder) {
+    const fs::path out = freshDir("apsida-process-columns");
+    const CliRun run = runCli({"process", kSample + ".las", "--out", out.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const std::vector<std::string> header =
+        splitFields(splitLines(readText((out / "stations.csv").string())).front());
+    const std::vector<std::string> contract = {"station",
+                                               "status",
+                                               "reason",
+                                               "md_m",
+                                               "t_start_s",
+                                               "t_end_s",
+                                               "positions",
+                                               "inclination_deg",
+                                               "azimuth_deg",
+                                               "sigma_azimuth_deg",
+                                               "formula",
+                                               "azimuth_ml_deg",
+                                               "housing_toolface_deg",
+                                               "sigma_toolface_deg",
+                                               "housing_heading_deg",
+                                               "sigma_heading_deg",
+                                               "omega1_degph",
+                                               "omega2_degph",
+                                               "bias_degph",
+                                               "earth_rate_check_degph"};
+    ASSERT_GE(header.size(), contract.size());
+    for (std::size_t i = 0; i < contract.size(); ++i)
+        EXPECT_EQ(header[i], contract[i]) << "column " << i + 1;
+    const std::string trajectory = readText((out / "trajectory.csv").string());
+    EXPECT_EQ(splitLines(trajectory).front(),
+              "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m,source");
+}
+
+TEST(ProcessCommand, BundledSampleWithinItsStatedSigma) {
+    const fs::path out = freshDir("apsida-process-sample");
+    const CliRun run = runCli({"process", kSample + ".las", "--out", out.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NE(run.out.find("stations: 14 found, 14 solved, 0 rejected"), std::string::npos)
+        << run.out;
+    const auto rows = readCsvRows(readText((out / "stations.csv").string()));
+    const auto truth = readCsvRows(readText(kSample + ".truth.csv"));
+    ASSERT_EQ(rows.size(), truth.size());
+    double chi2 = 0.0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        SCOPED_TRACE("station " + std::to_string(i + 1));
+        EXPECT_EQ(rows[i].at("status"), "ok");
+        EXPECT_EQ(
+            rows[i].at("#fields"),
+            std::to_string(
+                splitFields(splitLines(readText((out / "stations.csv").string()))[0]).size()));
+        EXPECT_NEAR(std::stod(rows[i].at("inclination_deg")),
+                    std::stod(truth[i].at("inclination_deg")), 0.05);
+        const double e = angleDiffDeg(std::stod(rows[i].at("azimuth_deg")),
+                                      std::stod(truth[i].at("azimuth_deg")));
+        const double sigma = std::stod(rows[i].at("sigma_azimuth_deg"));
+        EXPECT_LE(std::abs(e), 3.0 * sigma);
+        chi2 += (e / sigma) * (e / sigma);
+        EXPECT_LE(std::abs(angleDiffDeg(std::stod(rows[i].at("housing_toolface_deg")),
+                                        std::stod(truth[i].at("housing_toolface_deg")))),
+                  3.0 * std::stod(rows[i].at("sigma_toolface_deg")));
+    }
+    // 14 stations: the normalised rms lies within 0.5…1.5 with a probability above 99 %.
+    const double rms = std::sqrt(chi2 / static_cast<double>(rows.size()));
+    EXPECT_GT(rms, 0.5);
+    EXPECT_LT(rms, 1.5);
+}
+
+TEST(ProcessCommand, ResultDoesNotDependOnTheOrderOfOptions) {
+    const fs::path a = freshDir("apsida-process-order-a");
+    const fs::path b = freshDir("apsida-process-order-b");
+    const CliRun ra = runCli({"process", kSample + ".las", "--formula", "rule", "--estimator",
+                              "corrected", "--out", a.string()});
+    const CliRun rb = runCli({"process", "--out", b.string(), "--estimator", "corrected",
+                              kSample + ".las", "--formula", "rule"});
+    ASSERT_EQ(ra.exitCode, 0) << ra.err;
+    ASSERT_EQ(rb.exitCode, 0) << rb.err;
+    EXPECT_EQ(readText((a / "stations.csv").string()), readText((b / "stations.csv").string()));
+    EXPECT_EQ(readText((a / "trajectory.csv").string()), readText((b / "trajectory.csv").string()));
+    EXPECT_NE(readText((a / "stations.csv").string()).find("rule: |tan A|"), std::string::npos);
+}
+
+TEST(ProcessCommand, DefaultFolderIsBesideTheLog) {
+    const fs::path dir = freshDir("apsida-process-default");
+    fs::copy_file(kSample + ".las", dir / "run 1.las");
+    const CliRun run = runCli({"process", (dir / "run 1.las").string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir / "run 1-apsida" / "stations.csv"));
+    EXPECT_TRUE(fs::exists(dir / "run 1-apsida" / "trajectory.csv"));
+    // The raw log is never modified.
+    EXPECT_EQ(readText((dir / "run 1.las").string()), readText(kSample + ".las"));
+}
+
+TEST(SimulateCommand, DeterministicForASeedAndProcessable) {
+    const fs::path dir = freshDir("apsida-simulate");
+    const std::string a = (dir / "a.las").string(), b = (dir / "b.las").string(),
+                      c = (dir / "c.las").string();
+    ASSERT_EQ(runCli({"simulate", "whipstock", "--seed", "7", "--rate", "10", "--out", a}).exitCode,
+              0);
+    ASSERT_EQ(runCli({"simulate", "whipstock", "--rate", "10", "--out", b, "--seed", "7"}).exitCode,
+              0);
+    ASSERT_EQ(runCli({"simulate", "whipstock", "--seed", "8", "--rate", "10", "--out", c}).exitCode,
+              0);
+    EXPECT_EQ(readText(a), readText(b));
+    EXPECT_NE(readText(a), readText(c));
+    const auto truth = readCsvRows(readText((dir / "a.truth.csv").string()));
+    ASSERT_EQ(truth.size(), 4U);
+    EXPECT_EQ(splitLines(readText((dir / "a.truth.csv").string())).front(),
+              "md_m,inclination_deg,azimuth_deg,housing_toolface_deg,housing_heading_deg,"
+              "t_start_s,t_end_s");
+
+    const CliRun run = runCli({"process", a, "--out", (dir / "out").string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto rows = readCsvRows(readText((dir / "out" / "stations.csv").string()));
+    ASSERT_EQ(rows.size(), 4U);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const double e = angleDiffDeg(std::stod(rows[i].at("housing_heading_deg")),
+                                      std::stod(truth[i].at("housing_heading_deg")));
+        EXPECT_LE(std::abs(e), 3.0 * std::stod(rows[i].at("sigma_heading_deg")));
+    }
+}
+
+TEST(SimulateCommand, ContinuousScenarioWritesThePathTruth) {
+    const fs::path dir = freshDir("apsida-simulate-continuous");
+    const std::string log = (dir / "b.las").string();
+    ASSERT_EQ(runCli({"simulate", "bystrinskoye", "--rate", "20", "--out", log}).exitCode, 0);
+    const std::string truth = readText((dir / "b.truth.csv").string());
+    EXPECT_EQ(splitLines(truth).front(), "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m");
+    EXPECT_EQ(readCsvRows(truth).size(), 68U);  // 10 m to 680 m every 10 m
+}
+
+TEST(SimulateCommand, UnknownScenarioIsAUsageError) {
+    const CliRun run = runCli({"simulate", "no-such-well"});
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_NE(run.err.find("no-such-well"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace apsida::cli::test
