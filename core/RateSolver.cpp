@@ -59,19 +59,24 @@ Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paper
     const double trendWeight = paperAsPrinted ? 0.5 : 0.25;
     const std::array<double, 5> w1{0.25, 0.0, -0.5, 0.0, 0.25};
     const std::array<double, 5> w2{-trendWeight, 0.5, 0.0, -0.5, trendWeight};
+    // b = (ω90 + ω270)/2 − (ω0₂ − ω0₁)/2 and ḃ = (ω0₂ − ω0₁)/span, as weights likewise.
+    const double span = obs[4].time - obs[0].time;
+    const double inv = span > 0.0 ? 1.0 / span : 0.0;
+    const std::array<double, 5> wb{0.5, 0.5, 0.0, 0.5, -0.5};
+    const std::array<double, 5> wt{-inv, 0.0, 0.0, 0.0, inv};
     RateSolution s;
+    Eigen::Matrix<double, 4, 5> weights;
     for (std::size_t k = 0; k < 5; ++k) {
+        const auto c = static_cast<Eigen::Index>(k);
+        weights.col(c) << w1[k], w2[k], wb[k], wt[k];
         s.omega1 += w1[k] * obs[k].rate;
         s.omega2 += w2[k] * obs[k].rate;
-        s.covariance(0, 0) += w1[k] * w1[k] * obs[k].variance;
-        s.covariance(1, 1) += w2[k] * w2[k] * obs[k].variance;
-        s.covariance(0, 1) += w1[k] * w2[k] * obs[k].variance;
+        s.bias += wb[k] * obs[k].rate;
+        s.biasTrend += wt[k] * obs[k].rate;
+        s.parameterCovariance += weights.col(c) * weights.col(c).transpose() * obs[k].variance;
     }
-    s.covariance(1, 0) = s.covariance(0, 1);
-    const double span = obs[4].time - obs[0].time;
-    const double step = obs[4].rate - obs[0].rate;  // four trend steps
-    s.biasTrend = span > 0.0 ? step / span : 0.0;
-    s.bias = 0.5 * (obs[1].rate + obs[3].rate) - 0.5 * step;
+    s.covariance = s.parameterCovariance.topLeftCorner<2, 2>();
+    s.referenceTime = obs[0].time;
     fillResiduals(obs, s);
     return s;
 }
@@ -106,12 +111,19 @@ Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
     s.omega2 = x(kOmega2);
     s.bias = x(kBias);
     s.biasTrend = x(kTrend);
+    s.parameterCovariance = cov;
     s.covariance = cov.topLeftCorner<2, 2>();
+    s.referenceTime = obs[0].time;
     fillResiduals(obs, s);
     return s;
 }
 
 }  // namespace
+
+double RateSolution::driftVarianceAt(double time) const {
+    const Eigen::Vector2d j(1.0, time - referenceTime);
+    return j.dot(parameterCovariance.bottomRightCorner<2, 2>() * j);
+}
 
 std::string_view toString(RateEstimator estimator) {
     switch (estimator) {

@@ -23,6 +23,15 @@ struct RateSolution {
     double biasTrend = 0.0;  ///< its trend ḃ [rad/s²]
     /// Covariance of (ω1, ω2) [(rad/s)²] propagated from the variances of the position means.
     Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+    /// Covariance of (ω1, ω2, b, ḃ) [(rad/s)², rad²/s³, rad²/s⁴]; its top-left block is the above.
+    Eigen::Matrix4d parameterCovariance = Eigen::Matrix4d::Zero();
+    double referenceTime = 0.0;  ///< t_1, where b is given [s]
+
+    /// The g-independent drift b + ḃ (t − t_1) at time t [rad/s] and its variance.
+    [[nodiscard]] double driftAt(double time) const {
+        return bias + biasTrend * (time - referenceTime);
+    }
+    [[nodiscard]] double driftVarianceAt(double time) const;
     Eigen::VectorXd residuals;  ///< observed minus modelled rate per position [rad/s]
     int degreesOfFreedom = 0;   ///< K − 4
 };

@@ -128,6 +128,36 @@ TEST(RateSolver, CovarianceScalesWithThePositionVariances) {
     EXPECT_NEAR(s->covariance(1, 1), 0.625 * 4e-12, 1e-24);
 }
 
+TEST(RateSolver, DriftVarianceMatchesMonteCarlo) {
+    // The drift b + ḃ (t − t1) that the continuous survey carries from a station: its predicted
+    // variance against the scatter over 20000 noisy stations, for every estimator, at the first
+    // position, the middle and the end.
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    const Truth t{0.3, -0.2, 0.05, 1e-4};
+    for (RateEstimator e : {RateEstimator::LeastSquares, RateEstimator::Corrected}) {
+        for (double at : {0.0, 100.0, 200.0}) {
+            const int draws = 20000;
+            double sum = 0.0, sumSq = 0.0, predicted = 0.0;
+            for (int i = 0; i < draws; ++i) {
+                auto obs = observe(t, kIdeal, kTimes);
+                for (auto& o : obs) {
+                    o.rate += 0.01 * noise(rng);
+                    o.variance = 1e-4;
+                }
+                const auto s = solveRates(obs, e);
+                ASSERT_TRUE(s.ok());
+                const double err = s->driftAt(at) - (t.b + t.bdot * at);
+                sum += err;
+                sumSq += err * err;
+                predicted = s->driftVarianceAt(at);
+            }
+            const double observed = sumSq / draws - (sum / draws) * (sum / draws);
+            EXPECT_NEAR(observed / predicted, 1.0, 0.05) << toString(e) << " at " << at;
+        }
+    }
+}
+
 TEST(RateSolver, RefusesWhatItCannotSolve) {
     const Truth t{1e-5, 2e-5, 0, 0};
     const auto four = observe(t, {0, 1.5, 3.0, 4.5}, {0, 1, 2, 3});
