@@ -38,10 +38,10 @@ struct WellSite {
 
 /// A known point above the survey (an old survey above a sidetrack): the log's TIE* parameters.
 struct TieOn {
-    double measuredDepth = 0.0;  ///< [m]
-    double verticalDepth = 0.0;  ///< TVD [m]
-    double north = 0.0;          ///< from the wellhead [m]
-    double east = 0.0;           ///< [m]
+    double measuredDepth = 0.0;         ///< [m]
+    double verticalDepth = 0.0;         ///< TVD [m]
+    double north = 0.0;                 ///< from the wellhead [m]
+    double east = 0.0;                  ///< [m]
     std::optional<double> inclination;  ///< [rad]
     std::optional<double> azimuth;      ///< true azimuth [rad]
 };
