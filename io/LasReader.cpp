@@ -446,6 +446,8 @@ class Parser {
             bool decimalComma = false;
             bool otherComma = false;
             for (const TextLine& line : dataLines) {
+                if (line.text.find(',') == std::string_view::npos)
+                    continue;  // the common line: nothing to tokenise
                 forEachBlankToken(line.text, [&](std::string_view token) {
                     if (token.find(',') == std::string_view::npos)
                         return;
