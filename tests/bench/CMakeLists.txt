@@ -2,6 +2,7 @@
 add_executable(apsida_bench
   StationBench.cpp
   LasReadBench.cpp
+  SegmentBench.cpp
   ../core/SyntheticStation.cpp
 )
 target_include_directories(apsida_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
@@ -10,5 +11,5 @@ apsida_target_options(apsida_bench)
 
 # Peak resident memory of reading a raw log (docs/PERFORMANCE.md).
 add_executable(apsida_rss_probe RssProbe.cpp)
-target_link_libraries(apsida_rss_probe PRIVATE apsida_io)
+target_link_libraries(apsida_rss_probe PRIVATE apsida_io apsida_core)
 apsida_target_options(apsida_rss_probe)

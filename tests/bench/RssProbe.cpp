@@ -1,10 +1,13 @@
 // apsida_rss_probe: reads a raw log and prints its rows, the seconds taken and the peak resident
 // memory of the process (getrusage ru_maxrss), so that the whole pipeline's memory can be checked
-// against the target (peak < 2x the samples as doubles). The processing stages are to be
-// added after the read.
+// against the target (peak < 2x the samples as doubles), then segments it and solves
+// the whole run (stations and continuous spans), timing each stage.
 //
-//   apsida_rss_probe FILE [--latitude DEG]   read FILE
+//   apsida_rss_probe FILE [--latitude DEG]   read, segment and process FILE
 //   apsida_rss_probe --make FILE ROWS        write a synthetic raw log of ROWS rows at 100 Hz
+//   apsida_rss_probe --simulate FILE STATIONS
+//                                            write a simulated point survey at 100 Hz (random
+//                                            well, 5 x 50 s positions: 54 stations ≈ 6 hours)
 
 #include <sys/resource.h>
 
@@ -15,6 +18,9 @@
 #include <string>
 
 #include "SyntheticRawLog.h"
+#include "core/RunSurvey.h"
+#include "core/Segmenter.h"
+#include "core/SimulationScenarios.h"
 #include "io/InputError.h"
 #include "io/RawLogReader.h"
 #include "io/RawLogWriter.h"
@@ -38,6 +44,24 @@ int main(int argc, char** argv) {
             std::printf("wrote %zu rows to %s\n", rows, argv[2]);
             return 0;
         }
+        if (argc == 4 && std::string(argv[1]) == "--simulate") {
+            core::RandomWellSettings cfg;
+            cfg.base.sampleRate = 100.0;
+            cfg.base.seed = 6;
+            cfg.stations = std::atoi(argv[3]);
+            cfg.spacing = 50.0;
+            const auto scenario = core::randomWell(cfg);
+            const auto sim = scenario
+                                 ? scenario->simulate()
+                                 : core::Result<core::Simulation>(core::Error{scenario.error()});
+            if (!sim) {
+                std::fprintf(stderr, "%s\n", sim.error().c_str());
+                return 1;
+            }
+            io::writeRawLog(argv[2], sim->log);
+            std::printf("wrote %zu rows to %s\n", sim->log.samples.size(), argv[2]);
+            return 0;
+        }
         if (argc != 2 && !(argc == 4 && std::string(argv[2]) == "--latitude")) {
             std::fprintf(stderr, "usage: %s FILE [--latitude DEG] | --make FILE ROWS\n", argv[0]);
             return 2;
@@ -55,9 +79,23 @@ int main(int argc, char** argv) {
         const double samplesMiB =
             static_cast<double>(rows * curves * sizeof(double)) / (1024.0 * 1024.0);
         std::printf(
-            "rows %zu\ncurves %zu\nread_seconds %.3f\npeak_rss_mib %.1f\n"
-            "samples_mib %.1f\npeak_over_samples %.2f\n",
-            rows, curves, seconds, peakRssMiB(), samplesMiB, peakRssMiB() / samplesMiB);
+            "rows %zu\ncurves %zu\nread_seconds %.3f\npeak_rss_mib_after_read %.1f\n"
+            "samples_mib %.1f\n",
+            rows, curves, seconds, peakRssMiB(), samplesMiB);
+        auto lap = std::chrono::steady_clock::now();
+        const auto seg = core::segmentRawLog(f.log.samples);
+        const double segmentSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - lap).count();
+        lap = std::chrono::steady_clock::now();
+        const auto run = core::processRun(f.log, {});
+        const double processSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - lap).count();
+        std::printf(
+            "segment_seconds %.3f\nstations %zu\nread_and_segment_seconds %.3f\n"
+            "process_run_seconds %.3f (segmentation again, stations, continuous spans)\n"
+            "peak_rss_mib %.1f\npeak_over_samples %.2f\n",
+            segmentSeconds, seg ? seg->stations.size() : 0, seconds + segmentSeconds,
+            processSeconds, peakRssMiB(), peakRssMiB() / samplesMiB);
         return 0;
     } catch (const io::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());
