@@ -4,6 +4,7 @@ add_library(apsida_core STATIC
   AccelerometerFit.cpp
   AzimuthFormulas.cpp
   BenchTest.cpp
+  ContinuousSurvey.cpp
   EarthModel.cpp
   ErrorPropagation.cpp
   MinimumCurvature.cpp
@@ -11,7 +12,9 @@ add_library(apsida_core STATIC
   PointSurvey.cpp
   PositionStatistics.cpp
   RateSolver.cpp
+  RunSurvey.cpp
   Segmenter.cpp
+  SignalFilter.cpp
   StationSettings.cpp
   StationSolver.cpp
   StationState.cpp

@@ -10,6 +10,7 @@
 
 #include "core/MinimumCurvature.h"
 #include "core/PointSurvey.h"
+#include "core/RunSurvey.h"
 #include "core/Units.h"
 #include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
@@ -107,33 +108,28 @@ void printSummary(const io::RawLogFile& file, const core::PointSurvey& survey,
         << '\n';
 }
 
-/// The survey of the solved stations. A `vertical` station takes the azimuth of the nearest
-/// station that has one (it hardly moves the path: sin θ < 0.009).
-std::vector<core::SurveyStation> surveyOf(const core::PointSurvey& survey) {
-    std::vector<core::SurveyStation> out;
-    std::vector<bool> defined;
-    for (const core::StationReport& r : survey.stations) {
-        if (!r.ok)
+void printContinuous(const core::RunSurvey& run, std::ostream& out) {
+    for (const core::ContinuousSpanReport& c : run.continuous) {
+        out << "continuous " << formatFixed(c.span.startDepth, 1) << " to "
+            << formatFixed(c.span.endDepth, 1) << " m: ";
+        if (!c.solved) {
+            out << "NOT SOLVED: " << c.reason << '\n';
             continue;
-        out.push_back({r.segment.depth, r.result->inclination.value,
-                       r.result->azimuthDefined ? r.result->azimuth.value : 0.0});
-        defined.push_back(r.result->azimuthDefined);
-    }
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        if (defined[i])
-            continue;
-        for (std::size_t d = 1; d < out.size(); ++d) {
-            if (i + d < out.size() && defined[i + d]) {
-                out[i].azimuth = out[i + d].azimuth;
-                break;
-            }
-            if (i >= d && defined[i - d]) {
-                out[i].azimuth = out[i - d].azimuth;
-                break;
-            }
         }
+        const core::ContinuousResult& r = *c.result;
+        out << r.points.size() << " points, " << c.reason;
+        if (r.closure.closed)
+            out << "; misfit " << formatFixed(radToDeg(r.closure.misfit), 3) << " +- "
+                << formatFixed(radToDeg(r.closure.misfitSigma), 3) << " deg, initial azimuth "
+                << "corrected by " << formatFixed(-radToDeg(r.closure.initialAzimuthCorrection), 3)
+                << " deg";
+        if (!r.points.empty())
+            out << "; sigma A at the end " << formatFixed(radToDeg(r.points.back().azimuthSigma), 3)
+                << " deg";
+        out << '\n';
+        for (const std::string& flag : r.flags)
+            out << "     QC " << flag << '\n';
     }
-    return out;
 }
 
 }  // namespace
@@ -143,16 +139,18 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     read.latitudeDeg = options.latitudeDeg;
     const io::RawLogFile file = io::readRawLog(options.logPath, read);
 
-    core::PointSurveySettings settings;
-    settings.station.estimator = options.estimator;
-    settings.station.formula = options.formula;
-    const core::Result<core::PointSurvey> survey = core::processPointSurvey(file.log, settings);
-    if (!survey)
-        throw std::runtime_error(options.logPath + ": " + survey.error());
+    core::RunSettings settings;
+    settings.point.station.estimator = options.estimator;
+    settings.point.station.formula = options.formula;
+    settings.continuous.outputStep = options.step;
+    const core::Result<core::RunSurvey> run = core::processRun(file.log, settings);
+    if (!run)
+        throw std::runtime_error(options.logPath + ": " + run.error());
+    const core::PointSurvey* survey = &run->point;
 
     // Everything is computed before anything is written; the files land together or not at all.
     const std::string stations = io::stationsCsv(survey->stations, file.log.probe.whipstockOffset);
-    const std::vector<core::SurveyStation> points = surveyOf(*survey);
+    const std::vector<core::SurveyStation> points = core::surveyStations(run->survey);
     std::string trajectory = io::trajectoryCsv(std::span<const core::TrajectoryPoint>{},
                                                std::span<const std::string_view>{});
     std::string tieNote;
@@ -172,7 +170,9 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         const auto path = core::minimumCurvature(points, tie);
         if (!path)
             throw io::InputError(options.logPath, path.error());
-        const std::vector<std::string_view> sources(path->size(), "station");
+        std::vector<std::string_view> sources;
+        for (const core::SurveyPoint& p : run->survey)
+            sources.push_back(p.source == core::SurveySource::Station ? "station" : "continuous");
         trajectory = io::trajectoryCsv(path.value(), sources);
     }
     const fs::path folder = outputFolder(options, err);
@@ -182,6 +182,7 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     files.commit();
 
     printSummary(file, *survey, options, out);
+    printContinuous(*run, out);
     if (!tieNote.empty())
         out << "trajectory: " << points.size() << " stations; " << tieNote << '\n';
     out << "wrote " << (folder / "stations.csv").string() << " and "
