@@ -12,6 +12,8 @@ add_library(apsida_core STATIC
   PointSurvey.cpp
   PositionStatistics.cpp
   RateSolver.cpp
+  RunComparison.cpp
+  RunQc.cpp
   RunSurvey.cpp
   Segmenter.cpp
   SignalFilter.cpp

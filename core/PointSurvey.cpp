@@ -87,6 +87,10 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         }
         for (const PositionSegment& p : seg.positions)
             report.positions.push_back(positionMean(log.samples, p));
+        double magnitude = 0.0;
+        for (const PositionMean& m : report.positions)
+            magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
+        report.gravityError = magnitude - earth.gravityRatio();
         Result<StationResult> solved = solveStation(report.positions, earth, stationSettings);
         if (!solved) {
             report.reason = solved.error();
@@ -94,6 +98,10 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
             report.ok = true;
             report.reason = solved->reason;
             report.flags = qcFlags(*solved, report.positions, cfg);
+            if (std::abs(report.gravityError) > cfg.gravityTolerance)
+                report.flags.push_back(
+                    formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
+                               report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
             report.result = std::move(solved).value();
         }
         reports.push_back(std::move(report));

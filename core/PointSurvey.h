@@ -2,6 +2,7 @@
 // Point survey of a raw log: every station the segmenter found, solved from its position means,
 // with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md).
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -22,6 +23,8 @@ struct PointSurveySettings {
     double earthRateCheckSigmas = 3.0;
     /// ... or when a least-squares residual exceeds this many σ of its position mean.
     double residualSigmas = 4.0;
+    /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
+    double gravityTolerance = 2e-3;
 };
 
 struct StationReport {
@@ -31,6 +34,8 @@ struct StationReport {
     std::optional<StationResult> result;
     std::vector<PositionMean> positions;
     std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
+    /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
+    double gravityError = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PointSurvey {

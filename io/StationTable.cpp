@@ -23,7 +23,7 @@ constexpr const char* kHeader =
     "sigma_inclination_deg,azimuth_sin_deg,sigma_azimuth_sin_deg,azimuth_tg_deg,"
     "sigma_azimuth_tg_deg,sigma_azimuth_ml_deg,whipstock_toolface_deg,housing_heading_paper_deg,"
     "sigma_heading_paper_deg,bias_trend_degph_per_h,sigma_earth_rate_check_degph,"
-    "lsq_residual_dof,flags\n";
+    "lsq_residual_dof,gravity_error_mg,flags\n";
 
 std::optional<double> deg(bool defined, double rad) {
     return defined ? std::optional<double>(radToDeg(rad)) : std::nullopt;
@@ -48,7 +48,7 @@ std::string stationsCsv(std::span<const core::StationReport> stations, double wh
             << formatFixed(seg.depth, 3) << ',' << formatFixed(seg.startTime, 3) << ','
             << formatFixed(seg.endTime, 3) << ',' << seg.positions.size() << ',';
         if (!s.ok || !s.result) {
-            csv << std::string(13, ',') << std::string(12, ',') << csvField(join(s.flags)) << '\n';
+            csv << std::string(13, ',') << std::string(13, ',') << csvField(join(s.flags)) << '\n';
             continue;
         }
         const core::StationResult& r = *s.result;
@@ -76,7 +76,7 @@ std::string stationsCsv(std::span<const core::StationReport> stations, double wh
             << formatFixed(radToDeg(r.housingHeadingPaper.sigma)) << ','
             << formatFixed(radpsToDegph(r.rates.biasTrend) * core::units::kHour) << ','
             << formatFixed(radpsToDegph(r.earthRateCheckSigma)) << ',' << r.rates.degreesOfFreedom
-            << ',' << csvField(join(s.flags)) << '\n';
+            << ',' << formatFixed(s.gravityError * 1e3) << ',' << csvField(join(s.flags)) << '\n';
     }
     return csv.str();
 }

@@ -14,10 +14,13 @@ using core::units::radToDeg;
 namespace {
 
 std::string table(std::span<const core::TrajectoryPoint> points,
-                  const std::span<const std::string_view>* sources) {
+                  const std::span<const core::SurveyPoint>* survey) {
     std::ostringstream csv;
     csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
-        << (sources ? ",source" : "") << '\n';
+        << (survey ? ",source,dls_deg_per_30m,displacement_m,displacement_azimuth_deg,"
+                     "sigma_azimuth_deg,quality"
+                   : "")
+        << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
@@ -25,8 +28,18 @@ std::string table(std::span<const core::TrajectoryPoint> points,
             << formatFixed(radToDeg(p.station.azimuth), 4) << ',' << formatFixed(p.verticalDepth, 4)
             << ',' << formatFixed(p.north, 4) << ',' << formatFixed(p.east, 4) << ','
             << formatFixed(radToDeg(p.doglegSeverity) * 10.0, 4);
-        if (sources)
-            csv << ',' << (i < sources->size() ? (*sources)[i] : std::string_view{});
+        if (survey && i < survey->size()) {
+            const core::SurveyPoint& sp = (*survey)[i];
+            csv << ',' << (sp.source == core::SurveySource::Station ? "station" : "continuous")
+                << ',' << formatFixed(radToDeg(p.doglegSeverity) * 30.0, 4) << ','
+                << formatFixed(p.displacement(), 4) << ','
+                << formatFixed(radToDeg(p.displacementAzimuth()), 4) << ','
+                << (sp.azimuthDefined ? formatFixed(radToDeg(sp.azimuthSigma), 4) : std::string{})
+                << ','
+                << (sp.bridged          ? "bridged"
+                    : sp.azimuthDefined ? "ok"
+                                        : "vertical");
+        }
         csv << '\n';
     }
     return csv.str();
@@ -39,8 +52,26 @@ std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points) {
 }
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
-                          std::span<const std::string_view> sources) {
-    return table(points, &sources);
+                          std::span<const core::SurveyPoint> survey) {
+    return table(points, &survey);
+}
+
+std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {
+    std::ostringstream csv;
+    csv << "md_m,kind,inclination_in_deg,inclination_out_deg,azimuth_in_deg,azimuth_out_deg,"
+           "inclination_difference_deg,azimuth_difference_deg,azimuth_tolerance_deg,accepted\n";
+    for (const core::ComparisonRow& r : rows) {
+        csv << formatFixed(r.measuredDepth, 3) << ','
+            << (r.kind == core::ComparisonRow::Kind::Continuous ? "continuous" : "station") << ','
+            << formatFixed(radToDeg(r.inclinationIn)) << ','
+            << formatFixed(radToDeg(r.inclinationOut)) << ',' << formatFixed(radToDeg(r.azimuthIn))
+            << ',' << formatFixed(radToDeg(r.azimuthOut)) << ','
+            << formatFixed(radToDeg(r.inclinationDifference)) << ','
+            << formatFixed(radToDeg(r.azimuthDifference)) << ','
+            << formatFixed(radToDeg(r.azimuthTolerance)) << ',' << (r.accepted ? "yes" : "no")
+            << '\n';
+    }
+    return csv.str();
 }
 
 SurveyTable readSurveyTable(const std::string& path) {

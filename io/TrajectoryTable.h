@@ -9,15 +9,24 @@
 #include <vector>
 
 #include "core/MinimumCurvature.h"
+#include "core/RunComparison.h"
+#include "core/RunSurvey.h"
 
 namespace apsida::io {
 
 /// `md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m` (`trajectory`).
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points);
 
-/// The same with the `source` column of `process`: one per point, "station" or "continuous".
+/// trajectory.csv of `process`: the same columns, then `source` ("station" or "continuous") and,
+/// beyond the contract, `dls_deg_per_30m,displacement_m,displacement_azimuth_deg,
+/// sigma_azimuth_deg,quality` (quality: "ok", "bridged" for a point held across a singular
+/// stretch, "vertical" for a station whose azimuth was taken from a neighbour).
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
-                          std::span<const std::string_view> sources);
+                          std::span<const core::SurveyPoint> survey);
+
+/// The in-run / out-run comparison: md_m, kind, the two inclinations and azimuths, their
+/// differences, the azimuth tolerance applied and `accepted` (yes/no).
+std::string comparisonCsv(std::span<const core::ComparisonRow> rows);
 
 struct SurveyTable {
     std::vector<core::SurveyStation> stations;  ///< SI units

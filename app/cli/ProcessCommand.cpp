@@ -10,6 +10,8 @@
 
 #include "core/MinimumCurvature.h"
 #include "core/PointSurvey.h"
+#include "core/RunComparison.h"
+#include "core/RunQc.h"
 #include "core/RunSurvey.h"
 #include "core/Units.h"
 #include "io/AtomicFile.h"
@@ -132,6 +134,22 @@ void printContinuous(const core::RunSurvey& run, std::ostream& out) {
     }
 }
 
+void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream& out) {
+    if (rows.empty())
+        return;
+    std::size_t accepted = 0;
+    double worstInc = 0.0, worstAz = 0.0;
+    for (const core::ComparisonRow& r : rows) {
+        accepted += r.accepted ? 1 : 0;
+        worstInc = std::max(worstInc, std::abs(r.inclinationDifference));
+        worstAz = std::max(worstAz, std::abs(r.azimuthDifference));
+    }
+    out << "in-run / out-run: " << rows.size() << " depths compared, " << accepted
+        << " within the acceptance (dInc <= 0.23, dAz <= 1.0 deg above 10 deg, 5.0 below); "
+        << "largest dInc " << formatFixed(radToDeg(worstInc), 3) << ", dAz "
+        << formatFixed(radToDeg(worstAz), 3) << " deg\n";
+}
+
 }  // namespace
 
 int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& err) {
@@ -152,7 +170,7 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     const std::string stations = io::stationsCsv(survey->stations, file.log.probe.whipstockOffset);
     const std::vector<core::SurveyStation> points = core::surveyStations(run->survey);
     std::string trajectory = io::trajectoryCsv(std::span<const core::TrajectoryPoint>{},
-                                               std::span<const std::string_view>{});
+                                               std::span<const core::SurveyPoint>{});
     std::string tieNote;
     if (!points.empty()) {
         std::optional<core::TieOn> tie = options.tieOn ? options.tieOn : file.log.probe.tieOn;
@@ -170,23 +188,28 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         const auto path = core::minimumCurvature(points, tie);
         if (!path)
             throw io::InputError(options.logPath, path.error());
-        std::vector<std::string_view> sources;
-        for (const core::SurveyPoint& p : run->survey)
-            sources.push_back(p.source == core::SurveySource::Station ? "station" : "continuous");
-        trajectory = io::trajectoryCsv(path.value(), sources);
+        trajectory = io::trajectoryCsv(path.value(), run->survey);
     }
     const fs::path folder = outputFolder(options, err);
+    const std::vector<core::ComparisonRow> comparison = core::compareInRunOutRun(*run);
+    const core::RunQc qc = core::checkRun(file.log.samples, run->point.segmentation);
     io::AtomicFileSet files;
     files.add((folder / "stations.csv").string(), stations);
     files.add((folder / "trajectory.csv").string(), trajectory);
+    if (!comparison.empty())
+        files.add((folder / "inrun-outrun.csv").string(), io::comparisonCsv(comparison));
     files.commit();
 
     printSummary(file, *survey, options, out);
     printContinuous(*run, out);
+    printComparison(comparison, out);
+    for (const std::string& flag : qc.flags)
+        out << "QC run: " << flag << '\n';
     if (!tieNote.empty())
         out << "trajectory: " << points.size() << " stations; " << tieNote << '\n';
-    out << "wrote " << (folder / "stations.csv").string() << " and "
-        << (folder / "trajectory.csv").string() << '\n';
+    out << "wrote " << (folder / "stations.csv").string() << ", "
+        << (folder / "trajectory.csv").string()
+        << (comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';
     return 0;
 }
 

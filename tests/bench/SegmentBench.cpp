@@ -28,8 +28,7 @@ void BM_SegmentSixHours(benchmark::State& state) {
         auto seg = apsida::core::segmentRawLog(sim.log.samples);
         benchmark::DoNotOptimize(seg);
     }
-    state.SetItemsProcessed(state.iterations() *
-                            static_cast<std::int64_t>(sim.log.samples.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.log.samples.size()));
 }
 BENCHMARK(BM_SegmentSixHours)->Unit(benchmark::kMillisecond);
 
@@ -39,8 +38,7 @@ void BM_ProcessRunSixHours(benchmark::State& state) {
         auto run = apsida::core::processRun(sim.log, {});
         benchmark::DoNotOptimize(run);
     }
-    state.SetItemsProcessed(state.iterations() *
-                            static_cast<std::int64_t>(sim.log.samples.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.log.samples.size()));
 }
 BENCHMARK(BM_ProcessRunSixHours)->Unit(benchmark::kMillisecond);
 

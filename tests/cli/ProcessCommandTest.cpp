@@ -61,8 +61,13 @@ TEST(ProcessCommand, StationsCsvHasTheContractColumnsInOrder) {
     for (std::size_t i = 0; i < contract.size(); ++i)
         EXPECT_EQ(header[i], contract[i]) << "column " << i + 1;
     const std::string trajectory = readText((out / "trajectory.csv").string());
-    EXPECT_EQ(splitLines(trajectory).front(),
-              "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m,source");
+    EXPECT_EQ(
+        splitLines(trajectory)
+            .front()
+            .rfind("md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m,source",
+                   0),
+        0U)
+        << splitLines(trajectory).front();
 }
 
 TEST(ProcessCommand, BundledSampleWithinItsStatedSigma) {
