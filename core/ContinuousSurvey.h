@@ -31,6 +31,8 @@ struct ContinuousSettings {
     double heldSinToolface = 0.85;
     double heldSpread = 40.0 * units::kDegree;
     double minimumLength = 20.0;  ///< [m]
+    /// Close each span on the station after it (false: every span open-ended, for comparison).
+    bool closeOnStations = true;
 };
 
 /// What a station gives a continuous span at one of its ends.

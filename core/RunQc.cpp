@@ -33,19 +33,26 @@ RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings
             duration > 0.0 ? std::abs(span.endDepth - span.startDepth) / duration : 0.0;
         double extreme = span.startDepth;  // deepest (in-run) or shallowest (out-run) so far
         double worstReversal = 0.0, atDepth = 0.0;
-        double last = span.startDepth;
-        std::size_t lastIndex = span.begin;
+        double worstJump = 0.0, jumpAt = 0.0;
+        std::size_t prev = span.begin;  // the last finite sample that was not a spike
         for (std::size_t i = span.begin + 1; i < span.end; ++i) {
             const double d = s.depth[i];
             if (!std::isfinite(d))
                 continue;
-            const double dt = s.time[i] - s.time[lastIndex];
-            if (std::abs(d - last) > cfg.depthSpike + 2.0 * speed * dt) {
-                ++qc.depthSpikes;
-                continue;  // a spike: not a depth to follow
+            const double limit = cfg.depthSpike + 2.0 * speed * (s.time[i] - s.time[prev]);
+            // A spike: one sample off from both neighbours, to the same side.
+            if (i + 1 < span.end && std::isfinite(s.depth[i + 1])) {
+                const double a = d - s.depth[prev], b = d - s.depth[i + 1];
+                if (std::abs(a) > limit && std::abs(b) > limit && a * b > 0.0) {
+                    ++qc.depthSpikes;
+                    continue;
+                }
             }
-            last = d;
-            lastIndex = i;
+            if (std::abs(d - s.depth[prev]) > limit && std::abs(d - s.depth[prev]) > worstJump) {
+                worstJump = std::abs(d - s.depth[prev]);
+                jumpAt = d;
+            }
+            prev = i;
             extreme = direction > 0 ? std::max(extreme, d) : std::min(extreme, d);
             const double back = direction * (extreme - d);
             if (back > worstReversal) {
@@ -53,6 +60,9 @@ RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings
                 atDepth = d;
             }
         }
+        if (worstJump > 0.0)
+            qc.flags.push_back(format("depth: jumps by %.2f m at %.1f m (pass from %.1f m)",
+                                      worstJump, jumpAt, span.startDepth));
         if (worstReversal > cfg.depthReversal)
             qc.flags.push_back(format("depth: the pass from %.1f m goes back by %.2f m at %.1f m",
                                       span.startDepth, worstReversal, atDepth));
@@ -90,7 +100,7 @@ RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings
     }
     if (qc.depthSpikes > 0)
         qc.flags.push_back("depth: " + std::to_string(qc.depthSpikes) +
-                           " spikes (steps the speed does not explain) skipped");
+                           " spike(s) (single samples off their neighbours) skipped");
     return qc;
 }
 

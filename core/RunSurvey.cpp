@@ -96,8 +96,9 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
             rep.startStation ? stationFix(log.samples, run.point.stations[*rep.startStation])
                              : std::nullopt;
         std::optional<StationFix> end =
-            rep.endStation ? stationFix(log.samples, run.point.stations[*rep.endStation])
-                           : std::nullopt;
+            rep.endStation && cfg.continuous.closeOnStations
+                ? stationFix(log.samples, run.point.stations[*rep.endStation])
+                : std::nullopt;
         if (!start) {
             rep.reason = "no solved, inclined station before the span: not integrated";
             run.continuous.push_back(std::move(rep));
@@ -110,13 +111,15 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
         } else {
             rep.solved = true;
             rep.reason = end ? "closed on the station after the span"
+                         : !cfg.continuous.closeOnStations
+                             ? "open-ended (closure switched off)"
                              : "open-ended: no solved station after the span";
             rep.result = std::move(solved).value();
         }
         run.continuous.push_back(std::move(rep));
     }
 
-    // The main direction: the one whose solved spans cover more MD (in-run on a tie).
+    // The main direction: the one whose solved spans cover more MD (in-run within 5 %).
     double down = 0.0, up = 0.0;
     for (const ContinuousSpanReport& c : run.continuous) {
         if (!c.solved)
@@ -124,7 +127,7 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
         const double length = std::abs(c.span.endDepth - c.span.startDepth);
         (c.result->downward ? down : up) += length;
     }
-    run.surveyDownward = down >= up;
+    run.surveyDownward = down >= 0.95 * up;  // the in-run unless the out-run covers clearly more
 
     // A station that closes a span in the main direction takes the fused azimuth, so that the path
     // has no kink where the run meets it; stations.csv keeps each station's own measurement.

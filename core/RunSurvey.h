@@ -42,7 +42,8 @@ struct RunSurvey {
     PointSurvey point;
     std::vector<ContinuousSpanReport> continuous;
     /// The survey in MD order: every solved station and the continuous points of the run's main
-    /// direction (the one whose continuous spans cover more MD; in-run on a tie).
+    /// direction (the one whose continuous spans cover more MD; the in-run unless the
+    /// out-run covers 5 % more).
     std::vector<SurveyPoint> survey;
     bool surveyDownward = true;
 };

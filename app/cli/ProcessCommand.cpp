@@ -161,6 +161,7 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     settings.point.station.estimator = options.estimator;
     settings.point.station.formula = options.formula;
     settings.continuous.outputStep = options.step;
+    settings.continuous.closeOnStations = !options.openEnded;
     const core::Result<core::RunSurvey> run = core::processRun(file.log, settings);
     if (!run)
         throw std::runtime_error(options.logPath + ": " + run.error());

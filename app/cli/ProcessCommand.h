@@ -20,6 +20,7 @@ struct ProcessOptions {
     core::FormulaPolicy formula = core::FormulaPolicy::Auto;
     double step = 10.0;                ///< between output points of a continuous span [m]
     std::optional<core::TieOn> tieOn;  ///< overrides the log's TIE* parameters
+    bool openEnded = false;            ///< do not close continuous spans on the next station
 };
 
 /// Returns the exit code. Throws io::InputError on a bad log (nothing is written then).

@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
     processCmd
         ->add_option("--step", process.step, "metres between output points of a continuous span")
         ->check(CLI::PositiveNumber);
+    processCmd->add_flag("--open-ended", process.openEnded,
+                         "do not close continuous spans on the station after them");
     std::string processTieOn;
     processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
 

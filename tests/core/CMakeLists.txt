@@ -9,6 +9,7 @@ add_executable(apsida_core_tests
   NearVerticalTest.cpp
   PositionStatisticsTest.cpp
   RateSolverTest.cpp
+  RunSurveyTest.cpp
   SegmenterTest.cpp
   SimulatorTest.cpp
   StationSolverTest.cpp
