@@ -42,6 +42,11 @@ struct ErrorBudget {
     double latitudeSigma = 1e-4 * units::kDegree;  ///< latitude [rad]
     /// Frame-angle sensor [rad]: 0.05° quantisation, σ = q/√12.
     double frameAngleSigma = 0.05 * units::kDegree / 3.4641016151377544;
+    /// Correlation of the frame-angle errors of one station's K readings: 1 = one error common to
+    /// all (quantised readings of exact turns: the readings step by exactly 90.00°, as in the
+    /// project's simulator and the sample logs), 0 = independent readings. ψ_h = ψ1 − F_1 keeps
+    /// σ²(ρ + (1 − ρ)/K); the azimuth does not depend on it.
+    double frameAngleCorrelation = 1.0;
 };
 
 struct StationSettings {

@@ -97,9 +97,10 @@ StateCovariance stationCovariance(const RateSolution& rates, const Accelerometer
     // Frame-angle readings e_k: F_1 is off by e_1; the rate model and the accelerometer fit share
     // the increments F_k − F_1, so both refer to a frame turned by e_1 − ē, which turns (ω1, ω2)
     // and (n_x, n_y) together (leaving S, C and so A unchanged) and ψ_h = ψ1 − F_1 off by −ē.
+    // With correlation ρ between the readings, var(e_1 − ē) = σ²(1 − ρ)(1 − 1/K).
     const double f2 = budget.frameAngleSigma * budget.frameAngleSigma;
-    const double shared =
-        f2 * (1.0 - 1.0 / static_cast<double>(std::max<std::size_t>(1, positions)));
+    const double shared = f2 * (1.0 - budget.frameAngleCorrelation) *
+                          (1.0 - 1.0 / static_cast<double>(std::max<std::size_t>(1, positions)));
     StateVector along = StateVector::Zero();
     along(kOmega1) = rates.omega2;
     along(kOmega2) = -rates.omega1;

@@ -50,7 +50,8 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
 /// The state covariance of §4: the estimator's (ω1, ω2) block, the accelerometer fit with the
 /// unobservable z bias and the scale factors, the gyro scale factor, latitude and frame angle.
 /// The frame-angle noise enters twice: F_1 itself, and ψ1 through the increments F_k − F_1 of the
-/// fit, so that ψ_h = ψ1 − F_1 keeps only the mean of the K readings' errors (σ²/K).
+/// fit, so that ψ_h = ψ1 − F_1 keeps only the mean of the K readings' errors: σ²/K for
+/// independent readings, σ² for one common error (budget.frameAngleCorrelation).
 StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
                                   const ErrorBudget& budget, std::size_t positions);
 

@@ -35,6 +35,7 @@ ErrorBudget mcBudget() {
     b.accelScaleSigma = 0.0;  // a common scale factor leaves θ and ψ unchanged
     b.latitudeSigma = degToRad(0.05);
     b.frameAngleSigma = degToRad(0.05);
+    b.frameAngleCorrelation = 0.0;  // drawStation draws each reading's error independently
     return b;
 }
 
