@@ -24,3 +24,11 @@ add_test(NAME accuracy.station_monte_carlo
          COMMAND apsida_core_tests --gtest_filter=*MonteCarlo*)
 set_tests_properties(accuracy.station_monte_carlo PROPERTIES
   LABELS accuracy ENVIRONMENT APSIDA_MC_DRAWS=20000 TIMEOUT 1800)
+
+# End-to-end Monte Carlo of the point survey (simulator → segmentation → station). The suite is
+# named PointSurveyEndToEnd so that the *MonteCarlo* filter above does not run it a second time.
+target_sources(apsida_core_tests PRIVATE PointSurveyMonteCarloTest.cpp)
+add_test(NAME accuracy.point_survey_monte_carlo
+         COMMAND apsida_core_tests --gtest_filter=PointSurveyEndToEnd.*)
+set_tests_properties(accuracy.point_survey_monte_carlo PROPERTIES
+  LABELS accuracy ENVIRONMENT "APSIDA_MC_WELLS=400;APSIDA_MC_RATE=50" TIMEOUT 1800)
