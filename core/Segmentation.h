@@ -17,6 +17,9 @@ struct SegmentationSettings {
     double frameRateWindow = 1.0;                      ///< dF/dt taken over this window [s]
     double minimumPositionDuration = 10.0;             ///< a position lasts at least [s]
     double settlingTime = 2.0;                         ///< cut at the start of a position [s]
+    /// Cut at the end of a position that the probe leaves by moving [s]: within ±depthTolerance
+    /// the cable already accelerates, and a second of motion spoils the position's mean.
+    double departureGuard = 2.0;
     int minimumPositions = 4;                          ///< per station, the return included
     double minimumSeparation = 30.0 * units::kDegree;  ///< between consecutive positions [rad]
     double returnTolerance = 5.0 * units::kDegree;     ///< "back at the first angle" [rad]

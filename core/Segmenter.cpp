@@ -144,17 +144,24 @@ bool usableSample(const RawSamples& s, std::size_t i) {
            finite(s.accelZ[i]) && finite(s.frameAngle[i]);
 }
 
-PositionSegment makePosition(const RawSamples& s, const SteadyRun& run,
+PositionSegment makePosition(const RawSamples& s, const SteadyRun& run, Range still,
                              const SegmentationSettings& cfg) {
     PositionSegment p;
     p.steadyBegin = run.range.begin;
     p.end = run.range.end;
+    // The probe leaves this position by moving (the still range ends with it, and not because
+    // the log ends): drop the departure.
+    if (run.range.end == still.end && still.end < s.size()) {
+        const double cutEnd = s.time[run.range.end - 1] - cfg.departureGuard;
+        while (p.end > run.range.begin + 1 && s.time[p.end - 1] > cutEnd)
+            --p.end;
+    }
     p.duration = run.duration;
     std::size_t b = run.range.begin;
     const double cut = s.time[run.range.begin] + cfg.settlingTime;
     while (b < run.range.end && s.time[b] < cut)
         ++b;
-    p.begin = b;
+    p.begin = std::min(b, p.end);
     p.frameAngle = circularMean(s.frameAngle, {p.begin, p.end});
     for (std::size_t i = p.begin; i < p.end; ++i)
         p.usableSamples += usableSample(s, i) ? 1 : 0;
@@ -262,7 +269,8 @@ StationSegment makeStation(const RawSamples& s, const std::vector<PositionSegmen
 Result<Segmentation> segmentRawLog(const RawSamples& s, const SegmentationSettings& cfg) {
     if (!(cfg.depthTolerance > 0.0) || !(cfg.frameRateTolerance > 0.0) ||
         !(cfg.frameRateWindow > 0.0) || !(cfg.minimumPositionDuration > 0.0) ||
-        !(cfg.settlingTime >= 0.0) || cfg.minimumPositions < 2 ||
+        !(cfg.settlingTime >= 0.0) || !(cfg.departureGuard >= 0.0) || cfg.minimumPositions < 2 ||
+        !(cfg.settlingTime + cfg.departureGuard < cfg.minimumPositionDuration) ||
         !(cfg.shortPositionDuration > 0.0) || !(cfg.settlingTime < cfg.minimumPositionDuration))
         return Error{"segmentation settings out of range"};
     const std::size_t n = s.size();
@@ -290,7 +298,7 @@ Result<Segmentation> segmentRawLog(const RawSamples& s, const SegmentationSettin
         std::vector<PositionSegment> current;
         std::size_t stationsHere = 0;
         for (const SteadyRun& run : runs) {
-            current.push_back(makePosition(s, run, cfg));
+            current.push_back(makePosition(s, run, still, cfg));
             if (current.size() >= 2 &&
                 std::abs(units::wrapPi(current.back().frameAngle - current.front().frameAngle)) <=
                     cfg.returnTolerance) {

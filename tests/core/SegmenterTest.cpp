@@ -103,6 +103,19 @@ TEST(Segmenter, FivePositionsMakeOneStationWithSettlingCut) {
     EXPECT_TRUE(seg.stops.empty());
 }
 
+TEST(Segmenter, TheDepartureIsCutFromTheLastPosition) {
+    LogBuilder b;
+    fivePositions(b).travel(30.0, 150.0);
+    const RawSamples s = b.samples();
+    const Segmentation seg = segment(s);
+    ASSERT_EQ(seg.stations.size(), 1U);
+    const auto& positions = seg.stations[0].positions;
+    // The last position ends 2 s before the still range does; the others end at their turn.
+    const std::size_t stillEnd = seg.moving.front().begin;
+    EXPECT_NEAR(s.time[stillEnd - 1] - s.time[positions.back().end - 1], 2.0, 0.11);
+    EXPECT_GT(positions[3].end - positions[3].begin, positions[4].end - positions[4].begin);
+}
+
 TEST(Segmenter, FrameAngleWrappingThroughZero) {
     LogBuilder b;
     fivePositions(b, 300.0).travel(20.0, 120.0);
@@ -234,6 +247,7 @@ TEST(Segmenter, SettingsAreHonoured) {
     b.travel(20.0, 130.0);
     SegmentationSettings cfg;
     cfg.minimumPositionDuration = 4.0;
+    cfg.departureGuard = 1.0;
     const Segmentation seg = segment(b.samples(), cfg);
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_FALSE(seg.stations[0].rejected) << seg.stations[0].reason;
