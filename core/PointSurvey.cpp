@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "Conventions.h"
 #include "PositionStatistics.h"
 #include "Segmenter.h"
 
@@ -28,8 +29,23 @@ std::string formatFlag(const char* format, double a, double b) {
 
 /// The QC flags of a solved station.
 std::vector<std::string> qcFlags(const StationResult& r, const std::vector<PositionMean>& means,
-                                 const PointSurveySettings& cfg) {
+                                 const EarthModel& earth, const PointSurveySettings& cfg) {
     std::vector<std::string> flags;
+    if (r.azimuthDefined) {
+        // Near horizontal the sign of cos A rests on C / cos θ = R cos A alone: when that is within
+        // 3σ of zero, A and 180° − A are both possible (a transverse gyro cannot tell them apart).
+        const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
+        const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
+        const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
+        const double rc =
+            earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
+        if (sigmaC > 0.0 && std::abs(rc) < 3.0 * sigmaC)
+            flags.push_back(
+                formatFlag("quadrant: R cos A cos inc is %.1f sigma from zero; the "
+                           "azimuth may be %.2f deg (180 - A)",
+                           std::abs(rc) / sigmaC,
+                           units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+    }
     if (r.earthRateCheckSigma > 0.0 &&
         std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
         flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
@@ -97,7 +113,7 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         } else {
             report.ok = true;
             report.reason = solved->reason;
-            report.flags = qcFlags(*solved, report.positions, cfg);
+            report.flags = qcFlags(*solved, report.positions, earth, cfg);
             if (std::abs(report.gravityError) > cfg.gravityTolerance)
                 report.flags.push_back(
                     formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
