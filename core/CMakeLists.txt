@@ -10,6 +10,7 @@ add_library(apsida_core STATIC
   MinimumCurvature.cpp
   NearVertical.cpp
   PointSurvey.cpp
+  Processing.cpp
   PositionStatistics.cpp
   RateSolver.cpp
   RunComparison.cpp

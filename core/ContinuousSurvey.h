@@ -27,9 +27,11 @@ struct ContinuousSettings {
     /// A span in motion is a continuous survey when this share of its samples has
     /// |sin ψ| ≥ heldSinToolface, ψ stays within heldSpread (5…95 %) and it runs at least
     /// minimumLength of MD.
+    /// (Tight enough that a travel between point stations, the frame locked while the housing
+    /// twists, is not taken for a survey: the motor's coarse hold is within a few degrees.)
     double heldShare = 0.9;
-    double heldSinToolface = 0.85;
-    double heldSpread = 40.0 * units::kDegree;
+    double heldSinToolface = 0.9659258262890683;  // cos 15°
+    double heldSpread = 20.0 * units::kDegree;
     double minimumLength = 20.0;  ///< [m]
     /// Close each span on the station after it (false: every span open-ended, for comparison).
     bool closeOnStations = true;

@@ -1,5 +1,6 @@
 #include "PointSurvey.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -93,26 +94,53 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
 
     std::vector<StationReport> reports;
     reports.reserve(segmentation.stations.size());
-    for (const StationSegment& seg : segmentation.stations) {
+    for (std::size_t index = 0; index < segmentation.stations.size(); ++index) {
+        const StationSegment& seg = segmentation.stations[index];
+        const auto found = cfg.overrides.find(index);
+        const StationOverride none;
+        const StationOverride& user = found != cfg.overrides.end() ? found->second : none;
         StationReport report;
         report.segment = seg;
-        if (seg.rejected) {
-            report.reason = seg.reason;
+        if (seg.rejected || user.excluded) {
+            report.reason = user.excluded ? "excluded by the user" : seg.reason;
             reports.push_back(std::move(report));
             continue;
         }
-        for (const PositionSegment& p : seg.positions)
-            report.positions.push_back(positionMean(log.samples, p));
+        std::string userNote;
+        for (std::size_t k = 0; k < seg.positions.size(); ++k) {
+            if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) !=
+                user.excludedPositions.end()) {
+                userNote += (userNote.empty() ? "position " : ", ") + std::to_string(k + 1);
+                continue;
+            }
+            report.positions.push_back(positionMean(log.samples, seg.positions[k]));
+        }
+        if (!userNote.empty()) {
+            // The kept positions are the station's now: its segment lists only those.
+            StationSegment kept = seg;
+            kept.positions.clear();
+            for (std::size_t k = 0; k < seg.positions.size(); ++k)
+                if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) ==
+                    user.excludedPositions.end())
+                    kept.positions.push_back(seg.positions[k]);
+            report.segment = kept;
+            userNote += " excluded by the user; ";
+        }
+        StationSettings own = stationSettings;
+        if (user.formula) {
+            own.formula = *user.formula;
+            userNote += "formula set by the user; ";
+        }
         double magnitude = 0.0;
         for (const PositionMean& m : report.positions)
             magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
         report.gravityError = magnitude - earth.gravityRatio();
-        Result<StationResult> solved = solveStation(report.positions, earth, stationSettings);
+        Result<StationResult> solved = solveStation(report.positions, earth, own);
         if (!solved) {
-            report.reason = solved.error();
+            report.reason = userNote + solved.error();
         } else {
             report.ok = true;
-            report.reason = solved->reason;
+            report.reason = userNote + solved->reason;
             report.flags = qcFlags(*solved, report.positions, earth, cfg);
             if (std::abs(report.gravityError) > cfg.gravityTolerance)
                 report.flags.push_back(

@@ -3,6 +3,7 @@
 // with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md).
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -16,6 +17,15 @@
 
 namespace apsida::core {
 
+/// What the user changed at one station (the desktop app's review; a project file keeps it).
+struct StationOverride {
+    bool excluded = false;                       ///< leave the station out (reported as rejected)
+    std::optional<FormulaPolicy> formula;        ///< the formula policy for this station only
+    std::vector<std::size_t> excludedPositions;  ///< 0-based positions left out of the solution
+
+    [[nodiscard]] bool empty() const { return !excluded && !formula && excludedPositions.empty(); }
+};
+
 struct PointSurveySettings {
     SegmentationSettings segmentation;
     StationSettings station;  ///< its gyro calibration is replaced by the log's
@@ -25,6 +35,8 @@ struct PointSurveySettings {
     double residualSigmas = 4.0;
     /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
     double gravityTolerance = 2e-3;
+    /// Per station, by its 0-based index in the segmentation (stable for a log and settings).
+    std::map<std::size_t, StationOverride> overrides;
 };
 
 struct StationReport {

@@ -8,11 +8,8 @@
 #include <ostream>
 #include <system_error>
 
-#include "core/MinimumCurvature.h"
 #include "core/PointSurvey.h"
-#include "core/RunComparison.h"
-#include "core/RunQc.h"
-#include "core/RunSurvey.h"
+#include "core/Processing.h"
 #include "core/Units.h"
 #include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
@@ -157,60 +154,39 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     read.latitudeDeg = options.latitudeDeg;
     const io::RawLogFile file = io::readRawLog(options.logPath, read);
 
-    core::RunSettings settings;
-    settings.point.station.estimator = options.estimator;
-    settings.point.station.formula = options.formula;
-    settings.continuous.outputStep = options.step;
-    settings.continuous.closeOnStations = !options.openEnded;
-    const core::Result<core::RunSurvey> run = core::processRun(file.log, settings);
-    if (!run)
-        throw std::runtime_error(options.logPath + ": " + run.error());
-    const core::PointSurvey* survey = &run->point;
+    core::ProcessingSettings settings;
+    settings.run.point.station.estimator = options.estimator;
+    settings.run.point.station.formula = options.formula;
+    settings.run.continuous.outputStep = options.step;
+    settings.run.continuous.closeOnStations = !options.openEnded;
+    settings.tieOn = options.tieOn;
+    const core::Result<core::ProcessedRun> processed = core::processLog(file.log, settings);
+    if (!processed)
+        throw io::InputError(options.logPath, processed.error());
+    const core::ProcessedRun& result = processed.value();
 
     // Everything is computed before anything is written; the files land together or not at all.
-    const std::string stations = io::stationsCsv(survey->stations, file.log.probe.whipstockOffset);
-    const std::vector<core::SurveyStation> points = core::surveyStations(run->survey);
-    std::string trajectory = io::trajectoryCsv(std::span<const core::TrajectoryPoint>{},
-                                               std::span<const core::SurveyPoint>{});
-    std::string tieNote;
-    if (!points.empty()) {
-        std::optional<core::TieOn> tie = options.tieOn ? options.tieOn : file.log.probe.tieOn;
-        if (tie) {
-            tieNote = options.tieOn ? "tie-on from --tie-on" : "tie-on from the log's TIE*";
-        } else {
-            tie = core::TieOn{points.front().measuredDepth,
-                              points.front().measuredDepth,
-                              0.0,
-                              0.0,
-                              std::nullopt,
-                              std::nullopt};
-            tieNote = "no tie-on: the path is taken as vertical from MD 0 to the first station";
-        }
-        const auto path = core::minimumCurvature(points, tie);
-        if (!path)
-            throw io::InputError(options.logPath, path.error());
-        trajectory = io::trajectoryCsv(path.value(), run->survey);
-    }
+    const std::string stations =
+        io::stationsCsv(result.run.point.stations, file.log.probe.whipstockOffset);
+    const std::string trajectory = io::trajectoryCsv(result.trajectory, result.run.survey);
     const fs::path folder = outputFolder(options, err);
-    const std::vector<core::ComparisonRow> comparison = core::compareInRunOutRun(*run);
-    const core::RunQc qc = core::checkRun(file.log.samples, run->point.segmentation);
     io::AtomicFileSet files;
     files.add((folder / "stations.csv").string(), stations);
     files.add((folder / "trajectory.csv").string(), trajectory);
-    if (!comparison.empty())
-        files.add((folder / "inrun-outrun.csv").string(), io::comparisonCsv(comparison));
+    if (!result.comparison.empty())
+        files.add((folder / "inrun-outrun.csv").string(), io::comparisonCsv(result.comparison));
     files.commit();
 
-    printSummary(file, *survey, options, out);
-    printContinuous(*run, out);
-    printComparison(comparison, out);
-    for (const std::string& flag : qc.flags)
+    printSummary(file, result.run.point, options, out);
+    printContinuous(result.run, out);
+    printComparison(result.comparison, out);
+    for (const std::string& flag : result.qc.flags)
         out << "QC run: " << flag << '\n';
-    if (!tieNote.empty())
-        out << "trajectory: " << points.size() << " stations; " << tieNote << '\n';
+    if (!result.trajectory.empty())
+        out << "trajectory: " << result.trajectory.size() << " points; " << result.tieNote << '\n';
     out << "wrote " << (folder / "stations.csv").string() << ", "
         << (folder / "trajectory.csv").string()
-        << (comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';
+        << (result.comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';
     return 0;
 }
 

@@ -8,6 +8,7 @@ add_executable(apsida_core_tests
   MinimumCurvatureTest.cpp
   NearVerticalTest.cpp
   PositionStatisticsTest.cpp
+  ProcessingTest.cpp
   RateSolverTest.cpp
   RunSurveyTest.cpp
   SegmenterTest.cpp

@@ -1,0 +1,74 @@
+// processLog with the user's overrides (what the desktop app's review changes): a station left
+// out, a position left out, a formula forced at one station; the rest of the run unchanged.
+// Data: the `stations` scenario of the simulator at 10 Hz.
+
+#include <gtest/gtest.h>
+
+#include "core/Processing.h"
+#include "core/SimulationScenarios.h"
+
+namespace apsida::core {
+namespace {
+
+const Simulation& sample() {
+    static const Simulation sim = [] {
+        ScenarioSettings s = scenarioSettings("stations").value();
+        s.sampleRate = 10.0;
+        return makeScenario("stations", s).value().simulate().value();
+    }();
+    return sim;
+}
+
+TEST(Processing, DefaultsGiveOnePointPerSolvedStation) {
+    const auto r = processLog(sample().log, {});
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(r->run.point.stations.size(), 14U);
+    EXPECT_EQ(r->trajectory.size(), 14U);
+    EXPECT_NEAR(r->trajectory.front().verticalDepth, 50.0, 1e-9);  // vertical above the first
+    EXPECT_NE(r->tieNote.find("vertical"), std::string::npos);
+    EXPECT_TRUE(r->comparison.empty());
+}
+
+TEST(Processing, OverridesChangeOnlyTheirStation) {
+    const auto base = processLog(sample().log, {});
+    ASSERT_TRUE(base.ok());
+    ProcessingSettings cfg;
+    cfg.run.point.overrides[2].excluded = true;
+    cfg.run.point.overrides[4].formula = FormulaPolicy::Ml;
+    cfg.run.point.overrides[6].excludedPositions = {4};
+    const auto r = processLog(sample().log, cfg);
+    ASSERT_TRUE(r.ok());
+    const auto& st = r->run.point.stations;
+    ASSERT_EQ(st.size(), 14U);
+    EXPECT_FALSE(st[2].ok);
+    EXPECT_EQ(st[2].reason, "excluded by the user");
+    EXPECT_EQ(r->trajectory.size(), 13U);
+
+    ASSERT_TRUE(st[4].ok);
+    EXPECT_EQ(st[4].result->formula, AzimuthFormula::Ml);
+    EXPECT_NE(st[4].reason.find("formula set by the user"), std::string::npos);
+    EXPECT_DOUBLE_EQ(st[4].result->azimuth.value, st[4].result->azimuthMl.value);
+
+    ASSERT_TRUE(st[6].ok) << st[6].reason;
+    EXPECT_EQ(st[6].segment.positions.size(), 4U);
+    EXPECT_NE(st[6].reason.find("position 5 excluded by the user"), std::string::npos);
+    EXPECT_NE(st[6].result->azimuth.value, base->run.point.stations[6].result->azimuth.value);
+    EXPECT_GT(st[6].result->azimuth.sigma, base->run.point.stations[6].result->azimuth.sigma);
+
+    for (std::size_t i : {0U, 1U, 3U, 5U, 13U})
+        EXPECT_DOUBLE_EQ(st[i].result->azimuth.value,
+                         base->run.point.stations[i].result->azimuth.value);
+}
+
+TEST(Processing, TieOnMovesTheTrajectory) {
+    ProcessingSettings cfg;
+    cfg.tieOn = TieOn{50.0, 49.0, 3.0, -4.0, std::nullopt, std::nullopt};
+    const auto r = processLog(sample().log, cfg);
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r->trajectory.front().verticalDepth, 49.0, 1e-9);
+    EXPECT_NEAR(r->trajectory.front().north, 3.0, 1e-9);
+    EXPECT_NE(r->tieNote.find("user"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace apsida::core
