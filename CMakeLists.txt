@@ -51,6 +51,7 @@ endif()
 include(cmake/ApsidaWarnings.cmake)
 
 add_subdirectory(core)
+add_subdirectory(geodesy)
 add_subdirectory(io)
 if(APSIDA_BUILD_VIEWS)
   add_subdirectory(views)

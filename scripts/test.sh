@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and passes the tests: one strict (-Werror) release build with every test but the long
-# `accuracy` runs, then one AddressSanitizer + UBSan build of the core, io and CLI tests.
+# `accuracy` runs, then one AddressSanitizer + UBSan build of the core, geodesy, io and CLI
+# tests.
 # GUI tests need an X display: an Xvfb is started when none is set.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,7 +24,7 @@ cmake --preset release
 cmake --build --preset release
 ctest --preset release
 
-echo "== address + undefined sanitizer build: core, io and CLI tests"
+echo "== address + undefined sanitizer build: core, geodesy, io and CLI tests"
 cmake --preset asan
 cmake --build --preset asan
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --preset asan

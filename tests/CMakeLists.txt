@@ -15,6 +15,7 @@ function(apsida_add_gtest target label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(geodesy)
 add_subdirectory(io)
 add_subdirectory(cli)
 if(APSIDA_BUILD_VIEWS)
@@ -24,16 +25,16 @@ if(APSIDA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The layers' direction: core and io include no Qt and no VTK (shared/design.md).
+# The layers' direction: core, geodesy and io include no Qt and no VTK (shared/design.md).
 add_test(NAME layering.core_io_include_no_qt_or_vtk
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
-set_tests_properties(layering.core_io_include_no_qt_or_vtk PROPERTIES LABELS "core;io")
+set_tests_properties(layering.core_io_include_no_qt_or_vtk PROPERTIES LABELS "core;geodesy;io")
 # … and the build itself fails on a violation, before any test runs.
 add_custom_target(check_layering ALL
                   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake
-                  COMMENT "Checking that core/ and io/ include no Qt or VTK")
+                  COMMENT "Checking that core/, geodesy/ and io/ include no Qt or VTK")
 
 # Formatting: CI fails on unformatted code.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)

@@ -1,8 +1,10 @@
-# Fails when a file of core/ or io/ includes a Qt or VTK header, or when core/ opens files.
+# Fails when a file of core/, geodesy/ or io/ includes a Qt or VTK header, or when core/ opens
+# files.
 # Run as: cmake -DROOT=<source dir> -P CheckLayering.cmake
-file(GLOB_RECURSE sources ${ROOT}/core/*.h ${ROOT}/core/*.cpp ${ROOT}/io/*.h ${ROOT}/io/*.cpp)
+file(GLOB_RECURSE sources ${ROOT}/core/*.h ${ROOT}/core/*.cpp ${ROOT}/geodesy/*.h
+     ${ROOT}/geodesy/*.cpp ${ROOT}/io/*.h ${ROOT}/io/*.cpp)
 if(NOT sources)
-  message(FATAL_ERROR "no sources found under ${ROOT}/core and ${ROOT}/io")
+  message(FATAL_ERROR "no sources found under ${ROOT}/core, ${ROOT}/geodesy and ${ROOT}/io")
 endif()
 set(violations "")
 foreach(f ${sources})
@@ -23,9 +25,22 @@ foreach(f ${coreSources})
     endif()
   endforeach()
 endforeach()
+# geodesy/ opens no files itself either (PROJ reads its own proj.db); PROJ is included by
+# ProjContext.h only, so no other header hands PROJ's C API on.
+file(GLOB_RECURSE geodesySources ${ROOT}/geodesy/*.h ${ROOT}/geodesy/*.cpp)
+foreach(f ${geodesySources})
+  file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*<(fstream|filesystem|proj\\.h)>")
+  foreach(line ${lines})
+    get_filename_component(name ${f} NAME)
+    if(line MATCHES "proj\\.h" AND name STREQUAL "ProjContext.h")
+      continue()
+    endif()
+    list(APPEND violations "${f}: ${line} (geodesy opens no files; proj.h in ProjContext.h only)")
+  endforeach()
+endforeach()
 if(violations)
   string(REPLACE ";" "\n  " text "${violations}")
   message(FATAL_ERROR "layering violated:\n  ${text}")
 endif()
 list(LENGTH sources n)
-message(STATUS "layering: ${n} files of core/ and io/ checked")
+message(STATUS "layering: ${n} files of core/, geodesy/ and io/ checked")
