@@ -14,13 +14,14 @@ using core::units::radToDeg;
 namespace {
 
 std::string table(std::span<const core::TrajectoryPoint> points,
-                  const std::span<const core::SurveyPoint>* survey) {
+                  const std::span<const core::SurveyPoint>* survey,
+                  const std::span<const GridValues>* grid) {
     std::ostringstream csv;
     csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
         << (survey ? ",source,dls_deg_per_30m,displacement_m,displacement_azimuth_deg,"
                      "sigma_azimuth_deg,quality"
                    : "")
-        << '\n';
+        << (grid ? ",grid_azimuth_deg,grid_easting_m,grid_northing_m" : "") << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
@@ -40,6 +41,11 @@ std::string table(std::span<const core::TrajectoryPoint> points,
                     : sp.azimuthDefined ? "ok"
                                         : "vertical");
         }
+        if (grid && i < grid->size()) {
+            const GridValues& g = (*grid)[i];
+            csv << ',' << formatFixed(radToDeg(g.gridAzimuth), 4) << ','
+                << formatFixed(g.easting, 3) << ',' << formatFixed(g.northing, 3);
+        }
         csv << '\n';
     }
     return csv.str();
@@ -48,12 +54,18 @@ std::string table(std::span<const core::TrajectoryPoint> points,
 }  // namespace
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points) {
-    return table(points, nullptr);
+    return table(points, nullptr, nullptr);
 }
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey) {
-    return table(points, &survey);
+    return table(points, &survey, nullptr);
+}
+
+std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
+                          std::span<const core::SurveyPoint> survey,
+                          std::span<const GridValues> grid) {
+    return table(points, &survey, &grid);
 }
 
 std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {

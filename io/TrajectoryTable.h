@@ -17,12 +17,25 @@ namespace apsida::io {
 /// `md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m` (`trajectory`).
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points);
 
+/// A trajectory point on the map grid (geodesy/GridProjection): easting and northing [m] (on
+/// Gauss–Krüger grids Y and X) and the grid azimuth [rad].
+struct GridValues {
+    double easting = 0.0;
+    double northing = 0.0;
+    double gridAzimuth = 0.0;
+};
+
 /// trajectory.csv of `process`: the same columns, then `source` ("station" or "continuous") and,
 /// beyond the contract, `dls_deg_per_30m,displacement_m,displacement_azimuth_deg,
 /// sigma_azimuth_deg,quality` (quality: "ok", "bridged" for a point held across a singular
 /// stretch, "vertical" for a station whose azimuth was taken from a neighbour).
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey);
+
+/// The same, then `grid_azimuth_deg,grid_easting_m,grid_northing_m` (one GridValues per point).
+std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
+                          std::span<const core::SurveyPoint> survey,
+                          std::span<const GridValues> grid);
 
 /// The in-run / out-run comparison: md_m, kind, the two inclinations and azimuths, their
 /// differences, the azimuth tolerance applied and `accepted` (yes/no).

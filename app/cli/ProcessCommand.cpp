@@ -11,6 +11,8 @@
 #include "core/PointSurvey.h"
 #include "core/Processing.h"
 #include "core/Units.h"
+#include "geodesy/GridProjection.h"
+#include "geodesy/GridSystem.h"
 #include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
@@ -168,7 +170,33 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     // Everything is computed before anything is written; the files land together or not at all.
     const std::string stations =
         io::stationsCsv(result.run.point.stations, file.log.probe.whipstockOffset);
-    const std::string trajectory = io::trajectoryCsv(result.trajectory, result.run.survey);
+    std::string trajectory, gridNote;
+    if (options.grid == "none") {
+        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey);
+    } else {
+        const auto system = geodesy::GridSystem::parse(options.grid);
+        if (!system)
+            throw io::InputError("--grid", system.error());
+        const auto projection = geodesy::GridProjection::create(
+            system.value(), file.log.site.latitude, file.log.site.longitude);
+        if (!projection)
+            throw io::InputError(options.logPath,
+                                 "grid " + options.grid + ": " + projection.error());
+        std::vector<io::GridValues> grid;
+        for (const core::TrajectoryPoint& p : result.trajectory) {
+            const auto g = projection->toGridExact(p.north, p.east);
+            if (!g)
+                throw std::runtime_error("grid " + options.grid + ": " + g.error());
+            grid.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
+        }
+        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey, grid);
+        gridNote = "grid " + projection->crsName() + ": wellhead E " +
+                   formatFixed(projection->wellhead().easting, 2) + " N " +
+                   formatFixed(projection->wellhead().northing, 2) + ", convergence " +
+                   formatFixed(radToDeg(projection->convergence()), 4) + " deg, scale " +
+                   formatFixed(projection->scale(), 6) +
+                   (projection->withinAreaOfUse() ? "" : " (wellhead outside its area of use)");
+    }
     const fs::path folder = outputFolder(options, err);
     io::AtomicFileSet files;
     files.add((folder / "stations.csv").string(), stations);
@@ -184,6 +212,8 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         out << "QC run: " << flag << '\n';
     if (!result.trajectory.empty())
         out << "trajectory: " << result.trajectory.size() << " points; " << result.tieNote << '\n';
+    if (!gridNote.empty())
+        out << gridNote << '\n';
     out << "wrote " << (folder / "stations.csv").string() << ", "
         << (folder / "trajectory.csv").string()
         << (result.comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';

@@ -21,6 +21,7 @@ struct ProcessOptions {
     double step = 10.0;                ///< between output points of a continuous span [m]
     std::optional<core::TieOn> tieOn;  ///< overrides the log's TIE* parameters
     bool openEnded = false;            ///< do not close continuous spans on the next station
+    std::string grid = "utm";          ///< map grid (geodesy::GridSystem::parse); "none": no grid
 };
 
 /// Returns the exit code. Throws io::InputError on a bad log (nothing is written then).

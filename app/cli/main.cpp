@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     processCmd->add_flag("--open-ended", process.openEnded,
                          "do not close continuous spans on the station after them");
+    processCmd->add_option("--grid", process.grid,
+                           "map grid: utm[:ZONE[N|S]], gk-sk42[:ZONE], gk-gsk2011[:ZONE], "
+                           "EPSG:n or none (default utm)");
     std::string processTieOn;
     processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
 

@@ -129,6 +129,34 @@ TEST(ProcessCommand, DefaultFolderIsBesideTheLog) {
     EXPECT_EQ(readText((dir / "run 1.las").string()), readText(kSample + ".las"));
 }
 
+TEST(ProcessCommand, GridCoordinatesAndGridAzimuth) {
+    // The sample's wellhead (60 N, 72.4 E by the simulator) on Gauss-Krüger zone 13 of SK-42:
+    // easting Y starts with the zone number, grid azimuth = true azimuth − γ everywhere.
+    const fs::path out = freshDir("apsida-process-grid");
+    const CliRun run =
+        runCli({"process", kSample + ".las", "--out", out.string(), "--grid", "gk-sk42"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NE(run.out.find("Pulkovo 1942 / Gauss-Kruger zone"), std::string::npos) << run.out;
+    const auto rows = readCsvRows(readText((out / "trajectory.csv").string()));
+    ASSERT_FALSE(rows.empty());
+    const double gamma =
+        std::stod(rows[0].at("azimuth_deg")) - std::stod(rows[0].at("grid_azimuth_deg"));
+    for (const auto& r : rows) {
+        EXPECT_NEAR(std::remainder(std::stod(r.at("azimuth_deg")) -
+                                       std::stod(r.at("grid_azimuth_deg")) - gamma,
+                                   360.0),
+                    0.0, 1e-3);
+        EXPECT_GT(std::stod(r.at("grid_easting_m")), 1e7);  // zone prefix
+    }
+    const CliRun none =
+        runCli({"process", kSample + ".las", "--out", out.string(), "--grid", "none"});
+    ASSERT_EQ(none.exitCode, 0) << none.err;
+    EXPECT_EQ(readText((out / "trajectory.csv").string()).find("grid_"), std::string::npos);
+    const CliRun bad =
+        runCli({"process", kSample + ".las", "--out", out.string(), "--grid", "mercator"});
+    EXPECT_EQ(bad.exitCode, 2);
+}
+
 TEST(SimulateCommand, DeterministicForASeedAndProcessable) {
     const fs::path dir = freshDir("apsida-simulate");
     const std::string a = (dir / "a.las").string(), b = (dir / "b.las").string(),
