@@ -2,11 +2,13 @@
 # and is linked privately; never VTK::GUISupportQt (Debian builds it against Qt5).
 add_library(apsida_views STATIC
   DependencyInfo.cpp
+  VtkWidget.cpp
 )
+set_target_properties(apsida_views PROPERTIES AUTOMOC ON)
 add_library(apsida::views ALIAS apsida_views)
 target_include_directories(apsida_views PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida_views
-  PUBLIC apsida_io apsida_core Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC apsida_io apsida_geodesy apsida_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
   PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views MODULES ${VTK_LIBRARIES})
 apsida_target_options(apsida_views)

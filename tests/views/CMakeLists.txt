@@ -1,7 +1,10 @@
 # apsida_views_tests: the views layer's link-time facts. Label `views`.
 add_executable(apsida_views_tests
+  ViewsTestMain.cpp
   DependencyInfoTest.cpp
+  VtkWidgetTest.cpp
 )
-target_link_libraries(apsida_views_tests PRIVATE apsida_views GTest::gtest_main)
+target_link_libraries(apsida_views_tests PRIVATE apsida_views GTest::gtest Qt6::Test ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS apsida_views_tests MODULES ${VTK_LIBRARIES})
 apsida_target_options(apsida_views_tests)
 apsida_add_gtest(apsida_views_tests views)

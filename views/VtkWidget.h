@@ -1,0 +1,59 @@
+#pragma once
+// A QOpenGLWidget that hosts a VTK render window (shared/notes/vtk-in-qt6.md: Debian's VTK Qt
+// module is built for Qt5, so this is our own small host). Qt drives painting; mouse, wheel and
+// keys go to VTK's interactor with the device pixel ratio and VTK's flipped y; a click that does
+// not drag emits `picked` with the world point under it. Every VTK view of the app sits in one.
+// VTK types are only forward-declared here; the state lives in the private implementation.
+
+#include <QOpenGLWidget>
+#include <array>
+#include <memory>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+class vtkInteractorObserver;
+
+namespace apsida::views {
+
+class VtkWidget : public QOpenGLWidget {
+    Q_OBJECT
+  public:
+    explicit VtkWidget(QWidget* parent = nullptr);
+    ~VtkWidget() override;
+
+    /// The render window (valid for the widget's lifetime; renderers are added to it).
+    [[nodiscard]] vtkGenericOpenGLRenderWindow* renderWindow() const;
+    /// The interactor style for 3D scenes (trackball camera by default); views may replace it.
+    void setInteractorStyle(vtkInteractorObserver* style);
+    /// Redraws at the next paint.
+    void requestRender();
+    /// Renders now and returns the frame (for --screenshot and tests).
+    QImage grabScene();
+
+    /// Sets the surface format VTK needs (OpenGL 3.2 core, depth 24, stencil 8); call once before
+    /// the QApplication is made.
+    static void setDefaultSurfaceFormat();
+
+  signals:
+    /// A click without a drag: the renderer under it and the world point picked (x, y, z).
+    void picked(vtkRenderer* renderer, std::array<double, 3> world);
+
+  protected:
+    void initializeGL() override;
+    void resizeGL(int w, int h) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void enterEvent(QEnterEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views
