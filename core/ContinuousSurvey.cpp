@@ -22,11 +22,16 @@ Inputs mid(const Inputs& a, const Inputs& b) {
             0.5 * (a.rate + b.rate)};
 }
 
-/// The integrals the closure needs, from the start of the span.
+/// The sensitivities of the azimuth to the errors the closure estimates, from the start of the
+/// span. The azimuth error obeys δȦ = F δA + δb / (sin θ sin ψ), F = ∂Ȧ/∂A through the Earth-rate
+/// term Ω·x(A, θ, ψ): an initial error does not stay constant (it decays for 0 < A < 180° with the
+/// gyro on the high side, grows for 180° < A < 360°, at a rate Ω cos φ / tan θ), and a drift error
+/// is propagated by the same dynamics. Φ(t, s) = exp ∫_s^t F is the transition.
 struct Integrals {
-    double w0 = 0.0;  ///< ∫ (1 − u) / (sin θ sin ψ) dt: weight of the drift error at the start
-    double w1 = 0.0;  ///< ∫ u / (sin θ sin ψ) dt: weight of the drift error at the end
-    double v = 0.0;   ///< ∫ 1 / (sin θ sin ψ)² dt: the random walk's
+    double h0 = 1.0;  ///< Φ(t, t0): the azimuth error from the initial azimuth error
+    double w0 = 0.0;  ///< ∫ Φ(t, s) (1 − u) / (sin θ sin ψ) ds: from the drift error at the start
+    double w1 = 0.0;  ///< ∫ Φ(t, s) u / (sin θ sin ψ) ds: from the drift error at the end
+    double v = 0.0;  ///< ∫ Φ(t, s)² / (sin θ sin ψ)² ds: the random walk's, per unit density²
 };
 
 std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
@@ -54,7 +59,7 @@ bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSet
     const double length = std::abs(s.depth[span.end - 1] - s.depth[span.begin]);
     if (!(length >= cfg.minimumLength))
         return false;
-    std::vector<double> psi;
+    std::vector<double> psi, housing;
     std::size_t held = 0, usable = 0;
     const std::size_t stride = std::max<std::size_t>(1, (span.end - span.begin) / 20000);
     for (std::size_t i = span.begin; i < span.end; i += stride) {
@@ -64,13 +69,21 @@ bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSet
         ++usable;
         held += std::abs(std::sin(p)) >= cfg.heldSinToolface ? 1 : 0;
         psi.push_back(p);
+        if (i < s.frameAngle.size() && std::isfinite(s.frameAngle[i]))
+            housing.push_back(p - s.frameAngle[i]);
     }
     if (usable == 0 || static_cast<double>(held) < cfg.heldShare * static_cast<double>(usable))
         return false;
-    unwrapAngles(psi);
-    std::sort(psi.begin(), psi.end());
-    const double lo = psi[psi.size() / 20], hi = psi[psi.size() - 1 - psi.size() / 20];
-    return hi - lo <= cfg.heldSpread;
+    auto spread = [](std::vector<double>& v) {  // 5…95 % of the unwrapped angles
+        unwrapAngles(v);
+        std::sort(v.begin(), v.end());
+        return v[v.size() - 1 - v.size() / 20] - v[v.size() / 20];
+    };
+    const double psiSpread = spread(psi);
+    if (!(psiSpread <= cfg.heldSpread))
+        return false;
+    const double housingSpread = housing.empty() ? 0.0 : spread(housing);
+    return !(housingSpread > cfg.heldHousingTurn && psiSpread > 0.5 * housingSpread);
 }
 
 Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& span,
@@ -104,6 +117,31 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     fillGaps(depth);
     if (!std::isfinite(rate.front()) || !std::isfinite(nx.front()) || !std::isfinite(depth.front()))
         return Error{"no usable gyro, accelerometer or depth sample in the span"};
+    for (std::size_t k = 0; k < n; ++k) {  // the start station's fitted transverse biases
+        nx[k] -= start.accelBiasX;
+        ny[k] -= start.accelBiasY;
+    }
+
+    const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
+    const auto half =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 * cfg.rateSpan / dt)));
+    // The path's tangential acceleration m̈d (the smoothed depth's second difference over the rate
+    // span) taken out of the axial specific force: z points up-hole (t = −z), so a probe speeding
+    // up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ by up
+    // to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps, the
+    // tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's well.
+    {
+        const std::vector<double> d = smoothZeroPhase(depth, window);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+            const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
+            if (!(tb > tk && tk > ta))
+                continue;
+            const double acc =
+                2.0 * ((d[b] - d[k]) / (tb - tk) - (d[k] - d[a]) / (tk - ta)) / (tb - ta);
+            nz[k] += acc / units::kStandardGravity;
+        }
+    }
 
     // θ and ψ per sample, then smoothed (the angles, never the turning components: §6).
     std::vector<double> theta(n), psi(n);
@@ -112,11 +150,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         psi[i] = std::atan2(nx[i], ny[i]);
     }
     unwrapAngles(psi);
-    const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
     theta = smoothZeroPhase(theta, window);
     psi = smoothZeroPhase(psi, window);
-    const auto half =
-        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 * cfg.rateSpan / dt)));
     const double scale = 1.0 + gyro.scaleFactor;
     auto inputs = [&](std::size_t k) {  // k indexes the slice
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
@@ -152,6 +187,12 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     auto weight = [](const Inputs& in) {
         return 1.0 / (std::sin(in.inclination) * std::sin(in.toolface));
     };
+    // F = ∂Ȧ/∂A: the Earth-rate term's dependence on the azimuth.
+    auto slope = [&](const Inputs& in, double a) {
+        const double sT = std::sin(in.inclination), cT = std::cos(in.inclination);
+        const double sP = std::sin(in.toolface), cP = std::cos(in.toolface);
+        return -omega * cphi * (std::cos(a) * cP + cT * std::sin(a) * sP) / (sT * sP);
+    };
 
     // Integrate by RK4 from sample to sample, the inputs linear in between.
     const double sign = depth[span.end - 1 - lo] >= depth[span.begin - lo] ? 1.0 : -1.0;
@@ -185,10 +226,15 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             const double k3 = azimuthRate(m, azimuth + 0.5 * h * k2);
             const double k4 = azimuthRate(b, azimuth + h * k3);
             next = azimuth + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            // The sensitivities over the step: s' = F s + g, F averaged over the step (exact
+            // transition φ for it), the forcing g by the trapezoid.
             const double wa = weight(a), wb = weight(b);
-            step.w0 += 0.5 * h * ((1.0 - unit(a.time)) * wa + (1.0 - unit(b.time)) * wb);
-            step.w1 += 0.5 * h * (unit(a.time) * wa + unit(b.time) * wb);
-            step.v += 0.5 * h * (wa * wa + wb * wb);
+            const double phi = std::exp(0.5 * h * (slope(a, azimuth) + slope(b, next)));
+            step.h0 = phi * acc.h0;
+            step.w0 = phi * acc.w0 +
+                      0.5 * h * (phi * (1.0 - unit(a.time)) * wa + (1.0 - unit(b.time)) * wb);
+            step.w1 = phi * acc.w1 + 0.5 * h * (phi * unit(a.time) * wa + unit(b.time) * wb);
+            step.v = phi * phi * acc.v + 0.5 * h * (phi * phi * wa * wa + wb * wb);
         }
         if (hold != inSingular) {
             if (!hold)
@@ -208,8 +254,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             r.point.frameToolface = units::wrapTwoPi(a.toolface + f * (b.toolface - a.toolface));
             r.point.azimuthOpen = azimuth + f * (next - azimuth);
             r.point.bridged = hold;
-            r.at = {acc.w0 + f * (step.w0 - acc.w0), acc.w1 + f * (step.w1 - acc.w1),
-                    acc.v + f * (step.v - acc.v)};
+            r.at = {acc.h0 + f * (step.h0 - acc.h0), acc.w0 + f * (step.w0 - acc.w0),
+                    acc.w1 + f * (step.w1 - acc.w1), acc.v + f * (step.v - acc.v)};
             raw.push_back(r);
             target += sign * cfg.outputStep;
         }
@@ -232,7 +278,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                                         end ? end->driftSigma * end->driftSigma : 0.0)
                             .asDiagonal();
     if (end) {
-        const Eigen::Vector3d hT(1.0, acc.w0, acc.w1);
+        const Eigen::Vector3d hT(acc.h0, acc.w0, acc.w1);
         const double r = end->azimuthSigma * end->azimuthSigma + noise2 * acc.v;
         const double sInnov = hT.dot(p * hT) + r;
         const double misfit = units::wrapPi(azimuth - end->azimuth);
@@ -247,12 +293,12 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     }
     out.startAzimuth = {units::wrapTwoPi(start.azimuth - xhat(0)),
                         std::sqrt(std::max(0.0, p(0, 0)))};
-    const Eigen::Vector3d hEnd(1.0, acc.w0, acc.w1);
+    const Eigen::Vector3d hEnd(acc.h0, acc.w0, acc.w1);
     out.endAzimuth = {units::wrapTwoPi(azimuth - hEnd.dot(xhat)),
                       std::sqrt(std::max(0.0, hEnd.dot(p * hEnd)) + noise2 * acc.v)};
     for (const Raw& r : raw) {
         ContinuousPoint pt = r.point;
-        const Eigen::Vector3d h(1.0, r.at.w0, r.at.w1);
+        const Eigen::Vector3d h(r.at.h0, r.at.w0, r.at.w1);
         pt.azimuth = units::wrapTwoPi(pt.azimuthOpen - h.dot(xhat));
         pt.azimuthOpen = units::wrapTwoPi(pt.azimuthOpen);
         pt.azimuthSigma = std::sqrt(std::max(0.0, h.dot(p * h)) + noise2 * r.at.v);

@@ -31,6 +31,10 @@ struct ContinuousSettings {
     double heldSinToolface = 0.85;
     double heldSpread = 40.0 * units::kDegree;
     double minimumLength = 20.0;  ///< [m]
+    /// … and, where the housing turned by more than this over the span (ψ_h = ψ − F, 5…95 %),
+    /// ψ turned less than half as much: the motor parried the housing. A frame locked to the
+    /// housing turns with it (a travel between stations), whatever ψ it happens to sit at.
+    double heldHousingTurn = 10.0 * units::kDegree;
 };
 
 /// What a station gives a continuous span at one of its ends.
@@ -41,6 +45,10 @@ struct StationFix {
     double drift = 0.0;         ///< g-independent gyro drift at `time` [rad/s]
     double driftSigma = 0.0;    ///< [rad/s]
     double noiseDensity = 0.0;  ///< gyro white noise, the angle random walk [rad/√s]
+    /// The station's fitted transverse accelerometer biases (b_x, b_y) [g0], removed from n_x, n_y
+    /// along a span started from it: left in, b_y tilts ψ by b_y / sin θ and θ̇ cos ψ turns that
+    /// into b_y (cot θ0 − cot θ1) of azimuth (0.08° per 1.5·10⁻⁴ g on the paper's well).
+    double accelBiasX = 0.0, accelBiasY = 0.0;
 };
 
 struct ContinuousPoint {

@@ -63,6 +63,8 @@ std::optional<StationFix> stationFix(const RawSamples& s, const StationReport& s
     fix.azimuthSigma = r.azimuth.sigma;
     fix.drift = r.rates.driftAt(fix.time);
     fix.driftSigma = std::sqrt(std::max(0.0, r.rates.driftVarianceAt(fix.time)));
+    fix.accelBiasX = r.accelerometers.transverseBias.x();
+    fix.accelBiasY = r.accelerometers.transverseBias.y();
     // White gyro noise: the variance of a dwell mean times the dwell is the noise density².
     double sum = 0.0;
     std::size_t count = 0;

@@ -2,6 +2,8 @@ add_executable(apsida_core_tests
   AccelerometerFitTest.cpp
   AzimuthFormulasTest.cpp
   BenchTestTest.cpp
+  ContinuousMonteCarloTest.cpp
+  ContinuousSurveyTest.cpp
   ConventionsTest.cpp
   EarthModelTest.cpp
   MonteCarloTest.cpp
@@ -21,6 +23,13 @@ apsida_add_gtest(apsida_core_tests core)
 
 # The long Monte Carlo of the station budget: 20000 draws per case (`ctest -L accuracy`).
 add_test(NAME accuracy.station_monte_carlo
-         COMMAND apsida_core_tests --gtest_filter=*MonteCarlo*)
+         COMMAND apsida_core_tests --gtest_filter=StationMonteCarlo*:Stations/StationMonteCarlo*)
 set_tests_properties(accuracy.station_monte_carlo PROPERTIES
   LABELS accuracy ENVIRONMENT APSIDA_MC_DRAWS=20000 TIMEOUT 1800)
+
+# The continuous survey's Monte Carlo on the paper's well: 200 draws per configuration at the
+# paper's 100 Hz (CI runs the same tests with 100 draws at 20 Hz).
+add_test(NAME accuracy.continuous_monte_carlo
+         COMMAND apsida_core_tests --gtest_filter=ContinuousMonteCarlo*:Dwell/ContinuousMonteCarlo*)
+set_tests_properties(accuracy.continuous_monte_carlo PROPERTIES
+  LABELS accuracy ENVIRONMENT "APSIDA_CMC_RUNS=200;APSIDA_CMC_RATE=100" TIMEOUT 3600)

@@ -1,0 +1,350 @@
+// The continuous survey of conventions §6 (core/ContinuousSurvey.h) on simulated runs: a perfect
+// probe started from the true azimuth follows the truth; a drift error grows the azimuth error as
+// δb ∫ dt / (sin θ sin ψ); the closure moves the run onto a closing station in proportion to the
+// σ's; a near-vertical stretch is held and flagged; the frame-held test tells a continuous run from
+// a travel; and the filters of core/SignalFilter.h.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "ContinuousSupport.h"
+#include "core/ContinuousSurvey.h"
+#include "core/EarthModel.h"
+#include "core/ProbeSimulator.h"
+#include "core/SignalFilter.h"
+#include "core/SimulationScenarios.h"
+#include "core/Units.h"
+#include "core/WellProfile.h"
+
+namespace apsida::test {
+namespace {
+
+using namespace apsida::core;
+using units::degToRad;
+
+ScenarioSettings perfectBystrinskoye(double rate = 50.0) {
+    ScenarioSettings s = scenarioSettings("bystrinskoye").value();
+    s.sensorErrors = false;
+    s.sampleRate = rate;
+    s.dwell = 20.0;
+    return s;
+}
+
+Simulation simulateWithBias(const ScenarioSettings& s, double bias) {
+    auto scenario = makeScenario("bystrinskoye", s);
+    EXPECT_TRUE(scenario.ok()) << scenario.error();
+    Scenario sc = std::move(scenario).value();
+    sc.setup.errors.gyroBias = bias;
+    auto sim = sc.simulate();
+    EXPECT_TRUE(sim.ok()) << sim.error();
+    return std::move(sim).value();
+}
+
+ContinuousResult solve(const Simulation& sim, const StationFix& start,
+                       const std::optional<StationFix>& end = std::nullopt) {
+    const auto span = heldSpan(sim.log.samples);
+    EXPECT_TRUE(span.has_value());
+    const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
+    auto r = solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, {});
+    EXPECT_TRUE(r.ok()) << r.error();
+    return std::move(r).value();
+}
+
+struct Misfit {
+    double maxAzimuth = 0.0, maxInclination = 0.0, endAzimuth = 0.0;  // [deg], end signed
+    std::size_t compared = 0;
+};
+
+Misfit compare(const Simulation& sim, const ContinuousResult& r, bool open = false) {
+    Misfit m;
+    for (const ContinuousPoint& p : r.points) {
+        const PathTruthRow* t = truthAt(sim, p.measuredDepth);
+        EXPECT_NE(t, nullptr) << p.measuredDepth;
+        if (!t)
+            continue;
+        const double da = diffDeg(open ? p.azimuthOpen : p.azimuth, t->azimuth);
+        m.maxAzimuth = std::max(m.maxAzimuth, std::abs(da));
+        m.maxInclination =
+            std::max(m.maxInclination, std::abs(units::radToDeg(p.inclination - t->inclination)));
+        m.endAzimuth = da;
+        ++m.compared;
+    }
+    return m;
+}
+
+// The perfect probe's residual (0.029° at the end, 0.005° of inclination) is the path
+// acceleration, which the processing does not remove from the accelerometers: the start ramp's
+// tangential acceleration tilts θ while the span begins 5 cm into the motion (0.015°, less with a
+// wider filter), and the centripetal acceleration of the build tilts θ and ψ (0.013° more along
+// 20…350 m); the stop ramp adds 0.02° at the very end. It does not depend on the sampling rate (20,
+// 50 and 100 Hz alike).
+TEST(ContinuousSurvey, PerfectProbeFromTheTrueAzimuthFollowsTheTruth) {
+    const Simulation sim = simulateBystrinskoye(perfectBystrinskoye());
+    const ContinuousResult r = solve(sim, truthFix(sim, 0, 0.0));
+    const Misfit m = compare(sim, r);
+    std::printf("perfect probe: %zu points, max |dA| %.5f deg, max |dtheta| %.5f deg\n", m.compared,
+                m.maxAzimuth, m.maxInclination);
+    // 20 … 670 m: the span ends 5 cm above the closing station at 680 m (the segmenter's still
+    // tolerance), so its last multiple of 10 m is 670 m; the end azimuth is at the span's end.
+    EXPECT_EQ(m.compared, 66u);
+    EXPECT_EQ(r.points.back().measuredDepth, 670.0);
+    EXPECT_LT(m.maxAzimuth, 0.04);
+    EXPECT_LT(m.maxInclination, 0.01);
+    // At the span's end the stop ramp adds its own 0.02° (the same tangential acceleration).
+    EXPECT_NEAR(diffDeg(r.endAzimuth.value, sim.truth.stations[1].azimuth), 0.0, 0.06);
+    EXPECT_TRUE(r.flags.empty());
+    EXPECT_TRUE(r.downward);
+    EXPECT_EQ(r.singularSeconds, 0.0);
+    EXPECT_EQ(r.endAzimuth.sigma, 0.0);  // exact fix, no drift σ, no noise: nothing predicted
+    for (const ContinuousPoint& p : r.points) {
+        EXPECT_FALSE(p.bridged);
+        EXPECT_NEAR(std::sin(p.frameToolface), 1.0, 0.01);
+    }
+}
+
+/// The azimuth error at the span's last point per unit of drift error [s], integrated by the test
+/// over the output points (10 s apart) from the truth: w' = F w + 1/(sin θ sin ψ) with
+/// F = ∂Ȧ/∂A = −Ω cos φ (cos A cos ψ + cos θ sin A sin ψ)/(sin θ sin ψ); F = 0 gives the paper's
+/// plain ∫ dt/(sin θ sin ψ) (eq. 20).
+double driftWeight(const Simulation& sim, const ContinuousResult& r, bool earthCoupling) {
+    const double k = EarthModel::earthRate() * std::cos(sim.log.site.latitude);
+    auto rates = [&](double t, const ContinuousPoint& p, double& f, double& g) {
+        (void)t;
+        const PathTruthRow* tr = truthAt(sim, p.measuredDepth);
+        const double a = tr ? tr->azimuth : p.azimuth;
+        const double sT = std::sin(p.inclination), sP = std::sin(p.frameToolface);
+        g = 1.0 / (sT * sP);
+        f = earthCoupling ? -k *
+                                (std::cos(a) * std::cos(p.frameToolface) +
+                                 std::cos(p.inclination) * std::sin(a) * sP) /
+                                (sT * sP)
+                          : 0.0;
+    };
+    double w = 0.0, t0 = r.span.startTime, f0 = 0.0, g0 = 0.0;
+    rates(t0, r.points.front(), f0, g0);
+    for (const ContinuousPoint& p : r.points) {
+        double f = 0.0, g = 0.0;
+        rates(p.time, p, f, g);
+        const double h = p.time - t0, phi = std::exp(0.5 * h * (f + f0));
+        w = phi * w + 0.5 * h * (phi * g0 + g);
+        t0 = p.time;
+        f0 = f;
+        g0 = g;
+    }
+    return w;
+}
+
+TEST(ContinuousSurvey, KnownGyroBiasIsRemovedAndADriftErrorGrowsAsPredicted) {
+    const double bias = units::degphToRadps(0.5);
+    const Simulation sim = simulateWithBias(perfectBystrinskoye(), bias);
+    const Simulation clean = simulateBystrinskoye(perfectBystrinskoye());
+    const ContinuousResult r = solve(sim, truthFix(sim, 0, bias));
+    const ContinuousResult r0 = solve(clean, truthFix(clean, 0, 0.0));
+    const Misfit m = compare(sim, r);
+    std::printf("bias known: max |dA| %.5f deg, max |dtheta| %.5f deg\n", m.maxAzimuth,
+                m.maxInclination);
+    EXPECT_LT(m.maxAzimuth, 0.04);
+    EXPECT_LT(m.maxInclination, 0.01);
+    ASSERT_EQ(r.points.size(), r0.points.size());
+    for (std::size_t i = 0; i < r.points.size(); ++i)  // the same as the bias-free probe
+        EXPECT_NEAR(diffDeg(r.points[i].azimuth, r0.points[i].azimuth), 0.0, 1e-6);
+
+    // Drift taken 0.2 °/h too high: Ȧ gains +δb / (sin θ sin ψ), propagated by the Earth-rate
+    // coupling F, which takes 2 % off the paper's plain ∫ dt/(sin θ sin ψ) on this well.
+    const double db = units::degphToRadps(0.2);
+    const ContinuousResult off = solve(sim, truthFix(sim, 0, bias + db));
+    const double dEnd = diffDeg(off.points.back().azimuth, r.points.back().azimuth);
+    const double expected = units::radToDeg(db * driftWeight(sim, off, true));
+    const double plain = units::radToDeg(db * driftWeight(sim, off, false));
+    std::printf("drift off by 0.2 deg/h: dA at 670 m %.4f deg, predicted %.4f deg (plain %.4f)\n",
+                dEnd, expected, plain);
+    EXPECT_GT(expected, 0.1);  // the case is not trivially small
+    EXPECT_NEAR(dEnd, expected, 0.02 * expected);
+    EXPECT_GT(plain, dEnd);
+    // The solver's own prediction: a drift σ of δb gives an end σ of δb · w.
+    StationFix fix = truthFix(sim, 0, bias);
+    fix.driftSigma = db;
+    const ContinuousResult predicted = solve(sim, fix);
+    EXPECT_NEAR(units::radToDeg(predicted.points.back().azimuthSigma), dEnd, 0.02 * dEnd);
+}
+
+// The closing fixes are what a perfect probe started from the truth reaches (its 0.03° of
+// acceleration residual left in), so that the closure is checked on its own.
+TEST(ContinuousSurvey, ClosureMovesTheRunOntoTheClosingStationByTheSigmas) {
+    const Simulation sim = simulateBystrinskoye(perfectBystrinskoye());
+    const ContinuousResult base = solve(sim, truthFix(sim, 0, 0.0));
+    const double err = degToRad(0.5);
+    StationFix start = truthFix(sim, 0, 0.0);
+    start.azimuth += err;
+    start.azimuthSigma = degToRad(0.5);
+    StationFix end = truthFix(sim, 1, 0.0);
+    end.azimuth = base.endAzimuth.value;
+    auto maxFromBase = [&](const ContinuousResult& r, bool open) {
+        double mx = 0.0;
+        for (std::size_t i = 0; i < r.points.size(); ++i)
+            mx = std::max(mx, std::abs(diffDeg(open ? r.points[i].azimuthOpen : r.points[i].azimuth,
+                                               base.points[i].azimuth)));
+        return mx;
+    };
+
+    // A nearly exact closing station: the whole span goes onto the truth. The start error reaches
+    // the end shrunk (the Earth-rate coupling: Φ ≈ 0.95 here), and the closure knows it.
+    end.azimuthSigma = degToRad(1e-4);
+    const ContinuousResult tight = solve(sim, start, end);
+    ASSERT_TRUE(tight.closure.closed);
+    const double misfit = units::radToDeg(tight.closure.misfit);
+    std::printf("closure: misfit %.4f deg for 0.5 deg at the start, correction %.4f deg\n", misfit,
+                units::radToDeg(tight.closure.initialAzimuthCorrection));
+    EXPECT_GT(misfit, 0.45);
+    EXPECT_LT(misfit, 0.49);
+    EXPECT_NEAR(units::radToDeg(tight.closure.misfitSigma), 0.5 * misfit / 0.5, 1e-3);
+    EXPECT_NEAR(units::radToDeg(tight.closure.initialAzimuthCorrection), 0.5, 1e-3);
+    EXPECT_EQ(tight.closure.driftCorrectionStart, 0.0);  // drift σ 0: nothing to move
+    EXPECT_LT(maxFromBase(tight, false), 1e-3);
+    EXPECT_NEAR(maxFromBase(tight, true), 0.5, 0.005);  // at 20 m, Φ already < 1
+    EXPECT_NEAR(diffDeg(tight.startAzimuth.value, sim.truth.stations[0].azimuth), 0.0, 1e-3);
+    EXPECT_LT(units::radToDeg(tight.startAzimuth.sigma), 1e-3);
+    EXPECT_TRUE(tight.flags.empty());
+
+    // Equal σ at both ends (0.5° at the start is Φ·0.5° at the end): the correction splits by
+    // the variances, 0.5 · Φ² / (Φ² + 1) at the start; the end σ is √(Φ²σ² · σ²/(Φ²σ² + σ²)).
+    end.azimuthSigma = degToRad(0.5);
+    const ContinuousResult equal = solve(sim, start, end);
+    const double phi = misfit / 0.5, phi2 = phi * phi;
+    EXPECT_NEAR(units::radToDeg(equal.closure.initialAzimuthCorrection), 0.5 * phi2 / (phi2 + 1),
+                1e-3);
+    EXPECT_NEAR(units::radToDeg(equal.startAzimuth.sigma), 0.5 / std::sqrt(phi2 + 1), 1e-3);
+    EXPECT_NEAR(units::radToDeg(equal.endAzimuth.sigma), 0.5 * phi / std::sqrt(phi2 + 1), 1e-3);
+    EXPECT_NEAR(diffDeg(equal.endAzimuth.value, base.endAzimuth.value), misfit / (phi2 + 1), 1e-3);
+
+    // A drift uncertainty takes its share by its weight; a misfit far beyond its σ is flagged.
+    start.driftSigma = units::degphToRadps(1.0);
+    end.driftSigma = units::degphToRadps(1.0);
+    end.azimuthSigma = degToRad(1e-4);
+    const ContinuousResult drift = solve(sim, start, end);
+    EXPECT_GT(drift.closure.driftCorrectionStart, 0.0);
+    EXPECT_GT(drift.closure.driftCorrectionEnd, 0.0);
+    EXPECT_LT(units::radToDeg(drift.closure.initialAzimuthCorrection), 0.5);
+    EXPECT_NEAR(diffDeg(drift.endAzimuth.value, base.endAzimuth.value), 0.0, 1e-3);
+    start.azimuthSigma = degToRad(0.05);
+    start.driftSigma = end.driftSigma = 0.0;
+    const ContinuousResult beyond = solve(sim, start, end);
+    ASSERT_EQ(beyond.flags.size(), 1u);
+    EXPECT_NE(beyond.flags[0].find("beyond 3 sigma"), std::string::npos);
+}
+
+TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
+    // 5° → under 1° between ~150 and ~300 m → 8°, the azimuth constant while near vertical.
+    std::vector<ProfilePoint> pts = {
+        {0, degToRad(5), degToRad(60)},     {100, degToRad(5), degToRad(60)},
+        {200, degToRad(0.8), degToRad(60)}, {260, degToRad(0.8), degToRad(60)},
+        {350, degToRad(6), degToRad(60)},   {500, degToRad(8), degToRad(70)}};
+    auto profile =
+        WellProfile::fromPoints(pts, ProfileOptions{ProfileInterpolation::Monotone, 0.0});
+    ASSERT_TRUE(profile.ok()) << profile.error();
+    SimulationSetup setup;
+    setup.site.latitude = degToRad(61.1);
+    setup.sampleRate = 20.0;
+    setup.startDepth = 50.0;
+    PointStation st;
+    st.measuredDepth = 50.0;
+    st.dwell = 15.0;
+    ContinuousSpan span;
+    span.toDepth = 450.0;
+    PointStation last = st;
+    last.measuredDepth = 450.0;
+    setup.programme = {st, span, last};
+    auto sim = ProbeSimulator(std::move(profile).value(), setup).run();
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    const ContinuousResult r = solve(*sim, truthFix(*sim, 0, 0.0));
+    ASSERT_EQ(r.flags.size(), 1u);
+    EXPECT_NE(r.flags[0].find("singular"), std::string::npos) << r.flags[0];
+    std::printf("%s; %.0f s held\n", r.flags[0].c_str(), r.singularSeconds);
+    EXPECT_GT(r.singularSeconds, 60.0);
+    std::size_t bridged = 0;
+    for (const ContinuousPoint& p : r.points) {
+        const PathTruthRow* t = truthAt(*sim, p.measuredDepth);
+        ASSERT_NE(t, nullptr);
+        const bool low = t->inclination < degToRad(1.9);
+        const bool high = t->inclination > degToRad(2.1);
+        if (low) {
+            EXPECT_TRUE(p.bridged) << p.measuredDepth;
+        }
+        if (high && p.measuredDepth < 150.0) {
+            EXPECT_FALSE(p.bridged) << p.measuredDepth;
+        }
+        bridged += p.bridged ? 1 : 0;
+        // The azimuth is constant where it was held: the run stays on the truth after it.
+        EXPECT_NEAR(diffDeg(p.azimuth, t->azimuth), 0.0, high ? 0.05 : 0.2) << p.measuredDepth;
+    }
+    EXPECT_GE(bridged, 8u);
+}
+
+TEST(ContinuousSurvey, HeldSpanTellsAContinuousRunFromATravel) {
+    const Simulation run = simulateBystrinskoye(perfectBystrinskoye(10.0));
+    EXPECT_TRUE(heldSpan(run.log.samples).has_value());
+
+    ScenarioSettings s = scenarioSettings("stations").value();
+    s.sampleRate = 10.0;
+    s.dwell = 15.0;
+    s.stationDepths = {50, 200, 400, 600};
+    auto scenario = makeScenario("stations", s);
+    ASSERT_TRUE(scenario.ok());
+    auto sim = scenario->simulate();
+    ASSERT_TRUE(sim.ok());
+    auto seg = segmentRawLog(sim->log.samples);
+    ASSERT_TRUE(seg.ok());
+    ASSERT_EQ(seg->moving.size(), 3u);
+    for (const SampleSpan& m : seg->moving)
+        EXPECT_FALSE(isHeldSpan(sim->log.samples, m, {})) << m.startDepth;
+}
+
+TEST(SignalFilter, SmoothsConstantsAndRampsExactlyInTheInterior) {
+    std::vector<double> c(200, 3.25), ramp(200);
+    std::iota(ramp.begin(), ramp.end(), 0.0);
+    for (double& v : ramp)
+        v = 0.5 * v - 7.0;
+    const std::size_t window = 10;  // made odd: 11, twice → 21 samples wide
+    const auto sc = smoothZeroPhase(c, window);
+    const auto sr = smoothZeroPhase(ramp, window);
+    ASSERT_EQ(sc.size(), c.size());
+    for (std::size_t i = 0; i < c.size(); ++i)
+        EXPECT_NEAR(sc[i], 3.25, 1e-12);  // a constant everywhere, the ends included
+    for (std::size_t i = 10; i + 10 < ramp.size(); ++i)
+        EXPECT_NEAR(sr[i], ramp[i], 1e-12) << i;
+    // A window < 2 leaves the signal unchanged.
+    EXPECT_EQ(smoothZeroPhase(ramp, 1), ramp);
+}
+
+TEST(SignalFilter, FillsGapsLinearlyAndAtTheEnds) {
+    const double nan = std::nan("");
+    std::vector<double> v = {nan, 1.0, nan, nan, 4.0, 5.0, nan};
+    EXPECT_EQ(fillGaps(v), 4u);
+    EXPECT_EQ(v, (std::vector<double>{1.0, 1.0, 2.0, 3.0, 4.0, 5.0, 5.0}));
+    std::vector<double> none = {nan, nan};
+    EXPECT_EQ(fillGaps(none), 0u);
+    EXPECT_TRUE(std::isnan(none[0]));
+    std::vector<double> full = {1.0, 2.0};
+    EXPECT_EQ(fillGaps(full), 0u);
+}
+
+TEST(SignalFilter, UnwrapsAngles) {
+    std::vector<double> v;
+    for (int i = 0; i < 50; ++i)  // 0.3 rad a step, four times round, wrapped to (−π, π]
+        v.push_back(units::wrapPi(0.3 * i));
+    unwrapAngles(v);
+    for (int i = 0; i < 50; ++i)
+        EXPECT_NEAR(v[static_cast<std::size_t>(i)], 0.3 * i, 1e-12);
+    std::vector<double> down = {3.0, -3.1, 2.9};  // −π crossing, then back
+    unwrapAngles(down);
+    EXPECT_NEAR(down[1], -3.1 + 2.0 * units::kPi, 1e-12);
+    EXPECT_NEAR(down[2], 2.9, 1e-12);
+}
+
+}  // namespace
+}  // namespace apsida::test
