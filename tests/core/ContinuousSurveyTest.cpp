@@ -77,12 +77,10 @@ Misfit compare(const Simulation& sim, const ContinuousResult& r, bool open = fal
     return m;
 }
 
-// The perfect probe's residual (0.029° at the end, 0.005° of inclination) is the path
-// acceleration, which the processing does not remove from the accelerometers: the start ramp's
-// tangential acceleration tilts θ while the span begins 5 cm into the motion (0.015°, less with a
-// wider filter), and the centripetal acceleration of the build tilts θ and ψ (0.013° more along
-// 20…350 m); the stop ramp adds 0.02° at the very end. It does not depend on the sampling rate (20,
-// 50 and 100 Hz alike).
+// The perfect probe's residual (0.018° of azimuth, 0.005° of inclination) is the centripetal
+// acceleration of the build, which tilts θ and ψ and is not removed (the tangential one of the
+// speed ramps is: left in, it cost 0.03° here and 0.08° rms over random hold phases). It does not
+// depend on the sampling rate (20, 50 and 100 Hz alike).
 TEST(ContinuousSurvey, PerfectProbeFromTheTrueAzimuthFollowsTheTruth) {
     const Simulation sim = simulateBystrinskoye(perfectBystrinskoye());
     const ContinuousResult r = solve(sim, truthFix(sim, 0, 0.0));
@@ -93,10 +91,9 @@ TEST(ContinuousSurvey, PerfectProbeFromTheTrueAzimuthFollowsTheTruth) {
     // tolerance), so its last multiple of 10 m is 670 m; the end azimuth is at the span's end.
     EXPECT_EQ(m.compared, 66u);
     EXPECT_EQ(r.points.back().measuredDepth, 670.0);
-    EXPECT_LT(m.maxAzimuth, 0.04);
+    EXPECT_LT(m.maxAzimuth, 0.025);
     EXPECT_LT(m.maxInclination, 0.01);
-    // At the span's end the stop ramp adds its own 0.02° (the same tangential acceleration).
-    EXPECT_NEAR(diffDeg(r.endAzimuth.value, sim.truth.stations[1].azimuth), 0.0, 0.06);
+    EXPECT_NEAR(diffDeg(r.endAzimuth.value, sim.truth.stations[1].azimuth), 0.0, 0.025);
     EXPECT_TRUE(r.flags.empty());
     EXPECT_TRUE(r.downward);
     EXPECT_EQ(r.singularSeconds, 0.0);
@@ -173,7 +170,36 @@ TEST(ContinuousSurvey, KnownGyroBiasIsRemovedAndADriftErrorGrowsAsPredicted) {
     EXPECT_NEAR(units::radToDeg(predicted.points.back().azimuthSigma), dEnd, 0.02 * dEnd);
 }
 
-// The closing fixes are what a perfect probe started from the truth reaches (its 0.03° of
+// A transverse accelerometer bias b_y tilts ψ by −b_y / sin θ, and θ̇ cos ψ turns it into
+// b_y (cot θ0 − cot θ1) of azimuth; the start station's fitted biases (StationFix) remove it.
+TEST(ContinuousSurvey, TheStationsTransverseAccelerometerBiasesAreRemoved) {
+    const double by = 5e-4;
+    auto scenario = makeScenario("bystrinskoye", perfectBystrinskoye());
+    ASSERT_TRUE(scenario.ok());
+    Scenario sc = std::move(scenario).value();
+    sc.setup.errors.accelBias = Eigen::Vector3d(0.0, by, 0.0);
+    auto simulated = sc.simulate();
+    ASSERT_TRUE(simulated.ok());
+    const Simulation& sim = *simulated;
+    StationFix fix = truthFix(sim, 0, 0.0);
+    const ContinuousResult left = solve(sim, fix);
+    fix.accelBiasY = by;
+    const ContinuousResult removed = solve(sim, fix);
+    const Simulation clean = simulateBystrinskoye(perfectBystrinskoye());
+    const ContinuousResult base = solve(clean, truthFix(clean, 0, 0.0));
+    const double t0 = sim.truth.stations[0].inclination, t1 = left.points.back().inclination;
+    const double expected = units::radToDeg(by * (1.0 / std::tan(t0) - 1.0 / std::tan(t1)));
+    const double dLeft = diffDeg(left.points.back().azimuth, base.points.back().azimuth);
+    const double dRemoved = diffDeg(removed.points.back().azimuth, base.points.back().azimuth);
+    std::printf(
+        "b_y 5e-4 g: dA at 670 m %.4f deg left in (b_y (cot t0 - cot t1) = %.4f), %.5f "
+        "removed\n",
+        dLeft, expected, dRemoved);
+    EXPECT_NEAR(dLeft, expected, 0.1 * expected);
+    EXPECT_NEAR(dRemoved, 0.0, 2e-3);
+}
+
+// The closing fixes are what a perfect probe started from the truth reaches (its 0.02° of
 // acceleration residual left in), so that the closure is checked on its own.
 TEST(ContinuousSurvey, ClosureMovesTheRunOntoTheClosingStationByTheSigmas) {
     const Simulation sim = simulateBystrinskoye(perfectBystrinskoye());
