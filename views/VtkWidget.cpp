@@ -1,11 +1,5 @@
 #include "VtkWidget.h"
 
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QSurfaceFormat>
-#include <QWheelEvent>
 #include <vtkCallbackCommand.h>
 #include <vtkCellPicker.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -17,6 +11,12 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
 
 namespace apsida::views {
 
@@ -62,8 +62,8 @@ VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_u
     d.isCurrent->SetClientData(this);
     d.isCurrent->SetCallback([](vtkObject*, unsigned long, void* client, void* callData) {
         auto* self = static_cast<VtkWidget*>(client);
-        *static_cast<bool*>(callData) = self->impl_->context &&
-                                    QOpenGLContext::currentContext() == self->impl_->context;
+        *static_cast<bool*>(callData) =
+            self->impl_->context && QOpenGLContext::currentContext() == self->impl_->context;
     });
     d.window->AddObserver(vtkCommand::WindowIsCurrentEvent, d.isCurrent);
     d.frame->SetClientData(this);
@@ -82,15 +82,21 @@ VtkWidget::~VtkWidget() {
     }
 }
 
-vtkGenericOpenGLRenderWindow* VtkWidget::renderWindow() const { return impl_->window; }
+vtkGenericOpenGLRenderWindow* VtkWidget::renderWindow() const {
+    return impl_->window;
+}
 
 void VtkWidget::setInteractorStyle(vtkInteractorObserver* style) {
     impl_->interactor->SetInteractorStyle(style);
 }
 
-void VtkWidget::requestRender() { update(); }
+void VtkWidget::requestRender() {
+    update();
+}
 
-QImage VtkWidget::grabScene() { return grabFramebuffer(); }
+QImage VtkWidget::grabScene() {
+    return grabFramebuffer();
+}
 
 void VtkWidget::setDefaultSurfaceFormat() {
     QSurfaceFormat format;
@@ -163,12 +169,20 @@ void VtkWidget::mousePressEvent(QMouseEvent* e) {
     Impl& d = *impl_;
     d.pressAt = e->position().toPoint();
     d.dragged = false;
-    setEvent(d.interactor, this, e->position(), e->modifiers(), e->type() == QEvent::MouseButtonDblClick);
+    setEvent(d.interactor, this, e->position(), e->modifiers(),
+             e->type() == QEvent::MouseButtonDblClick);
     switch (e->button()) {
-        case Qt::LeftButton: d.interactor->LeftButtonPressEvent(); break;
-        case Qt::RightButton: d.interactor->RightButtonPressEvent(); break;
-        case Qt::MiddleButton: d.interactor->MiddleButtonPressEvent(); break;
-        default: break;
+        case Qt::LeftButton:
+            d.interactor->LeftButtonPressEvent();
+            break;
+        case Qt::RightButton:
+            d.interactor->RightButtonPressEvent();
+            break;
+        case Qt::MiddleButton:
+            d.interactor->MiddleButtonPressEvent();
+            break;
+        default:
+            break;
     }
     update();
 }
@@ -186,10 +200,17 @@ void VtkWidget::mouseReleaseEvent(QMouseEvent* e) {
     Impl& d = *impl_;
     setEvent(d.interactor, this, e->position(), e->modifiers());
     switch (e->button()) {
-        case Qt::LeftButton: d.interactor->LeftButtonReleaseEvent(); break;
-        case Qt::RightButton: d.interactor->RightButtonReleaseEvent(); break;
-        case Qt::MiddleButton: d.interactor->MiddleButtonReleaseEvent(); break;
-        default: break;
+        case Qt::LeftButton:
+            d.interactor->LeftButtonReleaseEvent();
+            break;
+        case Qt::RightButton:
+            d.interactor->RightButtonReleaseEvent();
+            break;
+        case Qt::MiddleButton:
+            d.interactor->MiddleButtonReleaseEvent();
+            break;
+        default:
+            break;
     }
     if (e->button() == Qt::LeftButton && !d.dragged) {
         const int* pos = d.interactor->GetEventPosition();
@@ -242,8 +263,12 @@ void VtkWidget::keyReleaseEvent(QKeyEvent* e) {
     d.interactor->KeyReleaseEvent();
 }
 
-void VtkWidget::enterEvent(QEnterEvent*) { impl_->interactor->EnterEvent(); }
+void VtkWidget::enterEvent(QEnterEvent*) {
+    impl_->interactor->EnterEvent();
+}
 
-void VtkWidget::leaveEvent(QEvent*) { impl_->interactor->LeaveEvent(); }
+void VtkWidget::leaveEvent(QEvent*) {
+    impl_->interactor->LeaveEvent();
+}
 
 }  // namespace apsida::views
