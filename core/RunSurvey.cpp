@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Segmenter.h"
+
 namespace apsida::core {
 
 namespace {
@@ -80,14 +82,26 @@ std::optional<StationFix> stationFix(const RawSamples& s, const StationReport& s
 }
 
 Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
-    Result<PointSurvey> point = processPointSurvey(log, cfg.point);
-    if (!point)
-        return Error{point.error()};
+    auto report = [&](double done) { return !cfg.progress || cfg.progress(done); };
+    if (!report(0.0))
+        return Error{kCancelled};
+    Result<Segmentation> seg = segmentRawLog(log.samples, cfg.point.segmentation);
+    if (!seg)
+        return Error{seg.error()};
     RunSurvey run;
-    run.point = std::move(point).value();
+    run.point.segmentation = std::move(seg).value();
+    if (!report(0.2))
+        return Error{kCancelled};
+    run.point.stations = solveStations(log, run.point.segmentation, cfg.point);
+    if (!report(0.5))
+        return Error{kCancelled};
     const EarthModel earth(log.site.latitude, log.site.groundElevation.value_or(0.0));
 
-    for (const SampleSpan& span : run.point.segmentation.moving) {
+    const auto& moving = run.point.segmentation.moving;
+    for (std::size_t m = 0; m < moving.size(); ++m) {
+        const SampleSpan& span = moving[m];
+        if (!report(0.5 + 0.45 * static_cast<double>(m) / static_cast<double>(moving.size())))
+            return Error{kCancelled};
         if (!isHeldSpan(log.samples, span, cfg.continuous))
             continue;  // travel between stations, the frame not held: not a survey
         ContinuousSpanReport rep;

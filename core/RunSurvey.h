@@ -3,6 +3,7 @@
 // them (integrated from the station before, closed on the station after where there is one), and
 // the survey they make together, ready for the trajectory.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,10 +14,18 @@
 
 namespace apsida::core {
 
+/// Told the share of the work done (0…1); returns false to cancel. Called from the thread that
+/// processes, between stations and spans (never inside the maths).
+using ProgressCallback = std::function<bool(double done)>;
+
 struct RunSettings {
     PointSurveySettings point;
     ContinuousSettings continuous;
+    ProgressCallback progress;  ///< optional
 };
+
+/// The message of the error a cancelled run returns.
+inline constexpr const char* kCancelled = "cancelled";
 
 struct ContinuousSpanReport {
     SampleSpan span;

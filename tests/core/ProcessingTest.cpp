@@ -70,5 +70,26 @@ TEST(Processing, TieOnMovesTheTrajectory) {
     EXPECT_NE(r->tieNote.find("user"), std::string::npos);
 }
 
+TEST(Processing, ProgressIsReportedAndCancelStops) {
+    std::vector<double> seen;
+    ProcessingSettings cfg;
+    cfg.run.progress = [&](double done) {
+        seen.push_back(done);
+        return true;
+    };
+    ASSERT_TRUE(processLog(sample().log, cfg).ok());
+    ASSERT_GE(seen.size(), 3U);
+    for (std::size_t i = 1; i < seen.size(); ++i)
+        EXPECT_GE(seen[i], seen[i - 1]);
+    EXPECT_LE(seen.back(), 1.0);
+
+    int calls = 0;
+    cfg.run.progress = [&](double) { return ++calls < 2; };
+    const auto cancelled = processLog(sample().log, cfg);
+    ASSERT_FALSE(cancelled.ok());
+    EXPECT_EQ(cancelled.error(), kCancelled);
+    EXPECT_EQ(calls, 2);
+}
+
 }  // namespace
 }  // namespace apsida::core
