@@ -12,6 +12,7 @@ add_library(apsida_io STATIC
   LasReader.cpp
   LasWriter.cpp
   NumberParsing.cpp
+  ProjectFile.cpp
   RawLogReader.cpp
   RawLogWriter.cpp
   Text.cpp
@@ -21,5 +22,5 @@ add_library(apsida_io STATIC
 )
 add_library(apsida::io ALIAS apsida_io)
 target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float)
+target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float nlohmann_json::nlohmann_json)
 apsida_target_options(apsida_io)

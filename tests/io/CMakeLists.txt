@@ -6,6 +6,7 @@ add_executable(apsida_io_tests
   LasReaderTest.cpp
   LasStreamingTest.cpp
   NumberParsingTest.cpp
+  ProjectFileTest.cpp
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp
   RawLogWriterTest.cpp
