@@ -4,6 +4,7 @@ add_library(apsida_core STATIC
   AccelerometerFit.cpp
   AzimuthFormulas.cpp
   BenchTest.cpp
+  Decimation.cpp
   ContinuousSurvey.cpp
   EarthModel.cpp
   ErrorPropagation.cpp

@@ -3,6 +3,15 @@
 add_library(apsida_views STATIC
   DependencyInfo.cpp
   VtkWidget.cpp
+  ChartSupport.cpp
+  RunView.cpp
+  WellPath.cpp
+  TrajectoryScene.cpp
+  TrajectoryView.cpp
+  WellPlotScene.cpp
+  WellPlotView.cpp
+  PlanView.h
+  SectionView.cpp
 )
 set_target_properties(apsida_views PROPERTIES AUTOMOC ON)
 add_library(apsida::views ALIAS apsida_views)

@@ -4,6 +4,7 @@ add_executable(apsida_core_tests
   BenchTestTest.cpp
   ContinuousMonteCarloTest.cpp
   ContinuousSurveyTest.cpp
+  DecimationTest.cpp
   ConventionsTest.cpp
   EarthModelTest.cpp
   MonteCarloTest.cpp

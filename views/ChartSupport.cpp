@@ -1,0 +1,72 @@
+#include "ChartSupport.h"
+
+#include <vtkAxis.h>
+#include <vtkChartXY.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace apsida::views::chart {
+
+std::vector<double> niceTicks(double lo, double hi, int count) {
+    std::vector<double> ticks;
+    if (!(hi > lo) || count < 1 || !std::isfinite(lo) || !std::isfinite(hi))
+        return ticks;
+    const double raw = (hi - lo) / count;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = magnitude;
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        step = m * magnitude;
+        if (step >= raw)
+            break;
+    }
+    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
+        ticks.push_back(std::abs(t) < 1e-9 * step ? 0.0 : t);
+    return ticks;
+}
+
+void labelDownward(vtkAxis* axis, int count) {
+    const std::vector<double> ticks = niceTicks(axis->GetMinimum(), axis->GetMaximum(), count);
+    vtkNew<vtkDoubleArray> positions;
+    vtkNew<vtkStringArray> labels;
+    for (double t : ticks) {
+        positions->InsertNextValue(t);
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", t == 0.0 ? 0.0 : -t);
+        labels->InsertNextValue(text);
+    }
+    axis->SetCustomTickPositions(positions, labels);
+}
+
+void equalScale(vtkChartXY* chart, double xMin, double xMax, double yMin, double yMax) {
+    const int* p1 = chart->GetPoint1();
+    const int* p2 = chart->GetPoint2();
+    double w = p2[0] - p1[0], h = p2[1] - p1[1];
+    if (w < 10 || h < 10)
+        w = h = 1.0;  // not laid out yet: a square guess, corrected at the next layout
+    const double spanX = std::max(xMax - xMin, 1.0), spanY = std::max(yMax - yMin, 1.0);
+    const double perPixel = 1.08 * std::max(spanX / w, spanY / h);
+    const double cx = 0.5 * (xMin + xMax), cy = 0.5 * (yMin + yMax);
+    vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* y = chart->GetAxis(vtkAxis::LEFT);
+    x->SetBehavior(vtkAxis::FIXED);
+    y->SetBehavior(vtkAxis::FIXED);
+    x->SetRange(cx - 0.5 * perPixel * w, cx + 0.5 * perPixel * w);
+    y->SetRange(cy - 0.5 * perPixel * h, cy + 0.5 * perPixel * h);
+}
+
+void addColumn(vtkTable* table, const char* name, const std::vector<double>& values) {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    column->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i)
+        column->SetValue(static_cast<vtkIdType>(i), values[i]);
+    table->AddColumn(column);
+}
+
+}  // namespace apsida::views::chart

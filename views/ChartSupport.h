@@ -1,0 +1,28 @@
+#pragma once
+// Small helpers the 2D views share (free functions, no state): nice ticks, depth drawn downward
+// (VTK 9.1 has no reversed axis, so depth is plotted as −depth and labelled positive), equal axis
+// scales for plan and section, and table columns. VTK types are forward-declared only.
+
+#include <vector>
+
+class vtkAxis;
+class vtkChartXY;
+class vtkTable;
+
+namespace apsida::views::chart {
+
+/// Round tick positions (1, 2, 5 × 10ⁿ steps) covering [lo, hi], about `count` of them.
+std::vector<double> niceTicks(double lo, double hi, int count);
+
+/// An axis that plots −depth: custom ticks at nice positions of its current range, labelled with
+/// the positive depth. Call again after the range changes (the views do before each render).
+void labelDownward(vtkAxis* axis, int count = 8);
+
+/// Sets a chart's bottom and left axes (fixed) so that one unit is as long across as up, with the
+/// box [xMin, xMax] × [yMin, yMax] inside the plot area of the last layout, plus a margin.
+void equalScale(vtkChartXY* chart, double xMin, double xMax, double yMin, double yMax);
+
+/// Appends a column of doubles named `name` to the table.
+void addColumn(vtkTable* table, const char* name, const std::vector<double>& values);
+
+}  // namespace apsida::views::chart

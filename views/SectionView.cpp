@@ -1,0 +1,23 @@
+#include "SectionView.h"
+
+#include "core/Units.h"
+
+namespace apsida::views {
+
+SectionView::SectionView(QWidget* parent) : WellPlotView(WellProjection::Section, parent) {}
+
+void SectionView::setSectionAzimuth(double degrees) {
+    setAzimuthForBuild(core::units::degToRad(degrees), false);
+    rebuild();
+}
+
+void SectionView::useDefaultSectionAzimuth() {
+    setAzimuthForBuild(0.0, true);
+    rebuild();
+}
+
+double SectionView::sectionAzimuth() const {
+    return core::units::radToDeg(azimuthUsed());
+}
+
+}  // namespace apsida::views

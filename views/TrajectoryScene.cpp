@@ -1,0 +1,340 @@
+#include "TrajectoryScene.h"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCubeAxesActor.h>
+#include <vtkCubeSource.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "ChartSupport.h"
+#include "WellPath.h"
+#include "core/MinimumCurvature.h"
+#include "core/Processing.h"
+#include "core/Units.h"
+
+namespace apsida::views {
+
+using core::TrajectoryPoint;
+
+struct TrajectoryScene::Impl {
+    vtkSmartPointer<vtkRenderer> renderer;
+    std::vector<vtkSmartPointer<vtkProp>> props;
+    std::vector<std::array<double, 3>> stations;
+    std::vector<StationQc> states;
+
+    void add(vtkProp* prop) {
+        renderer->AddViewProp(prop);
+        props.emplace_back(prop);
+    }
+};
+
+namespace {
+
+constexpr double kDarkText[3] = {0.15, 0.15, 0.2};
+
+std::array<double, 3> worldOf(const TrajectoryPoint& p) {
+    return {p.east, p.north, -p.verticalDepth};
+}
+
+/// The path on the arcs, every `step` of MD or closer, with the scalar the tube is coloured by.
+vtkSmartPointer<vtkPolyData> pathOf(const core::ProcessedRun& run, ColourBy colourBy, double step) {
+    const auto& t = run.trajectory;
+    const auto& survey = run.run.survey;
+    const DensePath dense = densePath(t, step);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkDoubleArray> scalar;
+    scalar->SetName("colour");
+    const auto sigmaAt = [&](std::size_t i) {
+        return i < survey.size() ? core::units::radToDeg(survey[i].azimuthSigma) : 0.0;
+    };
+    for (std::size_t k = 0; k < dense.points.size(); ++k) {
+        const auto w = worldOf(dense.points[k]);
+        points->InsertNextPoint(w.data());
+        const std::size_t i = dense.segment[k];
+        const double f = dense.fraction[k];
+        if (colourBy == ColourBy::AzimuthSigma) {
+            scalar->InsertNextValue(i == 0 ? sigmaAt(0)
+                                           : (1 - f) * sigmaAt(i - 1) + f * sigmaAt(i));
+        } else {
+            // Dogleg severity °/10 m: the interval's own (constant along its arc); the first
+            // point takes the first interval's.
+            const std::size_t j = std::min(std::max<std::size_t>(i, 1), t.size() - 1);
+            scalar->InsertNextValue(core::units::radToDeg(t[j].doglegSeverity) * 10.0);
+        }
+    }
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType count = points->GetNumberOfPoints();
+    lines->InsertNextCell(static_cast<int>(count));
+    for (vtkIdType i = 0; i < count; ++i)
+        lines->InsertCellPoint(i);
+    auto path = vtkSmartPointer<vtkPolyData>::New();
+    path->SetPoints(points);
+    path->SetLines(lines);
+    path->GetPointData()->SetScalars(scalar);
+    return path;
+}
+
+vtkSmartPointer<vtkActor> actorOf(vtkAlgorithmOutput* port, double r, double g, double b) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(port);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(r, g, b);
+    return actor;
+}
+
+vtkSmartPointer<vtkBillboardTextActor3D> labelAt(const std::array<double, 3>& at,
+                                                 const std::string& text, int size) {
+    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    label->SetInput(text.c_str());
+    label->SetPosition(at[0], at[1], at[2]);
+    label->SetDisplayOffset(10, 0);
+    label->GetTextProperty()->SetFontSize(size);
+    label->GetTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+    label->GetTextProperty()->SetVerticalJustificationToCentered();
+    return label;
+}
+
+}  // namespace
+
+TrajectoryScene::TrajectoryScene() : impl_(std::make_unique<Impl>()) {}
+TrajectoryScene::~TrajectoryScene() {
+    clear();
+}
+
+const std::vector<std::array<double, 3>>& TrajectoryScene::stationPositions() const {
+    return impl_->stations;
+}
+const std::vector<StationQc>& TrajectoryScene::stationStates() const {
+    return impl_->states;
+}
+
+StationQc TrajectoryScene::qcOf(const core::StationReport& station) {
+    if (!station.ok)
+        return StationQc::Rejected;
+    return station.flags.empty() ? StationQc::Ok : StationQc::Flagged;
+}
+
+std::array<double, 3> TrajectoryScene::colourOf(StationQc state) {
+    switch (state) {
+        case StationQc::Ok:
+            return {0.10, 0.70, 0.20};
+        case StationQc::Flagged:
+            return {1.00, 0.55, 0.00};
+        case StationQc::Rejected:
+            break;
+    }
+    return {0.90, 0.10, 0.10};
+}
+
+void TrajectoryScene::clear() {
+    Impl& d = *impl_;
+    if (d.renderer)
+        for (auto& prop : d.props)
+            d.renderer->RemoveViewProp(prop);
+    d.props.clear();
+    d.stations.clear();
+    d.states.clear();
+}
+
+void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run,
+                            const TrajectorySceneSettings& settings) {
+    clear();
+    Impl& d = *impl_;
+    d.renderer = renderer;
+    const auto& t = run.trajectory;
+    if (t.empty())
+        return;
+
+    // The scene's size sets the sizes of tube, glyphs and markers (a 50 m well and a 5 km one).
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // the wellhead is in the box
+    for (const auto& p : t) {
+        const auto w = worldOf(p);
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], w[static_cast<std::size_t>(k)]);
+            hi[k] = std::max(hi[k], w[static_cast<std::size_t>(k)]);
+        }
+    }
+    const double extent = std::max(50.0, std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
+    const double mdTop = t.front().station.measuredDepth, mdBottom = t.back().station.measuredDepth;
+
+    // The tube, coloured through a blue-to-red table, with its scalar bar.
+    vtkSmartPointer<vtkPolyData> path =
+        pathOf(run, settings.colourBy, std::max(1.0, (mdBottom - mdTop) / 400.0));
+    double range[2];
+    path->GetPointData()->GetScalars()->GetRange(range);
+    if (range[1] - range[0] < 1e-6)
+        range[1] = range[0] + 1.0;
+    vtkNew<vtkLookupTable> lut;
+    lut->SetHueRange(0.667, 0.0);
+    lut->SetTableRange(range);
+    lut->Build();
+    if (t.size() > 1) {
+        vtkNew<vtkTubeFilter> tube;
+        tube->SetInputData(path);
+        tube->SetRadius(0.004 * extent);
+        tube->SetNumberOfSides(16);
+        tube->CappingOn();
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputConnection(tube->GetOutputPort());
+        mapper->SetLookupTable(lut);
+        mapper->SetScalarRange(range);
+        mapper->ScalarVisibilityOn();
+        vtkNew<vtkActor> actor;
+        actor->SetMapper(mapper);
+        d.add(actor);
+        vtkNew<vtkScalarBarActor> bar;
+        bar->SetLookupTable(lut);
+        bar->SetTitle(settings.colourBy == ColourBy::AzimuthSigma ? "Azimuth sigma, deg"
+                                                                  : "DLS, deg/10 m");
+        bar->SetNumberOfLabels(5);
+        bar->SetWidth(0.08);
+        bar->SetHeight(0.45);
+        bar->SetPosition(0.9, 0.05);
+        bar->GetTitleTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+        bar->GetLabelTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+        bar->UnconstrainedFontSizeOn();
+        bar->GetTitleTextProperty()->SetFontSize(14);
+        bar->GetLabelTextProperty()->SetFontSize(12);
+        d.add(bar);
+    }
+
+    // Stations: spheres in their QC colour, at their MD on the trajectory.
+    vtkNew<vtkPoints> stationPoints;
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    colours->SetName("qc");
+    for (const auto& station : run.run.point.stations) {
+        const auto at = worldOf(trajectoryAt(t, station.segment.depth));
+        const StationQc state = qcOf(station);
+        d.stations.push_back(at);
+        d.states.push_back(state);
+        stationPoints->InsertNextPoint(at.data());
+        const auto rgb = colourOf(state);
+        colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
+    }
+    if (!d.stations.empty()) {
+        vtkNew<vtkPolyData> cloud;
+        cloud->SetPoints(stationPoints);
+        cloud->GetPointData()->SetScalars(colours);
+        vtkNew<vtkSphereSource> sphere;
+        sphere->SetRadius(0.012 * extent);
+        sphere->SetThetaResolution(20);
+        sphere->SetPhiResolution(20);
+        vtkNew<vtkGlyph3D> glyphs;
+        glyphs->SetInputData(cloud);
+        glyphs->SetSourceConnection(sphere->GetOutputPort());
+        glyphs->ScalingOff();
+        glyphs->SetColorModeToColorByScalar();
+        vtkNew<vtkPolyDataMapper> mapper;
+        mapper->SetInputConnection(glyphs->GetOutputPort());
+        mapper->SetColorModeToDirectScalars();
+        mapper->SetScalarModeToUsePointData();
+        vtkNew<vtkActor> actor;
+        actor->SetMapper(mapper);
+        d.add(actor);
+    }
+
+    // The wellhead: a flat grey block at the origin.
+    vtkNew<vtkCubeSource> head;
+    head->SetXLength(0.04 * extent);
+    head->SetYLength(0.04 * extent);
+    head->SetZLength(0.01 * extent);
+    d.add(actorOf(head->GetOutputPort(), 0.35, 0.35, 0.4));
+    d.add(labelAt({0, 0, 0.01 * extent}, "wellhead", 13));
+
+    // North arrow beyond the grid's south-east corner, lying on the ground (z = 0), clear of the
+    // wellhead.
+    const double arrowLength = 0.15 * extent;
+    vtkNew<vtkArrowSource> arrow;
+    vtkNew<vtkTransform> turn;
+    turn->Translate(hi[0] + 0.15 * extent, lo[1] - 0.1 * extent, 0.0);
+    turn->RotateZ(90.0);  // the arrow source points along +x; north is +y
+    turn->Scale(arrowLength, arrowLength, arrowLength);
+    vtkNew<vtkTransformPolyDataFilter> placed;
+    placed->SetInputConnection(arrow->GetOutputPort());
+    placed->SetTransform(turn);
+    d.add(actorOf(placed->GetOutputPort(), 0.75, 0.1, 0.1));
+    d.add(labelAt({hi[0] + 0.15 * extent, lo[1] - 0.1 * extent + 1.1 * arrowLength, 0.0}, "N", 18));
+
+    // MD labels every interval, beside the path.
+    std::vector<double> marks;
+    if (settings.depthLabelInterval > 0.0) {
+        for (double md =
+                 std::ceil(mdTop / settings.depthLabelInterval) * settings.depthLabelInterval;
+             md <= mdBottom; md += settings.depthLabelInterval)
+            marks.push_back(md);
+    } else {
+        marks = chart::niceTicks(mdTop, mdBottom, 10);
+    }
+    for (double md : marks) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.0f m", md);
+        d.add(labelAt(worldOf(trajectoryAt(t, md)), text, 12));
+    }
+
+    // Axes with a grid; the vertical axis labels TVD positive downward (its range reversed).
+    vtkNew<vtkCubeAxesActor> axes;
+    const double pad = 0.05 * extent;
+    axes->SetBounds(lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, lo[2] - pad, 0.0);
+    axes->SetZAxisRange(-(lo[2] - pad), 0.0);
+    axes->SetCamera(renderer->GetActiveCamera());
+    axes->SetXTitle("East, m");
+    axes->SetYTitle("North, m");
+    axes->SetZTitle("TVD, m");
+    axes->SetXLabelFormat("%.0f");
+    axes->SetYLabelFormat("%.0f");
+    axes->SetZLabelFormat("%.0f");
+    axes->SetLabelScaling(false, 0, 0, 0);  // metres as they are, no ×10³
+    axes->SetFlyModeToOuterEdges();
+    axes->DrawXGridlinesOn();
+    axes->DrawYGridlinesOn();
+    axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
+    for (int k = 0; k < 3; ++k) {
+        axes->GetTitleTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+        axes->GetLabelTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+    }
+    axes->GetXAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
+    axes->GetYAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
+    axes->GetZAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
+    axes->GetXAxesGridlinesProperty()->SetColor(0.8, 0.8, 0.85);
+    axes->GetYAxesGridlinesProperty()->SetColor(0.8, 0.8, 0.85);
+    d.add(axes);
+
+    // Looking from the south-east and above, z up.
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double centre[3] = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+    camera->SetFocalPoint(centre);
+    camera->SetPosition(centre[0] + 0.8 * extent, centre[1] - 1.6 * extent,
+                        centre[2] + 0.9 * extent);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    renderer->ResetCamera();
+    renderer->ResetCameraClippingRange();
+}
+
+}  // namespace apsida::views

@@ -1,0 +1,61 @@
+#pragma once
+// Builds the 3D scene of a run's well path (the "part manager" of the trajectory: the view only
+// holds what this makes). World axes: x east, y north, z = −TVD (up is up), metres. The tube
+// follows the minimum-curvature arcs, not the chords; stations sit where the trajectory puts
+// their MD, rejected ones too (interpolated on the arc), coloured by their QC state.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+class vtkRenderer;
+
+namespace apsida::core {
+struct ProcessedRun;
+struct StationReport;
+}  // namespace apsida::core
+
+namespace apsida::views {
+
+/// What colours the tube.
+enum class ColourBy {
+    DoglegSeverity,  ///< °/10 m, of the interval ending at each point
+    AzimuthSigma,    ///< the survey's predicted 1σ of azimuth, °, linear in MD between points
+};
+
+/// A station's QC state as the views colour it.
+enum class StationQc { Ok, Flagged, Rejected };
+
+struct TrajectorySceneSettings {
+    ColourBy colourBy = ColourBy::DoglegSeverity;
+    /// MD between depth labels [m]; 0 picks a round interval giving about ten labels.
+    double depthLabelInterval = 0.0;
+};
+
+class TrajectoryScene {
+  public:
+    TrajectoryScene();
+    ~TrajectoryScene();
+    TrajectoryScene(const TrajectoryScene&) = delete;
+    TrajectoryScene& operator=(const TrajectoryScene&) = delete;
+
+    /// Replaces what it added to the renderer before with the run's scene, and frames the camera.
+    void build(vtkRenderer* renderer, const core::ProcessedRun& run,
+               const TrajectorySceneSettings& settings);
+    /// Removes its props from the renderer.
+    void clear();
+
+    /// World positions (east, north, −TVD) [m] of run.point.stations, in that order.
+    [[nodiscard]] const std::vector<std::array<double, 3>>& stationPositions() const;
+    [[nodiscard]] const std::vector<StationQc>& stationStates() const;
+
+    static StationQc qcOf(const core::StationReport& station);
+    /// RGB in 0…1: ok green, flagged orange, rejected red.
+    static std::array<double, 3> colourOf(StationQc state);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,41 @@
+#pragma once
+// The well path in 3D: the tube coloured by dogleg severity or azimuth σ, the stations in their
+// QC colours, wellhead, north arrow, MD labels and axes (built by TrajectoryScene). Trackball
+// camera; a click on or near a station emits stationPicked with its index.
+
+#include <memory>
+
+#include "RunView.h"
+#include "TrajectoryScene.h"
+
+namespace apsida::views {
+
+class TrajectoryView : public RunView {
+    Q_OBJECT
+  public:
+    explicit TrajectoryView(QWidget* parent = nullptr);
+    ~TrajectoryView() override;
+
+    void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
+    void clear() override;
+
+    /// Recolours the tube (rebuilds the scene from the last run).
+    void setColourBy(ColourBy colourBy);
+    [[nodiscard]] ColourBy colourBy() const;
+    /// MD between depth labels [m]; 0: automatic.
+    void setDepthLabelInterval(double metres);
+
+    /// The station's position on screen in widget coordinates (for tests and tooltips); (-1, -1)
+    /// when the index is out of range.
+    [[nodiscard]] QPointF stationOnScreen(int index) const;
+    [[nodiscard]] const TrajectoryScene& scene() const;
+
+  private:
+    void rebuild();
+    void onPicked(std::array<double, 3> world);
+
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,129 @@
+#include "WellPlotScene.h"
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "ChartSupport.h"
+#include "TrajectoryScene.h"
+#include "WellPath.h"
+#include "core/Processing.h"
+#include "core/Units.h"
+
+namespace apsida::views {
+
+namespace {
+
+struct Projected {
+    double x, y;
+};
+
+Projected project(const core::TrajectoryPoint& p, WellProjection projection, double azimuth) {
+    if (projection == WellProjection::Plan)
+        return {p.east, p.north};
+    // The horizontal displacement's component along the section azimuth.
+    return {p.north * std::cos(azimuth) + p.east * std::sin(azimuth), -p.verticalDepth};
+}
+
+void addSeries(vtkChartXY* chart, int type, const char* name, const std::vector<double>& x,
+               const std::vector<double>& y, const std::array<double, 3>& rgb, float width,
+               int marker) {
+    if (x.empty())
+        return;
+    vtkNew<vtkTable> table;
+    chart::addColumn(table, "x", x);
+    chart::addColumn(table, name, y);
+    vtkPlot* plot = chart->AddPlot(type);
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(static_cast<unsigned char>(255 * rgb[0]),
+                   static_cast<unsigned char>(255 * rgb[1]),
+                   static_cast<unsigned char>(255 * rgb[2]), 255);
+    plot->SetWidth(width);
+    if (auto* points = vtkPlotPoints::SafeDownCast(plot)) {
+        points->SetMarkerStyle(marker);
+        points->SetMarkerSize(10.0f);
+    }
+}
+
+}  // namespace
+
+double WellPlotScene::defaultSectionAzimuth(const core::ProcessedRun& run) {
+    if (run.trajectory.empty() || run.trajectory.back().displacement() < 1e-6)
+        return 0.0;
+    return run.trajectory.back().displacementAzimuth();
+}
+
+void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
+                          WellProjection projection, double sectionAzimuth) {
+    chart->ClearPlots();
+    const auto& t = run.trajectory;
+    bounds_ = {0, 1, 0, 1};
+    if (t.empty())
+        return;
+
+    std::vector<double> x, y;
+    const double span = t.back().station.measuredDepth - t.front().station.measuredDepth;
+    for (const auto& p : densePath(t, std::max(1.0, span / 400.0)).points) {
+        const Projected q = project(p, projection, sectionAzimuth);
+        x.push_back(q.x);
+        y.push_back(q.y);
+    }
+    bounds_ = {std::min(0.0, *std::min_element(x.begin(), x.end())),
+               std::max(0.0, *std::max_element(x.begin(), x.end())),
+               std::min(0.0, *std::min_element(y.begin(), y.end())),
+               std::max(0.0, *std::max_element(y.begin(), y.end()))};
+    addSeries(chart, vtkChart::LINE, "path", x, y, {0.15, 0.3, 0.7}, 3.0f, 0);
+
+    // Stations by QC state, one series each so that the legend explains the colours.
+    const StationQc states[] = {StationQc::Ok, StationQc::Flagged, StationQc::Rejected};
+    const char* names[] = {"station", "flagged", "rejected"};
+    for (int k = 0; k < 3; ++k) {
+        std::vector<double> sx, sy;
+        for (const auto& station : run.run.point.stations) {
+            if (TrajectoryScene::qcOf(station) != states[k])
+                continue;
+            const Projected q =
+                project(trajectoryAt(t, station.segment.depth), projection, sectionAzimuth);
+            sx.push_back(q.x);
+            sy.push_back(q.y);
+        }
+        addSeries(chart, vtkChart::POINTS, names[k], sx, sy, TrajectoryScene::colourOf(states[k]),
+                  2.0f, vtkPlotPoints::CIRCLE);
+    }
+    addSeries(chart, vtkChart::POINTS, "wellhead", {0.0}, {0.0}, {0.1, 0.1, 0.1}, 3.0f,
+              vtkPlotPoints::PLUS);
+
+    vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+    if (projection == WellProjection::Plan) {
+        bottom->SetTitle("East, m");
+        left->SetTitle("North, m");
+        left->SetCustomTickPositions(nullptr);
+    } else {
+        char title[64];
+        std::snprintf(title, sizeof title, "Displacement along %.1f deg, m",
+                      core::units::radToDeg(sectionAzimuth));
+        bottom->SetTitle(title);
+        left->SetTitle("TVD, m");
+    }
+    for (vtkAxis* axis : {bottom, left}) {
+        axis->GetTitleProperties()->SetFontSize(14);
+        axis->GetLabelProperties()->SetFontSize(12);
+    }
+    chart->SetShowLegend(true);
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+}
+
+}  // namespace apsida::views

@@ -1,0 +1,36 @@
+#pragma once
+// Builds the 2D plots of the well path into a vtkChartXY: the plan (east across, north up) and
+// the vertical section (the displacement along a section azimuth across, −TVD up so that depth
+// reads downward), with the stations marked in their QC colours and the wellhead.
+
+#include <array>
+
+class vtkChartXY;
+
+namespace apsida::core {
+struct ProcessedRun;
+}
+
+namespace apsida::views {
+
+enum class WellProjection { Plan, Section };
+
+class WellPlotScene {
+  public:
+    /// Clears the chart's plots and adds the path, the stations and the wellhead. For a section,
+    /// `sectionAzimuth` is the direction the displacement is measured along [rad from north].
+    void build(vtkChartXY* chart, const core::ProcessedRun& run, WellProjection projection,
+               double sectionAzimuth);
+
+    /// The extent of what was plotted, in plot units: x min, x max, y min, y max [m].
+    [[nodiscard]] const std::array<double, 4>& bounds() const { return bounds_; }
+
+    /// The section azimuth of the trade's default: the direction of the bottom point's
+    /// horizontal displacement [rad]; 0 for a well without displacement.
+    static double defaultSectionAzimuth(const core::ProcessedRun& run);
+
+  private:
+    std::array<double, 4> bounds_{0, 1, 0, 1};
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,38 @@
+#pragma once
+// A 2D plot of the well path at true scale (one metre as long across as up): the common part of
+// PlanView and SectionView. vtkChartXY's own zoom (wheel) and pan (left drag) work; the depth axis
+// of a section is relabelled positive downward before every frame.
+
+#include <memory>
+
+#include "RunView.h"
+#include "WellPlotScene.h"
+
+namespace apsida::views {
+
+class WellPlotView : public RunView {
+    Q_OBJECT
+  public:
+    WellPlotView(WellProjection projection, QWidget* parent = nullptr);
+    ~WellPlotView() override;
+
+    void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
+    void clear() override;
+
+    /// Back to true scale around the whole well (after a zoom).
+    void resetZoom();
+
+  protected:
+    /// The section azimuth the next build uses [rad]; only SectionView changes it.
+    void setAzimuthForBuild(double azimuth, bool useDefault);
+    [[nodiscard]] double azimuthUsed() const;
+    void rebuild();
+    void beforeGrab() override;
+    void resizeEvent(QResizeEvent* event) override;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views
