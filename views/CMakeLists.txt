@@ -12,6 +12,12 @@ add_library(apsida_views STATIC
   WellPlotView.cpp
   PlanView.h
   SectionView.cpp
+  AzimuthErrorScene.cpp
+  AzimuthErrorView.cpp
+  WhipstockScene.cpp
+  WhipstockView.cpp
+  RawLogScene.cpp
+  RawLogView.cpp
 )
 set_target_properties(apsida_views PROPERTIES AUTOMOC ON)
 add_library(apsida::views ALIAS apsida_views)

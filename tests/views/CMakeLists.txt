@@ -6,6 +6,9 @@ add_executable(apsida_views_tests
   ViewTestSupport.cpp
   TrajectoryViewTest.cpp
   WellPlotViewTest.cpp
+  AzimuthErrorViewTest.cpp
+  WhipstockViewTest.cpp
+  RawLogViewTest.cpp
 )
 target_link_libraries(apsida_views_tests PRIVATE apsida_views GTest::gtest Qt6::Test ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views_tests MODULES ${VTK_LIBRARIES})

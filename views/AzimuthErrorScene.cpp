@@ -1,0 +1,161 @@
+#include "AzimuthErrorScene.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkCharArray.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkNew.h>
+#include <vtkPlotArea.h>
+#include <vtkPlotPoints.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "ChartSupport.h"
+#include "core/Processing.h"
+#include "core/Units.h"
+
+namespace apsida::views {
+
+namespace {
+
+using core::units::radToDeg;
+
+struct Rgb {
+    unsigned char r, g, b;
+};
+
+void addPoints(vtkChartXY* chart, const char* name, const std::vector<double>& x,
+               const std::vector<double>& y, Rgb colour, int marker) {
+    if (x.empty())
+        return;
+    vtkNew<vtkTable> table;
+    chart::addColumn(table, "md", x);
+    chart::addColumn(table, name, y);
+    auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+    plot->SetInputData(table, 0, 1);
+    plot->SetColor(colour.r, colour.g, colour.b, 255);
+    plot->SetMarkerStyle(marker);
+    plot->SetMarkerSize(11.0f);
+    plot->SetWidth(2.5f);
+}
+
+/// A band lo…hi along x; `valid` 0 breaks it (between continuous spans).
+void addBand(vtkChartXY* chart, const char* name, const std::vector<double>& x,
+             const std::vector<double>& lo, const std::vector<double>& hi,
+             const std::vector<char>& valid, Rgb colour, unsigned char alpha) {
+    if (x.empty())
+        return;
+    vtkNew<vtkTable> table;
+    chart::addColumn(table, "md", x);
+    chart::addColumn(table, "lo", lo);
+    chart::addColumn(table, name, hi);
+    vtkNew<vtkCharArray> mask;
+    mask->SetName("valid");
+    for (char v : valid)
+        mask->InsertNextValue(v);
+    table->AddColumn(mask);
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    area->SetInputData(table);
+    area->SetInputArray(0, "md");
+    area->SetInputArray(1, "lo");
+    area->SetInputArray(2, name);
+    area->SetValidPointMaskName("valid");
+    area->SetColor(colour.r, colour.g, colour.b, alpha);
+    area->GetBrush()->SetColor(colour.r, colour.g, colour.b, alpha);
+}
+
+void style(vtkChartXY* chart, const char* yTitle) {
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("MD, m");
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+    for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+        chart->GetAxis(a)->GetTitleProperties()->SetFontSize(14);
+        chart->GetAxis(a)->GetLabelProperties()->SetFontSize(12);
+    }
+    chart->SetShowLegend(true);
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+}
+
+}  // namespace
+
+void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart,
+                              const core::ProcessedRun& run) {
+    counts_ = {};
+    sigmaChart->ClearPlots();
+    differenceChart->ClearPlots();
+
+    // The continuous spans' σ envelope first, so that the station markers draw over it.
+    std::vector<double> cx, clo, chi;
+    std::vector<char> cvalid;
+    for (const auto& span : run.run.continuous) {
+        if (!span.result || span.result->points.empty())
+            continue;
+        if (!cx.empty()) {  // a masked point between two spans breaks the band
+            cx.push_back(cx.back());
+            clo.push_back(0.0);
+            chi.push_back(0.0);
+            cvalid.push_back(0);
+        }
+        for (const auto& p : span.result->points) {
+            cx.push_back(p.measuredDepth);
+            clo.push_back(0.0);
+            chi.push_back(radToDeg(p.azimuthSigma));
+            cvalid.push_back(1);
+            ++counts_.continuousPoints;
+        }
+    }
+    addBand(sigmaChart, "continuous sigma", cx, clo, chi, cvalid, {255, 150, 40}, 110);
+
+    std::array<std::vector<double>, 4> sx, sy;  // by AzimuthFormula
+    for (const auto& station : run.run.point.stations) {
+        if (!station.ok || !station.result)
+            continue;
+        const auto& r = *station.result;
+        const auto f = static_cast<std::size_t>(r.formula);
+        const double sigma = r.azimuthDefined ? r.azimuth.sigma : r.housingHeading.sigma;
+        if (!std::isfinite(sigma))
+            continue;
+        sx[f].push_back(station.segment.depth);
+        sy[f].push_back(radToDeg(sigma));
+    }
+    using F = core::AzimuthFormula;
+    addPoints(sigmaChart, "sin", sx[static_cast<std::size_t>(F::Sin)],
+              sy[static_cast<std::size_t>(F::Sin)], {30, 100, 230}, vtkPlotPoints::CIRCLE);
+    addPoints(sigmaChart, "tg", sx[static_cast<std::size_t>(F::Tg)],
+              sy[static_cast<std::size_t>(F::Tg)], {150, 50, 200}, vtkPlotPoints::SQUARE);
+    addPoints(sigmaChart, "ml", sx[static_cast<std::size_t>(F::Ml)],
+              sy[static_cast<std::size_t>(F::Ml)], {20, 150, 70}, vtkPlotPoints::DIAMOND);
+    addPoints(sigmaChart, "vertical (heading sigma)", sx[static_cast<std::size_t>(F::Vertical)],
+              sy[static_cast<std::size_t>(F::Vertical)], {90, 90, 90}, vtkPlotPoints::CROSS);
+    counts_.sin = static_cast<int>(sx[static_cast<std::size_t>(F::Sin)].size());
+    counts_.tg = static_cast<int>(sx[static_cast<std::size_t>(F::Tg)].size());
+    counts_.ml = static_cast<int>(sx[static_cast<std::size_t>(F::Ml)].size());
+    counts_.vertical = static_cast<int>(sx[static_cast<std::size_t>(F::Vertical)].size());
+    style(sigmaChart, "Azimuth sigma, deg");
+
+    // In-run / out-run: the band of each row's tolerance, and the differences inside or not.
+    std::vector<double> bx, blo, bhi, ax, ay, rx, ry;
+    std::vector<char> bvalid;
+    for (const auto& row : run.comparison) {
+        const double tol = radToDeg(row.azimuthTolerance);
+        bx.push_back(row.measuredDepth);
+        blo.push_back(-tol);
+        bhi.push_back(tol);
+        bvalid.push_back(1);
+        (row.accepted ? ax : rx).push_back(row.measuredDepth);
+        (row.accepted ? ay : ry).push_back(radToDeg(row.azimuthDifference));
+        ++counts_.comparisonRows;
+    }
+    addBand(differenceChart, "tolerance", bx, blo, bhi, bvalid, {60, 180, 90}, 70);
+    addPoints(differenceChart, "out - in, accepted", ax, ay, {20, 140, 60}, vtkPlotPoints::CIRCLE);
+    addPoints(differenceChart, "out - in, outside", rx, ry, {220, 30, 30}, vtkPlotPoints::CIRCLE);
+    style(differenceChart, "Azimuth out - in, deg");
+    differenceChart->SetTitle(run.comparison.empty() ? "No second pass to compare" : "");
+}
+
+}  // namespace apsida::views

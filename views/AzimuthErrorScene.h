@@ -1,0 +1,35 @@
+#pragma once
+// Builds the azimuth-error plots of a run into two stacked charts sharing MD across (depth
+// along x: σ_A grows with depth, and reading it left to right beside the in/out differences
+// on the same depth axis is what a QC review does):
+//   top     the stations' predicted σ_A by formula (sin ● / tg ■ / ml ◆ / vertical ✕: a vertical
+//           station has no azimuth, so it shows its housing-mark heading σ), and the continuous
+//           spans' σ envelope (0…σ per output point, one band per span);
+//   bottom  the in-run/out-run azimuth differences (accepted / outside) inside their acceptance
+//           band (±1° above 10° of inclination, ±5° below: the row's own tolerance).
+
+class vtkChartXY;
+
+namespace apsida::core {
+struct ProcessedRun;
+}
+
+namespace apsida::views {
+
+class AzimuthErrorScene {
+  public:
+    /// What was plotted, for tests and the status bar.
+    struct Counts {
+        int sin = 0, tg = 0, ml = 0, vertical = 0;
+        int continuousPoints = 0;
+        int comparisonRows = 0;
+    };
+
+    void build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart, const core::ProcessedRun& run);
+    [[nodiscard]] const Counts& counts() const { return counts_; }
+
+  private:
+    Counts counts_;
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,61 @@
+#include "AzimuthErrorView.h"
+
+#include <vtkAxis.h>
+#include <vtkChartMatrix.h>
+#include <vtkChartXY.h>
+#include <vtkContextInteractorStyle.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkVector.h>
+
+#include "VtkWidget.h"
+#include "core/Processing.h"
+
+namespace apsida::views {
+
+struct AzimuthErrorView::Impl {
+    vtkNew<vtkContextView> view;
+    vtkNew<vtkChartMatrix> matrix;
+    vtkNew<vtkContextInteractorStyle> style;
+    AzimuthErrorScene scene;
+    vtkChartXY* sigma = nullptr;       // owned by the matrix
+    vtkChartXY* difference = nullptr;  // owned by the matrix
+};
+
+AzimuthErrorView::AzimuthErrorView(QWidget* parent)
+    : RunView(parent), impl_(std::make_unique<Impl>()) {
+    Impl& d = *impl_;
+    d.view->SetRenderWindow(vtkWidget()->renderWindow());
+    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    d.view->GetScene()->AddItem(d.matrix);
+    d.style->SetScene(d.view->GetScene());
+    vtkWidget()->setInteractorStyle(d.style);
+    // Row 0 is the bottom of a chart matrix: the differences; σ above, a little taller.
+    d.matrix->SetSize(vtkVector2i(1, 2));
+    d.matrix->SetGutter(vtkVector2f(30.0f, 40.0f));
+    d.difference = vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, 0)));
+    d.sigma = vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, 1)));
+    d.matrix->LinkAll(vtkVector2i(0, 0), vtkAxis::BOTTOM);
+}
+
+AzimuthErrorView::~AzimuthErrorView() = default;
+
+void AzimuthErrorView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
+    impl_->scene.build(impl_->sigma, impl_->difference, run);
+    vtkWidget()->requestRender();
+}
+
+void AzimuthErrorView::clear() {
+    impl_->sigma->ClearPlots();
+    impl_->difference->ClearPlots();
+    vtkWidget()->requestRender();
+}
+
+const AzimuthErrorScene::Counts& AzimuthErrorView::counts() const {
+    return impl_->scene.counts();
+}
+
+}  // namespace apsida::views

@@ -1,0 +1,253 @@
+#include "RawLogScene.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkCharArray.h>
+#include <vtkChartLegend.h>
+#include <vtkChartMatrix.h>
+#include <vtkChartXY.h>
+#include <vtkNew.h>
+#include <vtkPlot.h>
+#include <vtkPlotArea.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkVector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "ChartSupport.h"
+#include "core/Decimation.h"
+#include "core/RawLog.h"
+#include "core/Segmentation.h"
+#include "core/Units.h"
+
+namespace apsida::views {
+
+namespace {
+
+struct CurveStyle {
+    const char* name;
+    unsigned char r, g, b;
+};
+constexpr CurveStyle kStyles[kRawCurves] = {
+    {"gyro, deg/h", 200, 40, 40},   {"frame angle, deg", 40, 90, 200}, {"depth, m", 30, 30, 30},
+    {"accel X, g", 220, 90, 0},     {"accel Y, g", 0, 150, 70},        {"accel Z, g", 120, 50, 180},
+    {"temperature, C", 160, 90, 30}};
+
+struct ChartSpec {
+    const char* title;
+    std::vector<RawCurve> curves;
+};
+
+}  // namespace
+
+struct RawLogScene::Impl {
+    std::vector<double> time;
+    std::array<std::vector<double>, kRawCurves> values;  // display units; empty: not logged
+    std::array<core::DecimatedSeries, kRawCurves> shown;
+    std::array<vtkPlot*, kRawCurves> plots{};         // owned by their charts
+    std::vector<vtkSmartPointer<vtkChartXY>> charts;  // top first
+    vtkChartXY* depth = nullptr;
+    double t0 = 0.0, t1 = 0.0;
+    std::size_t buckets = 0;
+};
+
+RawLogScene::RawLogScene() : impl_(std::make_unique<Impl>()) {}
+RawLogScene::~RawLogScene() = default;
+
+void RawLogScene::clear() {
+    Impl& d = *impl_;
+    for (auto& chart : d.charts)
+        chart->ClearPlots();
+    d.time.clear();
+    for (auto& v : d.values)
+        v.clear();
+    d.shown = {};
+    d.plots = {};
+    d.buckets = 0;
+}
+
+void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
+                        const core::Segmentation& segmentation) {
+    clear();
+    Impl& d = *impl_;
+    const auto& s = log.samples;
+    d.time = s.time;
+    const auto convert = [](const std::vector<double>& in, double scale) {
+        std::vector<double> out(in.size());
+        std::transform(in.begin(), in.end(), out.begin(), [scale](double v) { return v * scale; });
+        return out;
+    };
+    using core::units::kDegree;
+    d.values[0] = convert(s.gyroRate, 1.0 / core::units::kDegreePerHour);
+    d.values[1] = convert(s.frameAngle, 1.0 / kDegree);
+    d.values[2] = convert(s.depth, -1.0);  // drawn downward, labelled positive
+    d.values[3] = s.accelX;
+    d.values[4] = s.accelY;
+    d.values[5] = s.accelZ;
+    if (s.temperature.size() == s.time.size())
+        d.values[6] = s.temperature;
+
+    std::vector<ChartSpec> specs = {
+        {"Gyro rate, deg/h", {RawCurve::Gyro}},
+        {"Frame angle, deg", {RawCurve::FrameAngle}},
+        {"Depth, m", {RawCurve::Depth}},
+        {"Accelerometers, g", {RawCurve::AccelX, RawCurve::AccelY, RawCurve::AccelZ}}};
+    if (!d.values[6].empty())
+        specs.push_back({"Temperature, C", {RawCurve::Temperature}});
+
+    const int n = static_cast<int>(specs.size());
+    matrix->SetSize(vtkVector2i(1, n));
+    matrix->SetGutter(vtkVector2f(20.0f, 12.0f));
+    d.charts.clear();
+    d.t0 = d.time.empty() ? 0.0 : d.time.front();
+    d.t1 = d.time.empty() ? 1.0 : std::max(d.time.back(), d.t0 + 1e-3);
+    for (int k = 0; k < n; ++k) {
+        auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(0, n - 1 - k)));
+        chart->ClearPlots();
+        d.charts.emplace_back(chart);
+        const ChartSpec& spec = specs[static_cast<std::size_t>(k)];
+
+        // The y range of the chart's curves, fixed so that the shading fills it.
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (RawCurve c : spec.curves)
+            for (double v : d.values[static_cast<std::size_t>(c)])
+                if (std::isfinite(v)) {
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+        if (!(hi >= lo))
+            lo = 0.0, hi = 1.0;
+        const double pad = std::max(0.05 * (hi - lo), 1e-6 * std::max(1.0, std::abs(hi)));
+        lo -= pad;
+        hi += pad;
+
+        // Stations, then their positions, as bands over the whole height.
+        for (int layer = 0; layer < 2; ++layer) {
+            std::vector<double> x, ylo, yhi;
+            std::vector<char> valid;
+            const auto band = [&](std::size_t b, std::size_t e) {
+                if (d.time.empty() || b >= e || e > d.time.size())
+                    return;
+                for (double t : {d.time[b], d.time[e - 1]}) {
+                    x.push_back(t);
+                    ylo.push_back(lo);
+                    yhi.push_back(hi);
+                    valid.push_back(1);
+                }
+                x.push_back(d.time[e - 1]);  // a masked point ends the band
+                ylo.push_back(lo);
+                yhi.push_back(hi);
+                valid.push_back(0);
+            };
+            for (const auto& station : segmentation.stations) {
+                if (layer == 0)
+                    band(station.begin, station.end);
+                else
+                    for (const auto& p : station.positions)
+                        band(p.begin, p.end);
+            }
+            if (x.empty())
+                continue;
+            vtkNew<vtkTable> table;
+            chart::addColumn(table, "t", x);
+            chart::addColumn(table, "lo", ylo);
+            chart::addColumn(table, layer == 0 ? "station" : "position", yhi);
+            vtkNew<vtkCharArray> mask;
+            mask->SetName("valid");
+            for (char v : valid)
+                mask->InsertNextValue(v);
+            table->AddColumn(mask);
+            auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+            area->SetInputData(table);
+            area->SetInputArray(0, "t");
+            area->SetInputArray(1, "lo");
+            area->SetInputArray(2, layer == 0 ? "station" : "position");
+            area->SetValidPointMaskName("valid");
+            const unsigned char alpha = layer == 0 ? 45 : 70;
+            area->SetColor(90, 140, 220, alpha);
+            area->GetBrush()->SetColor(90, 140, 220, alpha);
+            area->SetSelectable(false);
+        }
+        for (RawCurve c : spec.curves) {
+            const auto i = static_cast<std::size_t>(c);
+            vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+            plot->SetColor(kStyles[i].r, kStyles[i].g, kStyles[i].b, 255);
+            plot->SetWidth(1.5f);
+            d.plots[i] = plot;
+        }
+        chart->SetShowLegend(spec.curves.size() > 1);
+        vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+        vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
+        left->SetTitle(spec.title);
+        left->SetBehavior(vtkAxis::FIXED);
+        left->SetRange(lo, hi);
+        bottom->SetBehavior(vtkAxis::FIXED);
+        bottom->SetRange(d.t0, d.t1);
+        bottom->SetTitle(k == n - 1 ? "Time, s" : "");
+        for (vtkAxis* a : {left, bottom}) {
+            a->GetTitleProperties()->SetFontSize(12);
+            a->GetLabelProperties()->SetFontSize(11);
+        }
+        if (spec.curves.front() == RawCurve::Depth)
+            d.depth = chart;
+    }
+    update(d.t0, d.t1, 1000);
+}
+
+bool RawLogScene::update(double t0, double t1, std::size_t buckets) {
+    Impl& d = *impl_;
+    if (d.time.empty() || buckets == 0)
+        return false;
+    if (t0 == d.t0 && t1 == d.t1 && buckets == d.buckets)
+        return false;
+    d.t0 = t0;
+    d.t1 = t1;
+    d.buckets = buckets;
+    // A bucket beyond each side, so that the lines run off the edges instead of stopping short.
+    const double margin = (t1 - t0) / static_cast<double>(buckets);
+    const auto i0 = static_cast<std::size_t>(
+        std::lower_bound(d.time.begin(), d.time.end(), t0 - margin) - d.time.begin());
+    const auto i1 = static_cast<std::size_t>(
+        std::upper_bound(d.time.begin(), d.time.end(), t1 + margin) - d.time.begin());
+    const std::span<const double> time(d.time.data() + i0, i1 - i0);
+    for (std::size_t c = 0; c < kRawCurves; ++c) {
+        if (d.values[c].empty() || !d.plots[c])
+            continue;
+        d.shown[c] = core::decimateMinMax(
+            time, std::span<const double>(d.values[c].data() + i0, i1 - i0), buckets + 2);
+        vtkNew<vtkTable> table;
+        chart::addColumn(table, "t", d.shown[c].time);
+        chart::addColumn(table, kStyles[c].name, d.shown[c].value);
+        d.plots[c]->SetInputData(table, 0, 1);
+    }
+    return true;
+}
+
+const core::DecimatedSeries& RawLogScene::displayed(RawCurve curve) const {
+    return impl_->shown[static_cast<std::size_t>(curve)];
+}
+
+std::array<double, 2> RawLogScene::fullRange() const {
+    const auto& t = impl_->time;
+    return t.empty() ? std::array<double, 2>{0.0, 1.0} : std::array<double, 2>{t.front(), t.back()};
+}
+
+std::size_t RawLogScene::chartCount() const {
+    return impl_->charts.size();
+}
+
+vtkChartXY* RawLogScene::chart(std::size_t topFirst) const {
+    return impl_->charts.at(topFirst);
+}
+
+vtkChartXY* RawLogScene::depthChart() const {
+    return impl_->depth;
+}
+
+}  // namespace apsida::views

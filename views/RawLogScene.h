@@ -1,0 +1,57 @@
+#pragma once
+// Builds the raw log's stacked charts against time (one chart per quantity, top to bottom: gyro
+// rate °/h, frame angle °, cable depth downward m, the three accelerometers g0, temperature °C),
+// with the detected stations (light) and their positions (darker) shaded. Curves are decimated
+// min/max per pixel bucket (core::decimateMinMax) and re-decimated for the visible time range,
+// so a 6-hour 100 Hz log stays fluid. Keeps a copy of the curves, in display units, for that.
+
+#include <array>
+#include <cstddef>
+#include <memory>
+
+class vtkChartMatrix;
+class vtkChartXY;
+
+namespace apsida::core {
+struct RawLog;
+struct Segmentation;
+struct DecimatedSeries;
+}  // namespace apsida::core
+
+namespace apsida::views {
+
+enum class RawCurve { Gyro, FrameAngle, Depth, AccelX, AccelY, AccelZ, Temperature };
+inline constexpr std::size_t kRawCurves = 7;
+
+class RawLogScene {
+  public:
+    RawLogScene();
+    ~RawLogScene();
+    RawLogScene(const RawLogScene&) = delete;
+    RawLogScene& operator=(const RawLogScene&) = delete;
+
+    /// Lays the charts out in the matrix (replacing what was there) and draws the whole log.
+    void build(vtkChartMatrix* matrix, const core::RawLog& log,
+               const core::Segmentation& segmentation);
+    void clear();
+
+    /// Re-decimates every curve for [t0, t1] into `buckets` buckets when the range or the
+    /// bucket count changed; true if it did.
+    bool update(double t0, double t1, std::size_t buckets);
+
+    /// The series on display (in display units: °/h, °, m as −depth, g0, °C).
+    [[nodiscard]] const core::DecimatedSeries& displayed(RawCurve curve) const;
+    /// The log's time span [s].
+    [[nodiscard]] std::array<double, 2> fullRange() const;
+    /// The charts, top first (for the view's axis linking).
+    [[nodiscard]] std::size_t chartCount() const;
+    [[nodiscard]] vtkChartXY* chart(std::size_t topFirst) const;
+    /// The depth chart, whose axis is labelled positive downward.
+    [[nodiscard]] vtkChartXY* depthChart() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,37 @@
+#pragma once
+// The raw log against time in stacked charts (RawLogScene): gyro, frame angle, depth, the three
+// accelerometers and temperature, stations and positions shaded. vtkChartXY's own zoom (wheel)
+// and pan (drag) work on any chart; the others follow in time, and every curve is re-decimated
+// for the visible range before the frame is drawn.
+
+#include <array>
+#include <memory>
+
+#include "RawLogScene.h"
+#include "RunView.h"
+
+namespace apsida::views {
+
+class RawLogView : public RunView {
+    Q_OBJECT
+  public:
+    explicit RawLogView(QWidget* parent = nullptr);
+    ~RawLogView() override;
+
+    void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
+    void clear() override;
+
+    /// Shows [t0, t1] of the log [s] in every chart (zoom to a station, say).
+    void setTimeRange(double t0, double t1);
+    /// The time range on display [s].
+    [[nodiscard]] std::array<double, 2> timeRange() const;
+    [[nodiscard]] const RawLogScene& scene() const;
+
+  private:
+    void beforeRender();
+
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace apsida::views

@@ -1,0 +1,85 @@
+#include "WhipstockView.h"
+
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include "VtkWidget.h"
+#include "core/Processing.h"
+#include "core/Units.h"
+
+namespace apsida::views {
+
+struct WhipstockView::Impl {
+    vtkNew<vtkContextView> view;
+    WhipstockScene scene;
+    RoseMode mode = RoseMode::Auto;
+    std::optional<core::ProcessedRun> run;  // a copy: a mode change rebuilds alone
+};
+
+WhipstockView::WhipstockView(QWidget* parent) : RunView(parent), impl_(std::make_unique<Impl>()) {
+    Impl& d = *impl_;
+    d.view->SetRenderWindow(vtkWidget()->renderWindow());
+    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    d.scene.attach(d.view->GetScene());
+}
+
+WhipstockView::~WhipstockView() = default;
+
+void WhipstockView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
+    impl_->run = run;
+    impl_->scene.build(run, impl_->mode);
+    vtkWidget()->requestRender();
+}
+
+void WhipstockView::clear() {
+    impl_->run.reset();
+    impl_->scene.clear();
+    vtkWidget()->requestRender();
+}
+
+void WhipstockView::setMode(RoseMode mode) {
+    impl_->mode = mode;
+    if (impl_->run)
+        impl_->scene.build(*impl_->run, mode);
+    vtkWidget()->requestRender();
+}
+
+RoseMode WhipstockView::mode() const {
+    return impl_->mode;
+}
+
+RoseMode WhipstockView::resolvedMode() const {
+    return impl_->scene.resolvedMode();
+}
+
+void WhipstockView::setTargetFace(double degrees) {
+    impl_->scene.setTargetFace(core::units::degToRad(degrees));
+    vtkWidget()->requestRender();
+}
+
+void WhipstockView::clearTargetFace() {
+    impl_->scene.setTargetFace(std::nullopt);
+    vtkWidget()->requestRender();
+}
+
+const WhipstockScene& WhipstockView::scene() const {
+    return impl_->scene;
+}
+
+QPointF WhipstockView::markerPosition(int index) const {
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    const double w = vtkWidget()->width() * ratio, h = vtkWidget()->height() * ratio;
+    const rose::Layout layout = rose::layoutFor(w, h);
+    for (const auto& m : impl_->scene.markers()) {
+        if (m.station != index)
+            continue;
+        const rose::Point p = rose::at(layout, m.angle, m.ring);
+        return {p.x / ratio, (h - 1 - p.y) / ratio};  // the scene's y is up
+    }
+    return {-1.0, -1.0};
+}
+
+}  // namespace apsida::views
