@@ -45,11 +45,15 @@ void addPoints(vtkChartXY* chart, const char* name, const std::vector<double>& x
 }
 
 /// A band lo…hi along x; `valid` 0 breaks it (between continuous spans).
-void addBand(vtkChartXY* chart, const char* name, const std::vector<double>& x,
-             const std::vector<double>& lo, const std::vector<double>& hi,
-             const std::vector<char>& valid, Rgb colour, unsigned char alpha) {
+void addBand(vtkChartXY* chart, const char* name, std::vector<double> x, std::vector<double> lo,
+             std::vector<double> hi, std::vector<char> valid, Rgb colour, unsigned char alpha) {
     if (x.empty())
         return;
+    // vtkPlotArea leaves out its last point (seen in 9.1): a masked one closes the band.
+    x.push_back(x.back());
+    lo.push_back(0.0);
+    hi.push_back(0.0);
+    valid.push_back(0);
     vtkNew<vtkTable> table;
     chart::addColumn(table, "md", x);
     chart::addColumn(table, "lo", lo);
@@ -65,6 +69,7 @@ void addBand(vtkChartXY* chart, const char* name, const std::vector<double>& x,
     area->SetInputArray(1, "lo");
     area->SetInputArray(2, name);
     area->SetValidPointMaskName("valid");
+    area->SetLabel(name);  // not the lower array's name
     area->SetColor(colour.r, colour.g, colour.b, alpha);
     area->GetBrush()->SetColor(colour.r, colour.g, colour.b, alpha);
 }
@@ -151,7 +156,7 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         (row.accepted ? ay : ry).push_back(radToDeg(row.azimuthDifference));
         ++counts_.comparisonRows;
     }
-    addBand(differenceChart, "tolerance", bx, blo, bhi, bvalid, {60, 180, 90}, 70);
+    addBand(differenceChart, "tolerance", bx, blo, bhi, bvalid, {60, 180, 90}, 80);
     addPoints(differenceChart, "out - in, accepted", ax, ay, {20, 140, 60}, vtkPlotPoints::CIRCLE);
     addPoints(differenceChart, "out - in, outside", rx, ry, {220, 30, 30}, vtkPlotPoints::CIRCLE);
     style(differenceChart, "Azimuth out - in, deg");

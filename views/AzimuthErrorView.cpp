@@ -22,7 +22,8 @@ struct AzimuthErrorView::Impl {
     vtkNew<vtkContextInteractorStyle> style;
     AzimuthErrorScene scene;
     vtkChartXY* sigma = nullptr;       // owned by the matrix
-    vtkChartXY* difference = nullptr;  // owned by the matrix
+    vtkChartXY* difference = nullptr;  // owned by the matrix, or the spare
+    vtkNew<vtkChartXY> spare;          // takes the differences while they are not shown
 };
 
 AzimuthErrorView::AzimuthErrorView(QWidget* parent)
@@ -33,17 +34,26 @@ AzimuthErrorView::AzimuthErrorView(QWidget* parent)
     d.view->GetScene()->AddItem(d.matrix);
     d.style->SetScene(d.view->GetScene());
     vtkWidget()->setInteractorStyle(d.style);
-    // Row 0 is the bottom of a chart matrix: the differences; σ above, a little taller.
-    d.matrix->SetSize(vtkVector2i(1, 2));
     d.matrix->SetGutter(vtkVector2f(30.0f, 40.0f));
-    d.difference = vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, 0)));
-    d.sigma = vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, 1)));
-    d.matrix->LinkAll(vtkVector2i(0, 0), vtkAxis::BOTTOM);
+    layOut(false);
+}
+
+void AzimuthErrorView::layOut(bool withComparison) {
+    // Row 0 is the bottom of a chart matrix: the differences under σ. Without a second pass the
+    // σ chart takes the whole height (an empty vtkChartXY draws nothing, not even its axes).
+    Impl& d = *impl_;
+    d.matrix->SetSize(vtkVector2i(1, withComparison ? 2 : 1));
+    d.sigma = vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, withComparison ? 1 : 0)));
+    d.difference = withComparison ? vtkChartXY::SafeDownCast(d.matrix->GetChart(vtkVector2i(0, 0)))
+                                  : d.spare.Get();
+    if (withComparison)
+        d.matrix->LinkAll(vtkVector2i(0, 0), vtkAxis::BOTTOM);
 }
 
 AzimuthErrorView::~AzimuthErrorView() = default;
 
 void AzimuthErrorView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
+    layOut(!run.comparison.empty());
     impl_->scene.build(impl_->sigma, impl_->difference, run);
     vtkWidget()->requestRender();
 }

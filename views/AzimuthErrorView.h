@@ -22,6 +22,8 @@ class AzimuthErrorView : public RunView {
     [[nodiscard]] const AzimuthErrorScene::Counts& counts() const;
 
   private:
+    void layOut(bool withComparison);
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

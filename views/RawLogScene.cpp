@@ -173,6 +173,7 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
             area->SetColor(90, 140, 220, alpha);
             area->GetBrush()->SetColor(90, 140, 220, alpha);
             area->SetSelectable(false);
+            area->SetLegendVisibility(false);
         }
         for (RawCurve c : spec.curves) {
             const auto i = static_cast<std::size_t>(c);

@@ -55,6 +55,10 @@ TEST(AzimuthErrorView, DifferencesWithTheirAcceptanceBand) {
     const QImage image = view.renderImage(QSize(900, 650));
     test::savePng(image, "azimuth-error-comparison");
     EXPECT_GT(test::countPixels(image, red), 20) << "no out-of-band point";
+    const auto bandGreen = [](QRgb c) {
+        return qGreen(c) > 200 && qRed(c) > 170 && qRed(c) < 215 && qBlue(c) < qGreen(c) - 15;
+    };
+    EXPECT_GT(test::countPixels(image, bandGreen), 5000) << "no acceptance band";
     EXPECT_GT(test::countPixels(image, markerBlueOrPurpleOrGreen), 30);
 }
 
