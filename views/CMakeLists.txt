@@ -2,6 +2,7 @@
 # and is linked privately; never VTK::GUISupportQt (Debian builds it against Qt5).
 add_library(apsida_views STATIC
   DependencyInfo.cpp
+  StationTableModel.cpp
   VtkWidget.cpp
   ChartSupport.cpp
   RunView.cpp

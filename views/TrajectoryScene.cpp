@@ -312,6 +312,8 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     axes->SetZLabelFormat("%.0f");
     axes->SetLabelScaling(false, 0, 0, 0);  // metres as they are, no ×10³
     axes->SetFlyModeToOuterEdges();
+    axes->SetScreenSize(7.0);  // smaller labels: at 640 px wide they ran into each other
+    axes->SetLabelOffset(12.0);
     axes->DrawXGridlinesOn();
     axes->DrawYGridlinesOn();
     axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);

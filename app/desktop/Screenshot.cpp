@@ -1,0 +1,115 @@
+#include "Screenshot.h"
+
+#include <QApplication>
+#include <QHeaderView>
+#include <QImage>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QTableView>
+#include <QTest>
+#include <cstdio>
+#include <exception>
+#include <memory>
+
+#include "RunDocument.h"
+#include "io/InputError.h"
+#include "views/AzimuthErrorView.h"
+#include "views/PlanView.h"
+#include "views/RawLogView.h"
+#include "views/SectionView.h"
+#include "views/StationTableModel.h"
+#include "views/TrajectoryView.h"
+#include "views/WhipstockView.h"
+
+namespace apsida::app {
+
+namespace {
+
+std::unique_ptr<views::RunView> makeView(const QString& name) {
+    if (name == QStringLiteral("trajectory"))
+        return std::make_unique<views::TrajectoryView>();
+    if (name == QStringLiteral("plan"))
+        return std::make_unique<views::PlanView>();
+    if (name == QStringLiteral("section"))
+        return std::make_unique<views::SectionView>();
+    if (name == QStringLiteral("azimuth-error"))
+        return std::make_unique<views::AzimuthErrorView>();
+    if (name == QStringLiteral("whipstock"))
+        return std::make_unique<views::WhipstockView>();
+    if (name == QStringLiteral("raw-log"))
+        return std::make_unique<views::RawLogView>();
+    return nullptr;
+}
+
+/// Writes the PNG whole or not at all.
+bool savePng(const QImage& image, const QString& path) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return false;
+    if (!image.save(&file, "PNG"))
+        return false;
+    return file.commit();
+}
+
+}  // namespace
+
+int takeScreenshot(const ScreenshotRequest& r) {
+    const QRegularExpression sizePattern(QStringLiteral("^(\\d{2,5})x(\\d{2,5})$"));
+    const auto match = sizePattern.match(r.sizeText);
+    if (!match.hasMatch()) {
+        std::fprintf(stderr, "apsida: --size must be WxH, got '%s'\n", qPrintable(r.sizeText));
+        return 2;
+    }
+    const QSize size(match.captured(1).toInt(), match.captured(2).toInt());
+    const bool table = r.view == QStringLiteral("stations");
+    std::unique_ptr<views::RunView> view = table ? nullptr : makeView(r.view);
+    if (!table && !view) {
+        std::fprintf(stderr,
+                     "apsida: unknown view '%s' (trajectory, plan, section, azimuth-error, "
+                     "whipstock, raw-log, stations)\n",
+                     qPrintable(r.view));
+        return 2;
+    }
+    RunOutcome outcome;
+    try {
+        outcome = loadAndProcess(r.input, {});
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "apsida: %s\n", e.what());
+        return 1;
+    }
+    QImage image;
+    if (table) {
+        views::StationTableModel model;
+        model.setRun(outcome.run.get(), outcome.overrides);
+        QTableView tableView;
+        tableView.setModel(&model);
+        tableView.verticalHeader()->hide();
+        tableView.setAlternatingRowColors(true);
+        tableView.resize(size);
+        tableView.resizeColumnsToContents();
+        tableView.horizontalHeader()->setStretchLastSection(true);
+        tableView.show();
+        if (!QTest::qWaitForWindowExposed(&tableView)) {
+            std::fprintf(stderr, "apsida: no display to render on\n");
+            return 1;
+        }
+        image = tableView.grab().toImage();
+    } else {
+        view->setRun(*outcome.run, outcome.log->log);
+        image = view->renderImage(size);
+    }
+    if (image.isNull()) {
+        std::fprintf(stderr, "apsida: the view could not be rendered (is there a display?)\n");
+        return 1;
+    }
+    if (!savePng(image, r.output)) {
+        std::fprintf(stderr, "apsida: %s: cannot write the image\n", qPrintable(r.output));
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace apsida::app

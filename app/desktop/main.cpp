@@ -1,0 +1,128 @@
+// apsida: the desktop application (shared/spec/cli.md, "The desktop application's command line").
+//   apsida [LOG.las | PROJECT.apsida]
+//   apsida --screenshot FILE.png [--view VIEW] [--size WxH] [--lang en|ru] [LOG.las|PROJECT.apsida]
+// Without an input the bundled sample is opened; --screenshot processes the input, renders one
+// view into a PNG and exits with the CLI's codes (0, 2 bad input or usage, 1 other failure).
+
+#include <unistd.h>
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QTranslator>
+#include <cstdio>
+
+#include "MainWindow.h"
+#include "Screenshot.h"
+#include "app/Version.h"
+#include "views/VtkWidget.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+
+/// The bundled sample: installed beside the program (share/apsida/samples) or in the source tree.
+QString bundledSample() {
+    const QString installed = QCoreApplication::applicationDirPath() +
+                              QStringLiteral("/../share/apsida/samples/sample-stations.las");
+    if (QFileInfo::exists(installed))
+        return QDir::cleanPath(installed);
+    return QStringLiteral(APSIDA_SOURCE_RESOURCES "/samples/sample-stations.las");
+}
+
+void installTranslators(QApplication& app, const QString& lang) {
+    static QTranslator ours, qt;
+    const QLocale locale = lang.isEmpty() ? QLocale() : QLocale(lang);
+    if (ours.load(locale, QStringLiteral("apsida"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+        app.installTranslator(&ours);
+    if (qt.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        app.installTranslator(&qt);
+}
+
+}  // namespace
+
+/// Qt warns on stderr when XDG_RUNTIME_DIR is unset (CI, Xvfb); the screenshot mode promises one
+/// line on stderr for bad input, so make the directory Qt would default to and say so quietly.
+void ensureRuntimeDir() {
+    if (qEnvironmentVariableIsSet("XDG_RUNTIME_DIR"))
+        return;
+    const QString dir = QDir::tempPath() + QStringLiteral("/runtime-") +
+                        QString::number(static_cast<qulonglong>(::getuid()));
+    QDir().mkpath(dir);
+    QFile::setPermissions(dir,
+                          QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    qputenv("XDG_RUNTIME_DIR", dir.toLocal8Bit());
+}
+
+int main(int argc, char** argv) {
+    ensureRuntimeDir();
+    apsida::views::VtkWidget::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("Apsida"));
+    QApplication::setOrganizationName(QStringLiteral("Apsida"));
+    QApplication::setApplicationVersion(QString::fromUtf8(apsida::kVersion));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Post-processing of one-axis gyroscopic inclinometer logs"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QStringLiteral("render one view into FILE.png and exit"),
+                                        QStringLiteral("FILE.png"));
+    const QCommandLineOption view(QStringLiteral("view"),
+                                  QStringLiteral("trajectory, plan, section, azimuth-error, "
+                                                 "whipstock, raw-log or stations"),
+                                  QStringLiteral("VIEW"), QStringLiteral("trajectory"));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("image size"),
+                                  QStringLiteral("WxH"), QStringLiteral("1280x800"));
+    const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("en or ru"),
+                                  QStringLiteral("LANG"));
+    parser.addOptions({screenshot, view, size, lang});
+    parser.addPositionalArgument(QStringLiteral("input"),
+                                 QStringLiteral("a raw log (.las) or a project (.apsida)"));
+    if (!parser.parse(QCoreApplication::arguments())) {
+        std::fprintf(stderr, "apsida: %s\n", qPrintable(parser.errorText()));
+        return kExitBadInput;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        std::fputs(qPrintable(parser.helpText()), stdout);
+        return 0;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        std::printf("apsida %s\n", apsida::kVersion);
+        return 0;
+    }
+    const QStringList inputs = parser.positionalArguments();
+    if (inputs.size() > 1) {
+        std::fprintf(stderr, "apsida: one input at most, got %lld\n",
+                     static_cast<long long>(inputs.size()));
+        return kExitBadInput;
+    }
+    const QString language = parser.value(lang);
+    if (!language.isEmpty() && language != QStringLiteral("en") &&
+        language != QStringLiteral("ru")) {
+        std::fprintf(stderr, "apsida: --lang must be en or ru, got '%s'\n", qPrintable(language));
+        return kExitBadInput;
+    }
+    installTranslators(app, language);
+    const QString input = inputs.isEmpty() ? bundledSample() : inputs.front();
+
+    if (parser.isSet(screenshot)) {
+        apsida::app::ScreenshotRequest request;
+        request.output = parser.value(screenshot);
+        request.view = parser.value(view);
+        request.sizeText = parser.value(size);
+        request.input = input;
+        return apsida::app::takeScreenshot(request);
+    }
+
+    apsida::app::MainWindow window;
+    window.show();
+    window.openFile(input);
+    return QApplication::exec();
+}

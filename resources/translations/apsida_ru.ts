@@ -1,0 +1,468 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ru_RU">
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../../app/desktop/RunDocument.cpp" line="55"/>
+        <source>The raw log changed since the project was saved; the station overrides may no longer fit it.</source>
+        <translation>Исходный файл замера изменился после сохранения проекта; правки по точкам могут ему уже не соответствовать.</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::MainWindow</name>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="42"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="266"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="287"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
+        <source>Apsida</source>
+        <translation>Apsida</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="68"/>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <source>Trajectory 3D</source>
+        <translation>Траектория 3D</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <source>Plan</source>
+        <translation>План</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <source>Vertical section</source>
+        <translation>Вертикальный профиль</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <source>Azimuth error</source>
+        <translation>Погрешность азимута</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <source>Whipstock</source>
+        <translation>Отклонитель</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <source>Raw log</source>
+        <translation>Исходные данные</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="121"/>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="122"/>
+        <source>&amp;Open log or project…</source>
+        <translation>&amp;Открыть замер или проект…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="124"/>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Недавние</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="126"/>
+        <source>&amp;Save project</source>
+        <translation>&amp;Сохранить проект</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
+        <source>Save project &amp;as…</source>
+        <translation>Сохранить проект &amp;как…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
+        <source>&amp;Quit</source>
+        <translation>В&amp;ыход</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Правка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Отменить</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="140"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Повторить</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
+        <source>&amp;Station</source>
+        <translation>&amp;Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <source>S&amp;ettings</source>
+        <translation>&amp;Настройки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <source>&amp;Processing…</source>
+        <translation>&amp;Обработка…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="151"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="152"/>
+        <source>&amp;About Apsida</source>
+        <translation>&amp;О программе Apsida</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <source>About Apsida</source>
+        <translation>О программе Apsida</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
+        <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
+        <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="169"/>
+        <source>&amp;Formula</source>
+        <translation>&amp;Формула</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="181"/>
+        <source>As the run (no override)</source>
+        <translation>Как для всего замера (без правки)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="182"/>
+        <source>auto: smaller σ of sin and tg</source>
+        <translation>авто: меньшая σ из sin и tg</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
+        <source>rule: the paper&apos;s rule</source>
+        <translation>правило: критерий статьи</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <source>ml: maximum likelihood</source>
+        <translation>ml: максимальное правдоподобие</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <source>&amp;Exclude station</source>
+        <translation>&amp;Исключить точку</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="194"/>
+        <source>Exclude &amp;position</source>
+        <translation>Исключить &amp;положение рамки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="203"/>
+        <source>Position %1</source>
+        <translation>Положение %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="218"/>
+        <source>Opening %1…</source>
+        <translation>Открывается %1…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="260"/>
+        <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
+        <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="276"/>
+        <source>Cancelled.</source>
+        <translation>Отменено.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="280"/>
+        <source>The file was refused:
+
+%1
+
+Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM with their units; LATI and LONG in ~W). A log without LATI opens once a latitude is set in Settings ▸ Processing.</source>
+        <translation>Файл не принят:
+
+%1
+
+Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="285"/>
+        <source>Processing failed:
+
+%1</source>
+        <translation>Обработка не удалась:
+
+%1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="308"/>
+        <source>Apsida — %1</source>
+        <translation>Apsida — %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="342"/>
+        <source>Processing…</source>
+        <translation>Обработка…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="351"/>
+        <source>Formula of station %1</source>
+        <translation>Формула точки %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="360"/>
+        <source>Exclude station %1</source>
+        <translation>Исключить точку %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
+        <source>Include station %1</source>
+        <translation>Вернуть точку %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="374"/>
+        <source>Position %1 of station %2</source>
+        <translation>Положение %1 точки %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="380"/>
+        <source>Processing settings</source>
+        <translation>Параметры обработки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="387"/>
+        <source>Saved %1</source>
+        <translation>Сохранено: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
+        <source>Could not save: %1</source>
+        <translation>Не удалось сохранить: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="398"/>
+        <source>Open a raw log or a project</source>
+        <translation>Открыть замер или проект</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="399"/>
+        <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
+        <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
+        <source>Save the project</source>
+        <translation>Сохранить проект</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="411"/>
+        <source>Apsida projects (*.apsida)</source>
+        <translation>Проекты Apsida (*.apsida)</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::SettingsDialog</name>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="15"/>
+        <source>Processing settings</source>
+        <translation>Параметры обработки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
+        <source>override the log&apos;s LATI</source>
+        <translation>вместо LATI из файла</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="29"/>
+        <source>Latitude</source>
+        <translation>Широта</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="32"/>
+        <source>least squares (lsq)</source>
+        <translation>наименьшие квадраты (lsq)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="33"/>
+        <source>corrected closed form</source>
+        <translation>исправленная формула</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
+        <source>the paper&apos;s closed form</source>
+        <translation>формула статьи</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
+        <source>Estimator</source>
+        <translation>Оценка составляющих</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="40"/>
+        <source>auto: smaller σ of sin and tg</source>
+        <translation>авто: меньшая σ из sin и tg</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
+        <source>rule: the paper&apos;s rule</source>
+        <translation>правило: критерий статьи</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="44"/>
+        <source>ml: maximum likelihood</source>
+        <translation>ml: максимальное правдоподобие</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="46"/>
+        <source>Azimuth formula</source>
+        <translation>Формула азимута</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="49"/>
+        <source>°/10 m</source>
+        <translation>°/10 м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
+        <source>°/30 m</source>
+        <translation>°/30 м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="52"/>
+        <source>Dogleg severity</source>
+        <translation>Интенсивность искривления</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="56"/>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="58"/>
+        <source>Output step of continuous spans</source>
+        <translation>Шаг выдачи непрерывной съёмки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="61"/>
+        <source>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 or none</source>
+        <translation>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 или none</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="62"/>
+        <source>Map grid</source>
+        <translation>Картографическая проекция</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="64"/>
+        <source>do not close continuous spans on the next station</source>
+        <translation>не увязывать непрерывную съёмку по следующей точке</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="66"/>
+        <source>Continuous spans</source>
+        <translation>Непрерывная съёмка</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::StationTableModel</name>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="27"/>
+        <source>vertical</source>
+        <translation>вертикаль</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <source>ok</source>
+        <translation>принята</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <source>rejected</source>
+        <translation>отбракована</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="130"/>
+        <source>#</source>
+        <translation>№</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="132"/>
+        <source>Status</source>
+        <translation>Состояние</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="134"/>
+        <source>MD, m</source>
+        <translation>Глубина по стволу, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="136"/>
+        <source>Inclination, °</source>
+        <translation>Зенитный угол, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="138"/>
+        <source>Azimuth, °</source>
+        <translation>Азимут, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="140"/>
+        <source>σ azimuth, °</source>
+        <translation>σ азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="142"/>
+        <source>Formula</source>
+        <translation>Формула</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="144"/>
+        <source>Why</source>
+        <translation>Причина</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="146"/>
+        <source>Positions</source>
+        <translation>Положений</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="148"/>
+        <source>Toolface, °</source>
+        <translation>Угол установки, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="150"/>
+        <source>Heading, °</source>
+        <translation>Азимут метки, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="152"/>
+        <source>Earth-rate check, °/h</source>
+        <translation>Контроль Ω гор., °/ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="154"/>
+        <source>QC</source>
+        <translation>Контроль</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,156 @@
+// The desktop app as a user drives it, under Xvfb with QTest (design.md "Tests"): open the bundled
+// sample (resources/samples/sample-stations.las, 14 stations), the station table has its rows;
+// changing a station's formula changes its azimuth and the trajectory, undo restores them; a
+// station left out and brought back; a project saved and reopened gives the same table; a
+// refused log says so and leaves the open run as it was.
+
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTest>
+#include <QUndoStack>
+#include <filesystem>
+
+#include "MainWindow.h"
+#include "views/StationTableModel.h"
+
+namespace apsida::app {
+namespace {
+
+namespace fs = std::filesystem;
+using views::StationTableModel;
+
+const QString kSample = QStringLiteral(APSIDA_RESOURCES_DIR "/samples/sample-stations.las");
+
+/// Waits for the job the window runs to end; true when it succeeded.
+bool waitProcessed(MainWindow& w, int timeoutMs = 60000) {
+    QSignalSpy spy(&w, &MainWindow::processed);
+    if (!w.busy())
+        return false;
+    if (!spy.wait(timeoutMs))
+        return false;
+    return spy.takeFirst().at(0).toBool();
+}
+
+QString cell(const MainWindow& w, int row, int column) {
+    auto& model = const_cast<MainWindow&>(w).stationModel();
+    return model.data(model.index(row, column), Qt::DisplayRole).toString();
+}
+
+/// Every displayed cell of the table, row by row.
+QStringList tableText(const MainWindow& w) {
+    QStringList out;
+    auto& model = const_cast<MainWindow&>(w).stationModel();
+    for (int r = 0; r < model.rowCount(); ++r) {
+        QStringList row;
+        for (int c = 0; c < model.columnCount(); ++c)
+            row << cell(w, r, c);
+        out << row.join('|');
+    }
+    return out;
+}
+
+struct Opened {
+    MainWindow window;
+    Opened() {
+        window.setProperty("quiet", true);  // no message boxes in tests
+        window.show();
+        EXPECT_TRUE(QTest::qWaitForWindowExposed(&window));
+        EXPECT_TRUE(window.openFile(kSample));
+        EXPECT_TRUE(waitProcessed(window));
+    }
+};
+
+TEST(MainWindow, OpensTheSampleWithItsStations) {
+    Opened o;
+    EXPECT_EQ(o.window.stationModel().rowCount(), 14);
+    for (int r = 0; r < 14; ++r)
+        EXPECT_EQ(cell(o.window, r, StationTableModel::Status), QStringLiteral("ok")) << r;
+    EXPECT_EQ(cell(o.window, 0, StationTableModel::Depth), QStringLiteral("50.00"));
+    EXPECT_EQ(o.window.document().run().trajectory.size(), 14U);
+    for (const char* name :
+         {"trajectory", "plan", "section", "azimuth-error", "whipstock", "raw-log", "stations"})
+        EXPECT_NE(o.window.viewByName(QString::fromLatin1(name)), nullptr) << name;
+}
+
+TEST(MainWindow, FormulaChangeMovesTheStationAndTheTrajectoryAndUndoRestores) {
+    Opened o;
+    const int row = 6;  // 1200 m, 62°: sin and ML differ by a few hundredths of a degree
+    const QString azimuth = cell(o.window, row, StationTableModel::Azimuth);
+    const double east = o.window.document().run().trajectory.back().east;
+    o.window.setStationFormula(static_cast<std::size_t>(row), core::FormulaPolicy::Ml);
+    ASSERT_TRUE(waitProcessed(o.window));
+    const auto& st = o.window.document().run().run.point.stations[row];
+    ASSERT_TRUE(st.ok);
+    EXPECT_EQ(st.result->formula, core::AzimuthFormula::Ml);
+    EXPECT_NE(cell(o.window, row, StationTableModel::Azimuth), azimuth);
+    EXPECT_TRUE(cell(o.window, row, StationTableModel::Formula).startsWith(QStringLiteral("ml")));
+    EXPECT_NE(o.window.document().run().trajectory.back().east, east);
+
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(cell(o.window, row, StationTableModel::Azimuth), azimuth);
+    EXPECT_DOUBLE_EQ(o.window.document().run().trajectory.back().east, east);
+    o.window.undoStack().redo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_NE(cell(o.window, row, StationTableModel::Azimuth), azimuth);
+}
+
+TEST(MainWindow, ExcludeAStationAndAPosition) {
+    Opened o;
+    o.window.setStationExcluded(3, true);
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(cell(o.window, 3, StationTableModel::Status), QStringLiteral("rejected"));
+    EXPECT_EQ(o.window.document().run().trajectory.size(), 13U);
+    o.window.setPositionExcluded(5, 4, true);
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(cell(o.window, 5, StationTableModel::Positions), QStringLiteral("4"));
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(cell(o.window, 3, StationTableModel::Status), QStringLiteral("ok"));
+    EXPECT_EQ(cell(o.window, 5, StationTableModel::Positions), QStringLiteral("5"));
+}
+
+TEST(MainWindow, ProjectSavedAndReopenedGivesTheSameTable) {
+    const fs::path dir = fs::temp_directory_path() / "apsida-gui-project";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const QString project = QString::fromStdString((dir / "sample.apsida").string());
+    QStringList before;
+    {
+        Opened o;
+        o.window.setStationFormula(2, core::FormulaPolicy::Sin);
+        ASSERT_TRUE(waitProcessed(o.window));
+        o.window.setStationExcluded(9, true);
+        ASSERT_TRUE(waitProcessed(o.window));
+        io::ProjectSettings s = o.window.document().settings();
+        s.estimator = core::RateEstimator::Corrected;
+        o.window.setSettings(s);
+        ASSERT_TRUE(waitProcessed(o.window));
+        ASSERT_TRUE(o.window.saveProject(project));
+        before = tableText(o.window);
+    }
+    MainWindow again;
+    again.setProperty("quiet", true);
+    again.show();
+    ASSERT_TRUE(again.openFile(project));
+    ASSERT_TRUE(waitProcessed(again));
+    EXPECT_EQ(tableText(again), before);
+    EXPECT_EQ(again.document().settings().estimator, core::RateEstimator::Corrected);
+    EXPECT_EQ(again.document().projectPath(), project);
+}
+
+TEST(MainWindow, ARefusedLogLeavesTheOpenRun) {
+    Opened o;
+    const QStringList before = tableText(o.window);
+    ASSERT_TRUE(
+        o.window.openFile(QStringLiteral(APSIDA_TEST_DATA_DIR "/rawlog/bad/null-gyro.las")));
+    EXPECT_FALSE(waitProcessed(o.window));
+    EXPECT_EQ(tableText(o.window), before);
+}
+
+}  // namespace
+}  // namespace apsida::app

@@ -1,0 +1,160 @@
+#include "StationTableModel.h"
+
+#include <QBrush>
+#include <QColor>
+#include <QFont>
+#include <cmath>
+
+#include "core/Units.h"
+
+namespace apsida::views {
+
+namespace {
+
+QString degrees(double rad, int decimals = 2) {
+    return QString::number(rad / core::units::kDegree, 'f', decimals);
+}
+
+QString formulaName(core::AzimuthFormula f) {
+    switch (f) {
+        case core::AzimuthFormula::Sin:
+            return QStringLiteral("sin");
+        case core::AzimuthFormula::Tg:
+            return QStringLiteral("tg");
+        case core::AzimuthFormula::Ml:
+            return QStringLiteral("ml");
+        case core::AzimuthFormula::Vertical:
+            return StationTableModel::tr("vertical");
+    }
+    return {};
+}
+
+}  // namespace
+
+StationTableModel::StationTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void StationTableModel::setRun(const core::ProcessedRun* run,
+                               const std::map<std::size_t, core::StationOverride>& overrides) {
+    beginResetModel();
+    run_ = run;
+    overrides_ = overrides;
+    endResetModel();
+}
+
+int StationTableModel::rowCount(const QModelIndex& parent) const {
+    if (parent.isValid() || !run_)
+        return 0;
+    return static_cast<int>(run_->run.point.stations.size());
+}
+
+int StationTableModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant StationTableModel::data(const QModelIndex& index, int role) const {
+    if (!run_ || !index.isValid())
+        return {};
+    const auto row = static_cast<std::size_t>(index.row());
+    const core::StationReport& s = run_->run.point.stations.at(row);
+    const auto found = overrides_.find(row);
+    const bool overridden = found != overrides_.end() && !found->second.empty();
+    if (role == StationIndexRole)
+        return static_cast<qulonglong>(row);
+    if (role == OverriddenRole)
+        return overridden;
+    if (role == Qt::ForegroundRole && !s.ok)
+        return QBrush(QColor(160, 40, 40));
+    if (role == Qt::BackgroundRole && s.ok && !s.flags.empty())
+        return QBrush(QColor(255, 236, 200));
+    if (role == Qt::FontRole && overridden && index.column() == Formula) {
+        QFont f;
+        f.setBold(true);
+        return f;
+    }
+    if (role == Qt::TextAlignmentRole)
+        return index.column() == Reason || index.column() == Flags
+                   ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
+                   : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ToolTipRole && (index.column() == Reason || index.column() == Flags)) {
+        QStringList lines{QString::fromStdString(s.reason)};
+        for (const std::string& f : s.flags)
+            lines << QString::fromStdString(f);
+        return lines.join('\n');
+    }
+    if (role != Qt::DisplayRole && role != Qt::EditRole)
+        return {};
+    const core::StationResult* r = s.ok && s.result ? &*s.result : nullptr;
+    switch (index.column()) {
+        case Number:
+            return static_cast<int>(row + 1);
+        case Status:
+            return s.ok ? tr("ok") : tr("rejected");
+        case Depth:
+            return QString::number(s.segment.depth, 'f', 2);
+        case Inclination:
+            return r ? degrees(r->inclination.value) : QString();
+        case Azimuth:
+            return r && r->azimuthDefined ? degrees(r->azimuth.value) : QString();
+        case SigmaAzimuth:
+            return r && r->azimuthDefined ? degrees(r->azimuth.sigma) : QString();
+        case Formula:
+            return r ? formulaName(r->formula) + (overridden ? QStringLiteral(" *") : QString())
+                     : QString();
+        case Reason:
+            return QString::fromStdString(s.reason);
+        case Positions:
+            return static_cast<int>(s.segment.positions.size());
+        case Toolface:
+            return r && r->toolfaceDefined ? degrees(r->housingToolface.value, 1) : QString();
+        case Heading:
+            return r ? degrees(r->housingHeading.value) : QString();
+        case EarthRateCheck:
+            return r ? QString::number(core::units::radpsToDegph(r->earthRateCheck), 'f', 3)
+                     : QString();
+        case Flags: {
+            QStringList flags;
+            for (const std::string& f : s.flags)
+                flags << QString::fromStdString(f.substr(0, f.find(':')));
+            return flags.join(QStringLiteral(", "));
+        }
+        default:
+            return {};
+    }
+}
+
+QVariant StationTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+        return QAbstractTableModel::headerData(section, orientation, role);
+    switch (section) {
+        case Number:
+            return tr("#");
+        case Status:
+            return tr("Status");
+        case Depth:
+            return tr("MD, m");
+        case Inclination:
+            return tr("Inclination, °");
+        case Azimuth:
+            return tr("Azimuth, °");
+        case SigmaAzimuth:
+            return tr("σ azimuth, °");
+        case Formula:
+            return tr("Formula");
+        case Reason:
+            return tr("Why");
+        case Positions:
+            return tr("Positions");
+        case Toolface:
+            return tr("Toolface, °");
+        case Heading:
+            return tr("Heading, °");
+        case EarthRateCheck:
+            return tr("Earth-rate check, °/h");
+        case Flags:
+            return tr("QC");
+        default:
+            return {};
+    }
+}
+
+}  // namespace apsida::views
