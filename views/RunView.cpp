@@ -1,6 +1,7 @@
 #include "RunView.h"
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QVBoxLayout>
 
 #include "VtkWidget.h"
@@ -25,7 +26,16 @@ QImage RunView::renderImage(QSize size) {
             show();
         }
     }
-    QCoreApplication::processEvents();
+    // Let the resize and the layout settle (under load the first events can lag behind).
+    QElapsedTimer settle;
+    settle.start();
+    QSize last;
+    int stable = 0;
+    while (settle.elapsed() < 2000 && stable < 3) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        stable = vtk_->size() == last ? stable + 1 : 0;
+        last = vtk_->size();
+    }
     vtk_->grabScene();  // lays the scene out at this size
     beforeGrab();
     return vtk_->grabScene();
