@@ -28,3 +28,4 @@ target_link_libraries(apsida_views
   PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views MODULES ${VTK_LIBRARIES})
 apsida_target_options(apsida_views)
+

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <system_error>
 
+#include "app/Version.h"
 #include "core/PointSurvey.h"
 #include "core/Processing.h"
 #include "core/Units.h"
@@ -19,6 +20,8 @@
 #include "io/RawLogReader.h"
 #include "io/StationTable.h"
 #include "io/TrajectoryTable.h"
+#include "report/GuiEnvironment.h"
+#include "report/PassportReport.h"
 
 namespace apsida::cli {
 
@@ -149,6 +152,17 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
         << formatFixed(radToDeg(worstAz), 3) << " deg\n";
 }
 
+std::string settingsText(const ProcessOptions& o, const core::ProcessedRun& r) {
+    std::string s = "estimator " + std::string(core::toString(o.estimator)) + "\nformula " +
+                    std::string(core::toString(o.formula)) + "\nstep " + formatFixed(o.step, 2) +
+                    " m\ngrid " + o.grid + "\ncontinuous spans " +
+                    (o.openEnded ? "open-ended" : "closed on the next station") + "\n" + r.tieNote +
+                    "\nlog " + o.logPath;
+    if (o.latitudeDeg)
+        s += "\nlatitude " + formatFixed(*o.latitudeDeg, 6) + " deg (option)";
+    return s;
+}
+
 }  // namespace
 
 int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& err) {
@@ -171,6 +185,7 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     const std::string stations =
         io::stationsCsv(result.run.point.stations, file.log.probe.whipstockOffset);
     std::string trajectory, gridNote;
+    report::PassportInput passport;
     if (options.grid == "none") {
         trajectory = io::trajectoryCsv(result.trajectory, result.run.survey);
     } else {
@@ -190,6 +205,11 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
             grid.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
         }
         trajectory = io::trajectoryCsv(result.trajectory, result.run.survey, grid);
+        passport.grid = grid;
+        passport.gridName = QString::fromStdString(projection->crsName());
+        passport.wellheadGrid =
+            io::GridValues{projection->wellhead().easting, projection->wellhead().northing, 0.0};
+        passport.convergence = projection->convergence();
         gridNote = "grid " + projection->crsName() + ": wellhead E " +
                    formatFixed(projection->wellhead().easting, 2) + " N " +
                    formatFixed(projection->wellhead().northing, 2) + ", convergence " +
@@ -198,6 +218,18 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
                    (projection->withinAreaOfUse() ? "" : " (wellhead outside its area of use)");
     }
     const fs::path folder = outputFolder(options, err);
+    if (!options.reportPath.empty()) {
+        // The passport first: if it cannot be written, nothing is.
+        passport.run = &result;
+        passport.log = &file;
+        passport.language = QString::fromStdString(options.language);
+        passport.version = QString::fromUtf8(apsida::kVersion);
+        passport.settingsText = QString::fromStdString(settingsText(options, result));
+        QString error;
+        report::ensureGuiApplication();
+        if (!report::writePassport(QString::fromStdString(options.reportPath), passport, &error))
+            throw std::runtime_error(error.toStdString());
+    }
     io::AtomicFileSet files;
     files.add((folder / "stations.csv").string(), stations);
     files.add((folder / "trajectory.csv").string(), trajectory);
@@ -214,6 +246,8 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         out << "trajectory: " << result.trajectory.size() << " points; " << result.tieNote << '\n';
     if (!gridNote.empty())
         out << gridNote << '\n';
+    if (!options.reportPath.empty())
+        out << "wrote the well passport " << options.reportPath << '\n';
     out << "wrote " << (folder / "stations.csv").string() << ", "
         << (folder / "trajectory.csv").string()
         << (result.comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';

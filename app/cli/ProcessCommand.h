@@ -22,6 +22,8 @@ struct ProcessOptions {
     std::optional<core::TieOn> tieOn;  ///< overrides the log's TIE* parameters
     bool openEnded = false;            ///< do not close continuous spans on the next station
     std::string grid = "utm";          ///< map grid (geodesy::GridSystem::parse); "none": no grid
+    std::string reportPath;            ///< the well passport (PDF); empty: none
+    std::string language = "en";       ///< of the passport: en or ru
 };
 
 /// Returns the exit code. Throws io::InputError on a bad log (nothing is written then).

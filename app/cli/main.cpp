@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
     processCmd->add_option("--grid", process.grid,
                            "map grid: utm[:ZONE[N|S]], gk-sk42[:ZONE], gk-gsk2011[:ZONE], "
                            "EPSG:n or none (default utm)");
+    processCmd->add_option("--report", process.reportPath, "write the well passport (PDF) here");
+    processCmd->add_option("--lang", process.language, "language of the passport: en or ru")
+        ->check(CLI::IsMember({"en", "ru"}));
     std::string processTieOn;
     processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
 

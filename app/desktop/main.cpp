@@ -4,11 +4,9 @@
 // Without an input the bundled sample is opened; --screenshot processes the input, renders one
 // view into a PNG and exits with the CLI's codes (0, 2 bad input or usage, 1 other failure).
 
-#include <unistd.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -18,6 +16,7 @@
 #include "MainWindow.h"
 #include "Screenshot.h"
 #include "app/Version.h"
+#include "report/GuiEnvironment.h"
 #include "views/VtkWidget.h"
 
 namespace {
@@ -45,21 +44,8 @@ void installTranslators(QApplication& app, const QString& lang) {
 
 }  // namespace
 
-/// Qt warns on stderr when XDG_RUNTIME_DIR is unset (CI, Xvfb); the screenshot mode promises one
-/// line on stderr for bad input, so make the directory Qt would default to and say so quietly.
-void ensureRuntimeDir() {
-    if (qEnvironmentVariableIsSet("XDG_RUNTIME_DIR"))
-        return;
-    const QString dir = QDir::tempPath() + QStringLiteral("/runtime-") +
-                        QString::number(static_cast<qulonglong>(::getuid()));
-    QDir().mkpath(dir);
-    QFile::setPermissions(dir,
-                          QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
-    qputenv("XDG_RUNTIME_DIR", dir.toLocal8Bit());
-}
-
 int main(int argc, char** argv) {
-    ensureRuntimeDir();
+    apsida::report::ensureRuntimeDir();
     apsida::views::VtkWidget::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Apsida"));

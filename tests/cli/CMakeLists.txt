@@ -6,6 +6,7 @@ add_executable(apsida_cli_tests
   BadInputTest.cpp
   ProcessBadInputTest.cpp
   ProcessCommandTest.cpp
+  ReportTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
   VersionTest.cpp
