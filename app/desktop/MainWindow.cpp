@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -23,7 +24,11 @@
 
 #include "Commands.h"
 #include "SettingsDialog.h"
+#include "app/Version.h"
+#include "geodesy/GridProjection.h"
+#include "geodesy/GridSystem.h"
 #include "io/RawLogReader.h"
+#include "report/PassportReport.h"
 #include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
@@ -129,6 +134,16 @@ void MainWindow::buildMenus() {
             saveProject(document_.projectPath());
     });
     file->addAction(tr("Save project &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAsDialog);
+    file->addSeparator();
+    file->addAction(tr("Export the well &passport (PDF)…"), this, [this] {
+        if (!document_.isOpen())
+            return;
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export the well passport"),
+                                                          tr("passport.pdf"), tr("PDF (*.pdf)"));
+        if (!path.isEmpty())
+            exportPassport(path, QLocale().language() == QLocale::Russian ? QStringLiteral("ru")
+                                                                          : QStringLiteral("en"));
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -380,6 +395,49 @@ void MainWindow::setSettings(const io::ProjectSettings& settings) {
     undo_->push(new SettingsCommand(
         document_.settings(), settings, [this](const io::ProjectSettings& s) { applySettings(s); },
         tr("Processing settings")));
+}
+
+bool MainWindow::exportPassport(const QString& path, const QString& language) {
+    report::PassportInput in;
+    in.run = &document_.run();
+    in.log = &document_.log();
+    in.language = language;
+    in.version = QString::fromUtf8(apsida::kVersion);
+    const io::ProjectSettings& s = document_.settings();
+    in.settingsText =
+        tr("estimator %1\nformula %2\nstep %3 m\ngrid %4\n%5")
+            .arg(QString::fromUtf8(core::toString(s.estimator).data()),
+                 QString::fromUtf8(core::toString(s.formula).data()))
+            .arg(s.step)
+            .arg(QString::fromStdString(s.grid), QString::fromStdString(document_.run().tieNote));
+    if (s.grid != "none") {
+        const auto system = geodesy::GridSystem::parse(s.grid);
+        const auto& site = document_.log().log.site;
+        if (system) {
+            const auto projection =
+                geodesy::GridProjection::create(system.value(), site.latitude, site.longitude);
+            if (projection) {
+                for (const core::TrajectoryPoint& p : document_.run().trajectory) {
+                    const auto g = projection->toGridExact(p.north, p.east);
+                    if (g)
+                        in.grid.push_back(
+                            {g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
+                }
+                in.gridName = QString::fromStdString(projection->crsName());
+                in.wellheadGrid = io::GridValues{projection->wellhead().easting,
+                                                 projection->wellhead().northing, 0.0};
+                in.convergence = projection->convergence();
+            }
+        }
+    }
+    QString error;
+    if (!report::writePassport(path, in, &error)) {
+        if (!property("quiet").toBool())
+            QMessageBox::warning(this, tr("Apsida"), error);
+        return false;
+    }
+    status_->setText(tr("Wrote %1").arg(path));
+    return true;
 }
 
 bool MainWindow::saveProject(const QString& path) {

@@ -35,6 +35,8 @@ class MainWindow : public QMainWindow {
     bool openFile(const QString& path);
     /// Saves the project atomically; false (with a message) on failure.
     bool saveProject(const QString& path);
+    /// Writes the well passport of the open run (the same code as apsida-cli --report).
+    bool exportPassport(const QString& path, const QString& language);
 
     [[nodiscard]] RunDocument& document() { return document_; }
     [[nodiscard]] QUndoStack& undoStack() { return *undo_; }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QFile>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -141,6 +142,18 @@ TEST(MainWindow, ProjectSavedAndReopenedGivesTheSameTable) {
     EXPECT_EQ(tableText(again), before);
     EXPECT_EQ(again.document().settings().estimator, core::RateEstimator::Corrected);
     EXPECT_EQ(again.document().projectPath(), project);
+}
+
+TEST(MainWindow, ExportsThePassport) {
+    Opened o;
+    const QString pdf =
+        QString::fromStdString((fs::temp_directory_path() / "apsida-gui-passport.pdf").string());
+    QFile::remove(pdf);
+    ASSERT_TRUE(o.window.exportPassport(pdf, QStringLiteral("ru")));
+    QFile f(pdf);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(f.read(5).startsWith("%PDF-"));
+    EXPECT_GT(f.size(), 20000);
 }
 
 TEST(MainWindow, ARefusedLogLeavesTheOpenRun) {
