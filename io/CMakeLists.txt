@@ -13,6 +13,10 @@ add_library(apsida_io STATIC
   LasWriter.cpp
   NumberParsing.cpp
   ProjectFile.cpp
+  ProcessedLasWriter.cpp
+  ResultJson.cpp
+  SurveyCsvExport.cpp
+  WitsmlTrajectoryWriter.cpp
   RawLogReader.cpp
   RawLogWriter.cpp
   Text.cpp
@@ -23,4 +27,6 @@ add_library(apsida_io STATIC
 add_library(apsida::io ALIAS apsida_io)
 target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float nlohmann_json::nlohmann_json)
+# The exports of a processed run (reports and exchange): WITSML through pugixml.
+target_link_libraries(apsida_io PRIVATE pugixml::pugixml)
 apsida_target_options(apsida_io)

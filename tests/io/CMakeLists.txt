@@ -3,6 +3,10 @@
 add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
   CsvTableTest.cpp
+  ProcessedLasWriterTest.cpp
+  ResultJsonTest.cpp
+  SurveyCsvExportTest.cpp
+  WitsmlTrajectoryWriterTest.cpp
   LasReaderTest.cpp
   LasStreamingTest.cpp
   NumberParsingTest.cpp
@@ -13,6 +17,8 @@ add_executable(apsida_io_tests
   TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
+# The export tests walk the WITSML tree and parse the result JSON back.
+target_link_libraries(apsida_io_tests PRIVATE pugixml::pugixml nlohmann_json::nlohmann_json)
 target_compile_definitions(apsida_io_tests PRIVATE
   APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
   APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}"

@@ -1,0 +1,26 @@
+#pragma once
+// The whole result of a processed run as JSON, for other programs: the software and the source,
+// the site, the settings, every station (segment, positions, solution with every formula and σ,
+// QC flags), every continuous span (closure, points), the merged survey, the trajectory (with the
+// grid values when given), the in-run / out-run comparison and the run's QC.
+//
+// Units are in the keys: "_m", "_s", "_deg", "_deg_per_h", "_g" (g0), "_deg_per_10m"; a value
+// not defined (NaN, a missing optional) is null. The station state vector and its covariance
+// are in SI units (rad, rad/s, g0) in the order of core/StationState.h.
+
+#include <string>
+
+#include "ExportContext.h"
+#include "core/Processing.h"
+
+namespace apsida::io {
+
+/// "format" of the document, and its "formatVersion" (raised when a key changes meaning).
+inline constexpr const char* kResultJsonFormat = "apsida-result";
+inline constexpr int kResultJsonVersion = 1;
+
+/// The JSON text, indented by indent spaces (negative: one line), ending in '\n'.
+std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSettings& settings,
+                       const ExportContext& context, int indent = 2);
+
+}  // namespace apsida::io
