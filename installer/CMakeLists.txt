@@ -1,8 +1,69 @@
-# Packaging (CPack .deb) grows in the reports-and-exchange issue; for now the CLI installs.
+# Packaging: one Debian package, made by CPack (`cmake --build BUILD --target package`, or
+# `cpack -G DEB --config BUILD/CPackConfig.cmake`), with apsida-cli and, with the views, the
+# desktop app, its desktop entry, icon, project-file MIME type and translations; the sample logs
+# for both. Installed under /usr: the desktop app finds its sample at
+# <bindir>/../share/apsida/samples/sample-stations.las.
+
+# The sample raw log with its truth, and the paper's bench table (the `bench` command's sample).
+install(FILES ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.las
+              ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.truth.csv
+              ${PROJECT_SOURCE_DIR}/resources/samples/paper-bench-table.csv
+        DESTINATION share/apsida/samples)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/apsida)
+
+if(APSIDA_BUILD_VIEWS)
+  install(FILES apsida.desktop DESTINATION share/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/apsida.svg
+          DESTINATION share/icons/hicolor/scalable/apps)
+  install(FILES apsida-mime.xml DESTINATION share/mime/packages RENAME apsida.xml)
+  # The app loads its translations from its resources (:/i18n); the .qm files that
+  # qt_add_translations built beside app/desktop are installed too, for other tools and for
+  # translators to check what shipped.
+  install(FILES ${PROJECT_BINARY_DIR}/app/desktop/apsida_ru.qm
+                ${PROJECT_BINARY_DIR}/app/desktop/apsida_en.qm
+          DESTINATION share/apsida/translations)
+endif()
+
 set(CPACK_PACKAGE_NAME apsida)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "Apsida")
-set(CPACK_PACKAGE_CONTACT "apsida@localhost")
+set(CPACK_PACKAGE_CONTACT "Apsida developers <apsida@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Apsida processes the raw logs of one-axis gyroscopic inclinometers: multi-position "
+    "gyrocompassing stations and continuous runs, minimum-curvature trajectory, in-run / "
+    "out-run comparison and QC, with exports to CSV, LAS 2.0, WITSML 1.4.1.1 and JSON. "
+    "apsida-cli processes from the command line; apsida is the desktop application.")
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme")
+# The library packages from the binaries (dpkg-shlibdeps, in dpkg-dev); without it, the runtime
+# packages of what the build links on Debian 12.
+find_program(APSIDA_DPKG_SHLIBDEPS dpkg-shlibdeps)
+if(APSIDA_DPKG_SHLIBDEPS)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+else()
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+  set(apsida_depends "libc6, libstdc++6, libgcc-s1, libgeographiclib23, libproj25")
+  if(APSIDA_BUILD_VIEWS)
+    string(APPEND apsida_depends ", libqt6core6, libqt6gui6, libqt6widgets6, libqt6opengl6, "
+           "libqt6openglwidgets6, libqt6printsupport6, libqt6test6, libvtk9.1")
+  endif()
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${apsida_depends}")
+endif()
 include(CPack)
+
+# The package is made, listed, unpacked (installing it system-wide would be too intrusive for a
+# test: dpkg -x into the build tree instead) and its programs run.
+if(APSIDA_BUILD_TESTS)
+  add_test(NAME installer.deb_installs_and_runs
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DCPACK=${CMAKE_CPACK_COMMAND} -DVERSION=${PROJECT_VERSION}
+                   -DWITH_DESKTOP=${APSIDA_BUILD_VIEWS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/DebPackageTest.cmake)
+  set_tests_properties(installer.deb_installs_and_runs PROPERTIES LABELS installer TIMEOUT 120
+                       RUN_SERIAL ON)
+endif()
