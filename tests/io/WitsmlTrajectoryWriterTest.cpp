@@ -217,5 +217,20 @@ TEST(WitsmlTrajectoryWriter, GridNorthAndVerticalSection) {
     EXPECT_THROW(witsmlTrajectory(run, test::exportContext(false), options), std::invalid_argument);
 }
 
+TEST(WitsmlTrajectoryWriter, ContinuousPointsAreInertialGyroStations) {
+    core::ProcessedRun run = test::exportRun();
+    ASSERT_GE(run.run.survey.size(), 3U);
+    run.run.survey[1].source = core::SurveySource::Continuous;
+    const pugi::xml_document doc = parse(witsmlTrajectory(run, test::exportContext()));
+    const pugi::xml_node first =
+        doc.document_element().child("trajectory").child("trajectoryStation");
+    const pugi::xml_node second = first.next_sibling("trajectoryStation");
+    EXPECT_STREQ(first.child_value("typeTrajStation"), "gyro north seeking");
+    EXPECT_STREQ(second.child_value("typeTrajStation"), "gyro inertial");
+    EXPECT_STREQ(second.child_value("typeSurveyTool"), "gyroscopic inertial");
+    EXPECT_STREQ(second.next_sibling("trajectoryStation").child_value("typeSurveyTool"),
+                 "gyroscopic north seeking");
+}
+
 }  // namespace
 }  // namespace apsida::io
