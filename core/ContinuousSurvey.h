@@ -36,8 +36,9 @@ struct ContinuousSettings {
     /// Close each span on the station after it (false: every span open-ended, for comparison).
     bool closeOnStations = true;
     /// … and, where the housing turned by more than this over the span (ψ_h = ψ − F, 5…95 %),
-    /// ψ turned less than half as much: the motor parried the housing. A frame locked to the
-    /// housing turns with it (a travel between stations), whatever ψ it happens to sit at.
+    /// the frame angle F turned at least half as much: the motor parried the housing. A frame
+    /// locked to the housing turns with it (a travel between stations: F constant), whatever ψ
+    /// it happens to sit at.
     double heldHousingTurn = 10.0 * units::kDegree;
 };
 

@@ -8,30 +8,59 @@ namespace apsida::core {
 
 namespace {
 
-std::vector<double> movingAverage(std::span<const double> v, std::size_t window) {
+/// The centred moving average of v, in place. The window's sum slides along in long double (the
+/// sample entering added, the one leaving subtracted; its rounding error grows as √n ulps of the
+/// window's sum, about 10⁻¹⁵ of it over millions of samples); the values that leave it after
+/// being overwritten wait in a ring of window / 2 + 1. `ring` is scratch.
+void movingAverage(std::vector<double>& v, std::size_t window, std::vector<double>& ring) {
     const std::size_t n = v.size();
-    std::vector<double> out(n);
+    if (n == 0)
+        return;
     const std::size_t half = window / 2;
-    // Prefix sums make every window O(1); long double keeps them exact enough over millions.
-    std::vector<long double> prefix(n + 1, 0.0L);
-    for (std::size_t i = 0; i < n; ++i)
-        prefix[i + 1] = prefix[i] + static_cast<long double>(v[i]);
+    const std::size_t slots = half + 1;
+    ring.assign(slots, 0.0);
+    long double sum = 0.0L;
+    for (std::size_t j = 0; j < std::min(n, half + 1); ++j)
+        sum += static_cast<long double>(v[j]);
+    // Inside, every window holds `window` samples: one reciprocal.
+    const long double inverse = 1.0L / static_cast<long double>(window);
+    std::size_t slot = 0;  // i mod slots
     for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0) {
+            if (i + half < n)
+                sum += static_cast<long double>(v[i + half]);
+            if (i >= slots)
+                sum -= static_cast<long double>(ring[slot]);  // v[i − half − 1]
+        }
+        ring[slot] = v[i];
+        slot = slot + 1 == slots ? 0 : slot + 1;
         const std::size_t lo = i >= half ? i - half : 0;
         const std::size_t hi = std::min(n, i + half + 1);
-        out[i] = static_cast<double>((prefix[hi] - prefix[lo]) / static_cast<long double>(hi - lo));
+        v[i] = static_cast<double>(hi - lo == window ? sum * inverse
+                                                     : sum / static_cast<long double>(hi - lo));
     }
-    return out;
 }
 
 }  // namespace
 
-std::vector<double> smoothZeroPhase(std::span<const double> values, std::size_t window) {
+void smoothZeroPhaseInPlace(std::vector<double>& values, std::size_t window,
+                            std::vector<double>& scratch) {
     if (window < 2)
-        return {values.begin(), values.end()};
+        return;
     window |= 1U;
-    const std::vector<double> once = movingAverage(values, window);
-    return movingAverage(once, window);
+    movingAverage(values, window, scratch);
+    movingAverage(values, window, scratch);
+}
+
+void smoothZeroPhaseInPlace(std::vector<double>& values, std::size_t window) {
+    std::vector<double> scratch;
+    smoothZeroPhaseInPlace(values, window, scratch);
+}
+
+std::vector<double> smoothZeroPhase(std::span<const double> values, std::size_t window) {
+    std::vector<double> out(values.begin(), values.end());
+    smoothZeroPhaseInPlace(out, window);
+    return out;
 }
 
 std::size_t fillGaps(std::vector<double>& v) {

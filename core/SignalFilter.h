@@ -11,6 +11,11 @@ namespace apsida::core {
 /// Centred moving average over `window` samples (made odd), applied twice: a triangular kernel
 /// of 2·window − 1 samples, zero phase. At the ends the window shrinks to the samples there.
 std::vector<double> smoothZeroPhase(std::span<const double> values, std::size_t window);
+/// The same, in place (no second copy of the series); `scratch` (a ring of window / 2 + 1) may be
+/// kept from one call to the next.
+void smoothZeroPhaseInPlace(std::vector<double>& values, std::size_t window);
+void smoothZeroPhaseInPlace(std::vector<double>& values, std::size_t window,
+                            std::vector<double>& scratch);
 
 /// Replaces NaNs by linear interpolation between the nearest finite neighbours (the nearest
 /// finite value at either end). Returns the number replaced; all NaN leaves them NaN.

@@ -8,6 +8,14 @@
 //   apsida_rss_probe --simulate FILE STATIONS
 //                                            write a simulated point survey at 100 Hz (random
 //                                            well, 5 x 50 s positions: 54 stations ≈ 6 hours)
+//   apsida_rss_probe --simulate-continuous FILE HOURS
+//                                            write a simulated run with continuous spans at
+//                                            100 Hz (in- and out-runs 10 ↔ 680 m on the paper's
+//                                            well, a station every 134 m), at least HOURS long
+//
+// The processing is timed twice: processRun (the run alone) and processLog (the run, the
+// trajectory, the in-run / out-run comparison and the QC, as the CLI runs it); end_to_end_seconds
+// is read + processLog (which segments again inside).
 
 #include <sys/resource.h>
 
@@ -17,7 +25,9 @@
 #include <exception>
 #include <string>
 
+#include "ContinuousLog.h"
 #include "SyntheticRawLog.h"
+#include "core/Processing.h"
 #include "core/RunSurvey.h"
 #include "core/Segmenter.h"
 #include "core/SimulationScenarios.h"
@@ -62,6 +72,14 @@ int main(int argc, char** argv) {
             std::printf("wrote %zu rows to %s\n", sim->log.samples.size(), argv[2]);
             return 0;
         }
+        if (argc == 4 && std::string(argv[1]) == "--simulate-continuous") {
+            const core::Simulation sim = bench::continuousRoundTrips(std::strtod(argv[3], nullptr));
+            io::writeRawLog(argv[2], sim.log);
+            std::printf("wrote %zu rows (%.2f h) to %s\n", sim.log.samples.size(),
+                        (sim.log.samples.time.back() - sim.log.samples.time.front()) / 3600.0,
+                        argv[2]);
+            return 0;
+        }
         if (argc != 2 && !(argc == 4 && std::string(argv[2]) == "--latitude")) {
             std::fprintf(stderr, "usage: %s FILE [--latitude DEG] | --make FILE ROWS\n", argv[0]);
             return 2;
@@ -96,7 +114,23 @@ int main(int argc, char** argv) {
             "peak_rss_mib %.1f\npeak_over_samples %.2f\n",
             segmentSeconds, seg ? seg->stations.size() : 0, seconds + segmentSeconds,
             processSeconds, peakRssMiB(), peakRssMiB() / samplesMiB);
-        return 0;
+        lap = std::chrono::steady_clock::now();
+        const auto processed = core::processLog(f.log, {});
+        const double logSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - lap).count();
+        std::size_t spans = 0, solved = 0;
+        if (processed) {
+            spans = processed->run.continuous.size();
+            for (const auto& c : processed->run.continuous)
+                solved += c.solved ? 1 : 0;
+        }
+        std::printf(
+            "process_log_seconds %.3f (run, trajectory of %zu points, comparison, QC)\n"
+            "continuous_spans %zu solved %zu\nend_to_end_seconds %.3f (read + processLog)\n"
+            "peak_rss_mib_end %.1f\n",
+            logSeconds, processed ? processed->trajectory.size() : 0, spans, solved,
+            seconds + logSeconds, peakRssMiB());
+        return processed ? 0 : 1;
     } catch (const io::InputError& e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;

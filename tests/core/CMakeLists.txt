@@ -3,6 +3,7 @@ add_executable(apsida_core_tests
   AzimuthFormulasTest.cpp
   BenchTestTest.cpp
   ContinuousMonteCarloTest.cpp
+  ContinuousStabilityTest.cpp
   ContinuousSurveyTest.cpp
   ConventionsTest.cpp
   EarthModelTest.cpp

@@ -14,7 +14,8 @@
 // APSIDA_CMC_RUNS sets the draws per configuration (default 100), APSIDA_CMC_RATE the sampling
 // rate [Hz] (default 20, the accelerometer noise scaled to keep its density; the scenario's own
 // is the paper's 100 Hz). `ctest -L accuracy` runs
-// accuracy.continuous_monte_carlo: 200 draws at 100 Hz.
+// accuracy.continuous_monte_carlo: 200 draws at 100 Hz. The draws run on all cores (Parallel.h),
+// each seeded by its index and gathered in index order: the figures do not depend on the threads.
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "ContinuousSupport.h"
+#include "Parallel.h"
 #include "core/ContinuousSurvey.h"
 #include "core/EarthModel.h"
 #include "core/RunSurvey.h"
@@ -172,7 +174,14 @@ struct TrueStartStats {
     Stats endAzimuth, maxAzimuth, plan;
 };
 
-void trueStartDraw(const Draw& d, TrueStartStats& st) {
+/// What one draw gives them, kept per index until every draw is in.
+struct TrueStartDraw {
+    bool ok = false;
+    double endError = 0.0, endSigma = 0.0, maxError = 0.0, plan = 0.0;
+};
+
+TrueStartDraw trueStartDraw(const Draw& d) {
+    TrueStartDraw out;
     StationFix fix = d.startFix;  // its drift and noise density: the initial station's estimate
     fix.azimuth = d.sim.truth.stations.front().azimuth;
     fix.azimuthSigma = 0.0;
@@ -180,28 +189,43 @@ void trueStartDraw(const Draw& d, TrueStartStats& st) {
     double maxErr = 0.0;
     for (const ContinuousPoint& p : r.points) {
         const PathTruthRow* t = truthAt(d.sim, p.measuredDepth);
-        ASSERT_NE(t, nullptr);
+        EXPECT_NE(t, nullptr);
+        if (!t)
+            return out;
         maxErr = std::max(maxErr, std::abs(diffDeg(p.azimuth, t->azimuth)));
     }
     const PathTruthRow* end = truthAt(d.sim, kEnd);
-    ASSERT_NE(end, nullptr);
-    const double endErr = diffDeg(r.endAzimuth.value, end->azimuth);
-    st.endAzimuth.add(endErr, units::radToDeg(r.endAzimuth.sigma));
-    st.maxAzimuth.add(std::max(maxErr, std::abs(endErr)));
-    st.plan.add(planError(d.sim, pointsOf(r), kTie, kEnd));
+    EXPECT_NE(end, nullptr);
+    if (!end)
+        return out;
+    out.endError = diffDeg(r.endAzimuth.value, end->azimuth);
+    out.endSigma = units::radToDeg(r.endAzimuth.sigma);
+    out.maxError = std::max(maxErr, std::abs(out.endError));
+    out.plan = planError(d.sim, pointsOf(r), kTie, kEnd);
+    out.ok = true;
+    return out;
+}
+
+void add(TrueStartStats& st, const TrueStartDraw& d) {
+    st.endAzimuth.add(d.endError, d.endSigma);
+    st.maxAzimuth.add(d.maxError);
+    st.plan.add(d.plan);
 }
 
 TEST(ContinuousMonteCarlo, TrueInitialAzimuthMeetsThePapersFigures) {
     const int n = runs();
+    // Index 2i: every error, 2i + 1: the gyro alone, both of seed 5000 + i.
+    std::vector<TrueStartDraw> draws(2 * static_cast<std::size_t>(n));
+    parallelFor(draws.size(), [&](std::size_t j) {
+        Draw d;
+        makeDraw(d, settingsFor(5000 + j / 2, 40.0, j % 2 == 1));
+        if (d.span && d.span->result)
+            draws[j] = trueStartDraw(d);
+    });
     TrueStartStats all, gyro;
-    for (int i = 0; i < n; ++i) {
-        for (const bool gyroOnly : {false, true}) {
-            Draw d;
-            makeDraw(d, settingsFor(5000 + static_cast<std::uint64_t>(i), 40.0, gyroOnly));
-            if (HasFatalFailure())
-                return;
-            trueStartDraw(d, gyroOnly ? gyro : all);
-        }
+    for (std::size_t j = 0; j < draws.size(); ++j) {
+        ASSERT_TRUE(draws[j].ok) << "draw " << j;
+        add(j % 2 ? gyro : all, draws[j]);
     }
     std::printf("true initial azimuth, %d runs at %.0f Hz, dwell 40 s\n", n, sampleRate());
     std::printf("| errors, quantity | mean | rms | p95 | max | predicted rms | obs/pred |\n");
@@ -227,31 +251,50 @@ class ContinuousMonteCarloWholeRun : public ::testing::TestWithParam<double> {};
 TEST_P(ContinuousMonteCarloWholeRun, ClosureImprovesAndTheSigmaHolds) {
     const double dwell = GetParam();
     const int n = runs();
-    Stats planOpen, planClosed, azOpen, azClosed, azStart;
-    for (int i = 0; i < n; ++i) {
+    // Per draw: the signed errors and their predicted σ, the plan errors.
+    struct WholeRunDraw {
+        bool ok = false;
+        double azStart = 0.0, azStartSigma = 0.0, azClosed = 0.0, azClosedSigma = 0.0;
+        double azOpen = 0.0, azOpenSigma = 0.0, planClosed = 0.0, planOpen = 0.0;
+    };
+    std::vector<WholeRunDraw> draws(static_cast<std::size_t>(n));
+    parallelFor(draws.size(), [&](std::size_t i) {
         Draw d;
-        makeDraw(d, settingsFor(7000 + static_cast<std::uint64_t>(i), dwell, false));
-        if (HasFatalFailure())
+        makeDraw(d, settingsFor(7000 + i, dwell, false));
+        if (!d.span || !d.span->result || !d.span->startStation)
             return;
+        WholeRunDraw& w = draws[i];
         const double trueStart = d.sim.truth.stations.front().azimuth;
         const double trueEnd = d.sim.truth.stations.back().azimuth;
-        azStart.add(diffDeg(d.startFix.azimuth, trueStart),
-                    units::radToDeg(d.startFix.azimuthSigma));
+        w.azStart = diffDeg(d.startFix.azimuth, trueStart);
+        w.azStartSigma = units::radToDeg(d.startFix.azimuthSigma);
 
         // Closed: the survey exactly as processRun gives it (the stations with the fused azimuth).
         const ContinuousResult& closed = *d.span->result;
-        azClosed.add(diffDeg(closed.endAzimuth.value, trueEnd),
-                     units::radToDeg(closed.endAzimuth.sigma));
-        planClosed.add(planError(d.sim, surveyStations(d.run.survey), kTie, kEnd));
+        w.azClosed = diffDeg(closed.endAzimuth.value, trueEnd);
+        w.azClosedSigma = units::radToDeg(closed.endAzimuth.sigma);
+        w.planClosed = planError(d.sim, surveyStations(d.run.survey), kTie, kEnd);
 
         // Open-ended: the initial station with its own azimuth and the run without the end fix.
         const ContinuousResult open = solveFrom(d, d.startFix);
-        azOpen.add(diffDeg(open.endAzimuth.value, trueEnd), units::radToDeg(open.endAzimuth.sigma));
+        w.azOpen = diffDeg(open.endAzimuth.value, trueEnd);
+        w.azOpenSigma = units::radToDeg(open.endAzimuth.sigma);
         const StationReport& st0 = d.run.point.stations[*d.span->startStation];
         std::vector<SurveyStation> openSurvey = pointsOf(open);
         openSurvey.insert(openSurvey.begin(), {st0.segment.depth, st0.result->inclination.value,
                                                st0.result->azimuth.value});
-        planOpen.add(planError(d.sim, openSurvey, kTie, kEnd));
+        w.planOpen = planError(d.sim, openSurvey, kTie, kEnd);
+        w.ok = true;
+    });
+    Stats planOpen, planClosed, azOpen, azClosed, azStart;
+    for (std::size_t i = 0; i < draws.size(); ++i) {
+        const WholeRunDraw& w = draws[i];
+        ASSERT_TRUE(w.ok) << "draw " << i;
+        azStart.add(w.azStart, w.azStartSigma);
+        azClosed.add(w.azClosed, w.azClosedSigma);
+        planClosed.add(w.planClosed);
+        azOpen.add(w.azOpen, w.azOpenSigma);
+        planOpen.add(w.planOpen);
     }
     std::printf("whole run, %d runs at %.0f Hz, dwell %.0f s per position\n", n, sampleRate(),
                 dwell);

@@ -14,17 +14,22 @@
 //
 // APSIDA_MC_WELLS sets the number of random wells (default 60, 4–6 stations each: 300 stations)
 // and APSIDA_MC_RATE the sampling rate (default 10 Hz); the `accuracy` label runs 400 wells
-// (2000 stations) at 50 Hz.
+// (2000 stations) at 50 Hz. The wells (and the seeds of the named scenarios) run on all cores
+// (Parallel.h): each is tallied on its own and the tallies merged in index order, so the figures
+// do not depend on the thread count.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "Parallel.h"
 #include "SyntheticStation.h"
 #include "core/ErrorPropagation.h"
 #include "core/PointSurvey.h"
@@ -65,6 +70,12 @@ struct Normalised {
         maxAbsZ = std::max(maxAbsZ, std::abs(z));
         ++n;
     }
+    void merge(const Normalised& o) {
+        sumSqZ += o.sumSqZ;
+        sumSqError += o.sumSqError;
+        maxAbsZ = std::max(maxAbsZ, o.maxAbsZ);
+        n += o.n;
+    }
     [[nodiscard]] double rmsZ() const { return n ? std::sqrt(sumSqZ / n) : 0.0; }
     [[nodiscard]] double rmsDeg() const { return n ? radToDeg(std::sqrt(sumSqError / n)) : 0.0; }
 };
@@ -77,7 +88,33 @@ struct Tally {
     int chosenSin = 0, chosenTg = 0;
     int quadrantAmbiguous = 0, quadrantFlips = 0;
     double maxFlippedInclination = 0.0;  // [rad]
+
+    void merge(const Tally& o) {
+        truthStations += o.truthStations;
+        found += o.found;
+        extra += o.extra;
+        missing += o.missing;
+        rejected += o.rejected;
+        wrongPositions += o.wrongPositions;
+        earthRateFlags += o.earthRateFlags;
+        maxInclinationError = std::max(maxInclinationError, o.maxInclinationError);
+        sin.merge(o.sin);
+        tg.merge(o.tg);
+        ml.merge(o.ml);
+        chosen.merge(o.chosen);
+        toolface.merge(o.toolface);
+        heading.merge(o.heading);
+        chosenSin += o.chosenSin;
+        chosenTg += o.chosenTg;
+        quadrantAmbiguous += o.quadrantAmbiguous;
+        quadrantFlips += o.quadrantFlips;
+        maxFlippedInclination = std::max(maxFlippedInclination, o.maxFlippedInclination);
+    }
 };
+
+/// Tallies `count` scenarios (index → scenario) on all cores, merged in index order.
+template <class MakeScenario>
+Tally tallyAll(std::size_t count, MakeScenario make);
 
 /// How many σ the sign of cos A stands from zero: the sin formula and ML take the quadrant from
 /// the sign of C / cos θ = R cos A, whose σ grows as sec θ. Near horizontal a transverse gyro
@@ -182,6 +219,16 @@ void survey(const Scenario& scenario, Tally& t) {
     }
 }
 
+template <class MakeScenario>
+Tally tallyAll(std::size_t count, MakeScenario make) {
+    std::vector<Tally> parts(count);
+    parallelFor(count, [&](std::size_t i) { survey(make(i), parts[i]); });
+    Tally t;
+    for (const Tally& p : parts)
+        t.merge(p);
+    return t;
+}
+
 /// Prints the tally as one table row (and records it for the XML report).
 void report(const char* label, const Tally& t, double seconds) {
     std::printf(
@@ -227,19 +274,18 @@ void expectEveryStationSolved(const Tally& t) {
 
 TEST(PointSurveyEndToEnd, RandomWellsFindEveryStationAndMatchTheBudget) {
     const auto start = std::chrono::steady_clock::now();
-    Tally t;
     const int n = wells();
-    for (int w = 0; w < n; ++w) {
+    const Tally t = tallyAll(static_cast<std::size_t>(n), [](std::size_t w) {
         RandomWellSettings rw;
-        rw.base.seed = 5000 + static_cast<std::uint64_t>(w);
+        rw.base.seed = 5000 + w;
         rw.base.sampleRate = sampleRate();
-        rw.stations = 4 + w % 3;  // 4, 5, 6
+        rw.stations = 4 + static_cast<int>(w % 3);  // 4, 5, 6
         const auto sc = randomWell(rw);
-        ASSERT_TRUE(sc.ok()) << sc.error();
-        survey(*sc, t);
-        if (::testing::Test::HasFatalFailure())
-            return;
-    }
+        EXPECT_TRUE(sc.ok()) << sc.error();
+        return sc.value();
+    });
+    if (::testing::Test::HasFatalFailure())
+        return;
     char label[96];
     std::snprintf(label, sizeof label, "random wells: %d wells at %.0f Hz", n, sampleRate());
     report(label, t, secondsSince(start));
@@ -294,12 +340,10 @@ TEST(PointSurveyEndToEnd, WhipstockHeadingAndToolfaceWithinThreeSigma) {
     }
     // Over 20 seeds: every station found, the normalised RMS plausible.
     const auto start = std::chrono::steady_clock::now();
-    Tally t;
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-        survey(named("whipstock", seed, sampleRate()), t);
-        if (::testing::Test::HasFatalFailure())
-            return;
-    }
+    const Tally t =
+        tallyAll(20, [](std::size_t i) { return named("whipstock", 1 + i, sampleRate()); });
+    if (::testing::Test::HasFatalFailure())
+        return;
     report("whipstock: 20 seeds", t, secondsSince(start));
     expectEveryStationSolved(t);
     EXPECT_GE(t.heading.rmsZ(), 0.7);
@@ -315,17 +359,18 @@ TEST(PointSurveyEndToEnd, DeviatedStationsScenarioWithinItsSigma) {
     // takes sin at high inclination, where tg's σ grows as sec θ), toolface and heading within
     // 3σ for the default seed, and normalised RMS within range over 20 seeds.
     const auto start = std::chrono::steady_clock::now();
+    std::vector<Tally> parts(20);
+    parallelFor(parts.size(),
+                [&](std::size_t i) { survey(named("stations", 1 + i, sampleRate()), parts[i]); });
+    if (::testing::Test::HasFatalFailure())
+        return;
+    // The default seed on its own: within 3σ.
+    EXPECT_LT(parts[0].chosen.maxAbsZ, 3.0);
+    EXPECT_LT(parts[0].toolface.maxAbsZ, 3.0);
+    EXPECT_LT(parts[0].heading.maxAbsZ, 3.0);
     Tally t;
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-        survey(named("stations", seed, sampleRate()), t);
-        if (::testing::Test::HasFatalFailure())
-            return;
-        if (seed == 1) {
-            EXPECT_LT(t.chosen.maxAbsZ, 3.0);
-            EXPECT_LT(t.toolface.maxAbsZ, 3.0);
-            EXPECT_LT(t.heading.maxAbsZ, 3.0);
-        }
-    }
+    for (const Tally& p : parts)
+        t.merge(p);
     report("stations: 20 seeds", t, secondsSince(start));
     expectEveryStationSolved(t);
     // A wrong quadrant only where the hole is nearly horizontal (the 89° station: cos A about
