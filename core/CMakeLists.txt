@@ -8,6 +8,9 @@ add_library(apsida_core STATIC
   ContinuousSurvey.cpp
   EarthModel.cpp
   ErrorPropagation.cpp
+  ErrorModel.cpp
+  PositionUncertainty.cpp
+  WeightingFunctions.cpp
   MinimumCurvature.cpp
   NearVertical.cpp
   PointSurvey.cpp

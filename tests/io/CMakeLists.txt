@@ -10,6 +10,7 @@ add_executable(apsida_io_tests
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp
   RawLogWriterTest.cpp
+  Spe90408AppendixETest.cpp
   TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
