@@ -4,6 +4,7 @@ add_executable(apsida-cli
   ProcessCommand.cpp
   SimulateCommand.cpp
   TrajectoryCommand.cpp
+  UncertaintyCommand.cpp
 )
 target_include_directories(apsida-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida-cli PRIVATE apsida_io apsida_geodesy apsida_core apsida_version CLI11::CLI11)

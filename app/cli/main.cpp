@@ -12,6 +12,7 @@
 #include "ProcessCommand.h"
 #include "SimulateCommand.h"
 #include "TrajectoryCommand.h"
+#include "UncertaintyCommand.h"
 #include "app/Version.h"
 #include "core/RateSolver.h"
 #include "io/InputError.h"
@@ -70,6 +71,21 @@ int main(int argc, char** argv) {
     trajectoryCmd->add_option("--out", trajectoryOut, "write the table here instead of stdout");
     trajectoryCmd->add_option("--tie-on", trajectoryTieOn, "MD,TVD,N,E of the first station");
 
+    apsida::cli::UncertaintyOptions uncertainty;
+    CLI::App* uncertaintyCmd = app.add_subcommand(
+        "uncertainty", "Position covariance (N, E, V) of a survey under an ISCWSA error model");
+    uncertaintyCmd
+        ->add_option("SURVEY", uncertainty.surveyPath, "CSV: MD [m], inclination, azimuth [deg]")
+        ->required();
+    uncertaintyCmd
+        ->add_option("--model", uncertainty.model,
+                     "spe90408-1..6, GYRO-NS, GYRO-NS-CT, GYRO-MWD or an ISCWSA .json file")
+        ->required();
+    uncertaintyCmd->add_option("--latitude", uncertainty.latitudeDeg, "wellhead latitude [deg]")
+        ->required()
+        ->check(CLI::Range(-89.999, 89.999));
+    uncertaintyCmd->add_option("--out", uncertainty.outPath, "write the table here, not stdout");
+
     apsida::cli::SimulateOptions simulate;
     std::optional<std::uint64_t> simulateSeed;
     std::optional<double> simulateRate;
@@ -126,6 +142,8 @@ int main(int argc, char** argv) {
             simulate.sampleRate = simulateRate;
             return apsida::cli::runSimulate(simulate, std::cout, std::cerr);
         }
+        if (uncertaintyCmd->parsed())
+            return apsida::cli::runUncertainty(uncertainty, std::cout, std::cerr);
         if (trajectoryCmd->parsed()) {
             std::optional<apsida::core::TieOn> tie;
             if (!trajectoryTieOn.empty())

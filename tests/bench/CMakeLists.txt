@@ -3,6 +3,7 @@ add_executable(apsida_bench
   StationBench.cpp
   LasReadBench.cpp
   SegmentBench.cpp
+  UncertaintyBench.cpp
   ../core/SyntheticStation.cpp
 )
 target_include_directories(apsida_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)

@@ -8,6 +8,7 @@ add_executable(apsida_cli_tests
   ProcessCommandTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
+  UncertaintyCommandTest.cpp
   VersionTest.cpp
 )
 target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

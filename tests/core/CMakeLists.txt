@@ -18,6 +18,7 @@ add_executable(apsida_core_tests
   SimulatorTest.cpp
   StationSolverTest.cpp
   SyntheticStation.cpp
+  WeightingFunctionsTest.cpp
 )
 target_link_libraries(apsida_core_tests PRIVATE apsida_core GTest::gtest_main)
 target_compile_definitions(apsida_core_tests PRIVATE APSIDA_SHARED_DIR="${APSIDA_SHARED_DIR}")
