@@ -147,7 +147,8 @@ TEST(Spe90408AppendixE, Well1AllSixModels) {
                 diff << rel << " %";
             table << "| " << p.model << " | " << p.md << " | " << names[i] << " | " << p.nev[i]
                   << " | " << std::fixed << std::setprecision(1) << c[i] << std::defaultfloat
-                  << " | " << diff.str() << " | " << (ok ? "pass" : "FAIL") << " |\n";
+                  << std::setprecision(6) << " | " << diff.str() << " | " << (ok ? "pass" : "FAIL")
+                  << " |\n";
             EXPECT_TRUE(ok) << "model " << p.model << " MD " << p.md << " " << names[i]
                             << ": published " << p.nev[i] << ", ours " << c[i];
         }
