@@ -4,6 +4,7 @@ add_executable(apsida_bench
   LasReadBench.cpp
   SegmentBench.cpp
   ContinuousBench.cpp
+  UncertaintyBench.cpp
   ../core/SyntheticStation.cpp
 )
 target_include_directories(apsida_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
