@@ -16,10 +16,15 @@
 #include "geodesy/GridSystem.h"
 #include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
+#include "io/ExportContext.h"
 #include "io/InputError.h"
+#include "io/ProcessedLasWriter.h"
 #include "io/RawLogReader.h"
+#include "io/ResultJson.h"
 #include "io/StationTable.h"
+#include "io/SurveyCsvExport.h"
 #include "io/TrajectoryTable.h"
+#include "io/WitsmlTrajectoryWriter.h"
 #include "report/GuiEnvironment.h"
 #include "report/PassportReport.h"
 
@@ -235,6 +240,35 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     files.add((folder / "trajectory.csv").string(), trajectory);
     if (!result.comparison.empty())
         files.add((folder / "inrun-outrun.csv").string(), io::comparisonCsv(result.comparison));
+    std::vector<std::string> exported;
+    if (!options.exports.empty()) {
+        io::ExportContext context;
+        context.strings = file.header.strings;
+        context.site = file.log.site;
+        context.grid = passport.grid;
+        context.softwareVersion = apsida::kVersion;
+        context.sourceFile = fs::path(options.logPath).filename().string();
+        for (const std::string& format : options.exports) {
+            if (format == "csv") {
+                io::SurveyCsvOptions csv;
+                csv.locale =
+                    options.csvLocale == "comma" ? io::CsvLocale::Comma : io::CsvLocale::Point;
+                files.add((folder / "survey.csv").string(), io::surveyCsv(result, context, csv));
+                exported.push_back("survey.csv");
+            } else if (format == "las") {
+                files.add((folder / "survey.las").string(), io::processedLas(result, context));
+                exported.push_back("survey.las");
+            } else if (format == "witsml") {
+                files.add((folder / "trajectory.xml").string(),
+                          io::witsmlTrajectory(result, context));
+                exported.push_back("trajectory.xml");
+            } else if (format == "json") {
+                files.add((folder / "result.json").string(),
+                          io::resultJson(result, settings, context));
+                exported.push_back("result.json");
+            }
+        }
+    }
     files.commit();
 
     printSummary(file, result.run.point, options, out);
@@ -248,6 +282,8 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         out << gridNote << '\n';
     if (!options.reportPath.empty())
         out << "wrote the well passport " << options.reportPath << '\n';
+    for (const std::string& name : exported)
+        out << "exported " << (folder / name).string() << '\n';
     out << "wrote " << (folder / "stations.csv").string() << ", "
         << (folder / "trajectory.csv").string()
         << (result.comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/RateSolver.h"
 #include "core/RawLog.h"
@@ -24,6 +25,10 @@ struct ProcessOptions {
     std::string grid = "utm";          ///< map grid (geodesy::GridSystem::parse); "none": no grid
     std::string reportPath;            ///< the well passport (PDF); empty: none
     std::string language = "en";       ///< of the passport: en or ru
+    /// Exports written beside stations.csv: any of csv (survey.csv), las (survey.las), witsml
+    /// (trajectory.xml), json (result.json).
+    std::vector<std::string> exports;
+    std::string csvLocale = "point";  ///< survey.csv: point (",", ".") or comma (";", ",", Russian)
 };
 
 /// Returns the exit code. Throws io::InputError on a bad log (nothing is written then).

@@ -63,6 +63,16 @@ int main(int argc, char** argv) {
     processCmd->add_option("--report", process.reportPath, "write the well passport (PDF) here");
     processCmd->add_option("--lang", process.language, "language of the passport: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
+    processCmd
+        ->add_option("--export", process.exports,
+                     "also write csv (survey.csv), las (survey.las), witsml (trajectory.xml), "
+                     "json (result.json)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"csv", "las", "witsml", "json"}));
+    processCmd
+        ->add_option("--csv-locale", process.csvLocale,
+                     "survey.csv: point (, and .) or comma (; and , for Russian spreadsheets)")
+        ->check(CLI::IsMember({"point", "comma"}));
     std::string processTieOn;
     processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
 

@@ -27,7 +27,13 @@
 #include "app/Version.h"
 #include "geodesy/GridProjection.h"
 #include "geodesy/GridSystem.h"
+#include "io/AtomicFile.h"
+#include "io/ExportContext.h"
+#include "io/ProcessedLasWriter.h"
 #include "io/RawLogReader.h"
+#include "io/ResultJson.h"
+#include "io/SurveyCsvExport.h"
+#include "io/WitsmlTrajectoryWriter.h"
 #include "report/PassportReport.h"
 #include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
@@ -144,6 +150,25 @@ void MainWindow::buildMenus() {
             exportPassport(path, QLocale().language() == QLocale::Russian ? QStringLiteral("ru")
                                                                           : QStringLiteral("en"));
     });
+    QMenu* exports = file->addMenu(tr("E&xport"));
+    const std::pair<QString, QString> formats[] = {
+        {QStringLiteral("csv"), tr("Survey table (CSV)…")},
+        {QStringLiteral("las"), tr("Processed LAS 2.0…")},
+        {QStringLiteral("witsml"), tr("WITSML 1.4.1.1 trajectory…")},
+        {QStringLiteral("json"), tr("The whole result (JSON)…")}};
+    for (const auto& [format, text] : formats) {
+        const QString f = format;
+        exports->addAction(text, this, [this, f] {
+            if (!document_.isOpen())
+                return;
+            const QString suffix = f == QStringLiteral("witsml") ? QStringLiteral("xml") : f;
+            const QString path =
+                QFileDialog::getSaveFileName(this, tr("Export"), QStringLiteral("survey.") + suffix,
+                                             QStringLiteral("*.") + suffix);
+            if (!path.isEmpty())
+                exportData(path, f);
+        });
+    }
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -397,6 +422,79 @@ void MainWindow::setSettings(const io::ProjectSettings& settings) {
         tr("Processing settings")));
 }
 
+namespace {
+
+/// The trajectory on the map grid of the settings (empty for "none" or a grid that cannot hold
+/// the wellhead), with the grid's name, the wellhead on it and the convergence.
+struct GridResult {
+    std::vector<io::GridValues> values;
+    QString name;
+    std::optional<io::GridValues> wellhead;
+    std::optional<double> convergence;
+};
+
+GridResult gridOf(const RunDocument& doc) {
+    GridResult out;
+    const std::string& text = doc.settings().grid;
+    if (text == "none")
+        return out;
+    const auto system = geodesy::GridSystem::parse(text);
+    if (!system)
+        return out;
+    const auto& site = doc.log().log.site;
+    const auto projection =
+        geodesy::GridProjection::create(system.value(), site.latitude, site.longitude);
+    if (!projection)
+        return out;
+    for (const core::TrajectoryPoint& p : doc.run().trajectory) {
+        const auto g = projection->toGridExact(p.north, p.east);
+        if (!g)
+            return {};
+        out.values.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
+    }
+    out.name = QString::fromStdString(projection->crsName());
+    out.wellhead =
+        io::GridValues{projection->wellhead().easting, projection->wellhead().northing, 0.0};
+    out.convergence = projection->convergence();
+    return out;
+}
+
+}  // namespace
+
+bool MainWindow::exportData(const QString& path, const QString& format) {
+    io::ExportContext context;
+    context.strings = document_.log().header.strings;
+    context.site = document_.log().log.site;
+    context.grid = gridOf(document_).values;
+    context.softwareVersion = apsida::kVersion;
+    context.sourceFile =
+        QFileInfo(QString::fromStdString(document_.log().path)).fileName().toStdString();
+    try {
+        std::string text;
+        if (format == QStringLiteral("csv")) {
+            io::SurveyCsvOptions csv;
+            csv.locale = QLocale().language() == QLocale::Russian ? io::CsvLocale::Comma
+                                                                  : io::CsvLocale::Point;
+            text = io::surveyCsv(document_.run(), context, csv);
+        } else if (format == QStringLiteral("las")) {
+            text = io::processedLas(document_.run(), context);
+        } else if (format == QStringLiteral("witsml")) {
+            text = io::witsmlTrajectory(document_.run(), context);
+        } else {
+            text = io::resultJson(document_.run(),
+                                  processingSettings(document_.settings(), document_.overrides()),
+                                  context);
+        }
+        io::writeFileAtomically(path.toStdString(), text);
+    } catch (const std::exception& e) {
+        if (!property("quiet").toBool())
+            QMessageBox::warning(this, tr("Apsida"), tr("Could not export: %1").arg(e.what()));
+        return false;
+    }
+    status_->setText(tr("Wrote %1").arg(path));
+    return true;
+}
+
 bool MainWindow::exportPassport(const QString& path, const QString& language) {
     report::PassportInput in;
     in.run = &document_.run();
@@ -410,26 +508,11 @@ bool MainWindow::exportPassport(const QString& path, const QString& language) {
                  QString::fromUtf8(core::toString(s.formula).data()))
             .arg(s.step)
             .arg(QString::fromStdString(s.grid), QString::fromStdString(document_.run().tieNote));
-    if (s.grid != "none") {
-        const auto system = geodesy::GridSystem::parse(s.grid);
-        const auto& site = document_.log().log.site;
-        if (system) {
-            const auto projection =
-                geodesy::GridProjection::create(system.value(), site.latitude, site.longitude);
-            if (projection) {
-                for (const core::TrajectoryPoint& p : document_.run().trajectory) {
-                    const auto g = projection->toGridExact(p.north, p.east);
-                    if (g)
-                        in.grid.push_back(
-                            {g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
-                }
-                in.gridName = QString::fromStdString(projection->crsName());
-                in.wellheadGrid = io::GridValues{projection->wellhead().easting,
-                                                 projection->wellhead().northing, 0.0};
-                in.convergence = projection->convergence();
-            }
-        }
-    }
+    const GridResult grid = gridOf(document_);
+    in.grid = grid.values;
+    in.gridName = grid.name;
+    in.wellheadGrid = grid.wellhead;
+    in.convergence = grid.convergence;
     QString error;
     if (!report::writePassport(path, in, &error)) {
         if (!property("quiet").toBool())

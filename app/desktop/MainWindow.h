@@ -37,6 +37,8 @@ class MainWindow : public QMainWindow {
     bool saveProject(const QString& path);
     /// Writes the well passport of the open run (the same code as apsida-cli --report).
     bool exportPassport(const QString& path, const QString& language);
+    /// Writes one export of the open run atomically: csv, las, witsml or json.
+    bool exportData(const QString& path, const QString& format);
 
     [[nodiscard]] RunDocument& document() { return document_; }
     [[nodiscard]] QUndoStack& undoStack() { return *undo_; }

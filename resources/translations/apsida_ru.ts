@@ -12,185 +12,237 @@
 <context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="42"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="266"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="287"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="302"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="519"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="68"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="79"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
         <source>Trajectory 3D</source>
         <translation>Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
         <source>Plan</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="98"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
         <source>Vertical section</source>
         <translation>Вертикальный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Azimuth error</source>
         <translation>Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Whipstock</source>
         <translation>Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="99"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Raw log</source>
         <translation>Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="121"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="122"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
         <source>&amp;Open log or project…</source>
         <translation>&amp;Открыть замер или проект…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="124"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавние</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
         <source>&amp;Save project</source>
         <translation>&amp;Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="142"/>
         <source>Save project &amp;as…</source>
         <translation>Сохранить проект &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
+        <source>Export the well &amp;passport (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="147"/>
+        <source>Export the well passport</source>
+        <translation>Экспорт паспорта скважины</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <source>passport.pdf</source>
+        <translation>паспорт.pdf</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <source>E&amp;xport</source>
+        <translation>Э&amp;кспорт</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
+        <source>Survey table (CSV)…</source>
+        <translation>Таблица инклинометрии (CSV)…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <source>Processed LAS 2.0…</source>
+        <translation>Обработанный LAS 2.0…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <source>WITSML 1.4.1.1 trajectory…</source>
+        <translation>Траектория WITSML 1.4.1.1…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <source>The whole result (JSON)…</source>
+        <translation>Весь результат (JSON)…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="166"/>
+        <source>Export</source>
+        <translation>Экспорт</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="173"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="140"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
         <source>&amp;Station</source>
         <translation>&amp;Точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
         <source>S&amp;ettings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
         <source>&amp;Processing…</source>
         <translation>&amp;Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="151"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="152"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="190"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="191"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="192"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="169"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="207"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="181"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="182"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="194"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="232"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="203"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="241"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="218"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="254"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="260"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="296"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="276"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="312"/>
         <source>Cancelled.</source>
         <translation>Отменено.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="280"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="316"/>
         <source>The file was refused:
 
 %1
@@ -203,7 +255,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="285"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
         <source>Processing failed:
 
 %1</source>
@@ -212,69 +264,93 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="308"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
         <source>Apsida — %1</source>
         <translation>Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="342"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="384"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="351"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="393"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="360"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="403"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="374"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="416"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="380"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="422"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="387"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <source>Could not export: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="494"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="522"/>
+        <source>Wrote %1</source>
+        <translation>Записано: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="506"/>
+        <source>estimator %1
+formula %2
+step %3 m
+grid %4
+%5</source>
+        <translation>оценка %1
+формула %2
+шаг %3 м
+проекция %4
+%5</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="398"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="541"/>
         <source>Open a raw log or a project</source>
         <translation>Открыть замер или проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="399"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="553"/>
         <source>Save the project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="411"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="554"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>
@@ -332,52 +408,52 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="46"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
         <source>Azimuth formula</source>
         <translation>Формула азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="49"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
         <source>°/10 m</source>
         <translation>°/10 м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="51"/>
         <source>°/30 m</source>
         <translation>°/30 м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="52"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="53"/>
         <source>Dogleg severity</source>
         <translation>Интенсивность искривления</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="57"/>
         <source> m</source>
         <translation> м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="59"/>
         <source>Output step of continuous spans</source>
         <translation>Шаг выдачи непрерывной съёмки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="61"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="62"/>
         <source>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 or none</source>
         <translation>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 или none</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="62"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="63"/>
         <source>Map grid</source>
         <translation>Картографическая проекция</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="64"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="65"/>
         <source>do not close continuous spans on the next station</source>
         <translation>не увязывать непрерывную съёмку по следующей точке</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="66"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="67"/>
         <source>Continuous spans</source>
         <translation>Непрерывная съёмка</translation>
     </message>

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -154,6 +155,17 @@ TEST(MainWindow, ExportsThePassport) {
     ASSERT_TRUE(f.open(QIODevice::ReadOnly));
     EXPECT_TRUE(f.read(5).startsWith("%PDF-"));
     EXPECT_GT(f.size(), 20000);
+}
+
+TEST(MainWindow, ExportsFromTheMenu) {
+    Opened o;
+    for (const char* format : {"csv", "las", "witsml", "json"}) {
+        const QString path = QString::fromStdString(
+            (fs::temp_directory_path() / ("apsida-gui-export." + std::string(format))).string());
+        QFile::remove(path);
+        ASSERT_TRUE(o.window.exportData(path, QString::fromLatin1(format))) << format;
+        EXPECT_GT(QFileInfo(path).size(), 500) << format;
+    }
 }
 
 TEST(MainWindow, ARefusedLogLeavesTheOpenRun) {

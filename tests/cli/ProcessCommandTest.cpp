@@ -157,6 +157,25 @@ TEST(ProcessCommand, GridCoordinatesAndGridAzimuth) {
     EXPECT_EQ(bad.exitCode, 2);
 }
 
+TEST(ProcessCommand, ExportsLandWithTheTables) {
+    // The formats themselves are checked in tests/io (read back, schema order, xmllint); here:
+    // the CLI writes each into the output folder, and the Russian-spreadsheet CSV uses ';'.
+    const fs::path out = freshDir("apsida-process-exports");
+    const CliRun run = runCli({"process", kSample + ".las", "--out", out.string(), "--export",
+                               "csv,las,witsml,json", "--csv-locale", "comma"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    for (const char* name : {"survey.csv", "survey.las", "trajectory.xml", "result.json"})
+        EXPECT_TRUE(fs::exists(out / name)) << name;
+    const std::string csv = readText((out / "survey.csv").string());
+    EXPECT_NE(csv.find(';'), std::string::npos);
+    EXPECT_NE(readText((out / "trajectory.xml").string()).find("trajectoryStation"),
+              std::string::npos);
+    EXPECT_EQ(readText((out / "survey.las").string()).rfind("~V", 0), 0U);
+    const CliRun bad =
+        runCli({"process", kSample + ".las", "--out", out.string(), "--export", "pdf"});
+    EXPECT_EQ(bad.exitCode, 2);
+}
+
 TEST(SimulateCommand, DeterministicForASeedAndProcessable) {
     const fs::path dir = freshDir("apsida-simulate");
     const std::string a = (dir / "a.las").string(), b = (dir / "b.las").string(),
