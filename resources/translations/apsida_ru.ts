@@ -84,7 +84,7 @@
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
         <source>Export the well &amp;passport (PDF)…</source>
-        <translation type="unfinished"></translation>
+        <translation>Экспорт &amp;паспорта скважины (PDF)…</translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="147"/>
@@ -303,7 +303,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
         <source>Could not export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Не удалось экспортировать: %1</translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="494"/>
