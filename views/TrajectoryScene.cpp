@@ -46,6 +46,7 @@ struct TrajectoryScene::Impl {
     std::vector<vtkSmartPointer<vtkProp>> props;
     std::vector<std::array<double, 3>> stations;
     std::vector<StationQc> states;
+    std::array<double, 2> colourRange{0.0, 0.0};
 
     void add(vtkProp* prop) {
         renderer->AddViewProp(prop);
@@ -62,7 +63,8 @@ std::array<double, 3> worldOf(const TrajectoryPoint& p) {
 }
 
 /// The path on the arcs, every `step` of MD or closer, with the scalar the tube is coloured by.
-vtkSmartPointer<vtkPolyData> pathOf(const core::ProcessedRun& run, ColourBy colourBy, double step) {
+vtkSmartPointer<vtkPolyData> pathOf(const core::ProcessedRun& run, ColourBy colourBy, int doglegPer,
+                                    double step) {
     const auto& t = run.trajectory;
     const auto& survey = run.run.survey;
     const DensePath dense = densePath(t, step);
@@ -81,10 +83,11 @@ vtkSmartPointer<vtkPolyData> pathOf(const core::ProcessedRun& run, ColourBy colo
             scalar->InsertNextValue(i == 0 ? sigmaAt(0)
                                            : (1 - f) * sigmaAt(i - 1) + f * sigmaAt(i));
         } else {
-            // Dogleg severity °/10 m: the interval's own (constant along its arc); the first
-            // point takes the first interval's.
+            // Dogleg severity per 10 (or 30) m: the interval's own (constant along its arc);
+            // the first point takes the first interval's.
             const std::size_t j = std::min(std::max<std::size_t>(i, 1), t.size() - 1);
-            scalar->InsertNextValue(core::units::radToDeg(t[j].doglegSeverity) * 10.0);
+            scalar->InsertNextValue(core::units::radToDeg(t[j].doglegSeverity) *
+                                    static_cast<double>(doglegPer));
         }
     }
     vtkNew<vtkCellArray> lines;
@@ -130,6 +133,10 @@ TrajectoryScene::~TrajectoryScene() {
 const std::vector<std::array<double, 3>>& TrajectoryScene::stationPositions() const {
     return impl_->stations;
 }
+std::array<double, 2> TrajectoryScene::colourRange() const {
+    return impl_->colourRange;
+}
+
 const std::vector<StationQc>& TrajectoryScene::stationStates() const {
     return impl_->states;
 }
@@ -184,12 +191,13 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     const double mdTop = t.front().station.measuredDepth, mdBottom = t.back().station.measuredDepth;
 
     // The tube, coloured through a blue-to-red table, with its scalar bar.
-    vtkSmartPointer<vtkPolyData> path =
-        pathOf(run, settings.colourBy, std::max(1.0, (mdBottom - mdTop) / 400.0));
+    vtkSmartPointer<vtkPolyData> path = pathOf(run, settings.colourBy, settings.doglegPer,
+                                               std::max(1.0, (mdBottom - mdTop) / 400.0));
     double range[2];
     path->GetPointData()->GetScalars()->GetRange(range);
     if (range[1] - range[0] < 1e-6)
         range[1] = range[0] + 1.0;
+    impl_->colourRange = {range[0], range[1]};
     vtkNew<vtkLookupTable> lut;
     lut->SetHueRange(0.667, 0.0);
     lut->SetTableRange(range);
@@ -211,6 +219,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         vtkNew<vtkScalarBarActor> bar;
         bar->SetLookupTable(lut);
         bar->SetTitle(settings.colourBy == ColourBy::AzimuthSigma ? "Azimuth sigma, deg"
+                      : settings.doglegPer == 30                  ? "DLS, deg/30 m"
                                                                   : "DLS, deg/10 m");
         bar->SetNumberOfLabels(5);
         bar->SetWidth(0.08);

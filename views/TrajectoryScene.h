@@ -19,7 +19,7 @@ namespace apsida::views {
 
 /// What colours the tube.
 enum class ColourBy {
-    DoglegSeverity,  ///< °/10 m, of the interval ending at each point
+    DoglegSeverity,  ///< °/10 m (or per 30 m), of the interval ending at each point
     AzimuthSigma,    ///< the survey's predicted 1σ of azimuth, °, linear in MD between points
 };
 
@@ -30,6 +30,8 @@ struct TrajectorySceneSettings {
     ColourBy colourBy = ColourBy::DoglegSeverity;
     /// MD between depth labels [m]; 0 picks a round interval giving about ten labels.
     double depthLabelInterval = 0.0;
+    /// Dogleg severity per this many metres (10: the Russian convention; 30 elsewhere).
+    int doglegPer = 10;
 };
 
 class TrajectoryScene {
@@ -48,6 +50,8 @@ class TrajectoryScene {
     /// World positions (east, north, −TVD) [m] of run.point.stations, in that order.
     [[nodiscard]] const std::vector<std::array<double, 3>>& stationPositions() const;
     [[nodiscard]] const std::vector<StationQc>& stationStates() const;
+    /// The range of the tube's colour scale (°/10 m or °/30 m, or degrees of σ).
+    [[nodiscard]] std::array<double, 2> colourRange() const;
 
     static StationQc qcOf(const core::StationReport& station);
     /// RGB in 0…1: ok green, flagged orange, rejected red.

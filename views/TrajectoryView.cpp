@@ -64,6 +64,11 @@ ColourBy TrajectoryView::colourBy() const {
     return impl_->settings.colourBy;
 }
 
+void TrajectoryView::setDoglegPer(int metres) {
+    impl_->settings.doglegPer = metres == 30 ? 30 : 10;
+    rebuild();
+}
+
 void TrajectoryView::setDepthLabelInterval(double metres) {
     impl_->settings.depthLabelInterval = metres;
     rebuild();

@@ -24,6 +24,8 @@ class TrajectoryView : public RunView {
     [[nodiscard]] ColourBy colourBy() const;
     /// MD between depth labels [m]; 0: automatic.
     void setDepthLabelInterval(double metres);
+    /// Dogleg severity shown per 10 or 30 m.
+    void setDoglegPer(int metres);
 
     /// The station's position on screen in widget coordinates (for tests and tooltips); (-1, -1)
     /// when the index is out of range.

@@ -336,8 +336,11 @@ void MainWindow::refresh() {
     }
     const int row = table_->currentIndex().row();
     model_->setRun(&document_.run(), document_.overrides());
-    for (auto& [name, view] : views_)
+    for (auto& [name, view] : views_) {
+        if (auto* trajectory = qobject_cast<views::TrajectoryView*>(view))
+            trajectory->setDoglegPer(document_.settings().doglegPer);
         view->setRun(document_.run(), document_.log().log);
+    }
     table_->resizeColumnsToContents();
     if (row >= 0 && row < model_->rowCount())
         table_->selectRow(row);

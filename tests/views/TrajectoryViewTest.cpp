@@ -51,6 +51,17 @@ TEST(TrajectoryView, RendersTubeAndStations) {
     EXPECT_GT(test::countPixels(sigma, saturatedBlueOrRed), 500);
 }
 
+TEST(TrajectoryView, DoglegPer30MetresTriplesTheScale) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    TrajectoryView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    const auto per10 = view.scene().colourRange();
+    view.setDoglegPer(30);
+    const auto per30 = view.scene().colourRange();
+    EXPECT_NEAR(per30[1], 3.0 * per10[1], 1e-9);
+    EXPECT_NEAR(per30[0], 3.0 * per10[0], 1e-9);
+}
+
 TEST(TrajectoryView, ClickOnAStationEmitsItsIndex) {
     const auto& sample = test::sampleRun("stations", 10.0);
     TrajectoryView view;
