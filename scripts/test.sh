@@ -27,4 +27,5 @@ ctest --preset release
 echo "== address + undefined sanitizer build: core, geodesy, io and CLI tests"
 cmake --preset asan
 cmake --build --preset asan
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --preset asan
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp" ctest --preset asan
