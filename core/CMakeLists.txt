@@ -2,6 +2,8 @@
 # includes no Qt, no VTK and opens no files (tests/layering checks it).
 add_library(apsida_core STATIC
   AccelerometerFit.cpp
+  AllanDeviation.cpp
+  NoiseProcesses.cpp
   AzimuthFormulas.cpp
   BenchTest.cpp
   Decimation.cpp

@@ -1,5 +1,6 @@
 add_executable(apsida_core_tests
   AccelerometerFitTest.cpp
+  AllanDeviationTest.cpp
   AzimuthFormulasTest.cpp
   BenchTestTest.cpp
   ContinuousMonteCarloTest.cpp
