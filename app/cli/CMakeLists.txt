@@ -1,5 +1,6 @@
 add_executable(apsida-cli
   main.cpp
+  AllanCommand.cpp
   BenchCommand.cpp
   ProcessCommand.cpp
   SimulateCommand.cpp

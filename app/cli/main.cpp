@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "AllanCommand.h"
 #include "BenchCommand.h"
 #include "ProcessCommand.h"
 #include "SimulateCommand.h"
@@ -111,6 +112,21 @@ int main(int argc, char** argv) {
     simulateCmd->add_option("--rate", simulateRate, "sampling rate [Hz]")
         ->check(CLI::Range(0.5, 1000.0));
 
+    apsida::cli::AllanCommandOptions allan;
+    CLI::App* allanCmd = app.add_subcommand(
+        "allan",
+        "Allan deviation of a static record: tau_s,adev_degph rows, then "
+        "angle_random_walk_degpsqrth, bias_instability_degph, dwell_s, position_sigma_degph "
+        "(accelerometers: mg)");
+    allanCmd->add_option("LOG", allan.logPath, "raw probe log of the probe standing still (LAS)")
+        ->required();
+    allanCmd->add_option("--curve", allan.curve, "GYRO (deg/h, default), ACCX, ACCY or ACCZ (mg)")
+        ->check(CLI::IsMember({"GYRO", "ACCX", "ACCY", "ACCZ"}, CLI::ignore_case));
+    allanCmd->add_option("--min-dwell", allan.minDwell, "shortest dwell to advise [s] (10)")
+        ->check(CLI::PositiveNumber);
+    allanCmd->add_option("--max-dwell", allan.maxDwell, "longest dwell to advise [s] (600)")
+        ->check(CLI::PositiveNumber);
+
     // CLI11 reports a mistyped command as "a subcommand is required": name the word instead.
     const auto known = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({})) {
@@ -155,6 +171,8 @@ int main(int argc, char** argv) {
             simulate.sampleRate = simulateRate;
             return apsida::cli::runSimulate(simulate, std::cout, std::cerr);
         }
+        if (allanCmd->parsed())
+            return apsida::cli::runAllan(allan, std::cout, std::cerr);
         if (uncertaintyCmd->parsed())
             return apsida::cli::runUncertainty(uncertainty, std::cout, std::cerr);
         if (trajectoryCmd->parsed()) {
