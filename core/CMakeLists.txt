@@ -9,6 +9,8 @@ add_library(apsida_core STATIC
   EarthModel.cpp
   ErrorPropagation.cpp
   ErrorModel.cpp
+  ErrorEllipse.cpp
+  OneAxisUncertainty.cpp
   PositionUncertainty.cpp
   WeightingFunctions.cpp
   MinimumCurvature.cpp

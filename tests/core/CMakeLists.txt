@@ -46,3 +46,13 @@ add_test(NAME accuracy.continuous_monte_carlo
          COMMAND apsida_core_tests --gtest_filter=ContinuousMonteCarlo*:Dwell/ContinuousMonteCarlo*)
 set_tests_properties(accuracy.continuous_monte_carlo PROPERTIES
   LABELS accuracy ENVIRONMENT "APSIDA_CMC_RUNS=200;APSIDA_CMC_RATE=100" TIMEOUT 3600)
+
+# The one-axis tool's own model (apsida-1ax) against Monte Carlo, and the error ellipses. CI: 60
+# runs at 10 Hz with a loose check; `ctest -L accuracy`: 500 runs at the scenarios' own rates
+# (100 Hz bystrinskoye, 50 Hz stations), within 15 %.
+target_sources(apsida_core_tests PRIVATE ErrorEllipseTest.cpp OneAxisMonteCarloTest.cpp
+  OneAxisUncertaintyTest.cpp)
+add_test(NAME accuracy.one_axis_monte_carlo
+         COMMAND apsida_core_tests --gtest_filter=Scenario/OneAxisMonteCarlo*)
+set_tests_properties(accuracy.one_axis_monte_carlo PROPERTIES
+  LABELS accuracy ENVIRONMENT "APSIDA_1AX_RUNS=500;APSIDA_1AX_RATE=0" TIMEOUT 3600)

@@ -1,0 +1,46 @@
+#pragma once
+// Error ellipses of a position covariance (north, east, vertical down): the horizontal (plan)
+// ellipse, the vertical one in the plane that holds the hole's direction and the vertical, and the
+// perpendicular one in the plane normal to the hole, at a chosen confidence. Used by the views and
+// by the passport's accuracy statement.
+
+#include <Eigen/Core>
+
+namespace apsida::core {
+
+/// Scale of a 1σ ellipse to a confidence: k = 1 (1σ, 39.3 % in 2D) or k = √χ²₂(p).
+inline constexpr double kEllipseScale1Sigma = 1.0;
+inline constexpr double kEllipseScale95 = 2.4477468306808166;  ///< √(−2 ln 0.05)
+
+/// k = √(−2 ln(1 − p)) for a 2D normal, 0 < p < 1 (NaN outside).
+double ellipseScale(double probability);
+
+struct Ellipse {
+    double semiMajor = 0.0;  ///< [m], scaled by k
+    double semiMinor = 0.0;  ///< [m], scaled by k
+    /// Direction of the major axis [rad, 0…π), from the plane's first axis toward its second
+    /// (see ErrorEllipses for the axes of each plane).
+    double orientation = 0.0;
+};
+
+/// The ellipse k·√λ of a 2×2 covariance (symmetrised; negative eigenvalues from round-off are
+/// taken as 0). A circle has orientation 0.
+Ellipse ellipseOf(const Eigen::Matrix2d& covariance, double k = kEllipseScale1Sigma);
+
+struct ErrorEllipses {
+    /// Plan: axes north, east; orientation = azimuth of the major axis, clockwise from north.
+    Ellipse horizontal;
+    /// The vertical plane through the hole: axes the horizontal along the hole's azimuth, then
+    /// vertical down; orientation from that horizontal toward down.
+    Ellipse vertical;
+    /// Normal to the hole: axes high side, then right of it (looking down-hole); orientation from
+    /// the high side toward the right, as a gravity toolface.
+    Ellipse perpendicular;
+};
+
+/// All three from a 3×3 NEV covariance [m²] at a point of inclination θ and azimuth A [rad].
+/// Near vertical the high side is taken along A (the limit θ → 0).
+ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,
+                            double k = kEllipseScale1Sigma);
+
+}  // namespace apsida::core

@@ -1,0 +1,76 @@
+#pragma once
+// The one-axis tool's own position-uncertainty model, `apsida-1ax` (conventions §3–§7): built from
+// a processed run, not from a survey file. Every survey point carries the σ its own processing
+// predicted — a five-position station the σ_A of the formula selected for it (§4) and its σ_θ; a
+// continuous point the σ_A after the closure (§6) — and those angle errors are propagated through
+// the minimum-curvature courses (§7) to the covariance of north, east and vertical.
+//
+// Correlation from point to point:
+// * a station's azimuth error is split into the part from the run's residual gyro scale factor
+//   (one value per run, so shared by every station: δA_i = ∂A_i/∂k · k) and the rest (the noise
+//   of the position means, the accelerometers), independent from station to station;
+// * the latitude's share likewise (one value per run);
+// * a continuous span's azimuth error is dominated by the initial (and closing) station's azimuth,
+//   carried along the span: it is taken as one common error over the span, σ per point the
+//   point's own; the span's bounding stations join it. Its inclination error (the accelerometers'
+//   residual bias after the start station's fit) likewise, with the start station's σ_θ;
+// * a station's inclination error is independent from station to station.
+//
+// The covariance is relative to the first survey point (the trajectory tied there): the course
+// from a tie-on above the first station is not included.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "MinimumCurvature.h"
+#include "Processing.h"
+#include "Result.h"
+
+namespace apsida::core {
+
+/// One error of the run shared by several points: its 1σ effect on each point's angles.
+struct OneAxisErrorSource {
+    std::string name;                 ///< "gyro-scale", "latitude", "span 1 azimuth", …
+    std::vector<double> azimuth;      ///< δA per survey point for a 1σ of the source [rad]
+    std::vector<double> inclination;  ///< δθ per survey point [rad]
+};
+
+/// The angle errors of a survey: independent per point, and the shared sources.
+struct OneAxisBudget {
+    std::vector<SurveyStation> survey;
+    std::vector<double> randomAzimuth;      ///< 1σ [rad], independent per point
+    std::vector<double> randomInclination;  ///< 1σ [rad], independent per point
+    std::vector<OneAxisErrorSource> shared;
+};
+
+struct OneAxisSettings {
+    /// Split the stations' σ_A into the shared scale-factor / latitude part and the rest (false:
+    /// every station's whole σ_A independent).
+    bool sharedScaleFactor = true;
+    /// A continuous span's azimuth (and inclination) error as one error common to the span
+    /// (false: independent per point, which underestimates the plan error).
+    bool correlatedSpans = true;
+};
+
+struct OneAxisUncertainty {
+    /// 1σ covariance of (north, east, vertical down) [m²] per survey point, relative to the first.
+    std::vector<Eigen::Matrix3d> covariance;
+};
+
+inline constexpr const char* kOneAxisModelName = "apsida-1ax";
+
+/// The angle budget of a processed run. Errors: an empty survey, a station of the survey not
+/// found among the solved stations.
+Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettings& settings = {});
+
+/// Propagates a budget through the minimum-curvature courses (derivatives of each course's
+/// displacement by its end angles, numerically). Errors: sizes that do not match the survey, MD
+/// not increasing.
+Result<OneAxisUncertainty> propagateOneAxis(const OneAxisBudget& budget);
+
+/// oneAxisBudget, then propagateOneAxis.
+Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run,
+                                              const OneAxisSettings& settings = {});
+
+}  // namespace apsida::core
