@@ -54,6 +54,30 @@ CourseJacobian courseDerivative(const SurveyStation& a, const SurveyStation& b, 
     return j;
 }
 
+/// The spans: maximal runs of continuous points with the stations that bound them (a station
+/// between two spans goes with the first), numbered from 0; −1 for a point outside every span.
+std::vector<int> spanGroups(const std::vector<SurveySource>& sources) {
+    const std::size_t n = sources.size();
+    std::vector<int> group(n, -1);
+    int groups = 0;
+    for (std::size_t i = 0; i < n;) {
+        if (sources[i] != SurveySource::Continuous) {
+            ++i;
+            continue;
+        }
+        std::size_t end = i;
+        while (end < n && sources[end] == SurveySource::Continuous)
+            ++end;
+        const std::size_t first = i > 0 && group[i - 1] < 0 ? i - 1 : i;
+        const std::size_t last = end < n ? end : n - 1;
+        for (std::size_t k = first; k <= last; ++k)
+            group[k] = groups;
+        ++groups;
+        i = end;
+    }
+    return group;
+}
+
 }  // namespace
 
 Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettings& settings) {
@@ -70,26 +94,12 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
     OneAxisErrorSource latitude{"latitude", std::vector<double>(n, 0.0),
                                 std::vector<double>(n, 0.0)};
 
-    // The spans: maximal runs of continuous points, with the stations that bound them.
-    std::vector<int> group(n, -1);
-    int groups = 0;
-    if (settings.correlatedSpans) {
-        for (std::size_t i = 0; i < n;) {
-            if (survey[i].source != SurveySource::Continuous) {
-                ++i;
-                continue;
-            }
-            std::size_t end = i;
-            while (end < n && survey[end].source == SurveySource::Continuous)
-                ++end;
-            const std::size_t first = i > 0 && group[i - 1] < 0 ? i - 1 : i;
-            const std::size_t last = end < n ? end : n - 1;
-            for (std::size_t k = first; k <= last; ++k)
-                group[k] = groups;
-            ++groups;
-            i = end;
-        }
-    }
+    std::vector<SurveySource> sources;
+    for (const SurveyPoint& p : survey)
+        sources.push_back(p.source);
+    const std::vector<int> group =
+        settings.correlatedSpans ? spanGroups(sources) : std::vector<int>(n, -1);
+    const int groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     std::vector<OneAxisErrorSource> spans(static_cast<std::size_t>(groups));
     for (int g = 0; g < groups; ++g)
         spans[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1),
@@ -149,6 +159,41 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
     }
     for (OneAxisErrorSource& s : spans)
         b.shared.push_back(std::move(s));
+    return b;
+}
+
+Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const SurveyStation> survey,
+                                              std::span<const double> sigmaAzimuth,
+                                              std::span<const double> sigmaInclination,
+                                              std::span<const SurveySource> sources,
+                                              bool correlatedSpans) {
+    const std::size_t n = survey.size();
+    if (n == 0)
+        return Error{"no survey points"};
+    if (sigmaAzimuth.size() != n || (!sigmaInclination.empty() && sigmaInclination.size() != n) ||
+        (!sources.empty() && sources.size() != n))
+        return Error{"the σ columns do not match the survey"};
+    OneAxisBudget b;
+    b.survey.assign(survey.begin(), survey.end());
+    b.randomAzimuth.assign(sigmaAzimuth.begin(), sigmaAzimuth.end());
+    b.randomInclination.assign(n, 0.0);
+    if (!sigmaInclination.empty())
+        b.randomInclination.assign(sigmaInclination.begin(), sigmaInclination.end());
+    std::vector<SurveySource> src(n, SurveySource::Station);
+    if (!sources.empty())
+        src.assign(sources.begin(), sources.end());
+    const std::vector<int> group = correlatedSpans ? spanGroups(src) : std::vector<int>(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const int g = group[i];
+        if (g < 0)
+            continue;
+        const auto index = static_cast<std::size_t>(g);
+        while (b.shared.size() <= index)
+            b.shared.push_back({"span " + std::to_string(b.shared.size() + 1),
+                                std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)});
+        b.shared[index].azimuth[i] = b.randomAzimuth[i];
+        b.randomAzimuth[i] = 0.0;
+    }
     return b;
 }
 

@@ -20,6 +20,7 @@
 // from a tie-on above the first station is not included.
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,17 @@ inline constexpr const char* kOneAxisModelName = "apsida-1ax";
 /// The angle budget of a processed run. Errors: an empty survey, a station of the survey not
 /// found among the solved stations.
 Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettings& settings = {});
+
+/// The budget of a survey as a file has it (the trajectory CSV's sigma_azimuth_deg and source
+/// columns): each point's σ_A, optionally its σ_θ (empty: 0) and its source (empty: all
+/// stations). Without the stations' states the shared scale-factor part cannot be split off:
+/// stations are independent, continuous spans (with their bounding stations) one common error.
+/// Errors: an empty survey, sizes that do not match.
+Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const SurveyStation> survey,
+                                              std::span<const double> sigmaAzimuth,
+                                              std::span<const double> sigmaInclination,
+                                              std::span<const SurveySource> sources,
+                                              bool correlatedSpans = true);
 
 /// Propagates a budget through the minimum-curvature courses (derivatives of each course's
 /// displacement by its end angles, numerically). Errors: sizes that do not match the survey, MD

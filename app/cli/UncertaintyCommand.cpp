@@ -3,18 +3,86 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "core/MinimumCurvature.h"
+#include "core/OneAxisUncertainty.h"
 #include "core/PositionUncertainty.h"
 #include "core/Units.h"
 #include "io/AtomicFile.h"
+#include "io/CsvTable.h"
 #include "io/ErrorModelReader.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
 
 namespace apsida::cli {
 
+namespace {
+
+/// `--model apsida-1ax`: the one-axis tool's own model from a survey CSV that carries each point's
+/// σ (the trajectory CSV of `process`: sigma_azimuth_deg, source; sigma_inclination_deg if there).
+int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
+    const io::SurveyTable survey = io::readSurveyTable(options.surveyPath);
+    const io::CsvTable table = io::CsvTable::read(options.surveyPath);
+    const auto sigmaColumn = table.findColumn("sigma_azimuth_deg");
+    if (!sigmaColumn)
+        throw io::InputError(options.surveyPath, table.headerLine(),
+                             "the apsida-1ax model needs the tool's own σ per point: a "
+                             "sigma_azimuth_deg column (the trajectory CSV of `process` has it)");
+    const auto inclinationColumn = table.findColumn("sigma_inclination_deg");
+    const auto sourceColumn = table.findColumn("source");
+    std::vector<double> sigmaA, sigmaI;
+    std::vector<core::SurveySource> sources;
+    for (const io::CsvTable::Row& row : table.rows()) {
+        sigmaA.push_back(
+            core::units::degToRad(table.optionalNumber(row, *sigmaColumn).value_or(0.0)));
+        if (inclinationColumn)
+            sigmaI.push_back(
+                core::units::degToRad(table.optionalNumber(row, *inclinationColumn).value_or(0.0)));
+        if (sourceColumn)
+            sources.push_back(*sourceColumn < row.cells.size() &&
+                                      row.cells[*sourceColumn] == "continuous"
+                                  ? core::SurveySource::Continuous
+                                  : core::SurveySource::Station);
+    }
+    auto budget = core::oneAxisBudgetFromSurvey(survey.stations, sigmaA, sigmaI, sources);
+    if (!budget) {
+        err << "apsida-cli: uncertainty: " << budget.error() << '\n';
+        return 1;
+    }
+    err << "uncertainty: apsida-1ax from the file's σ: stations independent, continuous spans "
+           "one common azimuth error"
+        << (inclinationColumn ? "" : "; no sigma_inclination_deg column: inclination errors 0")
+        << '\n';
+    const auto result = core::propagateOneAxis(*budget);
+    if (!result) {
+        err << "apsida-cli: uncertainty: " << result.error() << '\n';
+        return 1;
+    }
+    std::string csv = "md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2\n";
+    char line[256];
+    for (std::size_t k = 0; k < survey.stations.size(); ++k) {
+        const auto& c = result->covariance[k];
+        std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                      survey.stations[k].measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2),
+                      c(2, 2));
+        csv += line;
+    }
+    if (options.outPath.empty()) {
+        out << csv;
+    } else {
+        io::writeFileAtomically(options.outPath, csv);
+        err << "uncertainty: " << survey.stations.size() << " stations written to "
+            << options.outPath << '\n';
+    }
+    return 0;
+}
+
+}  // namespace
+
 int runUncertainty(const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
+    if (options.model == core::kOneAxisModelName)
+        return runOneAxisUncertainty(options, out, err);
     const core::ErrorModel model = io::loadErrorModel(options.model);
     const io::SurveyTable survey = io::readSurveyTable(options.surveyPath);
     const auto path = core::minimumCurvature(survey.stations);

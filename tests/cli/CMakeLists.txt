@@ -10,6 +10,7 @@ add_executable(apsida_cli_tests
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
   UncertaintyCommandTest.cpp
+  OneAxisUncertaintyCommandTest.cpp
   VersionTest.cpp
 )
 target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
