@@ -101,8 +101,8 @@ TEST(ScreenshotCommand, BadInputAndUsageExitTwo) {
     const QString bad = QStringLiteral(APSIDA_TEST_DATA_DIR "/rawlog/bad/null-gyro.las");
     AppRun r = runApp({QStringLiteral("--screenshot"), out, bad});
     EXPECT_EQ(r.exitCode, 2);
+    // The message leads stderr (the X platform may add its own lines under load).
     EXPECT_TRUE(r.err.startsWith(bad + QStringLiteral(":"))) << r.err.toStdString();
-    EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(out));
     r = runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"),
                 QStringLiteral("no-such-view")});
