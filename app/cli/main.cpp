@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
         ->required();
     uncertaintyCmd
         ->add_option("--model", uncertainty.model,
-                     "spe90408-1..6, GYRO-NS, GYRO-NS-CT, GYRO-MWD or an ISCWSA .json file")
+                     "spe90408-1..6, GYRO-NS, GYRO-NS-CT, GYRO-MWD, apsida-1ax (on a "
+                     "trajectory.csv of process, with its sigma_azimuth_deg) or an ISCWSA .json "
+                     "file")
         ->required();
     uncertaintyCmd->add_option("--latitude", uncertainty.latitudeDeg, "wellhead latitude [deg]")
         ->required()
