@@ -222,24 +222,12 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
                    formatFixed(projection->scale(), 6) +
                    (projection->withinAreaOfUse() ? "" : " (wellhead outside its area of use)");
     }
-    const fs::path folder = outputFolder(options, err);
-    if (!options.reportPath.empty()) {
-        // The passport first: if it cannot be written, nothing is.
-        passport.run = &result;
-        passport.log = &file;
-        passport.language = QString::fromStdString(options.language);
-        passport.version = QString::fromUtf8(apsida::kVersion);
-        passport.settingsText = QString::fromStdString(settingsText(options, result));
-        QString error;
-        report::ensureGuiApplication();
-        if (!report::writePassport(QString::fromStdString(options.reportPath), passport, &error))
-            throw std::runtime_error(error.toStdString());
-    }
-    io::AtomicFileSet files;
-    files.add((folder / "stations.csv").string(), stations);
-    files.add((folder / "trajectory.csv").string(), trajectory);
+    // Every text first (an export can still refuse), then the passport, then the tables: a
+    // failure leaves no file of this run behind.
+    std::vector<std::pair<std::string, std::string>> texts = {{"stations.csv", stations},
+                                                              {"trajectory.csv", trajectory}};
     if (!result.comparison.empty())
-        files.add((folder / "inrun-outrun.csv").string(), io::comparisonCsv(result.comparison));
+        texts.emplace_back("inrun-outrun.csv", io::comparisonCsv(result.comparison));
     std::vector<std::string> exported;
     if (!options.exports.empty()) {
         io::ExportContext context;
@@ -253,22 +241,34 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
                 io::SurveyCsvOptions csv;
                 csv.locale =
                     options.csvLocale == "comma" ? io::CsvLocale::Comma : io::CsvLocale::Point;
-                files.add((folder / "survey.csv").string(), io::surveyCsv(result, context, csv));
-                exported.push_back("survey.csv");
+                texts.emplace_back("survey.csv", io::surveyCsv(result, context, csv));
             } else if (format == "las") {
-                files.add((folder / "survey.las").string(), io::processedLas(result, context));
-                exported.push_back("survey.las");
+                texts.emplace_back("survey.las", io::processedLas(result, context));
             } else if (format == "witsml") {
-                files.add((folder / "trajectory.xml").string(),
-                          io::witsmlTrajectory(result, context));
-                exported.push_back("trajectory.xml");
+                texts.emplace_back("trajectory.xml", io::witsmlTrajectory(result, context));
             } else if (format == "json") {
-                files.add((folder / "result.json").string(),
-                          io::resultJson(result, settings, context));
-                exported.push_back("result.json");
+                texts.emplace_back("result.json", io::resultJson(result, settings, context));
+            } else {
+                continue;
             }
+            exported.push_back(texts.back().first);
         }
     }
+    const fs::path folder = outputFolder(options, err);
+    if (!options.reportPath.empty()) {
+        passport.run = &result;
+        passport.log = &file;
+        passport.language = QString::fromStdString(options.language);
+        passport.version = QString::fromUtf8(apsida::kVersion);
+        passport.settingsText = QString::fromStdString(settingsText(options, result));
+        QString error;
+        report::ensureGuiApplication();
+        if (!report::writePassport(QString::fromStdString(options.reportPath), passport, &error))
+            throw std::runtime_error(error.toStdString());
+    }
+    io::AtomicFileSet files;
+    for (const auto& [name, text] : texts)
+        files.add((folder / name).string(), text);
     files.commit();
 
     printSummary(file, result.run.point, options, out);
