@@ -4,6 +4,7 @@
 // Russian passport's text is Cyrillic, the fonts are embedded.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,11 @@ bool have(const char* tool) {
 }
 
 std::string run(const std::string& command) {
-    const fs::path out = fs::temp_directory_path() / "apsida-report-tool.txt";
+    // One output file per process and call: the tests run in parallel (ctest -j).
+    static int calls = 0;
+    const fs::path out =
+        fs::temp_directory_path() / ("apsida-report-tool-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(++calls) + ".txt");
     const int rc = std::system((command + " > '" + out.string() + "' 2>&1").c_str());
     EXPECT_EQ(rc, 0) << command;
     return readText(out.string());
