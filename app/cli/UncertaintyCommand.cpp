@@ -19,6 +19,29 @@ namespace apsida::cli {
 
 namespace {
 
+/// The contract's table (cli.md): md_m and the NEV covariance per survey row, printed or written
+/// atomically to --out.
+int writeCovariances(const io::SurveyTable& survey, const std::vector<Eigen::Matrix3d>& covariance,
+                     const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
+    std::string csv = "md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2\n";
+    char line[256];
+    for (std::size_t k = 0; k < survey.stations.size(); ++k) {
+        const auto& c = covariance[k];
+        std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+                      survey.stations[k].measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2),
+                      c(2, 2));
+        csv += line;
+    }
+    if (options.outPath.empty()) {
+        out << csv;
+    } else {
+        io::writeFileAtomically(options.outPath, csv);
+        err << "uncertainty: " << survey.stations.size() << " stations written to "
+            << options.outPath << '\n';
+    }
+    return 0;
+}
+
 /// `--model apsida-1ax`: the one-axis tool's own model from a survey CSV that carries each point's
 /// σ (the trajectory CSV of `process`: sigma_azimuth_deg, source; sigma_inclination_deg if there).
 int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
@@ -59,23 +82,7 @@ int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, 
         err << "apsida-cli: uncertainty: " << result.error() << '\n';
         return 1;
     }
-    std::string csv = "md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2\n";
-    char line[256];
-    for (std::size_t k = 0; k < survey.stations.size(); ++k) {
-        const auto& c = result->covariance[k];
-        std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                      survey.stations[k].measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2),
-                      c(2, 2));
-        csv += line;
-    }
-    if (options.outPath.empty()) {
-        out << csv;
-    } else {
-        io::writeFileAtomically(options.outPath, csv);
-        err << "uncertainty: " << survey.stations.size() << " stations written to "
-            << options.outPath << '\n';
-    }
-    return 0;
+    return writeCovariances(survey, result->covariance, options, out, err);
 }
 
 }  // namespace
@@ -96,23 +103,7 @@ int runUncertainty(const UncertaintyOptions& options, std::ostream& out, std::os
         err << "apsida-cli: uncertainty: " << result.error() << '\n';
         return 1;
     }
-    std::string csv = "md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2\n";
-    char line[256];
-    for (std::size_t k = 0; k < survey.stations.size(); ++k) {
-        const auto& c = result->covariance[k];
-        std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                      survey.stations[k].measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2),
-                      c(2, 2));
-        csv += line;
-    }
-    if (options.outPath.empty()) {
-        out << csv;
-    } else {
-        io::writeFileAtomically(options.outPath, csv);
-        err << "uncertainty: " << survey.stations.size() << " stations written to "
-            << options.outPath << '\n';
-    }
-    return 0;
+    return writeCovariances(survey, result->covariance, options, out, err);
 }
 
 }  // namespace apsida::cli
