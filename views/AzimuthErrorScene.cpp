@@ -54,24 +54,9 @@ void addBand(vtkChartXY* chart, const char* name, std::vector<double> x, std::ve
     lo.push_back(0.0);
     hi.push_back(0.0);
     valid.push_back(0);
-    vtkNew<vtkTable> table;
-    chart::addColumn(table, "md", x);
-    chart::addColumn(table, "lo", lo);
-    chart::addColumn(table, name, hi);
-    vtkNew<vtkCharArray> mask;
-    mask->SetName("valid");
-    for (char v : valid)
-        mask->InsertNextValue(v);
-    table->AddColumn(mask);
-    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-    area->SetInputData(table);
-    area->SetInputArray(0, "md");
-    area->SetInputArray(1, "lo");
-    area->SetInputArray(2, name);
-    area->SetValidPointMaskName("valid");
+    const unsigned char rgba[4] = {colour.r, colour.g, colour.b, alpha};
+    vtkPlotArea* area = chart::addMaskedArea(chart, "md", x, lo, name, hi, valid, rgba);
     area->SetLabel(name);  // not the lower array's name
-    area->SetColor(colour.r, colour.g, colour.b, alpha);
-    area->GetBrush()->SetColor(colour.r, colour.g, colour.b, alpha);
 }
 
 void style(vtkChartXY* chart, const char* yTitle) {

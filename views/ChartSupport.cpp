@@ -1,9 +1,12 @@
 #include "ChartSupport.h"
 
 #include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkCharArray.h>
 #include <vtkChartXY.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPlotArea.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
@@ -67,6 +70,30 @@ void addColumn(vtkTable* table, const char* name, const std::vector<double>& val
     for (std::size_t i = 0; i < values.size(); ++i)
         column->SetValue(static_cast<vtkIdType>(i), values[i]);
     table->AddColumn(column);
+}
+
+vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
+                           const std::vector<double>& lo, const char* name,
+                           const std::vector<double>& hi, const std::vector<char>& valid,
+                           const unsigned char (&rgba)[4]) {
+    vtkNew<vtkTable> table;
+    addColumn(table, xName, x);
+    addColumn(table, "lo", lo);
+    addColumn(table, name, hi);
+    vtkNew<vtkCharArray> mask;
+    mask->SetName("valid");
+    for (char v : valid)
+        mask->InsertNextValue(v);
+    table->AddColumn(mask);
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    area->SetInputData(table);
+    area->SetInputArray(0, xName);
+    area->SetInputArray(1, "lo");
+    area->SetInputArray(2, name);
+    area->SetValidPointMaskName("valid");
+    area->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+    area->GetBrush()->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+    return area;
 }
 
 }  // namespace apsida::views::chart

@@ -7,6 +7,7 @@
 
 class vtkAxis;
 class vtkChartXY;
+class vtkPlotArea;
 class vtkTable;
 
 namespace apsida::views::chart {
@@ -24,5 +25,12 @@ void equalScale(vtkChartXY* chart, double xMin, double xMax, double yMin, double
 
 /// Appends a column of doubles named `name` to the table.
 void addColumn(vtkTable* table, const char* name, const std::vector<double>& values);
+
+/// A filled band lo…hi along x, broken where `valid` is 0, in the colour given; its upper array
+/// is named `name` (its legend label). The caller styles the returned plot further.
+vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
+                           const std::vector<double>& lo, const char* name,
+                           const std::vector<double>& hi, const std::vector<char>& valid,
+                           const unsigned char (&rgba)[4]);
 
 }  // namespace apsida::views::chart

@@ -154,24 +154,10 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
             }
             if (x.empty())
                 continue;
-            vtkNew<vtkTable> table;
-            chart::addColumn(table, "t", x);
-            chart::addColumn(table, "lo", ylo);
-            chart::addColumn(table, layer == 0 ? "station" : "position", yhi);
-            vtkNew<vtkCharArray> mask;
-            mask->SetName("valid");
-            for (char v : valid)
-                mask->InsertNextValue(v);
-            table->AddColumn(mask);
-            auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-            area->SetInputData(table);
-            area->SetInputArray(0, "t");
-            area->SetInputArray(1, "lo");
-            area->SetInputArray(2, layer == 0 ? "station" : "position");
-            area->SetValidPointMaskName("valid");
-            const unsigned char alpha = layer == 0 ? 45 : 70;
-            area->SetColor(90, 140, 220, alpha);
-            area->GetBrush()->SetColor(90, 140, 220, alpha);
+            const unsigned char rgba[4] = {90, 140, 220,
+                                           static_cast<unsigned char>(layer == 0 ? 45 : 70)};
+            vtkPlotArea* area = chart::addMaskedArea(
+                chart, "t", x, ylo, layer == 0 ? "station" : "position", yhi, valid, rgba);
             area->SetSelectable(false);
             area->SetLegendVisibility(false);
         }
