@@ -1,5 +1,7 @@
 #include "Processing.h"
 
+#include "OneAxisUncertainty.h"
+
 namespace apsida::core {
 
 Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings) {
@@ -32,6 +34,13 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
     }
     out.comparison = compareInRunOutRun(out.run, settings.comparison);
     out.qc = checkRun(log.samples, out.run.point.segmentation, settings.qc);
+    if (out.trajectory.empty()) {
+        out.uncertaintyNote = "no survey: no position uncertainty";
+    } else if (Result<OneAxisUncertainty> u = oneAxisUncertainty(out); u) {
+        out.positionCovariance = std::move(u).value().covariance;
+    } else {
+        out.uncertaintyNote = "position uncertainty not computed: " + u.error();
+    }
     return out;
 }
 

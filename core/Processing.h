@@ -3,6 +3,7 @@
 // and continuous spans), the trajectory with its tie-on, the in-run / out-run comparison and the
 // run's QC. One call, one result; the user's settings and overrides in, nothing else.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,8 +31,16 @@ struct ProcessedRun {
     RunQc qc;
     std::string tieNote;  ///< where the trajectory's start comes from, in words
     bool tieFromLog = false;
+    /// The one-axis tool's own model (`apsida-1ax`, OneAxisUncertainty.h): the 1σ covariance of
+    /// (north, east, vertical down) [m²] per trajectory point, relative to the first survey point.
+    /// Empty when it could not be computed; uncertaintyNote then says why.
+    std::vector<Eigen::Matrix3d> positionCovariance;
+    std::string uncertaintyNote;
 };
 
+/// Processes the run, then its trajectory, comparison, QC and position uncertainty. A run whose
+/// uncertainty cannot be propagated is still returned (positionCovariance empty, the reason in
+/// uncertaintyNote): the passport then says the accuracy is not stated, never a zero.
 Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings);
 
 }  // namespace apsida::core

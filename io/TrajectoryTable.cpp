@@ -1,10 +1,13 @@
 #include "TrajectoryTable.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "CsvFormat.h"
 #include "CsvTable.h"
 #include "InputError.h"
+#include "core/ErrorEllipse.h"
 #include "core/Units.h"
 
 namespace apsida::io {
@@ -13,13 +16,29 @@ using core::units::radToDeg;
 
 namespace {
 
+/// The horizontal 95 % ellipse and σ_TVD of one point, or four empty cells without a covariance.
+std::string uncertaintyCells(const core::TrajectoryPoint& p,
+                             const std::span<const Eigen::Matrix3d>& covariance, std::size_t i) {
+    if (i >= covariance.size())
+        return ",,,,";
+    const Eigen::Matrix3d& c = covariance[i];
+    const core::Ellipse e =
+        core::errorEllipses(c, p.station.inclination, p.station.azimuth, core::kEllipseScale95)
+            .horizontal;
+    return ',' + formatFixed(e.semiMajor, 4) + ',' + formatFixed(e.semiMinor, 4) + ',' +
+           formatFixed(radToDeg(e.orientation), 4) + ',' +
+           formatFixed(std::sqrt(std::max(c(2, 2), 0.0)), 4);
+}
+
 std::string table(std::span<const core::TrajectoryPoint> points,
                   const std::span<const core::SurveyPoint>* survey,
+                  const std::span<const Eigen::Matrix3d>* covariance,
                   const std::span<const GridValues>* grid) {
     std::ostringstream csv;
     csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
         << (survey ? ",source,dls_deg_per_30m,displacement_m,displacement_azimuth_deg,"
-                     "sigma_azimuth_deg,quality"
+                     "sigma_azimuth_deg,quality,ellipse95_major_m,ellipse95_minor_m,"
+                     "ellipse95_major_azimuth_deg,sigma_tvd_m"
                    : "")
         << (grid ? ",grid_azimuth_deg,grid_easting_m,grid_northing_m" : "") << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -39,7 +58,8 @@ std::string table(std::span<const core::TrajectoryPoint> points,
                 << ','
                 << (sp.bridged          ? "bridged"
                     : sp.azimuthDefined ? "ok"
-                                        : "vertical");
+                                        : "vertical")
+                << uncertaintyCells(p, *covariance, i);
         }
         if (grid && i < grid->size()) {
             const GridValues& g = (*grid)[i];
@@ -54,18 +74,20 @@ std::string table(std::span<const core::TrajectoryPoint> points,
 }  // namespace
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points) {
-    return table(points, nullptr, nullptr);
-}
-
-std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
-                          std::span<const core::SurveyPoint> survey) {
-    return table(points, &survey, nullptr);
+    return table(points, nullptr, nullptr, nullptr);
 }
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
+                          std::span<const Eigen::Matrix3d> covariance) {
+    return table(points, &survey, &covariance, nullptr);
+}
+
+std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
+                          std::span<const core::SurveyPoint> survey,
+                          std::span<const Eigen::Matrix3d> covariance,
                           std::span<const GridValues> grid) {
-    return table(points, &survey, &grid);
+    return table(points, &survey, &covariance, &grid);
 }
 
 std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {

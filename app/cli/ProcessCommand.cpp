@@ -9,6 +9,8 @@
 #include <system_error>
 
 #include "app/Version.h"
+#include "core/ErrorEllipse.h"
+#include "core/OneAxisUncertainty.h"
 #include "core/PointSurvey.h"
 #include "core/Processing.h"
 #include "core/Units.h"
@@ -157,6 +159,26 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
         << formatFixed(radToDeg(worstAz), 3) << " deg\n";
 }
 
+/// The accuracy at the deepest point by the tool's own model (the passport states the same).
+void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
+    if (r.positionCovariance.empty()) {
+        if (!r.uncertaintyNote.empty())
+            out << "uncertainty: " << r.uncertaintyNote << '\n';
+        return;
+    }
+    const core::TrajectoryPoint& p = r.trajectory.back();
+    const Eigen::Matrix3d& c = r.positionCovariance.back();
+    const core::Ellipse e =
+        core::errorEllipses(c, p.station.inclination, p.station.azimuth, core::kEllipseScale95)
+            .horizontal;
+    out << "uncertainty " << core::kOneAxisModelName << " at MD "
+        << formatFixed(p.station.measuredDepth, 1) << " m: 95 % horizontal ellipse "
+        << formatFixed(e.semiMajor, 2) << " x " << formatFixed(e.semiMinor, 2)
+        << " m, major axis at " << formatFixed(radToDeg(e.orientation), 1) << " deg; sigma TVD "
+        << formatFixed(std::sqrt(std::max(c(2, 2), 0.0)), 2) << " m (relative to MD "
+        << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m)\n";
+}
+
 std::string settingsText(const ProcessOptions& o, const core::ProcessedRun& r) {
     std::string s = "estimator " + std::string(core::toString(o.estimator)) + "\nformula " +
                     std::string(core::toString(o.formula)) + "\nstep " + formatFixed(o.step, 2) +
@@ -192,7 +214,8 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
     std::string trajectory, gridNote;
     report::PassportInput passport;
     if (options.grid == "none") {
-        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey);
+        trajectory =
+            io::trajectoryCsv(result.trajectory, result.run.survey, result.positionCovariance);
     } else {
         const auto system = geodesy::GridSystem::parse(options.grid);
         if (!system)
@@ -209,7 +232,8 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
                 throw std::runtime_error("grid " + options.grid + ": " + g.error());
             grid.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
         }
-        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey, grid);
+        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey,
+                                       result.positionCovariance, grid);
         passport.grid = grid;
         passport.gridName = QString::fromStdString(projection->crsName());
         passport.wellheadGrid =
@@ -278,6 +302,7 @@ int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& e
         out << "QC run: " << flag << '\n';
     if (!result.trajectory.empty())
         out << "trajectory: " << result.trajectory.size() << " points; " << result.tieNote << '\n';
+    printUncertainty(result, out);
     if (!gridNote.empty())
         out << gridNote << '\n';
     if (!options.reportPath.empty())

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,6 +26,13 @@ fs::path freshDir(const std::string& name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
+}
+
+/// The summary's "%.2f" of a length [m].
+std::string formatMajor(double metres) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", metres);
+    return buf;
 }
 
 double angleDiffDeg(double a, double b) {
@@ -102,6 +110,31 @@ TEST(ProcessCommand, BundledSampleWithinItsStatedSigma) {
     const double rms = std::sqrt(chi2 / static_cast<double>(rows.size()));
     EXPECT_GT(rms, 0.5);
     EXPECT_LT(rms, 1.5);
+}
+
+// The tool's own position uncertainty (apsida-1ax) in trajectory.csv and the summary: the 95 %
+// horizontal ellipse grows down the hole and the summary states the deepest point's.
+TEST(ProcessCommand, TrajectoryCarriesTheOneAxisEllipses) {
+    const fs::path out = freshDir("apsida-process-ellipses");
+    const CliRun run = runCli({"process", kSample + ".las", "--out", out.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto rows = readCsvRows(readText((out / "trajectory.csv").string()));
+    ASSERT_EQ(rows.size(), 14U);
+    EXPECT_DOUBLE_EQ(std::stod(rows.front().at("ellipse95_major_m")), 0.0);
+    double previous = 0.0;
+    for (const auto& row : rows) {
+        const double major = std::stod(row.at("ellipse95_major_m"));
+        EXPECT_GE(major + 1e-4, previous) << row.at("md_m");
+        EXPECT_LE(std::stod(row.at("ellipse95_minor_m")), major + 1e-12);
+        EXPECT_GE(std::stod(row.at("sigma_tvd_m")), 0.0);
+        previous = major;
+    }
+    EXPECT_GT(previous, 1.0);
+    const std::string last = formatMajor(previous);
+    EXPECT_NE(
+        run.out.find("uncertainty apsida-1ax at MD 2600.0 m: 95 % horizontal ellipse " + last),
+        std::string::npos)
+        << run.out;
 }
 
 TEST(ProcessCommand, ResultDoesNotDependOnTheOrderOfOptions) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/OneAxisUncertainty.h"
 #include "core/Processing.h"
 #include "core/SimulationScenarios.h"
 
@@ -89,6 +90,42 @@ TEST(Processing, ProgressIsReportedAndCancelStops) {
     ASSERT_FALSE(cancelled.ok());
     EXPECT_EQ(cancelled.error(), kCancelled);
     EXPECT_EQ(calls, 2);
+}
+
+// The run carries the one-axis tool's own position covariance (the views' ellipses and the
+// passport's accuracy statement read it): the very result of oneAxisUncertainty on that run,
+// one per trajectory point, zero at the first (the reference) and growing with depth.
+TEST(Processing, CarriesTheOneAxisPositionCovariance) {
+    const auto r = processLog(sample().log, {});
+    ASSERT_TRUE(r.ok()) << r.error();
+    ASSERT_EQ(r->positionCovariance.size(), r->trajectory.size()) << r->uncertaintyNote;
+    EXPECT_TRUE(r->uncertaintyNote.empty());
+    const auto direct = oneAxisUncertainty(*r);
+    ASSERT_TRUE(direct.ok()) << direct.error();
+    for (std::size_t i = 0; i < r->trajectory.size(); ++i)
+        EXPECT_LE((r->positionCovariance[i] - direct->covariance[i]).norm(),
+                  1e-12 * (1.0 + direct->covariance[i].norm()))
+            << "point " << i;
+    EXPECT_EQ(r->positionCovariance.front().norm(), 0.0);
+    double previous = 0.0;
+    for (const Eigen::Matrix3d& c : r->positionCovariance) {
+        const double horizontal = c(0, 0) + c(1, 1);
+        EXPECT_GE(horizontal, previous * (1.0 - 1e-9));
+        previous = horizontal;
+    }
+    EXPECT_GT(previous, 1.0);  // 2.6 km of 0.4…0.7° stations: metres, not millimetres
+}
+
+// Every station left out: no survey, no covariance, and the note says so (never a zero matrix).
+TEST(Processing, NoSurveyNoCovarianceAndANote) {
+    ProcessingSettings cfg;
+    for (int i = 0; i < 14; ++i)
+        cfg.run.point.overrides[static_cast<std::size_t>(i)].excluded = true;
+    const auto r = processLog(sample().log, cfg);
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_TRUE(r->trajectory.empty());
+    EXPECT_TRUE(r->positionCovariance.empty());
+    EXPECT_FALSE(r->uncertaintyNote.empty());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ add_executable(apsida_io_tests
   RawLogWriterTest.cpp
   Spe90408AppendixETest.cpp
   TextTest.cpp
+  TrajectoryTableTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)
 # The export tests walk the WITSML tree and parse the result JSON back.
