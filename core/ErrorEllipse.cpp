@@ -32,25 +32,54 @@ Ellipse ellipseOf(const Eigen::Matrix2d& covariance, double k) {
     return e;
 }
 
+Eigen::Matrix2d planeCovariance(const Eigen::Matrix3d& nev, const Eigen::Vector3d& u,
+                                const Eigen::Vector3d& v) {
+    const Eigen::Matrix3d c = 0.5 * (nev + nev.transpose());
+    Eigen::Matrix<double, 3, 2> basis;
+    basis.col(0) = u;
+    basis.col(1) = v;
+    const Eigen::Matrix2d p = basis.transpose() * c * basis;
+    return 0.5 * (p + p.transpose());
+}
+
+Eigen::Vector3d highSideNev(double inclination, double azimuth) {
+    const double ci = std::cos(inclination);
+    return {ci * std::cos(azimuth), ci * std::sin(azimuth), -std::sin(inclination)};
+}
+
+Eigen::Vector3d rightSideNev(double azimuth) {
+    return {-std::sin(azimuth), std::cos(azimuth), 0.0};
+}
+
+std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, double k,
+                                            int count) {
+    // Symmetric square root of a 2×2 PSD matrix: (C + √det·I) / √(tr C + 2√det).
+    const Eigen::Matrix2d c = 0.5 * (covariance + covariance.transpose());
+    const double det = std::max(0.0, c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0));
+    const double s = std::sqrt(det);
+    const double t = std::sqrt(std::max(0.0, c.trace() + 2.0 * s));
+    Eigen::Matrix2d root = Eigen::Matrix2d::Zero();
+    if (t > 0.0)
+        root = (c + s * Eigen::Matrix2d::Identity()) / t;
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(static_cast<std::size_t>(std::max(count, 0)));
+    for (int j = 0; j < count; ++j) {
+        const double psi = 2.0 * units::kPi * j / count;
+        out.emplace_back(k * root * Eigen::Vector2d(std::cos(psi), std::sin(psi)));
+    }
+    return out;
+}
+
 ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,
                             double k) {
-    const Eigen::Matrix3d c = 0.5 * (nev + nev.transpose());
-    const double sa = std::sin(azimuth), ca = std::cos(azimuth);
-    const double si = std::sin(inclination), ci = std::cos(inclination);
-    const Eigen::Vector3d along(ca, sa, 0.0);
+    const Eigen::Vector3d along(std::cos(azimuth), std::sin(azimuth), 0.0);
     const Eigen::Vector3d down(0.0, 0.0, 1.0);
-    const Eigen::Vector3d highSide(ci * ca, ci * sa, -si);
-    const Eigen::Vector3d right(-sa, ca, 0.0);
-    auto project = [&c](const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-        Eigen::Matrix<double, 3, 2> basis;
-        basis.col(0) = u;
-        basis.col(1) = v;
-        return Eigen::Matrix2d(basis.transpose() * c * basis);
-    };
+    const Eigen::Matrix3d c = 0.5 * (nev + nev.transpose());
     ErrorEllipses out;
     out.horizontal = ellipseOf(c.topLeftCorner<2, 2>(), k);
-    out.vertical = ellipseOf(project(along, down), k);
-    out.perpendicular = ellipseOf(project(highSide, right), k);
+    out.vertical = ellipseOf(planeCovariance(c, along, down), k);
+    out.perpendicular =
+        ellipseOf(planeCovariance(c, highSideNev(inclination, azimuth), rightSideNev(azimuth)), k);
     return out;
 }
 

@@ -5,6 +5,7 @@
 // by the passport's accuracy statement.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace apsida::core {
 
@@ -37,6 +38,22 @@ struct ErrorEllipses {
     /// the high side toward the right, as a gravity toolface.
     Ellipse perpendicular;
 };
+
+/// The 2×2 covariance of a NEV covariance in the plane spanned by the unit vectors u and v (NEV
+/// components): [u v]ᵀ C [u v], symmetrised.
+Eigen::Matrix2d planeCovariance(const Eigen::Matrix3d& nev, const Eigen::Vector3d& u,
+                                const Eigen::Vector3d& v);
+
+/// The unit vectors, in NEV, of the high side and of the right of it at inclination θ and azimuth
+/// A [rad] (the axes of ErrorEllipses::perpendicular).
+Eigen::Vector3d highSideNev(double inclination, double azimuth);
+Eigen::Vector3d rightSideNev(double azimuth);
+
+/// `count` points of the k-scaled ellipse of a 2×2 covariance in the plane's axes: k·C^½·(cos ψ,
+/// sin ψ), ψ = 2πj/count, C^½ the symmetric square root. C^½ is continuous in C, so the outlines of
+/// neighbouring points along a hole correspond point by point (a tube can join them); a circle's
+/// point j lies at ψ_j from the first axis.
+std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, double k, int count);
 
 /// All three from a 3×3 NEV covariance [m²] at a point of inclination θ and azimuth A [rad].
 /// Near vertical the high side is taken along A (the limit θ → 0).

@@ -7,6 +7,7 @@ add_library(apsida_views STATIC
   ChartSupport.cpp
   RunView.cpp
   WellPath.cpp
+  UncertaintyGeometry.cpp
   TrajectoryScene.cpp
   TrajectoryView.cpp
   WellPlotScene.cpp

@@ -20,6 +20,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
@@ -32,7 +33,9 @@
 #include <string>
 
 #include "ChartSupport.h"
+#include "UncertaintyGeometry.h"
 #include "WellPath.h"
+#include "core/ErrorEllipse.h"
 #include "core/MinimumCurvature.h"
 #include "core/Processing.h"
 #include "core/Units.h"
@@ -47,6 +50,8 @@ struct TrajectoryScene::Impl {
     std::vector<std::array<double, 3>> stations;
     std::vector<StationQc> states;
     std::array<double, 2> colourRange{0.0, 0.0};
+    std::size_t ellipses = 0;
+    double exaggeration = 1.0;
 
     void add(vtkProp* prop) {
         renderer->AddViewProp(prop);
@@ -123,6 +128,55 @@ vtkSmartPointer<vtkBillboardTextActor3D> labelAt(const std::array<double, 3>& at
     return label;
 }
 
+/// The 95 % envelope: a ring normal to the hole at every dense point (the covariance linear in MD
+/// between survey points), joined ring to ring by quads; and the rings of the ellipse points as
+/// lines. Point j of neighbouring rings correspond (core::ellipseOutline).
+struct Envelope {
+    vtkSmartPointer<vtkPolyData> surface, rings;
+    std::size_t ringCount = 0;
+};
+
+Envelope envelopeOf(const core::ProcessedRun& run, double step, double scale) {
+    const auto& t = run.trajectory;
+    const auto& cov = run.positionCovariance;
+    const int m = kEllipseOutlinePoints;
+    const DensePath dense = densePath(t, step);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> quads;
+    for (std::size_t k = 0; k < dense.points.size(); ++k) {
+        for (const auto& p : perpendicularRing(dense.points[k], covarianceAt(cov, dense, k), scale))
+            points->InsertNextPoint(p.data());
+        if (k == 0)
+            continue;
+        const vtkIdType a = static_cast<vtkIdType>((k - 1) * m), b = static_cast<vtkIdType>(k * m);
+        for (vtkIdType j = 0; j < m; ++j) {
+            const vtkIdType next = (j + 1) % m;
+            const vtkIdType quad[4] = {a + j, a + next, b + next, b + j};
+            quads->InsertNextCell(4, quad);
+        }
+    }
+    Envelope e;
+    e.surface = vtkSmartPointer<vtkPolyData>::New();
+    e.surface->SetPoints(points);
+    e.surface->SetPolys(quads);
+
+    vtkNew<vtkPoints> ringPoints;
+    vtkNew<vtkCellArray> ringLines;
+    for (std::size_t i : ellipsePoints(run.run.survey)) {
+        const auto ring = perpendicularRing(t[i], cov[i], scale);
+        ringLines->InsertNextCell(static_cast<int>(ring.size()) + 1);
+        const vtkIdType first = ringPoints->GetNumberOfPoints();
+        for (const auto& p : ring)
+            ringLines->InsertCellPoint(ringPoints->InsertNextPoint(p.data()));
+        ringLines->InsertCellPoint(first);
+        ++e.ringCount;
+    }
+    e.rings = vtkSmartPointer<vtkPolyData>::New();
+    e.rings->SetPoints(ringPoints);
+    e.rings->SetLines(ringLines);
+    return e;
+}
+
 }  // namespace
 
 TrajectoryScene::TrajectoryScene() : impl_(std::make_unique<Impl>()) {}
@@ -135,6 +189,14 @@ const std::vector<std::array<double, 3>>& TrajectoryScene::stationPositions() co
 }
 std::array<double, 2> TrajectoryScene::colourRange() const {
     return impl_->colourRange;
+}
+
+std::size_t TrajectoryScene::ellipseCount() const {
+    return impl_->ellipses;
+}
+
+double TrajectoryScene::ellipseExaggeration() const {
+    return impl_->exaggeration;
 }
 
 const std::vector<StationQc>& TrajectoryScene::stationStates() const {
@@ -167,6 +229,8 @@ void TrajectoryScene::clear() {
     d.props.clear();
     d.stations.clear();
     d.states.clear();
+    d.ellipses = 0;
+    d.exaggeration = 1.0;
 }
 
 void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run,
@@ -231,6 +295,42 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         bar->GetTitleTextProperty()->SetFontSize(14);
         bar->GetLabelTextProperty()->SetFontSize(12);
         d.add(bar);
+    }
+
+    // The 95 % uncertainty: a translucent envelope and its rings at the ellipse points.
+    if (settings.ellipses && t.size() > 1 && run.positionCovariance.size() == t.size()) {
+        d.exaggeration = runExaggeration(run);
+        const Envelope envelope = envelopeOf(run, std::max(1.0, (mdBottom - mdTop) / 200.0),
+                                             core::kEllipseScale95 * d.exaggeration);
+        vtkNew<vtkPolyDataMapper> surfaceMapper;
+        surfaceMapper->SetInputData(envelope.surface);
+        surfaceMapper->ScalarVisibilityOff();
+        vtkNew<vtkActor> surface;
+        surface->SetMapper(surfaceMapper);
+        surface->GetProperty()->SetColor(0.95, 0.6, 0.2);
+        surface->GetProperty()->SetOpacity(0.25);
+        surface->GetProperty()->BackfaceCullingOff();
+        d.add(surface);
+        vtkNew<vtkPolyDataMapper> ringMapper;
+        ringMapper->SetInputData(envelope.rings);
+        ringMapper->ScalarVisibilityOff();
+        vtkNew<vtkActor> rings;
+        rings->SetMapper(ringMapper);
+        rings->GetProperty()->SetColor(0.85, 0.4, 0.05);
+        rings->GetProperty()->SetLineWidth(2.0f);
+        d.add(rings);
+        d.ellipses = envelope.ringCount;
+        char caption[64];
+        std::snprintf(caption, sizeof caption,
+                      d.exaggeration > 1.0 ? "95 %% uncertainty x%.0f" : "95 %% uncertainty",
+                      d.exaggeration);
+        vtkNew<vtkTextActor> legend;
+        legend->SetInput(caption);
+        legend->GetTextProperty()->SetFontSize(13);
+        legend->GetTextProperty()->SetColor(0.75, 0.35, 0.05);
+        legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        legend->GetPositionCoordinate()->SetValue(0.02, 0.03);
+        d.add(legend);
     }
 
     // Stations: spheres in their QC colour, at their MD on the trajectory.

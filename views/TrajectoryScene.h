@@ -2,9 +2,11 @@
 // Builds the 3D scene of a run's well path (the "part manager" of the trajectory: the view only
 // holds what this makes). World axes: x east, y north, z = −TVD (up is up), metres. The tube
 // follows the minimum-curvature arcs, not the chords; stations sit where the trajectory puts
-// their MD, rejected ones too (interpolated on the arc), coloured by their QC state.
+// their MD, rejected ones too (interpolated on the arc), coloured by their QC state. The 95 %
+// uncertainty shows as rings normal to the hole and a translucent envelope joining them.
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -32,6 +34,9 @@ struct TrajectorySceneSettings {
     double depthLabelInterval = 0.0;
     /// Dogleg severity per this many metres (10: the Russian convention; 30 elsewhere).
     int doglegPer = 10;
+    /// The 95 % uncertainty of the run's position covariance: rings normal to the hole at
+    /// UncertaintyGeometry's ellipsePoints and a translucent tube through them along the path.
+    bool ellipses = true;
 };
 
 class TrajectoryScene {
@@ -52,6 +57,10 @@ class TrajectoryScene {
     [[nodiscard]] const std::vector<StationQc>& stationStates() const;
     /// The range of the tube's colour scale (°/10 m or °/30 m, or degrees of σ).
     [[nodiscard]] std::array<double, 2> colourRange() const;
+    /// The number of uncertainty rings the last build drew (0 without ellipses or covariance).
+    [[nodiscard]] std::size_t ellipseCount() const;
+    /// Their display exaggeration (UncertaintyGeometry's runExaggeration; the caption says it).
+    [[nodiscard]] double ellipseExaggeration() const;
 
     static StationQc qcOf(const core::StationReport& station);
     /// RGB in 0…1: ok green, flagged orange, rejected red.

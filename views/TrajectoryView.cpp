@@ -69,6 +69,17 @@ void TrajectoryView::setDoglegPer(int metres) {
     rebuild();
 }
 
+void TrajectoryView::setShowEllipses(bool show) {
+    if (impl_->settings.ellipses == show)
+        return;
+    impl_->settings.ellipses = show;
+    rebuild();
+}
+
+bool TrajectoryView::showEllipses() const {
+    return impl_->settings.ellipses;
+}
+
 void TrajectoryView::setDepthLabelInterval(double metres) {
     impl_->settings.depthLabelInterval = metres;
     rebuild();

@@ -26,6 +26,9 @@ class TrajectoryView : public RunView {
     void setDepthLabelInterval(double metres);
     /// Dogleg severity shown per 10 or 30 m.
     void setDoglegPer(int metres);
+    /// The 95 % uncertainty envelope and rings on or off.
+    void setShowEllipses(bool show);
+    [[nodiscard]] bool showEllipses() const;
 
     /// The station's position on screen in widget coordinates (for tests and tooltips); (-1, -1)
     /// when the index is out of range.

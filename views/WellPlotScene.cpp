@@ -6,6 +6,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -17,7 +18,9 @@
 
 #include "ChartSupport.h"
 #include "TrajectoryScene.h"
+#include "UncertaintyGeometry.h"
 #include "WellPath.h"
+#include "core/ErrorEllipse.h"
 #include "core/Processing.h"
 #include "core/Units.h"
 
@@ -65,10 +68,12 @@ double WellPlotScene::defaultSectionAzimuth(const core::ProcessedRun& run) {
 }
 
 void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
-                          WellProjection projection, double sectionAzimuth) {
+                          WellProjection projection, double sectionAzimuth, bool ellipses) {
     chart->ClearPlots();
     const auto& t = run.trajectory;
     bounds_ = {0, 1, 0, 1};
+    ellipseCount_ = 0;
+    exaggeration_ = 1.0;
     if (t.empty())
         return;
 
@@ -83,6 +88,38 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
                std::max(0.0, *std::max_element(x.begin(), x.end())),
                std::min(0.0, *std::min_element(y.begin(), y.end())),
                std::max(0.0, *std::max_element(y.begin(), y.end()))};
+    // The ellipses first, under the path: one line plot of segment pairs (PolyLine off).
+    if (ellipses && run.positionCovariance.size() == t.size()) {
+        std::vector<double> ex, ey;
+        exaggeration_ = runExaggeration(run);
+        const double k = core::kEllipseScale95 * exaggeration_;
+        for (std::size_t i : ellipsePoints(run.run.survey)) {
+            const auto outline =
+                projection == WellProjection::Plan
+                    ? planOutline(t[i], run.positionCovariance[i], k)
+                    : sectionOutline(t[i], run.positionCovariance[i], sectionAzimuth, k);
+            for (std::size_t j = 0; j < outline.size(); ++j) {
+                const auto& a = outline[j];
+                const auto& b = outline[(j + 1) % outline.size()];
+                ex.insert(ex.end(), {a[0], b[0]});
+                ey.insert(ey.end(), {a[1], b[1]});
+                bounds_[0] = std::min(bounds_[0], a[0]);
+                bounds_[1] = std::max(bounds_[1], a[0]);
+                bounds_[2] = std::min(bounds_[2], a[1]);
+                bounds_[3] = std::max(bounds_[3], a[1]);
+            }
+            ++ellipseCount_;
+        }
+        char name[48];
+        std::snprintf(name, sizeof name,
+                      exaggeration_ > 1.0 ? "95 %% ellipse x%.0f" : "95 %% ellipse", exaggeration_);
+        addSeries(chart, vtkChart::LINE, name, ex, ey, {0.93, 0.5, 0.1}, 1.5f, 0);
+        if (vtkPlotLine* line = ex.empty()
+                                    ? nullptr
+                                    : vtkPlotLine::SafeDownCast(chart->GetPlot(
+                                          static_cast<vtkIdType>(chart->GetNumberOfPlots()) - 1)))
+            line->PolyLineOff();
+    }
     addSeries(chart, vtkChart::LINE, "path", x, y, {0.15, 0.3, 0.7}, 3.0f, 0);
 
     // Stations by QC state, one series each so that the legend explains the colours.

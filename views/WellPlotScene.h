@@ -1,9 +1,11 @@
 #pragma once
 // Builds the 2D plots of the well path into a vtkChartXY: the plan (east across, north up) and
 // the vertical section (the displacement along a section azimuth across, −TVD up so that depth
-// reads downward), with the stations marked in their QC colours and the wellhead.
+// reads downward), with the stations marked in their QC colours and the wellhead, and the 95 %
+// error ellipses of the run's position covariance (UncertaintyGeometry) when asked for.
 
 #include <array>
+#include <cstddef>
 
 class vtkChartXY;
 
@@ -17,10 +19,17 @@ enum class WellProjection { Plan, Section };
 
 class WellPlotScene {
   public:
-    /// Clears the chart's plots and adds the path, the stations and the wellhead. For a section,
-    /// `sectionAzimuth` is the direction the displacement is measured along [rad from north].
+    /// Clears the chart's plots and adds the path, the stations and the wellhead, and with
+    /// `ellipses` the 95 % ellipses (plan: horizontal; section: in the section plane) at
+    /// UncertaintyGeometry's ellipsePoints. For a section, `sectionAzimuth` is the direction the
+    /// displacement is measured along [rad from north].
     void build(vtkChartXY* chart, const core::ProcessedRun& run, WellProjection projection,
-               double sectionAzimuth);
+               double sectionAzimuth, bool ellipses = true);
+
+    /// The number of ellipses the last build drew, and their display exaggeration
+    /// (UncertaintyGeometry's runExaggeration; the legend names it).
+    [[nodiscard]] std::size_t ellipseCount() const { return ellipseCount_; }
+    [[nodiscard]] double ellipseExaggeration() const { return exaggeration_; }
 
     /// The extent of what was plotted, in plot units: x min, x max, y min, y max [m].
     [[nodiscard]] const std::array<double, 4>& bounds() const { return bounds_; }
@@ -31,6 +40,8 @@ class WellPlotScene {
 
   private:
     std::array<double, 4> bounds_{0, 1, 0, 1};
+    std::size_t ellipseCount_ = 0;
+    double exaggeration_ = 1.0;
 };
 
 }  // namespace apsida::views

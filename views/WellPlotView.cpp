@@ -31,6 +31,7 @@ struct WellPlotView::Impl {
     bool useDefaultAzimuth = true;
     double azimuthUsed = 0.0;
     bool needsScale = false;  // true scale needs the plot area of a laid-out frame
+    bool ellipses = true;
 };
 
 WellPlotView::WellPlotView(WellProjection projection, QWidget* parent)
@@ -88,6 +89,21 @@ void WellPlotView::resetZoom() {
     vtkWidget()->requestRender();
 }
 
+void WellPlotView::setShowEllipses(bool show) {
+    if (impl_->ellipses == show)
+        return;
+    impl_->ellipses = show;
+    rebuild();
+}
+
+bool WellPlotView::showEllipses() const {
+    return impl_->ellipses;
+}
+
+const WellPlotScene& WellPlotView::scene() const {
+    return impl_->scene;
+}
+
 void WellPlotView::setAzimuthForBuild(double azimuth, bool useDefault) {
     impl_->azimuth = azimuth;
     impl_->useDefaultAzimuth = useDefault;
@@ -102,7 +118,7 @@ void WellPlotView::rebuild() {
     if (!d.run)
         return;
     d.azimuthUsed = d.useDefaultAzimuth ? WellPlotScene::defaultSectionAzimuth(*d.run) : d.azimuth;
-    d.scene.build(d.chart, *d.run, d.projection, d.azimuthUsed);
+    d.scene.build(d.chart, *d.run, d.projection, d.azimuthUsed, d.ellipses);
     resetZoom();
 }
 

@@ -21,6 +21,10 @@ class WellPlotView : public RunView {
 
     /// Back to true scale around the whole well (after a zoom).
     void resetZoom();
+    /// The 95 % error ellipses of the run's position covariance on or off (rebuilds).
+    void setShowEllipses(bool show);
+    [[nodiscard]] bool showEllipses() const;
+    [[nodiscard]] const WellPlotScene& scene() const;
 
   protected:
     /// The section azimuth the next build uses [rad]; only SectionView changes it.

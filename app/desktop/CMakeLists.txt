@@ -21,7 +21,7 @@ target_compile_definitions(apsida PRIVATE
 target_link_libraries(apsida PRIVATE apsida_desktop apsida_version)
 apsida_target_options(apsida)
 
-# English and Russian (the trade's terms: shared/notes/glossary.md). `apsida_lupdate` refreshes
+# English and Russian (the trade's terms: shared/notes/glossary.md). `apsida_desktop_lupdate` refreshes
 # the .ts files from the sources; the .qm files are built and embedded under :/i18n.
 file(GLOB apsida_tr_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${PROJECT_SOURCE_DIR}/views/*.cpp)
 qt_add_translations(apsida_desktop

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDragEnterEvent>
@@ -183,6 +184,34 @@ void MainWindow::buildMenus() {
     stationMenu_ = menuBar()->addMenu(tr("&Station"));
     updateStationMenu();
 
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* ellipses = view->addAction(tr("Error &ellipses (95 %)"));
+    ellipses->setObjectName(QStringLiteral("showEllipses"));
+    ellipses->setCheckable(true);
+    ellipses->setChecked(QSettings().value(QStringLiteral("view/ellipses"), true).toBool());
+    connect(ellipses, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("view/ellipses"), on);
+        showEllipses(on);
+    });
+    showEllipses(ellipses->isChecked());
+    view->addSeparator();
+    auto* colours = new QActionGroup(this);
+    const std::pair<QString, views::ColourBy> colourings[] = {
+        {tr("Colour the path by &dogleg severity"), views::ColourBy::DoglegSeverity},
+        {tr("Colour the path by azimuth &σ"), views::ColourBy::AzimuthSigma}};
+    for (const auto& [text, by] : colourings) {
+        QAction* a = view->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(by == views::ColourBy::DoglegSeverity);
+        colours->addAction(a);
+        const views::ColourBy colourBy = by;
+        connect(a, &QAction::triggered, this, [this, colourBy] {
+            for (auto& [name, v] : views_)
+                if (auto* trajectory = qobject_cast<views::TrajectoryView*>(v))
+                    trajectory->setColourBy(colourBy);
+        });
+    }
+
     QMenu* settings = menuBar()->addMenu(tr("S&ettings"));
     settings->addAction(tr("&Processing…"), this, &MainWindow::settingsDialog);
 
@@ -191,6 +220,15 @@ void MainWindow::buildMenus() {
         QMessageBox::about(this, tr("About Apsida"),
                            tr("Apsida: post-processing of one-axis gyroscopic inclinometer logs."));
     });
+}
+
+void MainWindow::showEllipses(bool show) {
+    for (auto& [name, v] : views_) {
+        if (auto* trajectory = qobject_cast<views::TrajectoryView*>(v))
+            trajectory->setShowEllipses(show);
+        else if (auto* plot = qobject_cast<views::WellPlotView*>(v))
+            plot->setShowEllipses(show);
+    }
 }
 
 std::optional<std::size_t> MainWindow::currentStation() const {

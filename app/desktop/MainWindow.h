@@ -55,6 +55,8 @@ class MainWindow : public QMainWindow {
     void setStationExcluded(std::size_t station, bool excluded);
     void setPositionExcluded(std::size_t station, std::size_t position, bool excluded);
     void setSettings(const io::ProjectSettings& settings);
+    /// The 95 % error ellipses of the 3D, plan and section views on or off (View menu).
+    void showEllipses(bool show);
 
   signals:
     /// A job ended (success or failure); the document holds the latest run.

@@ -12,237 +12,257 @@
 <context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="302"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="519"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="340"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="79"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="80"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Vertical section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>&amp;Open log or project…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="142"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
         <source>Save project &amp;as…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="147"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
         <source>Export the well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>passport.pdf</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>PDF (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
         <source>E&amp;xport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
         <source>Survey table (CSV)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
         <source>Processed LAS 2.0…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
         <source>The whole result (JSON)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="166"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="167"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="173"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="174"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
         <source>&amp;Undo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="179"/>
         <source>&amp;Redo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="184"/>
         <source>&amp;Station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
+        <source>Error &amp;ellipses (95 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="200"/>
+        <source>Colour the path by &amp;dogleg severity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
+        <source>Colour the path by azimuth &amp;σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="215"/>
         <source>S&amp;ettings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
         <source>&amp;Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="218"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="190"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
         <source>&amp;About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="191"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
         <source>About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="192"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="245"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="257"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="258"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="259"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="232"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="270"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="241"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="254"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="292"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="296"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="334"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="312"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="350"/>
         <source>Cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="316"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="354"/>
         <source>The file was refused:
 
 %1
@@ -251,62 +271,62 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="386"/>
         <source>Apsida — %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="384"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="418"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="425"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="393"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="434"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="403"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="444"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="416"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="457"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="422"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="463"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="494"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="522"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="535"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="506"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="547"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -315,32 +335,32 @@ grid %4
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="571"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="541"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="582"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="583"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="553"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="594"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="554"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="595"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QFile>
 #include <QFileInfo>
 #include <QSignalSpy>
@@ -15,7 +16,10 @@
 #include <filesystem>
 
 #include "MainWindow.h"
+#include "views/PlanView.h"
+#include "views/SectionView.h"
 #include "views/StationTableModel.h"
+#include "views/TrajectoryView.h"
 
 namespace apsida::app {
 namespace {
@@ -74,6 +78,30 @@ TEST(MainWindow, OpensTheSampleWithItsStations) {
     for (const char* name :
          {"trajectory", "plan", "section", "azimuth-error", "whipstock", "raw-log", "stations"})
         EXPECT_NE(o.window.viewByName(QString::fromLatin1(name)), nullptr) << name;
+}
+
+// View ▸ Error ellipses: the run carries its covariance, the 3D, plan and section views draw its
+// ellipses, and the menu switches all three off and on again.
+TEST(MainWindow, EllipsesOfTheRunInTheViewsAndTheirSwitch) {
+    Opened o;
+    EXPECT_EQ(o.window.document().run().positionCovariance.size(), 14U);
+    auto* trajectory = qobject_cast<views::TrajectoryView*>(o.window.viewByName("trajectory"));
+    auto* plan = qobject_cast<views::PlanView*>(o.window.viewByName("plan"));
+    auto* section = qobject_cast<views::SectionView*>(o.window.viewByName("section"));
+    ASSERT_TRUE(trajectory && plan && section);
+    auto* action = o.window.findChild<QAction*>(QStringLiteral("showEllipses"));
+    ASSERT_NE(action, nullptr);
+    action->setChecked(true);
+    EXPECT_EQ(trajectory->scene().ellipseCount(), 14U);
+    EXPECT_EQ(plan->scene().ellipseCount(), 14U);
+    EXPECT_EQ(section->scene().ellipseCount(), 14U);
+    action->setChecked(false);
+    EXPECT_FALSE(plan->showEllipses());
+    EXPECT_EQ(trajectory->scene().ellipseCount(), 0U);
+    EXPECT_EQ(plan->scene().ellipseCount(), 0U);
+    EXPECT_EQ(section->scene().ellipseCount(), 0U);
+    action->setChecked(true);  // the choice is remembered: leave it as the default
+    EXPECT_EQ(plan->scene().ellipseCount(), 14U);
 }
 
 TEST(MainWindow, FormulaChangeMovesTheStationAndTheTrajectoryAndUndoRestores) {

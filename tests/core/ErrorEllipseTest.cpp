@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "core/Units.h"
@@ -77,6 +78,48 @@ TEST(ErrorEllipse, ThreePlanes) {
     // The horizontal: λ = 3 ± √2, major at ½ atan2(2, 2) = 22.5° from north.
     EXPECT_NEAR(e.horizontal.semiMajor, kEllipseScale95 * std::sqrt(3.0 + std::sqrt(2.0)), 1e-12);
     EXPECT_NEAR(e.horizontal.orientation, degToRad(22.5), 1e-12);
+}
+
+// The outline drawn by the views: every point on the k-ellipse (xᵀC⁻¹x = k²), its reach along
+// the major axis the semi-major of ellipseOf, and neighbouring covariances give neighbouring
+// points (the symmetric root): the uncertainty tube joins rings point by point.
+TEST(ErrorEllipse, OutlineLiesOnTheEllipseAndFollowsTheCovariance) {
+    Eigen::Matrix2d c;
+    c << 4.0, 1.5, 1.5, 1.0;
+    const auto outline = ellipseOutline(c, kEllipseScale95, 360);
+    ASSERT_EQ(outline.size(), 360U);
+    const Ellipse e = ellipseOf(c, kEllipseScale95);
+    const Eigen::Vector2d major(std::cos(e.orientation), std::sin(e.orientation));
+    double reach = 0.0;
+    for (const Eigen::Vector2d& x : outline) {
+        EXPECT_NEAR(x.dot(c.inverse() * x), kEllipseScale95 * kEllipseScale95, 1e-9);
+        reach = std::max(reach, std::abs(x.dot(major)));
+    }
+    EXPECT_NEAR(reach, e.semiMajor, 1e-3 * e.semiMajor);
+
+    Eigen::Matrix2d nearby = c;
+    nearby(0, 0) += 0.01;
+    const auto next = ellipseOutline(nearby, kEllipseScale95, 360);
+    for (std::size_t j = 0; j < outline.size(); ++j)
+        EXPECT_LT((next[j] - outline[j]).norm(), 0.02);
+
+    for (const Eigen::Vector2d& x : ellipseOutline(Eigen::Matrix2d::Zero(), 1.0, 8))
+        EXPECT_EQ(x.norm(), 0.0);
+}
+
+TEST(ErrorEllipse, HighSideAndRightAreNormalToTheHole) {
+    for (double inc : {0.0, 0.3, 1.2, 1.5707963}) {
+        for (double az : {0.0, 1.0, 4.0}) {
+            const Eigen::Vector3d t(std::sin(inc) * std::cos(az), std::sin(inc) * std::sin(az),
+                                    std::cos(inc));
+            const Eigen::Vector3d h = highSideNev(inc, az), r = rightSideNev(az);
+            EXPECT_NEAR(t.dot(h), 0.0, 1e-12);
+            EXPECT_NEAR(t.dot(r), 0.0, 1e-12);
+            EXPECT_NEAR(h.dot(r), 0.0, 1e-12);
+            // Right-handed (hole, high side, right) as seen looking down-hole: t × h = r.
+            EXPECT_LT((t.cross(h) - r).norm(), 1e-12) << inc << " " << az;
+        }
+    }
 }
 
 }  // namespace

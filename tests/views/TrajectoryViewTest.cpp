@@ -62,6 +62,25 @@ TEST(TrajectoryView, DoglegPer30MetresTriplesTheScale) {
     EXPECT_NEAR(per30[0], 3.0 * per10[0], 1e-9);
 }
 
+// The 95 % uncertainty envelope and its rings (one per station of this survey); off, they go.
+TEST(TrajectoryView, UncertaintyEnvelopeOnAndOff) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    TrajectoryView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    EXPECT_TRUE(view.showEllipses());
+    EXPECT_EQ(view.scene().ellipseCount(), sample.processed.trajectory.size());
+    EXPECT_GE(view.scene().ellipseExaggeration(), 1.0);
+    const auto envelopeTint = [](QRgb c) {
+        return qRed(c) > qBlue(c) + 40 && qRed(c) > qGreen(c) + 15 && qRed(c) > 150;
+    };
+    const QImage with = view.renderImage(QSize(800, 600));
+    test::savePng(with, "trajectory-envelope");
+    view.setShowEllipses(false);
+    EXPECT_EQ(view.scene().ellipseCount(), 0U);
+    const QImage without = view.renderImage(QSize(800, 600));
+    EXPECT_GT(test::countPixels(with, envelopeTint), test::countPixels(without, envelopeTint) + 50);
+}
+
 TEST(TrajectoryView, ClickOnAStationEmitsItsIndex) {
     const auto& sample = test::sampleRun("stations", 10.0);
     TrajectoryView view;

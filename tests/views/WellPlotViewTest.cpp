@@ -19,6 +19,9 @@ bool pathBlue(QRgb c) {
 bool greenish(QRgb c) {
     return qGreen(c) > qRed(c) + 50 && qGreen(c) > qBlue(c) + 50;
 }
+bool ellipseOrange(QRgb c) {
+    return qRed(c) > 200 && qGreen(c) > 90 && qGreen(c) < 170 && qBlue(c) < 80;
+}
 
 TEST(WellPlotView, PlanDrawsPathAndStations) {
     const auto& sample = test::sampleRun("stations", 10.0);
@@ -45,6 +48,34 @@ TEST(WellPlotView, SectionAlongTheBottomDisplacement) {
     EXPECT_EQ(view.sectionAzimuth(), 0.0);
     view.useDefaultSectionAzimuth();
     EXPECT_NEAR(view.sectionAzimuth(), core::units::radToDeg(bottom.displacementAzimuth()), 1e-9);
+}
+
+// The 95 % ellipses (apsida-1ax): one per station of the survey, exaggerated by a round factor
+// that the legend names, drawn in orange; switched off they are gone.
+TEST(WellPlotView, PlanShowsTheEllipsesAndHidesThemOnRequest) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    ASSERT_EQ(sample.processed.positionCovariance.size(), sample.processed.trajectory.size());
+    PlanView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    EXPECT_TRUE(view.showEllipses());
+    EXPECT_EQ(view.scene().ellipseCount(), sample.processed.trajectory.size());
+    EXPECT_GE(view.scene().ellipseExaggeration(), 1.0);
+    const QImage with = view.renderImage(QSize(700, 600));
+    test::savePng(with, "plan-ellipses");
+    const int orange = test::countPixels(with, ellipseOrange);
+    EXPECT_GT(orange, 100);
+
+    view.setShowEllipses(false);
+    EXPECT_EQ(view.scene().ellipseCount(), 0U);
+    const QImage without = view.renderImage(QSize(700, 600));
+    EXPECT_LT(test::countPixels(without, ellipseOrange), orange / 4);
+}
+
+TEST(WellPlotView, SectionShowsTheEllipses) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    SectionView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    EXPECT_EQ(view.scene().ellipseCount(), sample.processed.trajectory.size());
 }
 
 }  // namespace
