@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "Conventions.h"
 #include "PositionStatistics.h"
@@ -28,10 +29,12 @@ std::string formatFlag(const char* format, double a, double b) {
     return buf;
 }
 
-/// The QC flags of a solved station.
+/// The QC flags of a solved station; `quadrantWeak` set when the sign of cos A is in doubt.
 std::vector<std::string> qcFlags(const StationResult& r, const std::vector<PositionMean>& means,
-                                 const EarthModel& earth, const PointSurveySettings& cfg) {
+                                 const EarthModel& earth, const PointSurveySettings& cfg,
+                                 bool& quadrantWeak) {
     std::vector<std::string> flags;
+    quadrantWeak = false;
     if (r.azimuthDefined) {
         // Near horizontal the sign of cos A rests on C / cos θ = R cos A alone: when that is within
         // 3σ of zero, A and 180° − A are both possible (a transverse gyro cannot tell them apart).
@@ -40,7 +43,8 @@ std::vector<std::string> qcFlags(const StationResult& r, const std::vector<Posit
         const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
         const double rc =
             earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
-        if (sigmaC > 0.0 && std::abs(rc) < 3.0 * sigmaC)
+        quadrantWeak = sigmaC > 0.0 && std::abs(rc) < 3.0 * sigmaC;
+        if (quadrantWeak)
             flags.push_back(
                 formatFlag("quadrant: R cos A cos inc is %.1f sigma from zero; the "
                            "azimuth may be %.2f deg (180 - A)",
@@ -64,7 +68,72 @@ std::vector<std::string> qcFlags(const StationResult& r, const std::vector<Posit
     return flags;
 }
 
+/// 180° − a, in [0, 2π).
+double mirrored(double azimuth) {
+    return units::wrapTwoPi(units::kPi - azimuth);
+}
+
+/// The azimuth the firm stations around index i give at its MD, or none without any.
+std::optional<double> neighbourAzimuth(const std::vector<StationReport>& reports, std::size_t i) {
+    const auto firm = [&](std::size_t k) {
+        return reports[k].ok && reports[k].result->azimuthDefined && !reports[k].quadrantWeak;
+    };
+    std::optional<std::size_t> above, below;
+    for (std::size_t k = i; k-- > 0;)
+        if (firm(k)) {
+            above = k;
+            break;
+        }
+    for (std::size_t k = i + 1; k < reports.size(); ++k)
+        if (firm(k)) {
+            below = k;
+            break;
+        }
+    if (!above && !below)
+        return std::nullopt;
+    if (!above || !below)
+        return reports[above ? *above : *below].result->azimuth.value;
+    const double a0 = reports[*above].result->azimuth.value;
+    const double a1 = reports[*below].result->azimuth.value;
+    const double md0 = reports[*above].segment.depth, md1 = reports[*below].segment.depth;
+    const double md = reports[i].segment.depth;
+    const double f = md1 > md0 ? std::clamp((md - md0) / (md1 - md0), 0.0, 1.0) : 0.5;
+    return units::wrapTwoPi(a0 + f * std::remainder(a1 - a0, 2.0 * units::kPi));
+}
+
 }  // namespace
+
+void resolveQuadrants(std::vector<StationReport>& reports) {
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        StationReport& r = reports[i];
+        if (!r.ok || !r.quadrantWeak)
+            continue;
+        const std::optional<double> expected = neighbourAzimuth(reports, i);
+        if (!expected)
+            continue;
+        StationResult& s = *r.result;
+        const double a = s.azimuth.value, b = mirrored(a);
+        const double offA = std::abs(std::remainder(a - *expected, 2.0 * units::kPi));
+        const double offB = std::abs(std::remainder(b - *expected, 2.0 * units::kPi));
+        char note[160];
+        if (offB < offA) {
+            for (AngleEstimate* e : {&s.azimuth, &s.azimuthSin, &s.azimuthTg, &s.azimuthMl})
+                e->value = mirrored(e->value);
+            s.housingHeading.value = units::wrapTwoPi(s.housingHeading.value + (b - a));
+            r.quadrantMirrored = true;
+            std::snprintf(note, sizeof note,
+                          "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
+                          "stations' %.2f deg",
+                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(*expected));
+        } else {
+            std::snprintf(note, sizeof note,
+                          "quadrant: %.2f deg kept, nearer the neighbouring stations' %.2f deg "
+                          "than %.2f deg",
+                          units::radToDeg(a), units::radToDeg(*expected), units::radToDeg(b));
+        }
+        r.flags.emplace_back(note);
+    }
+}
 
 PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
     std::vector<double> scratch;
@@ -141,7 +210,7 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         } else {
             report.ok = true;
             report.reason = userNote + solved->reason;
-            report.flags = qcFlags(*solved, report.positions, earth, cfg);
+            report.flags = qcFlags(*solved, report.positions, earth, cfg, report.quadrantWeak);
             if (std::abs(report.gravityError) > cfg.gravityTolerance)
                 report.flags.push_back(
                     formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
@@ -150,6 +219,8 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         }
         reports.push_back(std::move(report));
     }
+    if (cfg.quadrantFromNeighbours)
+        resolveQuadrants(reports);
     return reports;
 }
 

@@ -35,6 +35,11 @@ struct PointSurveySettings {
     double residualSigmas = 4.0;
     /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
     double gravityTolerance = 2e-3;
+    /// Near horizontal a transverse gyro cannot tell A from 180° − A (the `quadrant` flag): such a
+    /// station takes, of the two, the one nearer the azimuth its neighbouring stations with a firm
+    /// quadrant give at its MD (linear in MD between the nearest above and below, or the nearest
+    /// one). False: the formula's own quadrant stays, flagged.
+    bool quadrantFromNeighbours = true;
     /// Per station, by its 0-based index in the segmentation (stable for a log and settings).
     std::map<std::size_t, StationOverride> overrides;
 };
@@ -46,6 +51,10 @@ struct StationReport {
     std::optional<StationResult> result;
     std::vector<PositionMean> positions;
     std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
+    /// The sign of cos A was within 3σ of zero (the `quadrant` flag), and whether the azimuths were
+    /// then mirrored to 180° − A by the neighbouring stations (quadrantFromNeighbours).
+    bool quadrantWeak = false;
+    bool quadrantMirrored = false;
     /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
     double gravityError = std::numeric_limits<double>::quiet_NaN();
 };
@@ -60,6 +69,12 @@ PositionMean positionMean(const RawSamples& samples, const PositionSegment& posi
 
 /// Segments the log and solves every station; fails only on unusable settings.
 Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
+
+/// The quadrantFromNeighbours rule over solved stations (solveStations applies it): each station
+/// with quadrantWeak takes, of A and 180° − A, the one nearer its firm neighbours' azimuth at its
+/// MD; all four azimuths are mirrored together and the heading A + TF moves with A. A flag says
+/// what was kept or taken. Stations without a firm neighbour are left as they are.
+void resolveQuadrants(std::vector<StationReport>& stations);
 
 /// Solves the stations of an existing segmentation.
 std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,

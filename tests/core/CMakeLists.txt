@@ -14,6 +14,7 @@ add_executable(apsida_core_tests
   NearVerticalTest.cpp
   PositionStatisticsTest.cpp
   ProcessingTest.cpp
+  QuadrantTest.cpp
   RateSolverTest.cpp
   RunSurveyTest.cpp
   SegmenterTest.cpp

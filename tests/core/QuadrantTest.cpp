@@ -1,0 +1,85 @@
+// The quadrant rule of the point survey (core/PointSurvey resolveQuadrants): near horizontal a
+// transverse gyro cannot tell A from 180° − A; a station whose quadrant is weak takes the one
+// nearer its firm neighbours, with every azimuth and the heading moved together, the toolface
+// kept, and a flag that says what was done. Synthetic reports: the rule reads only azimuths, MD
+// and the weak mark.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/PointSurvey.h"
+#include "core/Units.h"
+
+namespace apsida::core {
+namespace {
+
+using units::degToRad;
+using units::radToDeg;
+
+StationReport station(double md, double azimuthDeg, bool weak) {
+    StationReport r;
+    r.ok = true;
+    r.segment.depth = md;
+    r.quadrantWeak = weak;
+    StationResult s;
+    s.azimuthDefined = true;
+    for (AngleEstimate* e : {&s.azimuth, &s.azimuthSin, &s.azimuthTg, &s.azimuthMl})
+        e->value = degToRad(azimuthDeg);
+    s.housingToolface.value = degToRad(30.0);
+    s.housingHeading.value = degToRad(azimuthDeg + 30.0);
+    r.result = s;
+    return r;
+}
+
+bool flagged(const StationReport& r, const char* text) {
+    for (const std::string& f : r.flags)
+        if (f.find(text) != std::string::npos)
+            return true;
+    return false;
+}
+
+TEST(Quadrant, MirroredTowardTheNeighbours) {
+    // Neighbours at 40° and 50°; the weak station came out 135° (the mirror of 45°).
+    std::vector<StationReport> r = {station(100, 40, false), station(200, 135, true),
+                                    station(300, 50, false)};
+    resolveQuadrants(r);
+    const StationResult& s = *r[1].result;
+    EXPECT_TRUE(r[1].quadrantMirrored);
+    EXPECT_NEAR(radToDeg(s.azimuth.value), 45.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.azimuthSin.value), 45.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.azimuthMl.value), 45.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingHeading.value), 75.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingToolface.value), 30.0, 1e-9);
+    EXPECT_TRUE(flagged(r[1], "45.00 deg taken for 135.00 deg"));
+    // The firm ones are not touched.
+    EXPECT_NEAR(radToDeg(r[0].result->azimuth.value), 40.0, 1e-9);
+    EXPECT_FALSE(r[0].quadrantMirrored);
+}
+
+TEST(Quadrant, KeptWhenAlreadyNearerAndAcrossNorth) {
+    // Neighbours at 350° and 10° (across north): a weak 2° stays, a weak 178° becomes 2°.
+    std::vector<StationReport> r = {station(100, 350, false), station(200, 2, true),
+                                    station(250, 178, true), station(300, 10, false)};
+    resolveQuadrants(r);
+    EXPECT_FALSE(r[1].quadrantMirrored);
+    EXPECT_TRUE(flagged(r[1], "kept"));
+    EXPECT_TRUE(r[2].quadrantMirrored);
+    EXPECT_NEAR(radToDeg(r[2].result->azimuth.value), 2.0, 1e-9);
+}
+
+TEST(Quadrant, OneSidedNeighbourAndNone) {
+    std::vector<StationReport> tail = {station(100, 60, false), station(200, 115, true)};
+    resolveQuadrants(tail);
+    EXPECT_TRUE(tail[1].quadrantMirrored);  // 65° is nearer 60° than 115°
+    EXPECT_NEAR(radToDeg(tail[1].result->azimuth.value), 65.0, 1e-9);
+
+    std::vector<StationReport> alone = {station(100, 115, true), station(200, 120, true)};
+    resolveQuadrants(alone);
+    EXPECT_FALSE(alone[0].quadrantMirrored);
+    EXPECT_NEAR(radToDeg(alone[0].result->azimuth.value), 115.0, 1e-9);
+    EXPECT_TRUE(alone[0].flags.empty());
+}
+
+}  // namespace
+}  // namespace apsida::core
