@@ -2,6 +2,7 @@
 
 #include <QAbstractTextDocumentLayout>
 #include <QFileInfo>
+#include <QFontMetricsF>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
@@ -17,6 +18,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "AccuracyStatement.h"
+#include "PlotMapping.h"
+#include "core/OneAxisUncertainty.h"
 #include "core/Units.h"
 
 namespace apsida::report {
@@ -33,6 +37,10 @@ struct Words {
         dispAz, dls, qcTitle, station, status, positions, formula, why, sigmaAz, earthRate, flags,
         inOut, whipstock, heading, toolface, sigma, plots, plan, section, azError, rose, settings,
         version, ok, rejected, none, page, dInc, dAz, accepted, yes, no, metre;
+    // The accuracy statement: title, table columns, the sources, the sentences (with %n).
+    QString accuracy, accSource, accStation, accContinuous, accMajor, accMinor, accMajorAz,
+        accHighSide, accLateral, accSigmaTvd, accTvd95, accModel, accConfidence, accAxes, accRows,
+        accBottom, accNotStated, ellipses, ellipsesScaled, ellipsesToScale;
 };
 
 Words words(const QString& lang) {
@@ -101,7 +109,46 @@ Words words(const QString& lang) {
                 QString::fromUtf8("Допуск"),
                 QString::fromUtf8("да"),
                 QString::fromUtf8("нет"),
-                QString::fromUtf8("м")};
+                QString::fromUtf8("м"),
+                QString::fromUtf8("Оценка точности"),
+                QString::fromUtf8("Вид съёмки"),
+                QString::fromUtf8("точечная"),
+                QString::fromUtf8("непрерывная"),
+                QString::fromUtf8("Эллипс в плане 95 %: большая полуось, м"),
+                QString::fromUtf8("Малая полуось, м"),
+                QString::fromUtf8("Азимут большой оси, °"),
+                QString::fromUtf8("В апсидальной плоскости ±, м"),
+                QString::fromUtf8("Поперёк апсидальной плоскости ±, м"),
+                QString::fromUtf8("σ вертикальной глубины, м"),
+                QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
+                QString::fromUtf8(
+                    "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
+                    "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
+                    "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
+                    "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
+                    "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
+                    "интервала и двух его точек; распространены по интервалам метода минимальной "
+                    "кривизны."),
+                QString::fromUtf8(
+                    "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси "
+                    "k = 2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
+                    "Относительно первой точки замера (глубина по стволу %1 м): участок выше неё "
+                    "(от точки привязки или устья) не учтён."),
+                QString::fromUtf8(
+                    "«В апсидальной плоскости» и «поперёк апсидальной плоскости»: полуширина "
+                    "эллипса 95 % в плоскости, нормальной к оси скважины, вдоль апсидальной "
+                    "плоскости и поперёк неё."),
+                QString::fromUtf8("Приведены все точки точечной съёмки; из точек непрерывной "
+                                  "съёмки — первая на каждые %1 м (все точки — в таблице "
+                                  "инклинометрии) и самая глубокая."),
+                QString::fromUtf8(
+                    "На глубине по стволу %1 м положение забоя находится внутри эллипса с "
+                    "полуосями %2 м × %3 м (95 %), азимут большой оси %4°; вертикальная глубина "
+                    "± %5 м (95 %)."),
+                QString::fromUtf8("Точность не оценена: %1."),
+                QString::fromUtf8("Эллипсы погрешностей 95 % (%1)"),
+                QString::fromUtf8("увеличены ×%1"),
+                QString::fromUtf8("в масштабе плана")};
     return {QStringLiteral("Well passport: directional survey"),
             QStringLiteral("Well data"),
             QStringLiteral("Field"),
@@ -166,7 +213,39 @@ Words words(const QString& lang) {
             QStringLiteral("Accepted"),
             QStringLiteral("yes"),
             QStringLiteral("no"),
-            QStringLiteral("m")};
+            QStringLiteral("m"),
+            QStringLiteral("Accuracy statement"),
+            QStringLiteral("Source"),
+            QStringLiteral("station"),
+            QStringLiteral("continuous"),
+            QStringLiteral("Plan ellipse 95 %: semi-major, m"),
+            QStringLiteral("Semi-minor, m"),
+            QStringLiteral("Major-axis azimuth, °"),
+            QStringLiteral("High side ±, m"),
+            QStringLiteral("Lateral ±, m"),
+            QStringLiteral("σ TVD, m"),
+            QStringLiteral("TVD ± 95 %, m"),
+            QStringLiteral("Model: %1, the tool's own (conventions §3–§7): each station carries "
+                           "the predicted σ of the azimuth formula selected for it and its σ of "
+                           "inclination, each continuous point its σ of azimuth after the span's "
+                           "closure on its stations; the gyro scale factor and the latitude are "
+                           "errors common to the run, a continuous span's azimuth error is common "
+                           "to the span and its two stations; propagated through the "
+                           "minimum-curvature courses."),
+            QStringLiteral("Confidence: the error ellipses 95 % in 2D (semi-axes k = 2.45 σ); TVD "
+                           "± 95 % in 1D (1.96 σ). Relative to the first survey point (MD %1 m): "
+                           "the course above it (from the tie-on or the wellhead) is not "
+                           "included."),
+            QStringLiteral("High side and lateral: the half-widths of the 95 % ellipse in the "
+                           "plane normal to the hole, along the high side and across it."),
+            QStringLiteral("Every station is listed; of the continuous points the first of every "
+                           "%1 m (the inclinometry table has them all) and the deepest point."),
+            QStringLiteral("At MD %1 m the bottom-hole position lies within an ellipse of %2 m × "
+                           "%3 m semi-axes (95 %), major axis at azimuth %4°; TVD ± %5 m (95 %)."),
+            QStringLiteral("Accuracy not stated: %1."),
+            QStringLiteral("95 % ellipses (%1)"),
+            QStringLiteral("drawn %1× enlarged"),
+            QStringLiteral("to the plan's scale")};
 }
 
 QString esc(const QString& s) {
@@ -213,7 +292,37 @@ QString tableStart() {
         "style='border-collapse:collapse; font-size:7pt'>");
 }
 
-QString html(const PassportInput& in, const Words& w) {
+/// The accuracy statement: the model, the confidence, what it is relative to, the table and the
+/// bottom-hole sentence; without a covariance only the reason (never zeros).
+QString accuracyHtml(const AccuracyStatement& acc, const Words& w) {
+    QString h = QStringLiteral("<h3>%1</h3>").arg(esc(w.accuracy));
+    if (!acc.stated || acc.rows.empty())
+        return h + QStringLiteral("<p>%1</p>")
+                       .arg(esc(w.accNotStated.arg(QString::fromStdString(acc.note))));
+    h += QStringLiteral("<p>%1</p><p>%2</p>")
+             .arg(esc(w.accModel.arg(QLatin1String(core::kOneAxisModelName))),
+                  esc(w.accConfidence.arg(num(acc.referenceDepth, 2))));
+    h += tableStart();
+    h += headerRow({w.md, w.accSource, w.accMajor, w.accMinor, w.accMajorAz, w.accHighSide,
+                    w.accLateral, w.accSigmaTvd, w.accTvd95});
+    for (const AccuracyRow& r : acc.rows)
+        h += row({num(r.measuredDepth, 2),
+                  r.source == core::SurveySource::Station ? w.accStation : w.accContinuous,
+                  num(r.horizontal.semiMajor, 2), num(r.horizontal.semiMinor, 2),
+                  deg(r.horizontal.orientation, 1), num(r.highSide, 2), num(r.lateral, 2),
+                  num(r.sigmaTvd, 2), num(r.tvd95, 2)});
+    h += QStringLiteral("</table><p>%1").arg(esc(w.accAxes));
+    if (acc.continuousInterval > 0.0)
+        h += QStringLiteral(" ") + esc(w.accRows.arg(num(acc.continuousInterval, 1)));
+    const AccuracyRow& b = acc.rows.back();
+    h += QStringLiteral("</p><p><b>%1</b></p>")
+             .arg(esc(w.accBottom.arg(num(b.measuredDepth, 2), num(b.horizontal.semiMajor, 2),
+                                      num(b.horizontal.semiMinor, 2),
+                                      deg(b.horizontal.orientation, 1), num(b.tvd95, 2))));
+    return h;
+}
+
+QString html(const PassportInput& in, const Words& w, const AccuracyStatement& acc) {
     const core::ProcessedRun& run = *in.run;
     const io::RawLogFile& f = *in.log;
     const auto& s = f.header.strings;
@@ -283,6 +392,7 @@ QString html(const PassportInput& in, const Words& w) {
                   num(p.doglegSeverity / kDegree * 10.0, 2)});
     }
     h += QStringLiteral("</table>");
+    h += accuracyHtml(acc, w);
 
     h += QStringLiteral("<h3>%1</h3>").arg(esc(w.qcTitle)) + tableStart();
     h += headerRow({w.station, w.md, w.status, w.positions, w.formula, w.sigmaAz, w.earthRate,
@@ -349,46 +459,100 @@ QRectF frame(QPainter& p, const QRectF& r, const QString& title, double u) {
     return inner;
 }
 
-/// A polyline of (x, y) in data units fitted into the rectangle, equal scales when asked.
-void polyline(QPainter& p, const QRectF& r, const std::vector<QPointF>& pts, bool equal, bool yDown,
-              const QColor& colour, bool markers) {
+/// A polyline of (x, y) in data units on a plot's mapping, with the bounds at the frame's corners
+/// (u: device pixels per point).
+void polyline(QPainter& p, const QRectF& r, const PlotMapping& m, const std::vector<QPointF>& pts,
+              const QColor& colour, bool markers, double u) {
     if (pts.empty())
         return;
-    double x0 = pts[0].x(), x1 = x0, y0 = pts[0].y(), y1 = y0;
-    for (const QPointF& q : pts) {
-        x0 = std::min(x0, q.x());
-        x1 = std::max(x1, q.x());
-        y0 = std::min(y0, q.y());
-        y1 = std::max(y1, q.y());
-    }
-    double sx = r.width() / std::max(1e-9, x1 - x0), sy = r.height() / std::max(1e-9, y1 - y0);
-    if (equal)
-        sx = sy = std::min(sx, sy);
-    auto map = [&](const QPointF& q) {
-        const double y = yDown ? r.top() + (q.y() - y0) * sy : r.bottom() - (q.y() - y0) * sy;
-        return QPointF(r.left() + (q.x() - x0) * sx, y);
-    };
-    QPainterPath path(map(pts[0]));
-    for (const QPointF& q : pts)
-        path.lineTo(map(q));
+    const std::vector<QPointF> page = m.map(pts);
+    QPainterPath path(page[0]);
+    for (const QPointF& q : page)
+        path.lineTo(q);
     p.setPen(QPen(colour, 1.5));
     p.drawPath(path);
     if (markers) {
         p.setBrush(colour);
-        for (const QPointF& q : pts)
-            p.drawEllipse(map(q), 2.0, 2.0);
+        for (const QPointF& q : page)
+            p.drawEllipse(q, 2.0, 2.0);
         p.setBrush(Qt::NoBrush);
     }
     p.setPen(QPen(Qt::black, 0));
     p.setFont(QFont(QStringLiteral("DejaVu Sans"), 7));
-    p.drawText(QRectF(r.left() - 40, r.top(), 38, 12), Qt::AlignRight,
-               QString::number(yDown ? y0 : y1, 'f', 0));
-    p.drawText(QRectF(r.left() - 40, r.bottom() - 12, 38, 12), Qt::AlignRight,
-               QString::number(yDown ? y1 : y0, 'f', 0));
-    p.drawText(QRectF(r.left(), r.bottom() + 2, 60, 12), Qt::AlignLeft,
-               QString::number(x0, 'f', 0));
-    p.drawText(QRectF(r.right() - 60, r.bottom() + 2, 60, 12), Qt::AlignRight,
-               QString::number(x1, 'f', 0));
+    // The label boxes in points (they were device pixels: 12 px at 300 dpi cut the digits).
+    p.drawText(QRectF(r.left() - 40 * u, r.top(), 38 * u, 12 * u), Qt::AlignRight | Qt::AlignTop,
+               QString::number(m.yDown() ? m.yMin() : m.yMax(), 'f', 0));
+    p.drawText(QRectF(r.left() - 40 * u, r.bottom() - 12 * u, 38 * u, 12 * u),
+               Qt::AlignRight | Qt::AlignBottom,
+               QString::number(m.yDown() ? m.yMax() : m.yMin(), 'f', 0));
+    p.drawText(QRectF(r.left(), r.bottom() + 2 * u, 60 * u, 12 * u), Qt::AlignLeft,
+               QString::number(m.xMin(), 'f', 0));
+    p.drawText(QRectF(r.right() - 60 * u, r.bottom() + 2 * u, 60 * u, 12 * u), Qt::AlignRight,
+               QString::number(m.xMax(), 'f', 0));
+}
+
+void polyline(QPainter& p, const QRectF& r, const std::vector<QPointF>& pts, bool equal, bool yDown,
+              const QColor& colour, double u) {
+    polyline(p, r, PlotMapping(r, pts, equal, yDown), pts, colour, true, u);
+}
+
+const QColor kEllipseLine(235, 140, 60);
+const QColor kEllipseFill(250, 200, 150, 90);
+
+/// The plan (x east, y north, equal scales) with the 95 % horizontal ellipses at the statement's
+/// points, enlarged by a stated factor when they would be too small to see, and their caption.
+void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
+              const AccuracyStatement& acc, const Words& w, double u) {
+    std::vector<std::vector<QPointF>> outlines;
+    double magnification = 1.0;
+    if (acc.stated && !plan.empty()) {
+        const PlotMapping path(r, plan, true, false);
+        const double extent = std::max(path.xMax() - path.xMin(), path.yMax() - path.yMin());
+        double largest = 0.0;
+        for (const AccuracyRow& row : acc.rows)
+            largest = std::max(largest, row.horizontal.semiMajor);
+        magnification = ellipseMagnification(extent, largest);
+        for (const AccuracyRow& row : acc.rows)
+            if (row.horizontal.semiMajor > 0.0)
+                outlines.push_back(
+                    planEllipseOutline(row.north, row.east, row.horizontal, magnification));
+    }
+    // The fit holds the ellipses too, a little inside the frame, so that none is cut by it.
+    std::vector<QPointF> fit = plan;
+    for (const auto& o : outlines)
+        fit.insert(fit.end(), o.begin(), o.end());
+    const PlotMapping m(outlines.empty() ? r : r.adjusted(4 * u, 4 * u, -4 * u, -4 * u), fit, true,
+                        false);
+    p.save();
+    p.setClipRect(r);
+    p.setPen(QPen(kEllipseLine, 1.5));
+    p.setBrush(kEllipseFill);
+    for (const auto& o : outlines) {
+        const std::vector<QPointF> page = m.map(o);
+        p.drawPolygon(page.data(), static_cast<int>(page.size()));
+    }
+    p.restore();
+    polyline(p, r, m, plan, QColor(20, 60, 160), true, u);
+    if (outlines.empty())
+        return;
+    // The caption: a swatch and "95 % ellipses (apsida-1ax), drawn N× enlarged".
+    const QString caption =
+        w.ellipses.arg(QLatin1String(core::kOneAxisModelName)) + QStringLiteral(", ") +
+        (magnification > 1.0 ? w.ellipsesScaled.arg(QString::number(magnification, 'g', 6))
+                             : w.ellipsesToScale);
+    // Centred under the frame, between the axis labels, where it covers no data.
+    const QFont font(QStringLiteral("DejaVu Sans"), 7);
+    p.setFont(font);
+    const double width = QFontMetricsF(font, p.device()).horizontalAdvance(caption);
+    const double left = r.center().x() - (width + 18 * u) / 2.0, top = r.bottom() + 2 * u;
+    const QRectF swatch(left, top + 2.5 * u, 14 * u, 7 * u);
+    p.setPen(QPen(kEllipseLine, 1.5));
+    p.setBrush(kEllipseFill);
+    p.drawEllipse(swatch);
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(Qt::black, 0));
+    p.drawText(QRectF(swatch.right() + 4 * u, top, width + 2 * u, 12 * u),
+               Qt::AlignLeft | Qt::AlignVCenter, caption);
 }
 
 void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, double u) {
@@ -430,7 +594,8 @@ void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, doubl
     }
 }
 
-void drawPlots(QPainter& p, const QRectF& page, const PassportInput& in, const Words& w, double u) {
+void drawPlots(QPainter& p, const QRectF& page, const PassportInput& in, const Words& w,
+               const AccuracyStatement& acc, double u) {
     const core::ProcessedRun& run = *in.run;
     p.setFont(QFont(QStringLiteral("DejaVu Sans"), 12, QFont::Bold));
     p.drawText(page.adjusted(0, 0, 0, -page.height() + 24 * u), Qt::AlignLeft, w.plots);
@@ -452,7 +617,7 @@ void drawPlots(QPainter& p, const QRectF& page, const PassportInput& in, const W
     for (const core::SurveyPoint& s : run.run.survey)
         if (s.azimuthDefined)
             sigma.emplace_back(s.station.measuredDepth, s.azimuthSigma / kDegree);
-    polyline(p, frame(p, cells[0], w.plan, u), plan, true, false, QColor(20, 60, 160), u);
+    drawPlan(p, frame(p, cells[0], w.plan, u), plan, acc, w, u);
     polyline(p, frame(p, cells[1], w.section, u), section, true, true, QColor(20, 60, 160), u);
     polyline(p, frame(p, cells[2], w.azError, u), sigma, false, false, QColor(200, 90, 20), u);
     drawRose(p, frame(p, cells[3], w.rose, u), run, u);
@@ -467,6 +632,7 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
         return false;
     }
     const Words w = words(in.language);
+    const AccuracyStatement acc = accuracyStatement(*in.run);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
         if (error)
@@ -490,8 +656,12 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
         const double footer = 14.0 * scale;
         QTextDocument doc;
         doc.documentLayout()->setPaintDevice(&pdf);
+        // No ligatures: "fi" as one glyph reads back as U+FB01 from the PDF's text (search, copy).
+        QFont font = doc.defaultFont();
+        font.setStyleStrategy(QFont::PreferNoShaping);
+        doc.setDefaultFont(font);
         doc.setPageSize(QSizeF(page.width(), page.height() - footer));
-        doc.setHtml(html(in, w));
+        doc.setHtml(html(in, w, acc));
         // The data tables (every table but the well data) repeat their header row on each page.
         std::vector<QTextTable*> tables;
         for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
@@ -525,7 +695,7 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
                              QStringLiteral("%1 %2 / %3").arg(w.page).arg(i + 1).arg(pages + 1));
         }
         pdf.newPage();
-        drawPlots(painter, QRectF(0, 0, page.width(), page.height() - footer), in, w, scale);
+        drawPlots(painter, QRectF(0, 0, page.width(), page.height() - footer), in, w, acc, scale);
         painter.setFont(QFont(QStringLiteral("DejaVu Sans"), 7));
         painter.drawText(QRectF(0, page.height() - 40, page.width(), 40),
                          Qt::AlignRight | Qt::AlignBottom,

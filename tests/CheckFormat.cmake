@@ -1,6 +1,7 @@
 # Fails when a C++ file of the project is not formatted by .clang-format.
 # Run as: cmake -DROOT=<source dir> -DCLANG_FORMAT=<program> -P CheckFormat.cmake
 file(GLOB_RECURSE files ${ROOT}/core/*.h ${ROOT}/core/*.cpp ${ROOT}/io/*.h ${ROOT}/io/*.cpp
+     ${ROOT}/geodesy/*.h ${ROOT}/geodesy/*.cpp ${ROOT}/report/*.h ${ROOT}/report/*.cpp
      ${ROOT}/views/*.h ${ROOT}/views/*.cpp ${ROOT}/app/*.h ${ROOT}/app/*.cpp
      ${ROOT}/tests/*.h ${ROOT}/tests/*.cpp)
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror --style=file ${files}

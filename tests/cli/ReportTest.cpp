@@ -1,7 +1,8 @@
 // apsida-cli process --report: the well passport as PDF without a display (DISPLAY unset, the
 // offscreen platform). Rendered to text and images with poppler: every section is there, the
 // inclinometry table's numbers equal trajectory.csv to the printed precision (2 decimals), the
-// Russian passport's text is Cyrillic, the fonts are embedded.
+// Russian passport's text is Cyrillic, the fonts are embedded; the accuracy statement's numbers are
+// trajectory.csv's ellipse columns of the same run (the apsida-1ax model).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -51,12 +52,13 @@ struct Report {
     std::string text;
 };
 
-Report makeReport(const std::string& lang) {
+/// The passport of the sample in `lang`, in a folder of its own per `tag` (tests run in parallel).
+Report makeReport(const std::string& lang, const std::string& tag = "") {
     if (!have("pdftotext") || !have("pdffonts"))
         return {};
     ::unsetenv("DISPLAY");
     ::unsetenv("QT_QPA_PLATFORM");
-    const fs::path dir = fs::temp_directory_path() / ("apsida-report-" + lang);
+    const fs::path dir = fs::temp_directory_path() / ("apsida-report-" + lang + tag);
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string pdf = (dir / "passport.pdf").string();
@@ -113,13 +115,92 @@ TEST(Report, EnglishPassportHasEverySectionAndTheTrajectoryNumbers) {
     }
 }
 
+/// Runs of white space (line breaks of a wrapped paragraph included) as one space.
+std::string squeezed(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const bool space = c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\f';
+        if (!space)
+            out += c;
+        else if (!out.empty() && out.back() != ' ')
+            out += ' ';
+    }
+    return out;
+}
+
+/// The number that follows `prefix` in `text` (NaN when the prefix is not there).
+double numberAfter(const std::string& text, const std::string& prefix) {
+    const auto at = text.find(prefix);
+    if (at == std::string::npos)
+        return std::nan("");
+    return std::stod(text.substr(at + prefix.size()));
+}
+
+TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
+    if (!have("pdftotext"))
+        GTEST_SKIP() << "poppler-utils not installed";
+    const Report rep = makeReport("en", "-accuracy");
+    const auto title = rep.text.find("Accuracy statement");
+    ASSERT_NE(title, std::string::npos) << rep.text;
+    const std::string section = rep.text.substr(title);
+    const std::string flat = squeezed(section);
+    for (const char* s : {"Model: apsida-1ax", "95 % in 2D", "k = 2.45", "1.96 σ",
+                          "Relative to the first survey point (MD 50.00 m)", "Semi-minor, m",
+                          "Major-axis azimuth", "High side", "Lateral", "TVD ± 95 %"})
+        EXPECT_NE(flat.find(s), std::string::npos) << s;
+    EXPECT_NE(rep.text.find("95 % ellipses (apsida-1ax)"), std::string::npos) << "plan caption";
+
+    const auto rows = readCsvRows(readText((rep.dir / "trajectory.csv").string()));
+    ASSERT_FALSE(rows.empty());
+    const auto& deepest = rows.back();
+    const std::string md = fixed2(deepest.at("md_m"));
+    const double major = std::stod(deepest.at("ellipse95_major_m"));
+    const double minor = std::stod(deepest.at("ellipse95_minor_m"));
+    const double sigmaTvd = std::stod(deepest.at("sigma_tvd_m"));
+    ASSERT_GT(major, 0.01) << "a real ellipse at the bottom";
+    // The bottom-hole sentence, to the passport's 2 decimals (the CSV carries 4).
+    const std::string sentence =
+        "At MD " + md + " m the bottom-hole position lies within an ellipse of ";
+    const auto at = flat.find(sentence);
+    ASSERT_NE(at, std::string::npos) << flat;
+    const std::string bottom = flat.substr(at);
+    EXPECT_NEAR(numberAfter(bottom, sentence), major, 0.00501 + 5e-5);
+    EXPECT_NEAR(numberAfter(bottom, " m × "), minor, 0.00501 + 5e-5);
+    EXPECT_NEAR(numberAfter(bottom, "; TVD ± "), 1.959964 * sigmaTvd, 0.00501 + 1e-4);
+
+    // Every station is a row of the table (the sample has no continuous points), the deepest one
+    // with the same semi-axes and azimuth as the CSV.
+    int tableRows = 0;
+    for (const std::string& line : splitLines(section)) {
+        std::stringstream tokens(line);
+        std::string first, source;
+        tokens >> first >> source;
+        if (source != "station")
+            continue;
+        ++tableRows;
+        if (first != md)
+            continue;
+        std::vector<double> values;
+        for (std::string t; tokens >> t;)
+            values.push_back(std::stod(t));
+        ASSERT_GE(values.size(), 7U) << line;
+        EXPECT_NEAR(values[0], major, 0.00501 + 5e-5) << line;
+        EXPECT_NEAR(values[1], minor, 0.00501 + 5e-5) << line;
+        EXPECT_NEAR(values[2], std::stod(deepest.at("ellipse95_major_azimuth_deg")), 0.0501)
+            << line;
+        EXPECT_NEAR(values[5], sigmaTvd, 0.00501 + 5e-5) << line;
+    }
+    EXPECT_EQ(tableRows, static_cast<int>(rows.size()));
+}
+
 TEST(Report, RussianPassportIsCyrillicWithEmbeddedFonts) {
     if (!have("pdftotext") || !have("pdffonts"))
         GTEST_SKIP() << "poppler-utils not installed";
     const Report rep = makeReport("ru");
     for (const char* s :
          {"Паспорт скважины", "Инклинометрия", "Зенитный угол", "Интенсивность", "Удлинение",
-          "Сближение меридианов", "Контроль качества по точкам", "Параметры обработки"})
+          "Сближение меридианов", "Контроль качества по точкам", "Параметры обработки",
+          "Оценка точности", "Эллипсы погрешностей 95 % (apsida-1ax)", "положение забоя"})
         EXPECT_NE(rep.text.find(s), std::string::npos) << s;
     const std::string fonts = run("pdffonts '" + (rep.dir / "passport.pdf").string() + "'");
     const auto lines = splitLines(fonts);
