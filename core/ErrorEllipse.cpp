@@ -70,6 +70,18 @@ std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, d
     return out;
 }
 
+double ellipseDisplayScale(double largestSemiMajor, double extent, double share) {
+    if (!(largestSemiMajor > 0.0) || !(extent > 0.0) || !(share > 0.0))
+        return 1.0;
+    const double limit = share * extent / largestSemiMajor * (1.0 + 1e-12);
+    double best = 1.0;
+    for (double decade = 1.0; decade <= limit; decade *= 10.0)
+        for (double m : {1.0, 2.0, 5.0})
+            if (m * decade <= limit)
+                best = m * decade;
+    return best;
+}
+
 ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,
                             double k) {
     const Eigen::Vector3d along(std::cos(azimuth), std::sin(azimuth), 0.0);

@@ -55,6 +55,12 @@ Eigen::Vector3d rightSideNev(double azimuth);
 /// point j lies at ψ_j from the first axis.
 std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, double k, int count);
 
+/// The display enlargement of ellipses on a plot: the largest of 1, 2, 5, 10, 20, 50, … that keeps
+/// the largest semi-major axis [m] within `share` of the plot's extent [m]; 1 when it already
+/// exceeds it, or without an extent. True-size ellipses of a few metres vanish on a kilometre-long
+/// plot; whoever draws them states the factor (the views' legends, the passport's caption).
+double ellipseDisplayScale(double largestSemiMajor, double extent, double share);
+
 /// All three from a 3×3 NEV covariance [m²] at a point of inclination θ and azimuth A [rad].
 /// Near vertical the high side is taken along A (the limit θ → 0).
 ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,

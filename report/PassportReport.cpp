@@ -511,7 +511,7 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
         double largest = 0.0;
         for (const AccuracyRow& row : acc.rows)
             largest = std::max(largest, row.horizontal.semiMajor);
-        magnification = ellipseMagnification(extent, largest);
+        magnification = core::ellipseDisplayScale(largest, extent, kPlanEllipseShare);
         for (const AccuracyRow& row : acc.rows)
             if (row.horizontal.semiMajor > 0.0)
                 outlines.push_back(

@@ -57,18 +57,4 @@ std::vector<QPointF> planEllipseOutline(double north, double east, const core::E
     return out;
 }
 
-double ellipseMagnification(double plotExtent, double largestSemiMajor) {
-    if (!(largestSemiMajor > 0.0) || !(plotExtent > 0.0))
-        return 1.0;
-    const double wanted = 0.08 * plotExtent / largestSemiMajor;
-    if (wanted <= 1.0)
-        return 1.0;
-    const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
-    double factor = decade;
-    for (const double m : {2.0, 5.0, 10.0})
-        if (m * decade <= wanted * (1.0 + 1e-12))
-            factor = m * decade;
-    return factor;
-}
-
 }  // namespace apsida::report

@@ -41,9 +41,8 @@ class PlotMapping {
 std::vector<QPointF> planEllipseOutline(double north, double east, const core::Ellipse& e,
                                         double magnification = 1.0, int segments = 72);
 
-/// How much the plan enlarges its ellipses: 1 when the largest semi-major axis is already at least
-/// 8 % of the plot's extent [m], else the 1, 2, 5 × 10ⁿ just below the factor that makes it so
-/// (stated in the plot's caption).
-double ellipseMagnification(double plotExtent, double largestSemiMajor);
+/// The plan keeps its largest ellipse within this share of the plot's extent
+/// (core::ellipseDisplayScale; the factor is stated in the plot's caption).
+inline constexpr double kPlanEllipseShare = 0.08;
 
 }  // namespace apsida::report

@@ -9,18 +9,6 @@
 
 namespace apsida::views {
 
-double ellipseExaggeration(double largestSemiMajor, double extent, double share) {
-    if (!(largestSemiMajor > 0.0) || !(extent > 0.0))
-        return 1.0;
-    const double limit = share * extent / largestSemiMajor;
-    double best = 1.0;
-    for (double decade = 1.0; decade <= 1e6; decade *= 10.0)
-        for (double m : {1.0, 2.0, 5.0})
-            if (m * decade <= limit)
-                best = m * decade;
-    return best;
-}
-
 double largestSemiMajor(const std::vector<core::TrajectoryPoint>& trajectory,
                         const std::vector<Eigen::Matrix3d>& covariance,
                         const std::vector<std::size_t>& points) {
@@ -45,9 +33,9 @@ double runExaggeration(const core::ProcessedRun& run) {
         lo = lo.cwiseMin(w);
         hi = hi.cwiseMax(w);
     }
-    return ellipseExaggeration(
+    return core::ellipseDisplayScale(
         largestSemiMajor(run.trajectory, run.positionCovariance, ellipsePoints(run.run.survey)),
-        (hi - lo).norm());
+        (hi - lo).norm(), kViewEllipseShare);
 }
 
 std::vector<std::size_t> ellipsePoints(const std::vector<core::SurveyPoint>& survey,

@@ -20,11 +20,9 @@ namespace apsida::views {
 /// Outlines drawn per ellipse.
 inline constexpr int kEllipseOutlinePoints = 48;
 
-/// The display exaggeration of ellipses: the largest of 1, 2, 5, 10, 20, 50, … that keeps the
-/// largest semi-major axis [m] within `share` of the drawing's extent [m] (1 when it already
-/// exceeds it, or without an extent). True-scale ellipses of a few metres vanish on a
-/// kilometre-long plot; the views say the factor in their legends.
-double ellipseExaggeration(double largestSemiMajor, double extent, double share = 0.04);
+/// The views keep the largest ellipse within this share of the well's extent (the passport, on
+/// its smaller plot, within 8 %): core::ellipseDisplayScale.
+inline constexpr double kViewEllipseShare = 0.04;
 
 /// A bound on the 95 % semi-major axis of every plane's ellipse at the given points: k95·√λmax of
 /// the 3×3 covariance [m] (one exaggeration then serves plan, section and 3D alike).
@@ -32,7 +30,7 @@ double largestSemiMajor(const std::vector<core::TrajectoryPoint>& trajectory,
                         const std::vector<Eigen::Matrix3d>& covariance,
                         const std::vector<std::size_t>& points);
 
-/// The exaggeration the views use for a run: ellipseExaggeration of largestSemiMajor at its
+/// The exaggeration the views use for a run: core::ellipseDisplayScale of largestSemiMajor at its
 /// ellipse points over the diagonal of the box around the path and the wellhead.
 double runExaggeration(const core::ProcessedRun& run);
 

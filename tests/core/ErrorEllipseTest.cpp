@@ -122,5 +122,18 @@ TEST(ErrorEllipse, HighSideAndRightAreNormalToTheHole) {
     }
 }
 
+// The display enlargement the views (4 % of the well's extent) and the passport (8 % of its plan)
+// state in their legends: a round 1, 2, 5 × 10ⁿ, never below 1.
+TEST(ErrorEllipse, DisplayScaleIsARoundFactorWithinTheShare) {
+    EXPECT_EQ(ellipseDisplayScale(15.45, 2900.0, 0.04), 5.0);    // 116 m / 15.45 = 7.5
+    EXPECT_EQ(ellipseDisplayScale(0.5, 2900.0, 0.04), 200.0);    // 464
+    EXPECT_EQ(ellipseDisplayScale(200.0, 2900.0, 0.04), 1.0);    // already large: true size
+    EXPECT_EQ(ellipseDisplayScale(10.0, 2000.0, 0.08), 10.0);    // 16
+    EXPECT_EQ(ellipseDisplayScale(0.05, 2000.0, 0.08), 2000.0);  // 3200
+    EXPECT_EQ(ellipseDisplayScale(1.6, 2000.0, 0.08), 100.0);    // exactly 100
+    EXPECT_EQ(ellipseDisplayScale(0.0, 2900.0, 0.04), 1.0);
+    EXPECT_EQ(ellipseDisplayScale(10.0, 0.0, 0.04), 1.0);
+}
+
 }  // namespace
 }  // namespace apsida::test

@@ -113,15 +113,5 @@ TEST(PlotMapping, EllipseAtAzimuth30PointsNorthNorthEastOnThePage) {
                 5.0 * core::kEllipseScale95 * 300.0 / 200.0, 1e-6);
 }
 
-TEST(PlotMapping, MagnificationIsANiceFactorAndNeverShrinks) {
-    EXPECT_DOUBLE_EQ(ellipseMagnification(2000.0, 10.0), 10.0);    // wanted 16
-    EXPECT_DOUBLE_EQ(ellipseMagnification(2000.0, 0.05), 2000.0);  // wanted 3200
-    EXPECT_DOUBLE_EQ(ellipseMagnification(2000.0, 4.0), 20.0);     // wanted 40
-    EXPECT_DOUBLE_EQ(ellipseMagnification(2000.0, 1.6), 100.0);    // wanted 100
-    EXPECT_DOUBLE_EQ(ellipseMagnification(100.0, 10.0), 1.0);      // wanted 0.8
-    EXPECT_DOUBLE_EQ(ellipseMagnification(0.0, 10.0), 1.0);
-    EXPECT_DOUBLE_EQ(ellipseMagnification(100.0, 0.0), 1.0);
-}
-
 }  // namespace
 }  // namespace apsida::report

@@ -1,7 +1,7 @@
 // The ellipses as the views draw them (views/UncertaintyGeometry, no display needed): plan outlines
 // with north up and east across (a covariance elongated east reaches k·σ_E east), section
-// outlines in the section plane, rings normal to the hole, the points chosen and the display
-// exaggeration. Numbers: diagonal covariances read by hand.
+// outlines in the section plane, rings normal to the hole and the points chosen. Numbers: diagonal
+// covariances read by hand.
 
 #include <gtest/gtest.h>
 
@@ -97,13 +97,6 @@ TEST(UncertaintyGeometry, EveryStationAndThinnedContinuousPoints) {
     });
     EXPECT_LE(continuous, 20);
     EXPECT_GE(continuous, 15);
-}
-
-TEST(UncertaintyGeometry, ExaggerationIsARoundFactorWithinTheShare) {
-    EXPECT_EQ(ellipseExaggeration(15.45, 2900.0), 5.0);  // 4 % of 2900 m = 116 m ≥ 5 × 15.45
-    EXPECT_EQ(ellipseExaggeration(0.5, 2900.0), 200.0);  // 232 / 0.5 = 464 → 200
-    EXPECT_EQ(ellipseExaggeration(200.0, 2900.0), 1.0);  // already large: true scale
-    EXPECT_EQ(ellipseExaggeration(0.0, 2900.0), 1.0);
 }
 
 }  // namespace
