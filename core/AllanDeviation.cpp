@@ -196,8 +196,13 @@ NoiseCoefficients readNoiseCoefficients(const AllanCurve& curve, double minAvera
         const double w = static_cast<double>(curve.samples) / static_cast<double>(p[i].cluster);
         sumW += w;
         sumWLogN += w * std::log(p[i].deviation * std::sqrt(p[i].tau));
+        if (c.whitePoints == 0)
+            c.whiteTauFirst = p[i].tau;
+        c.whiteTauLast = p[i].tau;
         ++c.whitePoints;
     }
+    if (c.whitePoints == 0)
+        c.whiteTauFirst = c.whiteTauLast = p.front().tau;
     c.whiteNoise = c.whitePoints > 0 ? std::exp(sumWLogN / sumW)
                                      : p.front().deviation * std::sqrt(p.front().tau);
     return c;

@@ -65,7 +65,9 @@ struct NoiseCoefficients {
     /// N = σ(τ)·√τ [unit·√s], fitted on the points whose local log-log slope is −1/2 ± 0.1
     /// (below the minimum), weighted by their number of averages.
     double whiteNoise = 0.0;
-    std::size_t whitePoints = 0;    ///< points used; 0: no −1/2 region, N read at the first point
+    std::size_t whitePoints = 0;  ///< points used; 0: no −1/2 region, N read at the first point
+    double whiteTauFirst = 0.0;   ///< τ of the first point used (the first point's when none) [s]
+    double whiteTauLast = 0.0;    ///< τ of the last point used (likewise) [s]
     double minimumDeviation = 0.0;  ///< min σ(τ) over the trusted points [unit]
     double tauAtMinimum = 0.0;      ///< [s]
     /// The minimum is the last point searched: the curve still falls, B is only an upper bound.

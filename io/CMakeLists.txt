@@ -19,6 +19,7 @@ add_library(apsida_io STATIC
   WitsmlTrajectoryWriter.cpp
   RawLogReader.cpp
   RawLogWriter.cpp
+  StaticRecordAnalysis.cpp
   Text.cpp
   TextEncoding.cpp
   TrajectoryTable.cpp

@@ -5,6 +5,7 @@ add_library(apsida_views STATIC
   StationTableModel.cpp
   VtkWidget.cpp
   ChartSupport.cpp
+  VtkView.cpp
   RunView.cpp
   WellPath.cpp
   TrajectoryScene.cpp
@@ -19,6 +20,8 @@ add_library(apsida_views STATIC
   WhipstockView.cpp
   RawLogScene.cpp
   RawLogView.cpp
+  AllanScene.cpp
+  AllanView.cpp
 )
 set_target_properties(apsida_views PROPERTIES AUTOMOC ON)
 add_library(apsida::views ALIAS apsida_views)

@@ -15,7 +15,8 @@
 // For an accelerometer curve the unit is mg: adev_mg, velocity_random_walk_mgsqrth (σ[mg]·√τ[h]),
 // bias_instability_mg, dwell_s, position_sigma_mg. Notes (interpolated samples, no −1/2 region, a
 // minimum at the end of the curve) go to standard error. Bad input (an unreadable log, gaps in
-// time, more than 2 % missing samples) is an io::InputError "FILE:LINE: what".
+// time, more than 2 % missing samples) is an io::InputError "FILE:LINE: what". The computation is
+// io::analyseStaticRecord, the same the desktop's Tools ▸ Allan deviation runs.
 
 #include <iosfwd>
 #include <string>

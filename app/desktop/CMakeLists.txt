@@ -2,6 +2,7 @@
 # processes nothing itself (core does, through core::processLog).
 # The window and its parts as a library, so that the GUI tests drive the very same classes.
 add_library(apsida_desktop STATIC
+  AllanDialog.cpp
   Commands.cpp
   MainWindow.cpp
   Processor.cpp

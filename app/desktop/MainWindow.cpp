@@ -22,6 +22,7 @@
 #include <QTableView>
 #include <QUndoStack>
 
+#include "AllanDialog.h"
 #include "Commands.h"
 #include "SettingsDialog.h"
 #include "app/Version.h"
@@ -185,6 +186,10 @@ void MainWindow::buildMenus() {
 
     QMenu* settings = menuBar()->addMenu(tr("S&ettings"));
     settings->addAction(tr("&Processing…"), this, &MainWindow::settingsDialog);
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    QAction* allan = tools->addAction(tr("&Allan deviation…"), this, &MainWindow::allanDialog);
+    allan->setObjectName(QStringLiteral("allanDeviation"));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Apsida"), this, [this] {
@@ -565,6 +570,14 @@ void MainWindow::settingsDialog() {
     if (dialog.exec() == QDialog::Accepted && document_.isOpen() &&
         !(dialog.settings() == document_.settings()))
         setSettings(dialog.settings());
+}
+
+void MainWindow::allanDialog() {
+    // Not modal: the plot stays open beside the run.
+    auto* dialog = new AllanDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setProperty("quiet", property("quiet"));
+    dialog->show();
 }
 
 void MainWindow::rememberRecent(const QString& path) {

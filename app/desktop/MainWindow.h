@@ -77,6 +77,7 @@ class MainWindow : public QMainWindow {
     void openDialog();
     void saveAsDialog();
     void settingsDialog();
+    void allanDialog();
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
     void updateStationMenu();

@@ -13,6 +13,8 @@
 
 #include "RunDocument.h"
 #include "io/InputError.h"
+#include "io/StaticRecordAnalysis.h"
+#include "views/AllanView.h"
 #include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
@@ -51,6 +53,36 @@ bool savePng(const QImage& image, const QString& path) {
     return file.commit();
 }
 
+int writeImage(const QImage& image, const QString& output) {
+    if (image.isNull()) {
+        std::fprintf(stderr, "apsida: the view could not be rendered (is there a display?)\n");
+        return 1;
+    }
+    if (!savePng(image, output)) {
+        std::fprintf(stderr, "apsida: %s: cannot write the image\n", qPrintable(output));
+        return 1;
+    }
+    return 0;
+}
+
+/// `allan`: the Allan deviation of the input's gyro (a static record, not processed), as Tools ▸
+/// Allan deviation shows it.
+int allanScreenshot(const QString& input, QSize size, const QString& output) {
+    io::StaticRecordAnalysis analysis;
+    try {
+        analysis = io::analyseStaticRecord(input.toStdString());
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "apsida: %s\n", e.what());
+        return 1;
+    }
+    views::AllanView view;
+    view.setAnalysis(analysis);
+    return writeImage(view.renderImage(size), output);
+}
+
 }  // namespace
 
 int takeScreenshot(const ScreenshotRequest& r) {
@@ -62,14 +94,17 @@ int takeScreenshot(const ScreenshotRequest& r) {
     }
     const QSize size(match.captured(1).toInt(), match.captured(2).toInt());
     const bool table = r.view == QStringLiteral("stations");
-    std::unique_ptr<views::RunView> view = table ? nullptr : makeView(r.view);
-    if (!table && !view) {
+    const bool allan = r.view == QStringLiteral("allan");
+    std::unique_ptr<views::RunView> view = table || allan ? nullptr : makeView(r.view);
+    if (!table && !allan && !view) {
         std::fprintf(stderr,
                      "apsida: unknown view '%s' (trajectory, plan, section, azimuth-error, "
-                     "whipstock, raw-log, stations)\n",
+                     "whipstock, raw-log, stations, allan)\n",
                      qPrintable(r.view));
         return 2;
     }
+    if (allan)
+        return allanScreenshot(r.input, size, r.output);
     RunOutcome outcome;
     try {
         outcome = loadAndProcess(r.input, {});
@@ -101,15 +136,7 @@ int takeScreenshot(const ScreenshotRequest& r) {
         view->setRun(*outcome.run, outcome.log->log);
         image = view->renderImage(size);
     }
-    if (image.isNull()) {
-        std::fprintf(stderr, "apsida: the view could not be rendered (is there a display?)\n");
-        return 1;
-    }
-    if (!savePng(image, r.output)) {
-        std::fprintf(stderr, "apsida: %s: cannot write the image\n", qPrintable(r.output));
-        return 1;
-    }
-    return 0;
+    return writeImage(image, r.output);
 }
 
 }  // namespace apsida::app

@@ -60,10 +60,11 @@ int main(int argc, char** argv) {
     const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                         QStringLiteral("render one view into FILE.png and exit"),
                                         QStringLiteral("FILE.png"));
-    const QCommandLineOption view(QStringLiteral("view"),
-                                  QStringLiteral("trajectory, plan, section, azimuth-error, "
-                                                 "whipstock, raw-log or stations"),
-                                  QStringLiteral("VIEW"), QStringLiteral("trajectory"));
+    const QCommandLineOption view(
+        QStringLiteral("view"),
+        QStringLiteral("trajectory, plan, section, azimuth-error, whipstock, raw-log, stations "
+                       "or allan (of a static record)"),
+        QStringLiteral("VIEW"), QStringLiteral("trajectory"));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("image size"),
                                   QStringLiteral("WxH"), QStringLiteral("1280x800"));
     const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("en or ru"),

@@ -10,239 +10,427 @@
     </message>
 </context>
 <context>
+    <name>apsida::app::AllanDialog</name>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <source>Allan deviation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <source>a raw log (LAS) of the probe standing still</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <source>GYRO (°/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <source>ACCX (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <source>ACCY (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <source>ACCZ (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <source>Static record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <source>Curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <source>Shortest dwell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <source>Longest dwell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <source>&amp;Compute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Angle random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <source>Read off the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <source>Bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <source>Advised dwell per position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <source>σ of one position mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <source>Station time, %1 positions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <source>Open a static record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <source>Raw logs (*.las *.LAS);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <source>The Allan deviation failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <source>The record was refused:
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>°/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Velocity random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>°/√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>mg·√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <source>%1 s plus the turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <source>%1 missing %2 samples interpolated linearly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <source>No −1/2 slope region: the random walk is read at the first point.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <source>%1 samples at %2 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="302"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="519"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="307"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="328"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="499"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="527"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="79"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="80"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Vertical section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>&amp;Open log or project…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="142"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
         <source>Save project &amp;as…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="147"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
         <source>Export the well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>passport.pdf</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>PDF (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
         <source>E&amp;xport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
         <source>Survey table (CSV)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
         <source>Processed LAS 2.0…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
         <source>The whole result (JSON)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="166"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="167"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="173"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="174"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
         <source>&amp;Undo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="179"/>
         <source>&amp;Redo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="184"/>
         <source>&amp;Station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
         <source>S&amp;ettings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
         <source>&amp;Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
-        <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="190"/>
-        <source>&amp;About Apsida</source>
+        <source>&amp;Tools</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="191"/>
+        <source>&amp;Allan deviation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="194"/>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="195"/>
+        <source>&amp;About Apsida</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="196"/>
         <source>About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="192"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="197"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="212"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="229"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="230"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="232"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="237"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="241"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="246"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="254"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="259"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="296"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="301"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="312"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
         <source>Cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="316"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
         <source>The file was refused:
 
 %1
@@ -251,62 +439,62 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="353"/>
         <source>Apsida — %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="384"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="369"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="385"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="392"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="393"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="401"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="403"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="411"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="416"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="424"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="422"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="430"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="499"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="494"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="522"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="502"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="506"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="514"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -315,32 +503,32 @@ grid %4
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="538"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="541"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="549"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="550"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="553"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="561"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="554"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="562"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -10,239 +10,429 @@
     </message>
 </context>
 <context>
+    <name>apsida::app::AllanDialog</name>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <source>Allan deviation</source>
+        <translation>Девиация Аллана</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <source>a raw log (LAS) of the probe standing still</source>
+        <translation>исходный файл (LAS) неподвижного прибора</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <source>GYRO (°/h)</source>
+        <translation>GYRO, ДУС (°/ч)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <source>ACCX (mg)</source>
+        <translation>ACCX (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <source>ACCY (mg)</source>
+        <translation>ACCY (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <source>ACCZ (mg)</source>
+        <translation>ACCZ (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <source>Static record</source>
+        <translation>Статическая запись</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <source>Curve</source>
+        <translation>Кривая</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <source>Shortest dwell</source>
+        <translation>Наименьшая выдержка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <source>Longest dwell</source>
+        <translation>Наибольшая выдержка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <source>&amp;Compute</source>
+        <translation>&amp;Рассчитать</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Angle random walk</source>
+        <translation>Случайное блуждание угла</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <source>Read off the curve</source>
+        <translation>По кривой</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <source>Bias instability</source>
+        <translation>Нестабильность смещения нуля</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <source>Advised dwell per position</source>
+        <translation>Рекомендуемая выдержка в положении</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <source>σ of one position mean</source>
+        <translation>σ среднего в одном положении</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <source>Station time, %1 positions</source>
+        <translation>Время на точке, положений: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <source>Open a static record</source>
+        <translation>Открыть статическую запись</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <source>Raw logs (*.las *.LAS);;All files (*)</source>
+        <translation>Исходные файлы (*.las *.LAS);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <source>The Allan deviation failed: %1</source>
+        <translation>Расчёт девиации Аллана не удался: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <source>The record was refused:
+
+%1</source>
+        <translation>Запись не принята:
+
+%1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>°/h</source>
+        <translation>°/ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Velocity random walk</source>
+        <translation>Случайное блуждание скорости</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>°/√h</source>
+        <translation>°/√ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>mg·√h</source>
+        <translation>мg·√ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <source>%1 s plus the turns</source>
+        <translation>%1 с плюс повороты рамки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <source>%1 missing %2 samples interpolated linearly.</source>
+        <translation>Пропущенные отсчёты %2 (%1) заполнены линейной интерполяцией.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <source>No −1/2 slope region: the random walk is read at the first point.</source>
+        <translation>Нет участка с наклоном −1/2: случайное блуждание взято по первой точке.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
+        <translation>Девиация ещё убывает на наибольшем надёжном τ (%1 с): нестабильность смещения нуля — лишь оценка сверху; нужна более длинная запись.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
+        <translation>Минимум при %1 с; выдержка ограничена пределами %2…%3 с.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <source>%1 samples at %2 Hz.</source>
+        <translation>%1 отсчётов с частотой %2 Гц.</translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="302"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="323"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="519"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="307"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="328"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="499"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="527"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="79"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="80"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Trajectory 3D</source>
         <translation>Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Plan</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
         <source>Vertical section</source>
         <translation>Вертикальный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Azimuth error</source>
         <translation>Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Whipstock</source>
         <translation>Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Raw log</source>
         <translation>Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>&amp;Open log or project…</source>
         <translation>&amp;Открыть замер или проект…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавние</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
         <source>&amp;Save project</source>
         <translation>&amp;Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="142"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
         <source>Save project &amp;as…</source>
         <translation>Сохранить проект &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation>Экспорт &amp;паспорта скважины (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="147"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
         <source>Export the well passport</source>
         <translation>Экспорт паспорта скважины</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>passport.pdf</source>
         <translation>паспорт.pdf</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
         <source>E&amp;xport</source>
         <translation>Э&amp;кспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
         <source>Survey table (CSV)…</source>
         <translation>Таблица инклинометрии (CSV)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
         <source>Processed LAS 2.0…</source>
         <translation>Обработанный LAS 2.0…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation>Траектория WITSML 1.4.1.1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
         <source>The whole result (JSON)…</source>
         <translation>Весь результат (JSON)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="166"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="167"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="173"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="174"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="179"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="184"/>
         <source>&amp;Station</source>
         <translation>&amp;Точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
         <source>S&amp;ettings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
         <source>&amp;Processing…</source>
         <translation>&amp;Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="190"/>
+        <source>&amp;Tools</source>
+        <translation>С&amp;ервис</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="191"/>
+        <source>&amp;Allan deviation…</source>
+        <translation>&amp;Девиация Аллана…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="194"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="190"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="195"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="191"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="196"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="192"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="197"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="212"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="229"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="230"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="232"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="237"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="241"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="246"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="254"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="259"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="296"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="301"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="312"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
         <source>Cancelled.</source>
         <translation>Отменено.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="316"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
         <source>The file was refused:
 
 %1
@@ -255,7 +445,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="321"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Processing failed:
 
 %1</source>
@@ -264,55 +454,55 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="353"/>
         <source>Apsida — %1</source>
         <translation>Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="384"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="369"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="385"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="392"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="393"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="401"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="403"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="411"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="416"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="424"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="422"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="430"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="499"/>
         <source>Could not export: %1</source>
         <translation>Не удалось экспортировать: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="494"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="522"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="502"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
         <source>Wrote %1</source>
         <translation>Записано: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="506"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="514"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -325,32 +515,32 @@ grid %4
 %5</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="530"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="538"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="534"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="541"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="549"/>
         <source>Open a raw log or a project</source>
         <translation>Открыть замер или проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="542"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="550"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="553"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="561"/>
         <source>Save the project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="554"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="562"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>

@@ -2,6 +2,7 @@
 # display; scripts/test.sh starts an Xvfb).
 add_executable(apsida_app_tests
   ../views/ViewsTestMain.cpp
+  AllanDialogTest.cpp
   MainWindowTest.cpp
   ScreenshotTest.cpp
 )

@@ -1,7 +1,8 @@
 // `apsida --screenshot` as cli.md gives it: every view name renders the bundled sample into a PNG
 // of the size asked, compared with the reviewed baseline in tests/data/screenshots/ within a
 // tolerance (on a mismatch the new image is kept beside the test for review); bad input and usage
-// exit 2 with one line on standard error. And the Russian translation is the trade's.
+// exit 2 with one line on standard error. `allan` renders a generated static record instead (and a
+// gap in it exits 2 with FILE:LINE). And the Russian translation is the trade's.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 #include <QProcess>
 #include <QTranslator>
 #include <cmath>
+
+#include "tests/support/StaticRecord.h"
 
 namespace {
 
@@ -56,15 +59,18 @@ int distinctColours(const QImage& image) {
     return static_cast<int>(colours.size());
 }
 
-class Screenshot : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(Screenshot, MatchesItsBaseline) {
-    const QString view = QString::fromLatin1(GetParam());
+/// Renders `view` of `input` (the bundled sample when empty) at 640x400 and compares it with
+/// tests/data/screenshots/<view>.png.
+void expectMatchesBaseline(const QString& view, const QString& input = {}) {
     const QString out = QDir::temp().filePath(QStringLiteral("apsida-shot-%1.png").arg(view));
     QFile::remove(out);
-    const AppRun run = runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"), view,
-                               QStringLiteral("--size"), QStringLiteral("640x400"),
-                               QStringLiteral("--lang"), QStringLiteral("en")});
+    QStringList args = {QStringLiteral("--screenshot"), out,
+                        QStringLiteral("--view"),       view,
+                        QStringLiteral("--size"),       QStringLiteral("640x400"),
+                        QStringLiteral("--lang"),       QStringLiteral("en")};
+    if (!input.isEmpty())
+        args << input;
+    const AppRun run = runApp(args);
     ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
     const QImage image(out);
     ASSERT_FALSE(image.isNull());
@@ -84,6 +90,12 @@ TEST_P(Screenshot, MatchesItsBaseline) {
                           << out.toStdString();
 }
 
+class Screenshot : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Screenshot, MatchesItsBaseline) {
+    expectMatchesBaseline(QString::fromLatin1(GetParam()));
+}
+
 INSTANTIATE_TEST_SUITE_P(Views, Screenshot,
                          ::testing::Values("trajectory", "plan", "section", "azimuth-error",
                                            "whipstock", "raw-log", "stations"),
@@ -95,6 +107,14 @@ INSTANTIATE_TEST_SUITE_P(Views, Screenshot,
                              return name;
                          });
 
+// `--view allan` takes a static record (the sample is a station log): the one of
+// tests/support/StaticRecord.h, deterministic for its seed.
+TEST(AllanScreenshot, MatchesItsBaseline) {
+    expectMatchesBaseline(
+        QStringLiteral("allan"),
+        QString::fromStdString(apsida::test::writeStaticRecord("apsida-shot-allan-record.las")));
+}
+
 TEST(ScreenshotCommand, BadInputAndUsageExitTwo) {
     const QString out = QDir::temp().filePath(QStringLiteral("apsida-shot-bad.png"));
     QFile::remove(out);
@@ -103,6 +123,18 @@ TEST(ScreenshotCommand, BadInputAndUsageExitTwo) {
     EXPECT_EQ(r.exitCode, 2);
     // The message leads stderr (the X platform may add its own lines under load).
     EXPECT_TRUE(r.err.startsWith(bad + QStringLiteral(":"))) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(out));
+    // A static record with a gap: the CLI's FILE:LINE message, exit 2.
+    apsida::test::StaticRecordShape gap;
+    gap.seconds = 300.0;
+    gap.gapAtSample = 1000;
+    const QString gapped =
+        QString::fromStdString(apsida::test::writeStaticRecord("apsida-shot-allan-gap.las", gap));
+    r = runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"),
+                QStringLiteral("allan"), gapped});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.startsWith(gapped + QStringLiteral(":"))) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("TIME steps by"))) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(out));
     r = runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"),
                 QStringLiteral("no-such-view")});
@@ -126,6 +158,10 @@ TEST(Translation, RussianUsesTheTradesTerms) {
     EXPECT_EQ(tr("apsida::app::MainWindow", "Whipstock"), QString::fromUtf8("Отклонитель"));
     EXPECT_EQ(tr("apsida::app::SettingsDialog", "Dogleg severity"),
               QString::fromUtf8("Интенсивность искривления"));
+    EXPECT_EQ(tr("apsida::app::AllanDialog", "Angle random walk"),
+              QString::fromUtf8("Случайное блуждание угла"));
+    EXPECT_EQ(tr("apsida::app::MainWindow", "&Allan deviation…"),
+              QString::fromUtf8("&Девиация Аллана…"));
 }
 
 }  // namespace

@@ -44,6 +44,10 @@ TEST(AllanDeviation, WhiteNoiseFollowsInverseSqrtTau) {
     const NoiseCoefficients c = readNoiseCoefficients(*curve);
     EXPECT_NEAR(c.whiteNoise / model.whiteNoise, 1.0, 0.02);
     EXPECT_GT(c.whitePoints, 20U);
+    // The −1/2 region starts at τ0 and runs to the minimum (the last trusted point).
+    EXPECT_DOUBLE_EQ(c.whiteTauFirst, kPeriod);
+    EXPECT_GT(c.whiteTauLast, 100.0);
+    EXPECT_LE(c.whiteTauLast, c.tauAtMinimum);
 }
 
 StaticNoiseModel characterisedGyro() {
@@ -84,6 +88,9 @@ TEST(AllanDeviation, RecoversArwAndBiasInstabilityOfAKnownRecord) {
     const double arw = c.whiteNoise / 60.0;  // °/√h
     EXPECT_NEAR(arw / 0.005, 1.0, 0.10) << arw;
     EXPECT_FALSE(c.minimumAtEnd);
+    // The white region ends well before the flicker floor.
+    EXPECT_LT(c.whiteTauLast, 0.2 * c.tauAtMinimum);
+    EXPECT_LE(c.whiteTauFirst, c.whiteTauLast);
     // B against what the process really has: the theoretical minimum over the same τ grid / 0.664;
     // and against the flicker coefficient injected.
     const double theoryB = *std::min_element(theory.begin(), theory.end()) / kFlickerFloorFactor;

@@ -15,6 +15,7 @@ add_executable(apsida_io_tests
   RawLogReaderTest.cpp
   RawLogWriterTest.cpp
   Spe90408AppendixETest.cpp
+  StaticRecordAnalysisTest.cpp
   TextTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)

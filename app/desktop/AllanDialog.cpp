@@ -1,0 +1,207 @@
+#include "AllanDialog.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <exception>
+
+#include "io/InputError.h"
+#include "views/AllanView.h"
+
+namespace apsida::app {
+
+namespace {
+
+/// A value label: selectable (the numbers are copied into reports), named for the tests.
+QLabel* valueLabel(const char* name) {
+    auto* label = new QLabel;
+    label->setObjectName(QString::fromLatin1(name));
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return label;
+}
+
+QString number(double v, int decimals) {
+    return QLocale().toString(v, 'f', decimals);
+}
+
+}  // namespace
+
+AllanDialog::AllanDialog(QWidget* parent) : QDialog(parent) {
+    setWindowTitle(tr("Allan deviation"));
+
+    path_ = new QLineEdit;
+    path_->setObjectName(QStringLiteral("record"));
+    path_->setPlaceholderText(tr("a raw log (LAS) of the probe standing still"));
+    auto* browse = new QPushButton(tr("Browse…"));
+    connect(browse, &QPushButton::clicked, this, &AllanDialog::browse);
+    auto* pathRow = new QHBoxLayout;
+    pathRow->addWidget(path_, 1);
+    pathRow->addWidget(browse);
+
+    curve_ = new QComboBox;
+    curve_->addItem(tr("GYRO (°/h)"), static_cast<int>(io::StaticCurve::Gyro));
+    curve_->addItem(tr("ACCX (mg)"), static_cast<int>(io::StaticCurve::AccX));
+    curve_->addItem(tr("ACCY (mg)"), static_cast<int>(io::StaticCurve::AccY));
+    curve_->addItem(tr("ACCZ (mg)"), static_cast<int>(io::StaticCurve::AccZ));
+    const io::StaticRecordOptions defaults;
+    minDwell_ = new QDoubleSpinBox;
+    maxDwell_ = new QDoubleSpinBox;
+    for (QDoubleSpinBox* box : {minDwell_, maxDwell_}) {
+        box->setRange(0.1, 86400.0);
+        box->setDecimals(1);
+        box->setSuffix(tr(" s"));
+    }
+    minDwell_->setValue(defaults.minDwell);
+    maxDwell_->setValue(defaults.maxDwell);
+
+    auto* inputs = new QFormLayout;
+    inputs->addRow(tr("Static record"), pathRow);
+    inputs->addRow(tr("Curve"), curve_);
+    inputs->addRow(tr("Shortest dwell"), minDwell_);
+    inputs->addRow(tr("Longest dwell"), maxDwell_);
+    auto* run = new QPushButton(tr("&Compute"));
+    run->setDefault(true);
+    connect(run, &QPushButton::clicked, this, [this] { compute(); });
+    inputs->addRow(run);
+
+    randomWalkName_ = new QLabel(tr("Angle random walk"));
+    randomWalk_ = valueLabel("randomWalk");
+    biasInstability_ = valueLabel("biasInstability");
+    dwell_ = valueLabel("dwell");
+    positionSigma_ = valueLabel("positionSigma");
+    stationTime_ = valueLabel("stationTime");
+    notes_ = valueLabel("notes");
+    notes_->setWordWrap(true);
+    auto* results = new QGroupBox(tr("Read off the curve"));
+    auto* form = new QFormLayout(results);
+    form->addRow(randomWalkName_, randomWalk_);
+    form->addRow(tr("Bias instability"), biasInstability_);
+    form->addRow(tr("Advised dwell per position"), dwell_);
+    form->addRow(tr("σ of one position mean"), positionSigma_);
+    form->addRow(tr("Station time, %1 positions").arg(defaults.positions), stationTime_);
+    form->addRow(notes_);
+
+    auto* left = new QWidget;
+    auto* column = new QVBoxLayout(left);
+    column->addLayout(inputs);
+    column->addWidget(results);
+    column->addStretch(1);
+    view_ = new views::AllanView;
+    view_->setObjectName(QStringLiteral("allan"));
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    splitter->addWidget(left);
+    splitter->addWidget(view_);
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(splitter, 1);
+    layout->addWidget(buttons);
+    resize(1150, 650);
+}
+
+AllanDialog::~AllanDialog() = default;
+
+void AllanDialog::setInputs(const QString& path, io::StaticCurve curve, double minDwell,
+                            double maxDwell) {
+    path_->setText(path);
+    curve_->setCurrentIndex(curve_->findData(static_cast<int>(curve)));
+    minDwell_->setValue(minDwell);
+    maxDwell_->setValue(maxDwell);
+}
+
+void AllanDialog::browse() {
+    const QString start = path_->text().isEmpty() ? QString() : QFileInfo(path_->text()).path();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a static record"), start,
+                                                      tr("Raw logs (*.las *.LAS);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    path_->setText(path);
+    compute();
+}
+
+bool AllanDialog::compute() {
+    io::StaticRecordOptions options;
+    options.curve = static_cast<io::StaticCurve>(curve_->currentData().toInt());
+    options.minDwell = minDwell_->value();
+    options.maxDwell = maxDwell_->value();
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        analysis_ = io::analyseStaticRecord(path_->text().toStdString(), options);
+        error_.clear();
+    } catch (const io::InputError& e) {
+        QApplication::restoreOverrideCursor();
+        showError(QString::fromStdString(e.what()));
+        return false;
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        showError(tr("The Allan deviation failed: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    showResult();
+    return true;
+}
+
+void AllanDialog::showError(const QString& message) {
+    analysis_.reset();
+    error_ = message;
+    view_->clear();
+    for (QLabel* l : {randomWalk_, biasInstability_, dwell_, positionSigma_, stationTime_})
+        l->clear();
+    notes_->setText(message);
+    if (!property("quiet").toBool())
+        QMessageBox::warning(this, tr("Allan deviation"),
+                             tr("The record was refused:\n\n%1").arg(message));
+}
+
+void AllanDialog::showResult() {
+    const io::StaticRecordAnalysis& a = *analysis_;
+    const core::AllanCurve& curve = a.allan;
+    const core::NoiseCoefficients& c = a.coefficients;
+    const QString unit = a.gyro() ? tr("°/h") : tr("mg");
+    // The CLI's decimals (app/cli/AllanCommand.h), in the user's locale.
+    randomWalkName_->setText(a.gyro() ? tr("Angle random walk") : tr("Velocity random walk"));
+    randomWalk_->setText(number(a.randomWalk(), 6) + QLatin1Char(' ') +
+                         (a.gyro() ? tr("°/√h") : tr("mg·√h")));
+    biasInstability_->setText(number(c.biasInstability, 6) + QLatin1Char(' ') + unit);
+    dwell_->setText(number(a.advice.dwell, 1) + tr(" s"));
+    positionSigma_->setText(number(a.advice.positionSigma, 6) + QLatin1Char(' ') + unit);
+    stationTime_->setText(tr("%1 s plus the turns").arg(number(a.advice.stationTime, 0)));
+
+    QStringList notes;
+    const QString curveName = QString::fromUtf8(io::toString(a.curve).data());
+    if (curve.interpolated > 0)
+        notes << tr("%1 missing %2 samples interpolated linearly.")
+                     .arg(curve.interpolated)
+                     .arg(curveName);
+    if (c.whitePoints == 0)
+        notes << tr("No −1/2 slope region: the random walk is read at the first point.");
+    if (c.minimumAtEnd)
+        notes << tr("The deviation still falls at the longest trusted τ (%1 s): the bias "
+                    "instability is an upper bound; record longer.")
+                     .arg(number(c.tauAtMinimum, 1));
+    if (a.advice.clamped)
+        notes << tr("The minimum lies at %1 s; the dwell is held to %2…%3 s.")
+                     .arg(number(c.tauAtMinimum, 1), number(a.minDwell, 0), number(a.maxDwell, 0));
+    notes << tr("%1 samples at %2 Hz.").arg(curve.samples).arg(number(1.0 / curve.samplePeriod, 3));
+    notes_->setText(notes.join(QLatin1Char('\n')));
+    view_->setAnalysis(a);
+}
+
+}  // namespace apsida::app

@@ -1,0 +1,64 @@
+#pragma once
+// Tools ▸ Allan deviation: a static record (a raw log of the probe standing still), one curve and
+// the dwell bounds in; the log-log plot (views::AllanView) and the numbers out — the random walk,
+// the bias instability, the advised dwell per position, the σ of one position mean, the time of a
+// 5-position station and the notes. The computation is io::analyseStaticRecord, the very code of
+// `apsida-cli allan`; a refused record shows the CLI's FILE:LINE message.
+
+#include <QDialog>
+#include <optional>
+
+#include "io/StaticRecordAnalysis.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace apsida::views {
+class AllanView;
+}
+
+namespace apsida::app {
+
+class AllanDialog : public QDialog {
+    Q_OBJECT
+  public:
+    explicit AllanDialog(QWidget* parent = nullptr);
+    ~AllanDialog() override;
+
+    /// Fills the inputs (as the user would).
+    void setInputs(const QString& path, io::StaticCurve curve, double minDwell, double maxDwell);
+    /// Computes with the inputs shown, on the calling thread (O(N) per τ: 71 ms for a 24 h record
+    /// at 10 Hz, docs/PERFORMANCE.md; reading the LAS takes longer). False on bad input: the
+    /// message is shown in a box (unless the "quiet" property is set) and kept in errorText().
+    bool compute();
+
+    [[nodiscard]] const std::optional<io::StaticRecordAnalysis>& analysis() const {
+        return analysis_;
+    }
+    [[nodiscard]] QString errorText() const { return error_; }
+    [[nodiscard]] views::AllanView& view() { return *view_; }
+
+  private:
+    void browse();
+    void showResult();
+    void showError(const QString& message);
+
+    QLineEdit* path_;
+    QComboBox* curve_;
+    QDoubleSpinBox* minDwell_;
+    QDoubleSpinBox* maxDwell_;
+    views::AllanView* view_;
+    QLabel* randomWalkName_;
+    QLabel* randomWalk_;
+    QLabel* biasInstability_;
+    QLabel* dwell_;
+    QLabel* positionSigma_;
+    QLabel* stationTime_;
+    QLabel* notes_;
+    std::optional<io::StaticRecordAnalysis> analysis_;
+    QString error_;
+};
+
+}  // namespace apsida::app
