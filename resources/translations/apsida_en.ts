@@ -10,259 +10,447 @@
     </message>
 </context>
 <context>
+    <name>apsida::app::AllanDialog</name>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <source>Allan deviation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <source>a raw log (LAS) of the probe standing still</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <source>GYRO (°/h)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <source>ACCX (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <source>ACCY (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <source>ACCZ (mg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <source> s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <source>Static record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <source>Curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <source>Shortest dwell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <source>Longest dwell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <source>&amp;Compute</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Angle random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <source>Read off the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <source>Bias instability</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <source>Advised dwell per position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <source>σ of one position mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <source>Station time, %1 positions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <source>Open a static record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <source>Raw logs (*.las *.LAS);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <source>The Allan deviation failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <source>The record was refused:
+
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>°/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Velocity random walk</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>°/√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>mg·√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <source>%1 s plus the turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <source>%1 missing %2 samples interpolated linearly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <source>No −1/2 slope region: the random walk is read at the first point.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <source>%1 samples at %2 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="54"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="340"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="565"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="80"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="81"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Vertical section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
         <source>&amp;Open log or project…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
         <source>Save project &amp;as…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="146"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>Export the well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
         <source>passport.pdf</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
         <source>PDF (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
         <source>E&amp;xport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
         <source>Survey table (CSV)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
         <source>Processed LAS 2.0…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="160"/>
         <source>The whole result (JSON)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="167"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="168"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="174"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
         <source>&amp;Undo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="180"/>
         <source>&amp;Redo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="184"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
         <source>&amp;Station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
         <source>Error &amp;ellipses (95 %)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="200"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
         <source>Colour the path by &amp;dogleg severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="202"/>
         <source>Colour the path by azimuth &amp;σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="215"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
         <source>S&amp;ettings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="217"/>
         <source>&amp;Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="218"/>
-        <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
-        <source>&amp;About Apsida</source>
+        <source>&amp;Tools</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <source>&amp;Allan deviation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="223"/>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
+        <source>&amp;About Apsida</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
         <source>About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="245"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="250"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="257"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="258"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="259"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="264"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="270"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="275"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="284"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="292"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="334"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="350"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="355"/>
         <source>Cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="354"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
         <source>The file was refused:
 
 %1
@@ -271,62 +459,62 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="364"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="386"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
         <source>Apsida — %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="418"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="425"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="407"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="423"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="430"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="434"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="439"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="448"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="444"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="449"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="457"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="463"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="468"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="535"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="540"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="568"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="547"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="552"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -335,32 +523,32 @@ grid %4
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="571"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="576"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="582"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="587"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="583"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="594"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="595"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="600"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -10,259 +10,449 @@
     </message>
 </context>
 <context>
+    <name>apsida::app::AllanDialog</name>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <source>Allan deviation</source>
+        <translation>Девиация Аллана</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <source>a raw log (LAS) of the probe standing still</source>
+        <translation>исходный файл (LAS) неподвижного прибора</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <source>GYRO (°/h)</source>
+        <translation>GYRO, ДУС (°/ч)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <source>ACCX (mg)</source>
+        <translation>ACCX (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <source>ACCY (mg)</source>
+        <translation>ACCY (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <source>ACCZ (mg)</source>
+        <translation>ACCZ (мg)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <source>Static record</source>
+        <translation>Статическая запись</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <source>Curve</source>
+        <translation>Кривая</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <source>Shortest dwell</source>
+        <translation>Наименьшая выдержка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <source>Longest dwell</source>
+        <translation>Наибольшая выдержка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <source>&amp;Compute</source>
+        <translation>&amp;Рассчитать</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Angle random walk</source>
+        <translation>Случайное блуждание угла</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <source>Read off the curve</source>
+        <translation>По кривой</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <source>Bias instability</source>
+        <translation>Нестабильность смещения нуля</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <source>Advised dwell per position</source>
+        <translation>Рекомендуемая выдержка в положении</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <source>σ of one position mean</source>
+        <translation>σ среднего в одном положении</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <source>Station time, %1 positions</source>
+        <translation>Время на точке, положений: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <source>Open a static record</source>
+        <translation>Открыть статическую запись</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <source>Raw logs (*.las *.LAS);;All files (*)</source>
+        <translation>Исходные файлы (*.las *.LAS);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <source>The Allan deviation failed: %1</source>
+        <translation>Расчёт девиации Аллана не удался: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <source>The record was refused:
+
+%1</source>
+        <translation>Запись не принята:
+
+%1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>°/h</source>
+        <translation>°/ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <source>Velocity random walk</source>
+        <translation>Случайное блуждание скорости</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>°/√h</source>
+        <translation>°/√ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <source>mg·√h</source>
+        <translation>мg·√ч</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <source>%1 s plus the turns</source>
+        <translation>%1 с плюс повороты рамки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <source>%1 missing %2 samples interpolated linearly.</source>
+        <translation>Пропущенные отсчёты %2 (%1) заполнены линейной интерполяцией.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <source>No −1/2 slope region: the random walk is read at the first point.</source>
+        <translation>Нет участка с наклоном −1/2: случайное блуждание взято по первой точке.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
+        <translation>Девиация ещё убывает на наибольшем надёжном τ (%1 с): нестабильность смещения нуля — лишь оценка сверху; нужна более длинная запись.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
+        <translation>Минимум при %1 с; выдержка ограничена пределами %2…%3 с.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <source>%1 samples at %2 Hz.</source>
+        <translation>%1 отсчётов с частотой %2 Гц.</translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="54"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="340"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="361"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="565"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="80"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="81"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Trajectory 3D</source>
         <translation>Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Plan</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
         <source>Vertical section</source>
         <translation>Вертикальный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Azimuth error</source>
         <translation>Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Whipstock</source>
         <translation>Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
         <source>Raw log</source>
         <translation>Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="133"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
         <source>&amp;Open log or project…</source>
         <translation>&amp;Открыть замер или проект…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавние</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="137"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
         <source>&amp;Save project</source>
         <translation>&amp;Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
         <source>Save project &amp;as…</source>
         <translation>Сохранить проект &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="145"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="146"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation>Экспорт &amp;паспорта скважины (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="148"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
         <source>Export the well passport</source>
         <translation>Экспорт паспорта скважины</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
         <source>passport.pdf</source>
         <translation>паспорт.pdf</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="154"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
         <source>E&amp;xport</source>
         <translation>Э&amp;кспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="156"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
         <source>Survey table (CSV)…</source>
         <translation>Таблица инклинометрии (CSV)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
         <source>Processed LAS 2.0…</source>
         <translation>Обработанный LAS 2.0…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation>Траектория WITSML 1.4.1.1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="160"/>
         <source>The whole result (JSON)…</source>
         <translation>Весь результат (JSON)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="167"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="168"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="174"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="180"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="184"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
         <source>&amp;Station</source>
         <translation>&amp;Точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
         <source>&amp;View</source>
         <translation>&amp;Вид</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
         <source>Error &amp;ellipses (95 %)</source>
         <translation>&amp;Эллипсы погрешностей (95 %)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="200"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
         <source>Colour the path by &amp;dogleg severity</source>
         <translation>Цвет ствола по &amp;интенсивности искривления</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="202"/>
         <source>Colour the path by azimuth &amp;σ</source>
         <translation>Цвет ствола по σ &amp;азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="215"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
         <source>S&amp;ettings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="217"/>
         <source>&amp;Processing…</source>
         <translation>&amp;Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="218"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <source>&amp;Tools</source>
+        <translation>С&amp;ервис</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <source>&amp;Allan deviation…</source>
+        <translation>&amp;Девиация Аллана…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="223"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="221"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
         <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
         <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="245"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="250"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="257"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="258"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="259"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="264"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="270"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="275"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="284"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="292"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="334"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="350"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="355"/>
         <source>Cancelled.</source>
         <translation>Отменено.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="354"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
         <source>The file was refused:
 
 %1
@@ -275,7 +465,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="364"/>
         <source>Processing failed:
 
 %1</source>
@@ -284,55 +474,55 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="386"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
         <source>Apsida — %1</source>
         <translation>Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="402"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="418"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="425"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="407"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="423"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="430"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="434"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="439"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="448"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="444"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="449"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="457"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="463"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="468"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="532"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
         <source>Could not export: %1</source>
         <translation>Не удалось экспортировать: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="535"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="540"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="568"/>
         <source>Wrote %1</source>
         <translation>Записано: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="547"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="552"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -345,32 +535,32 @@ grid %4
 %5</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="571"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="576"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="582"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="587"/>
         <source>Open a raw log or a project</source>
         <translation>Открыть замер или проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="583"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="594"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
         <source>Save the project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="595"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="600"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>
