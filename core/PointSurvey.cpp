@@ -73,8 +73,20 @@ double mirrored(double azimuth) {
     return units::wrapTwoPi(units::kPi - azimuth);
 }
 
-/// The azimuth the firm stations around index i give at its MD, or none without any.
-std::optional<double> neighbourAzimuth(const std::vector<StationReport>& reports, std::size_t i) {
+/// What the firm stations around a station say of its azimuth: the value at its MD and how far
+/// it may be off (the neighbours' σ, the turn between them, and a floor for the well's own turn).
+struct NeighbourAzimuth {
+    double value = 0.0;   ///< [rad]
+    double spread = 0.0;  ///< 1σ-like allowance [rad]
+};
+
+/// Between two firm neighbours the azimuth is interpolated in MD and may be off by the turn
+/// between them (at least 5°); beside one it is that station's and may be off by 10°.
+constexpr double kTwoSidedFloor = 5.0 * units::kPi / 180.0;
+constexpr double kOneSidedFloor = 10.0 * units::kPi / 180.0;
+
+std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport>& reports,
+                                                 std::size_t i) {
     const auto firm = [&](std::size_t k) {
         return reports[k].ok && reports[k].result->azimuthDefined && !reports[k].quadrantWeak;
     };
@@ -91,14 +103,18 @@ std::optional<double> neighbourAzimuth(const std::vector<StationReport>& reports
         }
     if (!above && !below)
         return std::nullopt;
-    if (!above || !below)
-        return reports[above ? *above : *below].result->azimuth.value;
-    const double a0 = reports[*above].result->azimuth.value;
-    const double a1 = reports[*below].result->azimuth.value;
+    if (!above || !below) {
+        const AngleEstimate& only = reports[above ? *above : *below].result->azimuth;
+        return NeighbourAzimuth{only.value, std::max(kOneSidedFloor, only.sigma)};
+    }
+    const AngleEstimate& a0 = reports[*above].result->azimuth;
+    const AngleEstimate& a1 = reports[*below].result->azimuth;
     const double md0 = reports[*above].segment.depth, md1 = reports[*below].segment.depth;
     const double md = reports[i].segment.depth;
     const double f = md1 > md0 ? std::clamp((md - md0) / (md1 - md0), 0.0, 1.0) : 0.5;
-    return units::wrapTwoPi(a0 + f * std::remainder(a1 - a0, 2.0 * units::kPi));
+    const double turn = std::remainder(a1.value - a0.value, 2.0 * units::kPi);
+    return NeighbourAzimuth{units::wrapTwoPi(a0.value + f * turn),
+                            std::max({kTwoSidedFloor, std::abs(turn), a0.sigma, a1.sigma})};
 }
 
 }  // namespace
@@ -108,15 +124,18 @@ void resolveQuadrants(std::vector<StationReport>& reports) {
         StationReport& r = reports[i];
         if (!r.ok || !r.quadrantWeak)
             continue;
-        const std::optional<double> expected = neighbourAzimuth(reports, i);
+        const std::optional<NeighbourAzimuth> expected = neighbourAzimuth(reports, i);
         if (!expected)
             continue;
         StationResult& s = *r.result;
         const double a = s.azimuth.value, b = mirrored(a);
-        const double offA = std::abs(std::remainder(a - *expected, 2.0 * units::kPi));
-        const double offB = std::abs(std::remainder(b - *expected, 2.0 * units::kPi));
-        char note[160];
-        if (offB < offA) {
+        const double offA = std::abs(std::remainder(a - expected->value, 2.0 * units::kPi));
+        const double offB = std::abs(std::remainder(b - expected->value, 2.0 * units::kPi));
+        // Mirror only when the neighbours tell the branches apart: the formula's branch lies
+        // farther from them than the mirror by 3σ of both (the station's and the neighbours').
+        const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->spread);
+        char note[200];
+        if (offA - offB > margin) {
             for (AngleEstimate* e : {&s.azimuth, &s.azimuthSin, &s.azimuthTg, &s.azimuthMl})
                 e->value = mirrored(e->value);
             s.housingHeading.value = units::wrapTwoPi(s.housingHeading.value + (b - a));
@@ -124,12 +143,13 @@ void resolveQuadrants(std::vector<StationReport>& reports) {
             std::snprintf(note, sizeof note,
                           "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
                           "stations' %.2f deg",
-                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(*expected));
+                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value));
         } else {
             std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg kept, nearer the neighbouring stations' %.2f deg "
-                          "than %.2f deg",
-                          units::radToDeg(a), units::radToDeg(*expected), units::radToDeg(b));
+                          "quadrant: %.2f deg kept (the neighbouring stations give %.2f deg, the "
+                          "mirror %.2f deg is not nearer by %.1f deg)",
+                          units::radToDeg(a), units::radToDeg(expected->value), units::radToDeg(b),
+                          units::radToDeg(margin));
         }
         r.flags.emplace_back(note);
     }

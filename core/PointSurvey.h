@@ -36,9 +36,8 @@ struct PointSurveySettings {
     /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
     double gravityTolerance = 2e-3;
     /// Near horizontal a transverse gyro cannot tell A from 180° − A (the `quadrant` flag): such a
-    /// station takes, of the two, the one nearer the azimuth its neighbouring stations with a firm
-    /// quadrant give at its MD (linear in MD between the nearest above and below, or the nearest
-    /// one). False: the formula's own quadrant stays, flagged.
+    /// station takes the mirror when its neighbouring stations with a firm quadrant clearly say so
+    /// (resolveQuadrants). False: the formula's own quadrant stays, flagged.
     bool quadrantFromNeighbours = true;
     /// Per station, by its 0-based index in the segmentation (stable for a log and settings).
     std::map<std::size_t, StationOverride> overrides;
@@ -70,10 +69,12 @@ PositionMean positionMean(const RawSamples& samples, const PositionSegment& posi
 /// Segments the log and solves every station; fails only on unusable settings.
 Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
 
-/// The quadrantFromNeighbours rule over solved stations (solveStations applies it): each station
-/// with quadrantWeak takes, of A and 180° − A, the one nearer its firm neighbours' azimuth at its
-/// MD; all four azimuths are mirrored together and the heading A + TF moves with A. A flag says
-/// what was kept or taken. Stations without a firm neighbour are left as they are.
+/// The quadrantFromNeighbours rule over solved stations (solveStations applies it): a station
+/// with quadrantWeak takes 180° − A when that lies nearer its firm neighbours' azimuth at its MD
+/// than A does by more than 3σ of both (the station's σ_A; the neighbours' σ, the turn between
+/// them, at least 5° — 10° beside one neighbour only); all four azimuths are mirrored together
+/// and the heading A + TF moves with A. A flag says what was kept or taken. Stations without a
+/// firm neighbour are left as they are.
 void resolveQuadrants(std::vector<StationReport>& stations);
 
 /// Solves the stations of an existing segmentation.

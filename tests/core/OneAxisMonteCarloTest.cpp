@@ -154,10 +154,10 @@ TEST_P(OneAxisMonteCarlo, PredictedHorizontalVarianceMatches) {
             kept.push_back(draws[i]);
     }
     const std::size_t gross = draws.size() - kept.size();
-    // Seen here: about 8 % of the `stations` draws, always the last station (θ = 89°) off by
-    // ~85° — a failure of that station's solution, reported in docs/ACCURACY.md; bound it so that
-    // it cannot grow unnoticed.
-    EXPECT_LE(static_cast<double>(gross), 0.12 * static_cast<double>(n) + 1.0);
+    // Before the point survey took a weak quadrant from the neighbouring stations
+    // (PointSurveySettings::quadrantFromNeighbours), 8 % of the `stations` draws had the 89°
+    // station at 180° − A; now none in 500 (docs/ACCURACY.md). One in a hundred is allowed.
+    EXPECT_LE(static_cast<double>(gross), 0.01 * static_cast<double>(n) + 1.0);
     for (const Draw& d : kept) {
         mean += d.error;
         predicted += d.predicted;

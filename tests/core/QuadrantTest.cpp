@@ -68,6 +68,18 @@ TEST(Quadrant, KeptWhenAlreadyNearerAndAcrossNorth) {
     EXPECT_NEAR(radToDeg(r[2].result->azimuth.value), 2.0, 1e-9);
 }
 
+// Near A = 90° the two branches are close (97° and 83°): the neighbours (85°, 87°) cannot tell them
+// apart beyond the allowance for the well's turn (at least 5°, 3σ = 15°), so the formula's stays.
+// Random wells at 3°–70° meet this case; mirroring there made the errors worse.
+TEST(Quadrant, CloseBranchesAreKept) {
+    std::vector<StationReport> r = {station(100, 85, false), station(200, 97, true),
+                                    station(300, 87, false)};
+    resolveQuadrants(r);
+    EXPECT_FALSE(r[1].quadrantMirrored);
+    EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 97.0, 1e-9);
+    EXPECT_TRUE(flagged(r[1], "kept"));
+}
+
 TEST(Quadrant, OneSidedNeighbourAndNone) {
     std::vector<StationReport> tail = {station(100, 60, false), station(200, 115, true)};
     resolveQuadrants(tail);
