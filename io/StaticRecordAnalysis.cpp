@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "CsvFormat.h"
 #include "InputError.h"
 #include "RawLogReader.h"
 #include "Text.h"
@@ -12,12 +13,6 @@
 namespace apsida::io {
 
 namespace {
-
-std::string fixed(double v, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
 
 const std::vector<double>& sourceOf(const core::RawSamples& s, StaticCurve curve) {
     switch (curve) {
@@ -86,7 +81,7 @@ StaticRecordAnalysis analyseStaticRecord(const RawLogFile& file,
 
     if (const auto bad = core::firstNonUniformStep(s.time, options.allan.stepTolerance)) {
         throw InputError(file.path, file.lineOf(*bad),
-                         "TIME steps by " + fixed(s.time[*bad] - s.time[*bad - 1], 4) +
+                         "TIME steps by " + formatFixed(s.time[*bad] - s.time[*bad - 1], 4) +
                              " s, off the record's step: the Allan deviation needs a record "
                              "without gaps");
     }

@@ -4,20 +4,13 @@
 #include <ostream>
 #include <string>
 
+#include "io/CsvFormat.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
 
 namespace apsida::cli {
 
-namespace {
-
-std::string fixed(double v, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
-}  // namespace
+using io::formatFixed;
 
 int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream& log) {
     const auto curveName = io::staticCurveFromString(options.curve);
@@ -40,26 +33,27 @@ int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream
     const std::string unit(a.unitToken());
     out << "tau_s,adev_" << unit << '\n';
     for (const core::AllanPoint& p : curve.points)
-        out << fixed(p.tau, 4) << ',' << fixed(p.deviation, 6) << '\n';
+        out << formatFixed(p.tau, 4) << ',' << formatFixed(p.deviation, 6) << '\n';
     out << (a.gyro() ? "angle_random_walk_degpsqrth," : "velocity_random_walk_mgsqrth,")
-        << fixed(a.randomWalk(), 6) << '\n';
-    out << "bias_instability_" << unit << ',' << fixed(c.biasInstability, 6) << '\n';
-    out << "dwell_s," << fixed(advice.dwell, 1) << '\n';
-    out << "position_sigma_" << unit << ',' << fixed(advice.positionSigma, 6) << '\n';
+        << formatFixed(a.randomWalk(), 6) << '\n';
+    out << "bias_instability_" << unit << ',' << formatFixed(c.biasInstability, 6) << '\n';
+    out << "dwell_s," << formatFixed(advice.dwell, 1) << '\n';
+    out << "position_sigma_" << unit << ',' << formatFixed(advice.positionSigma, 6) << '\n';
 
     if (c.whitePoints == 0)
         log << "allan: no -1/2 slope region; the random walk is read at the first point\n";
     if (c.minimumAtEnd)
         log << "allan: the deviation still falls at the longest trusted tau ("
-            << fixed(c.tauAtMinimum, 1) << " s): the bias instability is an upper bound; record "
+            << formatFixed(c.tauAtMinimum, 1)
+            << " s): the bias instability is an upper bound; record "
             << "longer\n";
     if (advice.clamped)
-        log << "allan: the minimum lies at " << fixed(c.tauAtMinimum, 1)
-            << " s; the dwell is held to " << fixed(options.minDwell, 0) << "..."
-            << fixed(options.maxDwell, 0) << " s\n";
-    log << "allan: " << curve.samples << " samples at " << fixed(1.0 / curve.samplePeriod, 3)
-        << " Hz; a 5-position station at the advised dwell takes " << fixed(advice.stationTime, 0)
-        << " s plus the turns\n";
+        log << "allan: the minimum lies at " << formatFixed(c.tauAtMinimum, 1)
+            << " s; the dwell is held to " << formatFixed(options.minDwell, 0) << "..."
+            << formatFixed(options.maxDwell, 0) << " s\n";
+    log << "allan: " << curve.samples << " samples at " << formatFixed(1.0 / curve.samplePeriod, 3)
+        << " Hz; a 5-position station at the advised dwell takes "
+        << formatFixed(advice.stationTime, 0) << " s plus the turns\n";
     return 0;
 }
 

@@ -53,6 +53,22 @@ bool savePng(const QImage& image, const QString& path) {
     return file.commit();
 }
 
+/// Runs `load`; a refused input prints its FILE:LINE message and gives 2, any other failure 1
+/// (the CLI's exit codes); 0 when it loaded.
+template <class Load>
+int loadReporting(Load&& load) {
+    try {
+        load();
+    } catch (const io::InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "apsida: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
 int writeImage(const QImage& image, const QString& output) {
     if (image.isNull()) {
         std::fprintf(stderr, "apsida: the view could not be rendered (is there a display?)\n");
@@ -69,15 +85,9 @@ int writeImage(const QImage& image, const QString& output) {
 /// Allan deviation shows it.
 int allanScreenshot(const QString& input, QSize size, const QString& output) {
     io::StaticRecordAnalysis analysis;
-    try {
-        analysis = io::analyseStaticRecord(input.toStdString());
-    } catch (const io::InputError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "apsida: %s\n", e.what());
-        return 1;
-    }
+    if (const int failed =
+            loadReporting([&] { analysis = io::analyseStaticRecord(input.toStdString()); }))
+        return failed;
     views::AllanView view;
     view.setAnalysis(analysis);
     return writeImage(view.renderImage(size), output);
@@ -106,15 +116,8 @@ int takeScreenshot(const ScreenshotRequest& r) {
     if (allan)
         return allanScreenshot(r.input, size, r.output);
     RunOutcome outcome;
-    try {
-        outcome = loadAndProcess(r.input, {});
-    } catch (const io::InputError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "apsida: %s\n", e.what());
-        return 1;
-    }
+    if (const int failed = loadReporting([&] { outcome = loadAndProcess(r.input, {}); }))
+        return failed;
     QImage image;
     if (table) {
         views::StationTableModel model;
