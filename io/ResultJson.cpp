@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/OneAxisUncertainty.h"
 #include "core/Units.h"
 
 namespace apsida::io {
@@ -307,9 +308,21 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
             t["grid"] = {{"easting_m", num(g->easting)},
                          {"northing_m", num(g->northing)},
                          {"azimuth_deg", num(u::wrap360(u::radToDeg(g->gridAzimuth)))}};
+        if (i < run.positionCovariance.size()) {
+            const Eigen::Matrix3d& c = run.positionCovariance[i];
+            t["covarianceNev_m2"] = {{"nn", num(c(0, 0))}, {"ne", num(c(0, 1))},
+                                     {"nv", num(c(0, 2))}, {"ee", num(c(1, 1))},
+                                     {"ev", num(c(1, 2))}, {"vv", num(c(2, 2))}};
+        }
         trajectory.push_back(std::move(t));
     }
     doc["trajectory"] = std::move(trajectory);
+    doc["uncertainty"] = {{"model", core::kOneAxisModelName},
+                          {"confidence",
+                           "1 sigma, north/east/vertical down, relative to the "
+                           "first survey point"},
+                          {"stated", !run.positionCovariance.empty()},
+                          {"note", run.uncertaintyNote}};
     doc["tieOn"] = {{"note", run.tieNote}, {"fromLog", run.tieFromLog}};
 
     json comparison = json::array();

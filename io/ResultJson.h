@@ -2,7 +2,8 @@
 // The whole result of a processed run as JSON, for other programs: the software and the source,
 // the site, the settings, every station (segment, positions, solution with every formula and σ,
 // QC flags), every continuous span (closure, points), the merged survey, the trajectory (with the
-// grid values when given), the in-run / out-run comparison and the run's QC.
+// grid values and the tool's own 1σ NEV covariance `covarianceNev_m2` when given; "uncertainty"
+// names the model), the in-run / out-run comparison and the run's QC.
 //
 // Units are in the keys: "_m", "_s", "_deg", "_deg_per_h", "_g" (g0), "_deg_per_10m"; a value
 // not defined (NaN, a missing optional) is null. The station state vector and its covariance

@@ -1,5 +1,6 @@
 #include "WitsmlTrajectoryWriter.h"
 
+#include <Eigen/Core>
 #include <cmath>
 #include <pugixml.hpp>
 #include <sstream>
@@ -16,6 +17,8 @@ namespace u = core::units;
 
 constexpr const char* kNamespace = "http://www.witsml.org/schemas/1series";
 constexpr const char* kVersion = "1.4.1.1";
+constexpr const char* kModelToolError =
+    "apsida-1ax: the one-axis gyro tool's own model, 1 sigma, relative to the first station";
 
 /// A uid of letters, digits, '-' and '_' from free text; fallback when nothing is left.
 std::string uidFrom(const std::string& text, const std::string& fallback) {
@@ -43,6 +46,23 @@ void measure(pugi::xml_node parent, const char* name, const char* uom, double va
     pugi::xml_node n = parent.append_child(name);
     n.append_attribute("uom") = uom;
     n.text().set(formatFixed(value, decimals).c_str());
+}
+
+/// The tool's own model (apsida-1ax) as the station's modelToolError and matrixCov
+/// (cs_stnTrajMatrixCov: the 1σ variances in m², no biases: the model has none). On grid north
+/// the north/east block turns with dispNs/dispEw: (n, e) → (n cos γ + e sin γ, e cos γ − n sin γ).
+void covariance(pugi::xml_node station, const Eigen::Matrix3d& nev, double cosG, double sinG) {
+    Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+    turn.topLeftCorner<2, 2>() << cosG, sinG, -sinG, cosG;
+    const Eigen::Matrix3d c = turn * (0.5 * (nev + nev.transpose())) * turn.transpose();
+    text(station, "modelToolError", kModelToolError);
+    pugi::xml_node m = station.append_child("matrixCov");
+    measure(m, "varianceNN", "m2", c(0, 0), 6);
+    measure(m, "varianceNE", "m2", c(0, 1), 6);
+    measure(m, "varianceNVert", "m2", c(0, 2), 6);
+    measure(m, "varianceEE", "m2", c(1, 1), 6);
+    measure(m, "varianceEVert", "m2", c(1, 2), 6);
+    measure(m, "varianceVertVert", "m2", c(2, 2), 6);
 }
 
 }  // namespace
@@ -127,6 +147,8 @@ std::string witsmlTrajectory(const core::ProcessedRun& run, const ExportContext&
         }
         // rad/m → °/30 m (the 1.4.1.1 anglePerLengthUom has dega/30m and dega/m, not /10 m).
         measure(st, "dls", "dega/30m", u::radToDeg(p.doglegSeverity) * 30.0, 4);
+        if (run.positionCovariance.size() == n)
+            covariance(st, run.positionCovariance[i], cosG, sinG);
     }
 
     pugi::xml_node common = traj.append_child("commonData");

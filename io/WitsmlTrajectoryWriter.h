@@ -4,7 +4,10 @@
 // `trajectoryStation` per trajectory point. Elements follow the sequences of the 1.4.1.1 data
 // schema: obj_trajectory (nameWell, nameWellbore, name, dTimTrajStart?, dTimTrajEnd?, mdMn, mdMx,
 // serviceCompany?, aziVertSect?, aziRef, trajectoryStation*, commonData) and cs_trajectoryStation
-// (typeTrajStation, typeSurveyTool, md, tvd, incl, azi, dispNs, dispEw, vertSect?, dls).
+// (typeTrajStation, typeSurveyTool, md, tvd, incl, azi, dispNs, dispEw, vertSect?, dls,
+// modelToolError?, matrixCov?): with the run's position covariance (ProcessedRun::
+// positionCovariance, apsida-1ax) each station carries it as matrixCov (varianceNN … VertVert,
+// m², 1σ; turned with dispNs/dispEw on grid north) and names the model in modelToolError.
 // Units from the 1.4.1.1 unit enumerations: md/tvd/dispNs/dispEw/vertSect "m", incl/azi "dega",
 // dls "dega/30m" (our °/10 m × 3). Point stations are typeTrajStation "gyro north seeking" with
 // typeSurveyTool "gyroscopic north seeking"; continuous points "gyro inertial" / "gyroscopic

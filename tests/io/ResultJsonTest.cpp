@@ -64,7 +64,19 @@ TEST(ResultJson, ParsesBackWithEveryStation) {
         EXPECT_TRUE(t.contains("grid"));
         EXPECT_NEAR(t["absoluteDepth_m"].get<double>(), 182.5 - run.trajectory[i].verticalDepth,
                     1e-9);
+        // The tool's own position covariance (1σ NEV, m²), key by key.
+        ASSERT_LT(i, run.positionCovariance.size());
+        const Eigen::Matrix3d& c = run.positionCovariance[i];
+        const json& cov = t["covarianceNev_m2"];
+        EXPECT_NEAR(cov["nn"].get<double>(), c(0, 0), 1e-12);
+        EXPECT_NEAR(cov["ne"].get<double>(), c(0, 1), 1e-12);
+        EXPECT_NEAR(cov["nv"].get<double>(), c(0, 2), 1e-12);
+        EXPECT_NEAR(cov["ee"].get<double>(), c(1, 1), 1e-12);
+        EXPECT_NEAR(cov["ev"].get<double>(), c(1, 2), 1e-12);
+        EXPECT_NEAR(cov["vv"].get<double>(), c(2, 2), 1e-12);
     }
+    EXPECT_EQ(doc["uncertainty"]["model"], "apsida-1ax");
+    EXPECT_EQ(doc["uncertainty"]["stated"], true);
     EXPECT_EQ(doc["comparison"].size(), run.comparison.size());
     EXPECT_EQ(doc["qc"]["flags"].size(), run.qc.flags.size());
     EXPECT_EQ(doc["settings"]["estimator"],

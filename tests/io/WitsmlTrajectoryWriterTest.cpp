@@ -1,11 +1,13 @@
 // The WITSML 1.4.1.1 trajectory: well-formed (xmllint --noout, when installed), the namespace and
 // version, every trajectory point as a trajectoryStation, the elements of obj_trajectory and
-// cs_trajectoryStation in the schema's order, their units, and the dogleg converted to °/30 m.
+// cs_trajectoryStation in the schema's order, their units, the dogleg converted to °/30 m, and the
+// tool's own covariance as each station's matrixCov (turned with the components on grid north).
 
 #include "io/WitsmlTrajectoryWriter.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +78,10 @@ const std::vector<std::string> kStationOrder = {"target",
                                                 "sourceStation",
                                                 "commonData",
                                                 "extensionNameValue"};
+
+/// cs_stnTrajMatrixCov's sequence as written (no biases: the model has none).
+const std::vector<std::string> kCovarianceOrder = {
+    "varianceNN", "varianceNE", "varianceNVert", "varianceEE", "varianceEVert", "varianceVertVert"};
 
 /// The children's names, each checked to be in the sequence and not before its predecessor
 /// (repeats only where allowed).
@@ -156,8 +162,10 @@ TEST(WitsmlTrajectoryWriter, EveryStationWithTheRequiredElementsInOrder) {
     EXPECT_NEAR(value(traj, "mdMn", "m"), run.trajectory.front().station.measuredDepth, 5e-4);
     EXPECT_NEAR(value(traj, "mdMx", "m"), run.trajectory.back().station.measuredDepth, 5e-4);
 
+    ASSERT_EQ(run.positionCovariance.size(), run.trajectory.size());
     const std::vector<std::string> stationElements = {
-        "typeTrajStation", "typeSurveyTool", "md", "tvd", "incl", "azi", "dispNs", "dispEw", "dls"};
+        "typeTrajStation", "typeSurveyTool", "md", "tvd", "incl", "azi", "dispNs", "dispEw", "dls",
+        "modelToolError",  "matrixCov"};
     std::size_t i = 0;
     for (pugi::xml_node st = traj.child("trajectoryStation"); st;
          st = st.next_sibling("trajectoryStation"), ++i) {
@@ -178,8 +186,34 @@ TEST(WitsmlTrajectoryWriter, EveryStationWithTheRequiredElementsInOrder) {
         EXPECT_NEAR(value(st, "dispEw", "m"), p.east, 5e-4);
         // Our °/10 m, three times over: °/30 m.
         EXPECT_NEAR(value(st, "dls", "dega/30m"), radToDeg(p.doglegSeverity) * 30.0, 5e-5);
+        // The tool's own model: the 1σ NEV covariance, in cs_stnTrajMatrixCov's order.
+        EXPECT_EQ(std::string(st.child_value("modelToolError")).rfind("apsida-1ax", 0), 0U);
+        const pugi::xml_node m = st.child("matrixCov");
+        std::vector<std::string> covNames;
+        for (pugi::xml_node c = m.first_child(); c; c = c.next_sibling())
+            covNames.emplace_back(c.name());
+        EXPECT_EQ(covNames, kCovarianceOrder) << "station " << i;
+        const Eigen::Matrix3d& c = run.positionCovariance[i];
+        EXPECT_NEAR(value(m, "varianceNN", "m2"), c(0, 0), 5e-7);
+        EXPECT_NEAR(value(m, "varianceNE", "m2"), c(0, 1), 5e-7);
+        EXPECT_NEAR(value(m, "varianceNVert", "m2"), c(0, 2), 5e-7);
+        EXPECT_NEAR(value(m, "varianceEE", "m2"), c(1, 1), 5e-7);
+        EXPECT_NEAR(value(m, "varianceEVert", "m2"), c(1, 2), 5e-7);
+        EXPECT_NEAR(value(m, "varianceVertVert", "m2"), c(2, 2), 5e-7);
     }
     EXPECT_EQ(i, run.trajectory.size());
+    EXPECT_GT(run.positionCovariance.back()(1, 1), 1e-4);  // a covariance worth checking
+}
+
+// Without a covariance (the model could not be propagated) a station has neither element.
+TEST(WitsmlTrajectoryWriter, NoCovarianceNoMatrix) {
+    core::ProcessedRun run = test::exportRun();
+    run.positionCovariance.clear();
+    const pugi::xml_document doc = parse(witsmlTrajectory(run, test::exportContext()));
+    const pugi::xml_node st = doc.document_element().child("trajectory").child("trajectoryStation");
+    ASSERT_TRUE(st);
+    EXPECT_FALSE(st.child("matrixCov"));
+    EXPECT_FALSE(st.child("modelToolError"));
 }
 
 TEST(WitsmlTrajectoryWriter, GridNorthAndVerticalSection) {
@@ -212,6 +246,22 @@ TEST(WitsmlTrajectoryWriter, GridNorthAndVerticalSection) {
         EXPECT_NEAR(std::hypot(n, e), p.displacement(), 2e-3);
         const double a = 30.0 * core::units::kDegree;
         EXPECT_NEAR(value(st, "vertSect", "m"), n * std::cos(a) + e * std::sin(a), 2e-3);
+        // The north/east block turns with the components: its trace, determinant and the
+        // vertical variance stay; the cross term follows the 1.5° turn.
+        const pugi::xml_node m = st.child("matrixCov");
+        const Eigen::Matrix3d& c = run.positionCovariance[i];
+        const double nn = value(m, "varianceNN", "m2"), ee = value(m, "varianceEE", "m2");
+        const double ne = value(m, "varianceNE", "m2");
+        EXPECT_NEAR(nn + ee, c(0, 0) + c(1, 1), 2e-6);
+        EXPECT_NEAR(nn * ee - ne * ne, c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1),
+                    1e-5 * (1.0 + c(0, 0) * c(1, 1)));
+        EXPECT_NEAR(value(m, "varianceVertVert", "m2"), c(2, 2), 5e-7);
+        const double g = 1.5 * core::units::kDegree;
+        EXPECT_NEAR(nn,
+                    c(0, 0) * std::cos(g) * std::cos(g) +
+                        2.0 * c(0, 1) * std::cos(g) * std::sin(g) +
+                        c(1, 1) * std::sin(g) * std::sin(g),
+                    2e-6);
     }
     EXPECT_EQ(i, run.trajectory.size());
     EXPECT_THROW(witsmlTrajectory(run, test::exportContext(false), options), std::invalid_argument);
