@@ -70,6 +70,21 @@ std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, d
     return out;
 }
 
+PointAccuracy pointAccuracy(const Eigen::Matrix3d& nev, double inclination, double azimuth) {
+    const Eigen::Matrix3d c = 0.5 * (nev + nev.transpose());
+    PointAccuracy a;
+    a.horizontal = ellipseOf(c.topLeftCorner<2, 2>(), kEllipseScale95);
+    a.orientationDefined =
+        a.horizontal.semiMajor - a.horizontal.semiMinor > 1e-6 * a.horizontal.semiMajor + 1e-9;
+    const Eigen::Matrix2d p =
+        planeCovariance(c, highSideNev(inclination, azimuth), rightSideNev(azimuth));
+    a.highSide = kEllipseScale95 * std::sqrt(std::max(0.0, p(0, 0)));
+    a.lateral = kEllipseScale95 * std::sqrt(std::max(0.0, p(1, 1)));
+    a.sigmaVertical = std::sqrt(std::max(0.0, c(2, 2)));
+    a.vertical95 = kNormalScale95 * a.sigmaVertical;
+    return a;
+}
+
 double ellipseDisplayScale(double largestSemiMajor, double extent, double share) {
     if (!(largestSemiMajor > 0.0) || !(extent > 0.0) || !(share > 0.0))
         return 1.0;

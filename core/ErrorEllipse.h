@@ -55,6 +55,26 @@ Eigen::Vector3d rightSideNev(double azimuth);
 /// point j lies at ψ_j from the first axis.
 std::vector<Eigen::Vector2d> ellipseOutline(const Eigen::Matrix2d& covariance, double k, int count);
 
+/// ± of a 1D normal at 95 % (the vertical's statement; the ellipses use kEllipseScale95, 2D).
+inline constexpr double kNormalScale95 = 1.959963984540054;
+
+/// The accuracy of one survey point as the CLI, the exports and the passport state it.
+struct PointAccuracy {
+    Ellipse horizontal;  ///< 95 % 2D; orientation = azimuth of the major axis
+    /// False for a circle or no error at all (the reference point): there is no major axis, and
+    /// its azimuth is written as "not defined", never as 0.
+    bool orientationDefined = false;
+    /// Half-widths of the perpendicular 95 % 2D ellipse along the high side and across it (to the
+    /// right looking down-hole): k·√(uᵀCu) along each axis [m].
+    double highSide = 0.0;
+    double lateral = 0.0;
+    double sigmaVertical = 0.0;  ///< 1σ of TVD [m]
+    double vertical95 = 0.0;     ///< kNormalScale95 · sigmaVertical [m]
+};
+
+/// Of a 1σ NEV covariance [m²] at inclination θ and azimuth A [rad].
+PointAccuracy pointAccuracy(const Eigen::Matrix3d& nev, double inclination, double azimuth);
+
 /// The display enlargement of ellipses on a plot: the largest of 1, 2, 5, 10, 20, 50, … that keeps
 /// the largest semi-major axis [m] within `share` of the plot's extent [m]; 1 when it already
 /// exceeds it, or without an extent. True-size ellipses of a few metres vanish on a kilometre-long

@@ -25,7 +25,8 @@ const StationReport* stationOf(const PointSurvey& point, const SurveyPoint& p) {
     return nullptr;
 }
 
-/// ∂A/∂x_index of the station's formula at its state, numerically.
+/// ∂A/∂x_index of the station's formula at its state, numerically; of the azimuth reported, so
+/// with the opposite sign when the station took the mirror branch (A' = π − A).
 double azimuthDerivative(const StationResult& r, Eigen::Index index) {
     const auto formula = [&r](const StateVector& x) {
         return r.formula == AzimuthFormula::Tg ? azimuthTg(x) : azimuthSin(x);
@@ -34,7 +35,8 @@ double azimuthDerivative(const StationResult& r, Eigen::Index index) {
     StateVector plus = r.state, minus = r.state;
     plus(index) += step;
     minus(index) -= step;
-    return units::wrapPi(formula(plus) - formula(minus)) / (2.0 * step);
+    const double slope = units::wrapPi(formula(plus) - formula(minus)) / (2.0 * step);
+    return r.quadrantMirrored ? -slope : slope;
 }
 
 /// ∂(ΔN, ΔE, ΔV)/∂(A, θ) of the course a → b, by a's angles (first) or b's (second).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 
 #include "Conventions.h"
@@ -29,27 +30,34 @@ std::string formatFlag(const char* format, double a, double b) {
     return buf;
 }
 
-/// The QC flags of a solved station; `quadrantWeak` set when the sign of cos A is in doubt.
-std::vector<std::string> qcFlags(const StationResult& r, const std::vector<PositionMean>& means,
-                                 const EarthModel& earth, const PointSurveySettings& cfg,
-                                 bool& quadrantWeak) {
+/// How many σ the sign of cos A stands from zero: near horizontal it rests on C / cos θ = R cos A
+/// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
+/// apart). The same for either branch (|cos A| is).
+double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
+    const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
+    const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
+    const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
+    const double rc =
+        earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
+    return sigmaC > 0.0 ? std::abs(rc) / sigmaC : std::numeric_limits<double>::infinity();
+}
+
+/// The QC flags of a solved station (after the quadrant rule).
+std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& earth,
+                                 const PointSurveySettings& cfg) {
+    const StationResult& r = *report.result;
+    const std::vector<PositionMean>& means = report.positions;
     std::vector<std::string> flags;
-    quadrantWeak = false;
-    if (r.azimuthDefined) {
-        // Near horizontal the sign of cos A rests on C / cos θ = R cos A alone: when that is within
-        // 3σ of zero, A and 180° − A are both possible (a transverse gyro cannot tell them apart).
-        const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
-        const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
-        const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
-        const double rc =
-            earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
-        quadrantWeak = sigmaC > 0.0 && std::abs(rc) < 3.0 * sigmaC;
-        if (quadrantWeak)
-            flags.push_back(
-                formatFlag("quadrant: R cos A cos inc is %.1f sigma from zero; the "
-                           "azimuth may be %.2f deg (180 - A)",
-                           std::abs(rc) / sigmaC,
-                           units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+    if (report.quadrantWeak) {
+        flags.push_back(formatFlag(
+            r.quadrantMirrored ? "quadrant: R cos A cos inc is %.1f sigma from zero; the "
+                                 "formulas gave %.2f deg (180 - A)"
+                               : "quadrant: R cos A cos inc is %.1f sigma from zero; the "
+                                 "azimuth may be %.2f deg (180 - A)",
+            quadrantSignificance(r, earth),
+            units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+        if (!report.quadrantNote.empty())
+            flags.push_back(report.quadrantNote);
     }
     if (r.earthRateCheckSigma > 0.0 &&
         std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
@@ -68,22 +76,21 @@ std::vector<std::string> qcFlags(const StationResult& r, const std::vector<Posit
     return flags;
 }
 
-/// 180° − a, in [0, 2π).
-double mirrored(double azimuth) {
-    return units::wrapTwoPi(units::kPi - azimuth);
-}
-
-/// What the firm stations around a station say of its azimuth: the value at its MD and how far
-/// it may be off (the neighbours' σ, the turn between them, and a floor for the well's own turn).
+/// What the firm stations around a station say of its azimuth: the value at its MD, the
+/// neighbours' own σ, and a bound on how far the well may have turned from it.
 struct NeighbourAzimuth {
-    double value = 0.0;   ///< [rad]
-    double spread = 0.0;  ///< 1σ-like allowance [rad]
+    double value = 0.0;  ///< [rad]
+    double sigma = 0.0;  ///< the neighbours' σ_A [rad]
+    double turn = 0.0;   ///< bound on the well's turn between them and the station [rad]
 };
 
-/// Between two firm neighbours the azimuth is interpolated in MD and may be off by the turn
-/// between them (at least 5°); beside one it is that station's and may be off by 10°.
-constexpr double kTwoSidedFloor = 5.0 * units::kPi / 180.0;
-constexpr double kOneSidedFloor = 10.0 * units::kPi / 180.0;
+/// The turn bound: the turn between two firm neighbours, 1°/10 m of MD to the farther one (a turn
+/// rate a drilled well rarely exceeds), at least 10° (15° beside one neighbour), so that a far
+/// neighbour — the last build station above a horizontal lateral — cannot overrule the station's
+/// own formula, nor can neighbours near A = 90°, where the two branches lie close.
+constexpr double kTwoSidedFloor = 10.0 * units::kPi / 180.0;
+constexpr double kOneSidedFloor = 15.0 * units::kPi / 180.0;
+constexpr double kTurnPerMetre = 0.1 * units::kPi / 180.0;
 
 std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport>& reports,
                                                  std::size_t i) {
@@ -103,18 +110,22 @@ std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport
         }
     if (!above && !below)
         return std::nullopt;
+    const double md = reports[i].segment.depth;
     if (!above || !below) {
-        const AngleEstimate& only = reports[above ? *above : *below].result->azimuth;
-        return NeighbourAzimuth{only.value, std::max(kOneSidedFloor, only.sigma)};
+        const StationReport& only = reports[above ? *above : *below];
+        const double reach = kTurnPerMetre * std::abs(only.segment.depth - md);
+        return NeighbourAzimuth{only.result->azimuth.value, only.result->azimuth.sigma,
+                                std::max(kOneSidedFloor, reach)};
     }
     const AngleEstimate& a0 = reports[*above].result->azimuth;
     const AngleEstimate& a1 = reports[*below].result->azimuth;
+    // In time order: on an out-run MD decreases from `above` to `below`.
     const double md0 = reports[*above].segment.depth, md1 = reports[*below].segment.depth;
-    const double md = reports[i].segment.depth;
-    const double f = md1 > md0 ? std::clamp((md - md0) / (md1 - md0), 0.0, 1.0) : 0.5;
+    const double f = md1 != md0 ? std::clamp((md - md0) / (md1 - md0), 0.0, 1.0) : 0.5;
     const double turn = std::remainder(a1.value - a0.value, 2.0 * units::kPi);
-    return NeighbourAzimuth{units::wrapTwoPi(a0.value + f * turn),
-                            std::max({kTwoSidedFloor, std::abs(turn), a0.sigma, a1.sigma})};
+    const double reach = kTurnPerMetre * std::max(std::abs(md - md0), std::abs(md1 - md));
+    return NeighbourAzimuth{units::wrapTwoPi(a0.value + f * turn), std::max(a0.sigma, a1.sigma),
+                            std::max({kTwoSidedFloor, std::abs(turn), reach})};
 }
 
 }  // namespace
@@ -128,30 +139,28 @@ void resolveQuadrants(std::vector<StationReport>& reports) {
         if (!expected)
             continue;
         StationResult& s = *r.result;
-        const double a = s.azimuth.value, b = mirrored(a);
+        const double a = s.azimuth.value, b = units::wrapTwoPi(units::kPi - a);
         const double offA = std::abs(std::remainder(a - expected->value, 2.0 * units::kPi));
         const double offB = std::abs(std::remainder(b - expected->value, 2.0 * units::kPi));
         // Mirror only when the neighbours tell the branches apart: the formula's branch lies
-        // farther from them than the mirror by 3σ of both (the station's and the neighbours').
-        const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->spread);
+        // farther from them than the mirror by 3σ of both (the station's and the neighbours') plus
+        // the bound on the well's turn.
+        const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->sigma) + expected->turn;
         char note[200];
         if (offA - offB > margin) {
-            for (AngleEstimate* e : {&s.azimuth, &s.azimuthSin, &s.azimuthTg, &s.azimuthMl})
-                e->value = mirrored(e->value);
-            s.housingHeading.value = units::wrapTwoPi(s.housingHeading.value + (b - a));
-            r.quadrantMirrored = true;
+            mirrorQuadrant(s);
             std::snprintf(note, sizeof note,
                           "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
                           "stations' %.2f deg",
                           units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value));
         } else {
             std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg kept (the neighbouring stations give %.2f deg, the "
-                          "mirror %.2f deg is not nearer by %.1f deg)",
+                          "quadrant: %.2f deg kept, the neighbouring stations give %.2f deg (the "
+                          "mirror %.2f deg would have to lie %.1f deg nearer)",
                           units::radToDeg(a), units::radToDeg(expected->value), units::radToDeg(b),
                           units::radToDeg(margin));
         }
-        r.flags.emplace_back(note);
+        r.quadrantNote = note;
     }
 }
 
@@ -230,17 +239,24 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         } else {
             report.ok = true;
             report.reason = userNote + solved->reason;
-            report.flags = qcFlags(*solved, report.positions, earth, cfg, report.quadrantWeak);
-            if (std::abs(report.gravityError) > cfg.gravityTolerance)
-                report.flags.push_back(
-                    formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
-                               report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
+            report.quadrantWeak =
+                solved->azimuthDefined && quadrantSignificance(*solved, earth) < 3.0;
             report.result = std::move(solved).value();
         }
         reports.push_back(std::move(report));
     }
     if (cfg.quadrantFromNeighbours)
         resolveQuadrants(reports);
+    // The flags last: the quadrant rule can move an azimuth and with it the Earth-rate check.
+    for (StationReport& report : reports) {
+        if (!report.ok)
+            continue;
+        report.flags = qcFlags(report, earth, cfg);
+        if (std::abs(report.gravityError) > cfg.gravityTolerance)
+            report.flags.push_back(
+                formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
+                           report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
+    }
     return reports;
 }
 

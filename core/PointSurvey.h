@@ -50,10 +50,11 @@ struct StationReport {
     std::optional<StationResult> result;
     std::vector<PositionMean> positions;
     std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
-    /// The sign of cos A was within 3σ of zero (the `quadrant` flag), and whether the azimuths were
-    /// then mirrored to 180° − A by the neighbouring stations (quadrantFromNeighbours).
+    /// The sign of cos A was within 3σ of zero (the `quadrant` flag); what the neighbouring
+    /// stations made of it (quadrantFromNeighbours: kept, or taken as 180° − A — then
+    /// result->quadrantMirrored), empty without a firm neighbour.
     bool quadrantWeak = false;
-    bool quadrantMirrored = false;
+    std::string quadrantNote;
     /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
     double gravityError = std::numeric_limits<double>::quiet_NaN();
 };
@@ -69,12 +70,12 @@ PositionMean positionMean(const RawSamples& samples, const PositionSegment& posi
 /// Segments the log and solves every station; fails only on unusable settings.
 Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
 
-/// The quadrantFromNeighbours rule over solved stations (solveStations applies it): a station
-/// with quadrantWeak takes 180° − A when that lies nearer its firm neighbours' azimuth at its MD
-/// than A does by more than 3σ of both (the station's σ_A; the neighbours' σ, the turn between
-/// them, at least 5° — 10° beside one neighbour only); all four azimuths are mirrored together
-/// and the heading A + TF moves with A. A flag says what was kept or taken. Stations without a
-/// firm neighbour are left as they are.
+/// The quadrantFromNeighbours rule over solved stations (solveStations applies it before the QC
+/// flags): a station with quadrantWeak takes 180° − A (mirrorQuadrant) when that lies nearer its
+/// firm neighbours' azimuth at its MD than A does by more than 3σ of both (the station's σ_A, the
+/// neighbours') plus a bound on the well's turn: the turn between the neighbours, 1°/10 m of MD to
+/// the farther one, at least 10° (15° beside one neighbour only). quadrantNote says what was kept
+/// or taken. Stations without a firm neighbour are left as they are.
 void resolveQuadrants(std::vector<StationReport>& stations);
 
 /// Solves the stations of an existing segmentation.

@@ -229,4 +229,19 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     return r;
 }
 
+void mirrorQuadrant(StationResult& r) {
+    if (!r.azimuthDefined)
+        return;
+    const double before = r.azimuth.value;
+    for (AngleEstimate* e : {&r.azimuth, &r.azimuthSin, &r.azimuthTg, &r.azimuthMl})
+        e->value = units::wrapTwoPi(units::kPi - e->value);
+    const double turn = r.azimuth.value - before;
+    r.housingHeading.value = units::wrapTwoPi(r.housingHeading.value + turn);
+    r.housingHeadingPaper.value = units::wrapTwoPi(r.housingHeadingPaper.value + turn);
+    r.earthRateCheck = earthRateCheck(r.state, r.azimuth.value);
+    r.earthRateCheckSigma =
+        checkSigma(r.azimuth.value, modelState(r.state, r.azimuthMl.value), r.covariance);
+    r.quadrantMirrored = !r.quadrantMirrored;
+}
+
 }  // namespace apsida::core

@@ -40,12 +40,21 @@ struct StationResult {
     AngleEstimate housingHeadingPaper;  ///< the paper's small-tilt form F_1 − Φ0 (eq. 13, 15)
     double earthRateCheck = 0.0;        ///< measured minus expected horizontal Earth rate [rad/s]
     double earthRateCheckSigma = 0.0;   ///< its predicted 1σ [rad/s], at the azimuth used
+    /// The azimuths are the mirror 180° − A of the formulas' own (mirrorQuadrant): a derivative of
+    /// the formula by the state changes its sign.
+    bool quadrantMirrored = false;
 };
 
 /// Calibrates the positions' rates (scale factor, g-dependent drift), solves the rate model with
 /// the chosen estimator, fits the accelerometers and derives every angle with its σ.
 Result<StationResult> solveStation(std::span<const PositionMean> positions, const EarthModel& earth,
                                    const StationSettings& settings);
+
+/// Takes the other quadrant branch near horizontal, where a transverse gyro cannot tell A from
+/// 180° − A: every azimuth (chosen, sin, tg, ML) becomes its mirror, both headings turn with the
+/// chosen azimuth (H = A + TF; the toolface stays), the Earth-rate check is evaluated again at the
+/// new azimuth, and quadrantMirrored toggles. The σ stay (the mirror's slopes have the same size).
+void mirrorQuadrant(StationResult& result);
 
 /// The state covariance of §4: the estimator's (ω1, ω2) block, the accelerometer fit with the
 /// unobservable z bias and the scale factors, the gyro scale factor, latitude and frame angle.

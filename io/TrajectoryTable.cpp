@@ -16,18 +16,18 @@ using core::units::radToDeg;
 
 namespace {
 
-/// The horizontal 95 % ellipse and σ_TVD of one point, or four empty cells without a covariance.
+/// The horizontal 95 % ellipse and σ_TVD of one point (core::pointAccuracy), or four empty cells
+/// without a covariance; the major axis's azimuth empty where it has none (a circle).
 std::string uncertaintyCells(const core::TrajectoryPoint& p,
                              const std::span<const Eigen::Matrix3d>& covariance, std::size_t i) {
     if (i >= covariance.size())
         return ",,,,";
-    const Eigen::Matrix3d& c = covariance[i];
-    const core::Ellipse e =
-        core::errorEllipses(c, p.station.inclination, p.station.azimuth, core::kEllipseScale95)
-            .horizontal;
-    return ',' + formatFixed(e.semiMajor, 4) + ',' + formatFixed(e.semiMinor, 4) + ',' +
-           formatFixed(radToDeg(e.orientation), 4) + ',' +
-           formatFixed(std::sqrt(std::max(c(2, 2), 0.0)), 4);
+    const core::PointAccuracy a =
+        core::pointAccuracy(covariance[i], p.station.inclination, p.station.azimuth);
+    return ',' + formatFixed(a.horizontal.semiMajor, 4) + ',' +
+           formatFixed(a.horizontal.semiMinor, 4) + ',' +
+           (a.orientationDefined ? formatFixed(radToDeg(a.horizontal.orientation), 4) : "") + ',' +
+           formatFixed(a.sigmaVertical, 4);
 }
 
 std::string table(std::span<const core::TrajectoryPoint> points,
@@ -37,10 +37,13 @@ std::string table(std::span<const core::TrajectoryPoint> points,
     std::ostringstream csv;
     csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
         << (survey ? ",source,dls_deg_per_30m,displacement_m,displacement_azimuth_deg,"
-                     "sigma_azimuth_deg,quality,ellipse95_major_m,ellipse95_minor_m,"
-                     "ellipse95_major_azimuth_deg,sigma_tvd_m"
+                     "sigma_azimuth_deg,quality"
                    : "")
-        << (grid ? ",grid_azimuth_deg,grid_easting_m,grid_northing_m" : "") << '\n';
+        << (grid ? ",grid_azimuth_deg,grid_easting_m,grid_northing_m" : "")
+        << (covariance ? ",ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,"
+                         "sigma_tvd_m"
+                       : "")
+        << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
@@ -58,14 +61,15 @@ std::string table(std::span<const core::TrajectoryPoint> points,
                 << ','
                 << (sp.bridged          ? "bridged"
                     : sp.azimuthDefined ? "ok"
-                                        : "vertical")
-                << uncertaintyCells(p, *covariance, i);
+                                        : "vertical");
         }
         if (grid && i < grid->size()) {
             const GridValues& g = (*grid)[i];
             csv << ',' << formatFixed(radToDeg(g.gridAzimuth), 4) << ','
                 << formatFixed(g.easting, 3) << ',' << formatFixed(g.northing, 3);
         }
+        if (covariance)
+            csv << uncertaintyCells(p, *covariance, i);
         csv << '\n';
     }
     return csv.str();

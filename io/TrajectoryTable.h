@@ -29,15 +29,18 @@ struct GridValues {
 /// trajectory.csv of `process`: the same columns, then `source` ("station" or "continuous") and,
 /// beyond the contract, `dls_deg_per_30m,displacement_m,displacement_azimuth_deg,
 /// sigma_azimuth_deg,quality` (quality: "ok", "bridged" for a point held across a singular
-/// stretch, "vertical" for a station whose azimuth was taken from a neighbour), then from the
-/// position covariance (1σ NEV per point, ProcessedRun::positionCovariance; empty cells where it
-/// is empty) `ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,sigma_tvd_m`: the
-/// horizontal 95 % ellipse's semi-axes and the azimuth of its major axis, and the 1σ of TVD.
+/// stretch, "vertical" for a station whose azimuth was taken from a neighbour), then (after the
+/// grid columns of the overload below) from the position covariance (1σ NEV per point,
+/// ProcessedRun::positionCovariance; empty cells where it is empty)
+/// `ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,sigma_tvd_m`: the horizontal
+/// 95 % ellipse's semi-axes and the azimuth of its major axis (empty where it has none), and the
+/// 1σ of TVD.
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
                           std::span<const Eigen::Matrix3d> covariance);
 
-/// The same, then `grid_azimuth_deg,grid_easting_m,grid_northing_m` (one GridValues per point).
+/// The same with `grid_azimuth_deg,grid_easting_m,grid_northing_m` (one GridValues per point)
+/// before the covariance columns.
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
                           std::span<const Eigen::Matrix3d> covariance,

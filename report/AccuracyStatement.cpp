@@ -8,53 +8,56 @@ namespace apsida::report {
 
 namespace {
 
-/// The number of continuous points kept at an interval: the first one in each bucket of MD.
-std::size_t keptAt(const core::ProcessedRun& run, double interval) {
+/// The rows at an interval: every station, the first continuous point of each bucket of MD
+/// (every one at 0), and the deepest point; `continuous` counts the continuous ones.
+std::vector<std::size_t> rowsAt(const core::ProcessedRun& run, double interval,
+                                std::size_t* continuous = nullptr) {
+    std::vector<std::size_t> rows;
     std::size_t kept = 0;
-    std::optional<double> last;
-    for (const core::SurveyPoint& s : run.run.survey) {
-        if (s.source != core::SurveySource::Continuous)
-            continue;
-        const double bucket = std::floor(s.station.measuredDepth / interval + 1e-9);
-        if (!last || bucket != *last)
-            ++kept;
-        last = bucket;
+    std::optional<double> lastBucket;
+    const std::size_t n = run.run.survey.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const core::SurveyPoint& s = run.run.survey[i];
+        bool keep = s.source == core::SurveySource::Station || i + 1 == n || interval == 0.0;
+        if (s.source == core::SurveySource::Continuous && interval > 0.0) {
+            const double bucket = std::floor(s.station.measuredDepth / interval + 1e-9);
+            keep = keep || !lastBucket || bucket != *lastBucket;
+            lastBucket = bucket;
+        }
+        if (keep) {
+            rows.push_back(i);
+            kept += s.source == core::SurveySource::Continuous ? 1 : 0;
+        }
     }
-    return kept;
+    if (continuous)
+        *continuous = kept;
+    return rows;
 }
 
 double intervalFor(const core::ProcessedRun& run, std::size_t maxRows) {
     std::size_t continuous = 0;
-    for (const core::SurveyPoint& s : run.run.survey)
-        continuous += s.source == core::SurveySource::Continuous ? 1 : 0;
+    rowsAt(run, 0.0, &continuous);
     if (continuous <= maxRows)
         return 0.0;
     for (double decade = 1.0; decade < 1e6; decade *= 10.0)
-        for (const double m : {1.0, 2.0, 2.5, 5.0})
-            if (keptAt(run, m * decade) <= maxRows)
+        for (const double m : {1.0, 2.0, 2.5, 5.0}) {
+            rowsAt(run, m * decade, &continuous);
+            if (continuous <= maxRows)
                 return m * decade;
+        }
     return 1e6;
 }
 
 AccuracyRow rowOf(const core::ProcessedRun& run, std::size_t i) {
     const core::TrajectoryPoint& p = run.trajectory[i];
-    const Eigen::Matrix3d& c = run.positionCovariance[i];
-    const core::ErrorEllipses e =
-        core::errorEllipses(c, p.station.inclination, p.station.azimuth, core::kEllipseScale95);
     AccuracyRow r;
     r.point = i;
     r.source = run.run.survey[i].source;
     r.measuredDepth = p.station.measuredDepth;
     r.north = p.north;
     r.east = p.east;
-    r.horizontal = e.horizontal;
-    // The projection of the ellipse on its plane's axes: √(a² cos² φ + b² sin² φ) and so on.
-    const core::Ellipse& q = e.perpendicular;
-    const double cq = std::cos(q.orientation), sq = std::sin(q.orientation);
-    r.highSide = std::hypot(q.semiMajor * cq, q.semiMinor * sq);
-    r.lateral = std::hypot(q.semiMajor * sq, q.semiMinor * cq);
-    r.sigmaTvd = std::sqrt(std::max(c(2, 2), 0.0));
-    r.tvd95 = kTvdScale95 * r.sigmaTvd;
+    r.accuracy =
+        core::pointAccuracy(run.positionCovariance[i], p.station.inclination, p.station.azimuth);
     return r;
 }
 
@@ -72,20 +75,8 @@ AccuracyStatement accuracyStatement(const core::ProcessedRun& run, std::size_t m
     out.stated = true;
     out.referenceDepth = run.trajectory.front().station.measuredDepth;
     out.continuousInterval = intervalFor(run, std::max<std::size_t>(maxContinuousRows, 1));
-    std::optional<double> lastBucket;
-    for (std::size_t i = 0; i < n; ++i) {
-        const core::SurveyPoint& s = run.run.survey[i];
-        bool keep =
-            s.source == core::SurveySource::Station || i + 1 == n || out.continuousInterval == 0.0;
-        if (s.source == core::SurveySource::Continuous && out.continuousInterval > 0.0) {
-            const double bucket =
-                std::floor(s.station.measuredDepth / out.continuousInterval + 1e-9);
-            keep = keep || !lastBucket || bucket != *lastBucket;
-            lastBucket = bucket;
-        }
-        if (keep)
-            out.rows.push_back(rowOf(run, i));
-    }
+    for (std::size_t i : rowsAt(run, out.continuousInterval))
+        out.rows.push_back(rowOf(run, i));
     return out;
 }
 

@@ -12,22 +12,15 @@
 
 namespace apsida::report {
 
-/// ± of a 1D normal at 95 %: the TVD column (the ellipses use core::kEllipseScale95, 2D).
-inline constexpr double kTvdScale95 = 1.959963984540054;
-
 struct AccuracyRow {
     std::size_t point = 0;  ///< index into ProcessedRun::trajectory (and run.survey)
     core::SurveySource source = core::SurveySource::Station;
     double measuredDepth = 0.0;  ///< [m]
     double north = 0.0;          ///< the point's position [m], for the plan
     double east = 0.0;
-    core::Ellipse horizontal;  ///< 95 % 2D; orientation = azimuth of the major axis [rad]
-    /// Half-widths of the 95 % 2D perpendicular ellipse along the high side and across it (to the
-    /// right looking down-hole) [m]: k·σ along each axis.
-    double highSide = 0.0;
-    double lateral = 0.0;
-    double sigmaTvd = 0.0;  ///< 1σ of TVD [m]
-    double tvd95 = 0.0;     ///< kTvdScale95 · sigmaTvd [m]
+    /// The 95 % horizontal ellipse, the perpendicular half-widths, σ and ± 95 % of TVD
+    /// (core::pointAccuracy, as the CLI and trajectory.csv state them).
+    core::PointAccuracy accuracy;
 };
 
 struct AccuracyStatement {

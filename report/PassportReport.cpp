@@ -305,20 +305,27 @@ QString accuracyHtml(const AccuracyStatement& acc, const Words& w) {
     h += tableStart();
     h += headerRow({w.md, w.accSource, w.accMajor, w.accMinor, w.accMajorAz, w.accHighSide,
                     w.accLateral, w.accSigmaTvd, w.accTvd95});
-    for (const AccuracyRow& r : acc.rows)
+    // A circle (the reference point) has no major axis: its azimuth is left blank, not 0.
+    const auto axis = [](const core::PointAccuracy& a) {
+        return a.orientationDefined ? deg(a.horizontal.orientation, 1) : QStringLiteral("—");
+    };
+    for (const AccuracyRow& r : acc.rows) {
+        const core::PointAccuracy& a = r.accuracy;
         h += row({num(r.measuredDepth, 2),
                   r.source == core::SurveySource::Station ? w.accStation : w.accContinuous,
-                  num(r.horizontal.semiMajor, 2), num(r.horizontal.semiMinor, 2),
-                  deg(r.horizontal.orientation, 1), num(r.highSide, 2), num(r.lateral, 2),
-                  num(r.sigmaTvd, 2), num(r.tvd95, 2)});
+                  num(a.horizontal.semiMajor, 2), num(a.horizontal.semiMinor, 2), axis(a),
+                  num(a.highSide, 2), num(a.lateral, 2), num(a.sigmaVertical, 2),
+                  num(a.vertical95, 2)});
+    }
     h += QStringLiteral("</table><p>%1").arg(esc(w.accAxes));
     if (acc.continuousInterval > 0.0)
         h += QStringLiteral(" ") + esc(w.accRows.arg(num(acc.continuousInterval, 1)));
     const AccuracyRow& b = acc.rows.back();
     h += QStringLiteral("</p><p><b>%1</b></p>")
-             .arg(esc(w.accBottom.arg(num(b.measuredDepth, 2), num(b.horizontal.semiMajor, 2),
-                                      num(b.horizontal.semiMinor, 2),
-                                      deg(b.horizontal.orientation, 1), num(b.tvd95, 2))));
+             .arg(esc(w.accBottom.arg(num(b.measuredDepth, 2),
+                                      num(b.accuracy.horizontal.semiMajor, 2),
+                                      num(b.accuracy.horizontal.semiMinor, 2), axis(b.accuracy),
+                                      num(b.accuracy.vertical95, 2))));
     return h;
 }
 
@@ -510,12 +517,12 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
         const double extent = std::max(path.xMax() - path.xMin(), path.yMax() - path.yMin());
         double largest = 0.0;
         for (const AccuracyRow& row : acc.rows)
-            largest = std::max(largest, row.horizontal.semiMajor);
+            largest = std::max(largest, row.accuracy.horizontal.semiMajor);
         magnification = core::ellipseDisplayScale(largest, extent, kPlanEllipseShare);
         for (const AccuracyRow& row : acc.rows)
-            if (row.horizontal.semiMajor > 0.0)
-                outlines.push_back(
-                    planEllipseOutline(row.north, row.east, row.horizontal, magnification));
+            if (row.accuracy.horizontal.semiMajor > 0.0)
+                outlines.push_back(planEllipseOutline(row.north, row.east, row.accuracy.horizontal,
+                                                      magnification));
     }
     // The fit holds the ellipses too, a little inside the frame, so that none is cut by it.
     std::vector<QPointF> fit = plan;

@@ -60,6 +60,8 @@ std::vector<std::size_t> ellipsePoints(const std::vector<core::SurveyPoint>& sur
 
 Eigen::Matrix3d covarianceAt(const std::vector<Eigen::Matrix3d>& covariance, const DensePath& path,
                              std::size_t k) {
+    if (covariance.empty() || k >= path.segment.size())
+        return Eigen::Matrix3d::Zero();
     const std::size_t i = std::min(path.segment[k], covariance.size() - 1);
     if (i == 0)
         return covariance.front();

@@ -40,7 +40,8 @@ std::vector<std::size_t> ellipsePoints(const std::vector<core::SurveyPoint>& sur
                                        std::size_t maxContinuous = 20);
 
 /// The covariance at dense-path point k: linear in MD between the survey points around it (a
-/// convex mix of two covariances is one). `covariance` has one per trajectory point.
+/// convex mix of two covariances is one). `covariance` has one per trajectory point; zero when it
+/// is empty or k is off the path.
 Eigen::Matrix3d covarianceAt(const std::vector<Eigen::Matrix3d>& covariance, const DensePath& path,
                              std::size_t k);
 

@@ -167,16 +167,17 @@ void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
         return;
     }
     const core::TrajectoryPoint& p = r.trajectory.back();
-    const Eigen::Matrix3d& c = r.positionCovariance.back();
-    const core::Ellipse e =
-        core::errorEllipses(c, p.station.inclination, p.station.azimuth, core::kEllipseScale95)
-            .horizontal;
+    const core::PointAccuracy a =
+        core::pointAccuracy(r.positionCovariance.back(), p.station.inclination, p.station.azimuth);
     out << "uncertainty " << core::kOneAxisModelName << " at MD "
         << formatFixed(p.station.measuredDepth, 1) << " m: 95 % horizontal ellipse "
-        << formatFixed(e.semiMajor, 2) << " x " << formatFixed(e.semiMinor, 2)
-        << " m, major axis at " << formatFixed(radToDeg(e.orientation), 1) << " deg; sigma TVD "
-        << formatFixed(std::sqrt(std::max(c(2, 2), 0.0)), 2) << " m (relative to MD "
-        << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m)\n";
+        << formatFixed(a.horizontal.semiMajor, 2) << " x " << formatFixed(a.horizontal.semiMinor, 2)
+        << " m"
+        << (a.orientationDefined
+                ? ", major axis at " + formatFixed(radToDeg(a.horizontal.orientation), 1) + " deg"
+                : std::string{})
+        << "; TVD +/- " << formatFixed(a.vertical95, 2) << " m (95 %), relative to MD "
+        << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m\n";
 }
 
 std::string settingsText(const ProcessOptions& o, const core::ProcessedRun& r) {

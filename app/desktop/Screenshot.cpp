@@ -113,6 +113,11 @@ int takeScreenshot(const ScreenshotRequest& r) {
                      qPrintable(r.view));
         return 2;
     }
+    if (allan && !r.inputGiven) {
+        // The bundled sample is a station log: its frame turns, its Allan deviation means nothing.
+        std::fprintf(stderr, "apsida: --view allan needs a static record (LOG.las) as its input\n");
+        return 2;
+    }
     if (allan)
         return allanScreenshot(r.input, size, r.output);
     RunOutcome outcome;

@@ -11,6 +11,8 @@ struct ScreenshotRequest {
     QString view;      ///< cli.md's view names
     QString sizeText;  ///< WxH
     QString input;     ///< a raw log or a project
+    /// The user named the input (false: the bundled sample stands in; `allan` then refuses).
+    bool inputGiven = true;
 };
 
 int takeScreenshot(const ScreenshotRequest& request);

@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
         request.view = parser.value(view);
         request.sizeText = parser.value(size);
         request.input = input;
+        request.inputGiven = !inputs.isEmpty();
         return apsida::app::takeScreenshot(request);
     }
 

@@ -136,6 +136,12 @@ TEST(ScreenshotCommand, BadInputAndUsageExitTwo) {
     EXPECT_TRUE(r.err.startsWith(gapped + QStringLiteral(":"))) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QStringLiteral("TIME steps by"))) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(out));
+    // Without an input the bundled station log would stand in: refused, not plotted.
+    r = runApp(
+        {QStringLiteral("--screenshot"), out, QStringLiteral("--view"), QStringLiteral("allan")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("static record"))) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(out));
     r = runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"),
                 QStringLiteral("no-such-view")});
     EXPECT_EQ(r.exitCode, 2);

@@ -171,6 +171,7 @@ TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
     // Every station is a row of the table (the sample has no continuous points), the deepest one
     // with the same semi-axes and azimuth as the CSV.
     int tableRows = 0;
+    bool deepestFound = false;
     for (const std::string& line : splitLines(section)) {
         std::stringstream tokens(line);
         std::string first, source;
@@ -180,6 +181,7 @@ TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
         ++tableRows;
         if (first != md)
             continue;
+        deepestFound = true;
         std::vector<double> values;
         for (std::string t; tokens >> t;)
             values.push_back(std::stod(t));
@@ -191,6 +193,7 @@ TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
         EXPECT_NEAR(values[5], sigmaTvd, 0.00501 + 5e-5) << line;
     }
     EXPECT_EQ(tableRows, static_cast<int>(rows.size()));
+    EXPECT_TRUE(deepestFound) << "no table row at MD " << md;
 }
 
 TEST(Report, RussianPassportIsCyrillicWithEmbeddedFonts) {

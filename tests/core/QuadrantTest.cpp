@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/PointSurvey.h"
+#include "core/StationSolver.h"
 #include "core/Units.h"
 
 namespace apsida::core {
@@ -33,10 +34,11 @@ StationReport station(double md, double azimuthDeg, bool weak) {
 }
 
 bool flagged(const StationReport& r, const char* text) {
-    for (const std::string& f : r.flags)
-        if (f.find(text) != std::string::npos)
-            return true;
-    return false;
+    return r.quadrantNote.find(text) != std::string::npos;
+}
+
+bool mirrored(const StationReport& r) {
+    return r.result->quadrantMirrored;
 }
 
 TEST(Quadrant, MirroredTowardTheNeighbours) {
@@ -45,7 +47,7 @@ TEST(Quadrant, MirroredTowardTheNeighbours) {
                                     station(300, 50, false)};
     resolveQuadrants(r);
     const StationResult& s = *r[1].result;
-    EXPECT_TRUE(r[1].quadrantMirrored);
+    EXPECT_TRUE(mirrored(r[1]));
     EXPECT_NEAR(radToDeg(s.azimuth.value), 45.0, 1e-9);
     EXPECT_NEAR(radToDeg(s.azimuthSin.value), 45.0, 1e-9);
     EXPECT_NEAR(radToDeg(s.azimuthMl.value), 45.0, 1e-9);
@@ -54,7 +56,7 @@ TEST(Quadrant, MirroredTowardTheNeighbours) {
     EXPECT_TRUE(flagged(r[1], "45.00 deg taken for 135.00 deg"));
     // The firm ones are not touched.
     EXPECT_NEAR(radToDeg(r[0].result->azimuth.value), 40.0, 1e-9);
-    EXPECT_FALSE(r[0].quadrantMirrored);
+    EXPECT_FALSE(mirrored(r[0]));
 }
 
 TEST(Quadrant, KeptWhenAlreadyNearerAndAcrossNorth) {
@@ -62,9 +64,9 @@ TEST(Quadrant, KeptWhenAlreadyNearerAndAcrossNorth) {
     std::vector<StationReport> r = {station(100, 350, false), station(200, 2, true),
                                     station(250, 178, true), station(300, 10, false)};
     resolveQuadrants(r);
-    EXPECT_FALSE(r[1].quadrantMirrored);
+    EXPECT_FALSE(mirrored(r[1]));
     EXPECT_TRUE(flagged(r[1], "kept"));
-    EXPECT_TRUE(r[2].quadrantMirrored);
+    EXPECT_TRUE(mirrored(r[2]));
     EXPECT_NEAR(radToDeg(r[2].result->azimuth.value), 2.0, 1e-9);
 }
 
@@ -75,7 +77,7 @@ TEST(Quadrant, CloseBranchesAreKept) {
     std::vector<StationReport> r = {station(100, 85, false), station(200, 97, true),
                                     station(300, 87, false)};
     resolveQuadrants(r);
-    EXPECT_FALSE(r[1].quadrantMirrored);
+    EXPECT_FALSE(mirrored(r[1]));
     EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 97.0, 1e-9);
     EXPECT_TRUE(flagged(r[1], "kept"));
 }
@@ -83,14 +85,55 @@ TEST(Quadrant, CloseBranchesAreKept) {
 TEST(Quadrant, OneSidedNeighbourAndNone) {
     std::vector<StationReport> tail = {station(100, 60, false), station(200, 115, true)};
     resolveQuadrants(tail);
-    EXPECT_TRUE(tail[1].quadrantMirrored);  // 65° is nearer 60° than 115°
+    EXPECT_TRUE(mirrored(tail[1]));  // 65° is nearer 60° than 115°
     EXPECT_NEAR(radToDeg(tail[1].result->azimuth.value), 65.0, 1e-9);
 
     std::vector<StationReport> alone = {station(100, 115, true), station(200, 120, true)};
     resolveQuadrants(alone);
-    EXPECT_FALSE(alone[0].quadrantMirrored);
+    EXPECT_FALSE(mirrored(alone[0]));
     EXPECT_NEAR(radToDeg(alone[0].result->azimuth.value), 115.0, 1e-9);
-    EXPECT_TRUE(alone[0].flags.empty());
+    EXPECT_TRUE(alone[0].quadrantNote.empty());
+}
+
+// A far neighbour cannot overrule the station: the last build station 800 m above a lateral that
+// turned 60° (allowance 1°/10 m: 80°) leaves the weak station's 120° as it is.
+TEST(Quadrant, AFarNeighbourDoesNotOverrule) {
+    std::vector<StationReport> r = {station(100, 60, false), station(900, 120, true)};
+    resolveQuadrants(r);
+    EXPECT_FALSE(mirrored(r[1]));
+    EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 120.0, 1e-9);
+    EXPECT_TRUE(flagged(r[1], "kept"));
+}
+
+// On an out-run MD decreases in time order: the expected azimuth is still interpolated in MD
+// (300 m at 10°, 100 m at 50°: 12° at 290 m, said in the note).
+TEST(Quadrant, OutRunInterpolatesInMd) {
+    std::vector<StationReport> r = {station(300, 10, false), station(290, 168, true),
+                                    station(100, 50, false)};
+    resolveQuadrants(r);
+    EXPECT_TRUE(mirrored(r[1]));
+    EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 12.0, 1e-9);
+    EXPECT_TRUE(flagged(r[1], "neighbouring stations' 12.00 deg"));
+}
+
+// mirrorQuadrant: every azimuth mirrored, both headings turned with the chosen one, the toolface
+// kept, the flag toggled; twice is the identity.
+TEST(Quadrant, MirrorMovesEveryAzimuthAndBothHeadings) {
+    StationReport r = station(100, 47.0, true);
+    r.result->azimuthTg.value = degToRad(48.0);
+    r.result->housingHeadingPaper.value = degToRad(77.5);
+    StationResult s = *r.result;
+    mirrorQuadrant(s);
+    EXPECT_TRUE(s.quadrantMirrored);
+    EXPECT_NEAR(radToDeg(s.azimuth.value), 133.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.azimuthTg.value), 132.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingHeading.value), 163.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingHeadingPaper.value), 163.5, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingToolface.value), 30.0, 1e-9);
+    mirrorQuadrant(s);
+    EXPECT_FALSE(s.quadrantMirrored);
+    EXPECT_NEAR(radToDeg(s.azimuth.value), 47.0, 1e-9);
+    EXPECT_NEAR(radToDeg(s.housingHeading.value), 77.0, 1e-9);
 }
 
 }  // namespace

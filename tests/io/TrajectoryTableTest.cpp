@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <vector>
 
@@ -71,12 +72,32 @@ TEST(TrajectoryTable, EllipseColumnsFromTheCovariance) {
         EXPECT_EQ(header[13 + k], tail[k]);
     const auto first = fields(rows[1]);
     EXPECT_DOUBLE_EQ(std::stod(first[13]), 0.0);
+    EXPECT_TRUE(first[15].empty()) << "no error, no major axis: not defined, not 0";
     const auto second = fields(rows[2]);
     ASSERT_EQ(second.size(), header.size());
     EXPECT_NEAR(std::stod(second[13]), 3.0 * core::kEllipseScale95, 1e-4);
     EXPECT_NEAR(std::stod(second[14]), 1.0 * core::kEllipseScale95, 1e-4);
     EXPECT_NEAR(std::stod(second[15]), 90.0, 1e-4);
     EXPECT_NEAR(std::stod(second[16]), 0.2, 1e-4);
+}
+
+// A correlated covariance: the major axis at azimuth 30° (north-east), not 150° — the sign of the
+// north/east term decides, and a mirrored convention would swap them.
+TEST(TrajectoryTable, MajorAxisAzimuthIsClockwiseFromNorth) {
+    const Sample s = twoStations();
+    const double a = degToRad(30.0);
+    Eigen::Matrix2d turn;
+    turn << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);  // (N, E) of the major axis
+    const Eigen::Matrix2d ne = turn * Eigen::Vector2d(9.0, 1.0).asDiagonal() * turn.transpose();
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    c.topLeftCorner<2, 2>() = ne;
+    c(2, 2) = 0.01;
+    ASSERT_GT(c(0, 1), 0.0);
+    const auto rows = lines(trajectoryCsv(s.points, s.survey, std::vector<Eigen::Matrix3d>{c, c}));
+    const auto f = fields(rows[2]);
+    EXPECT_NEAR(std::stod(f[15]), 30.0, 1e-4);
+    EXPECT_NEAR(std::stod(f[13]), 3.0 * core::kEllipseScale95, 1e-4);
+    EXPECT_NEAR(std::stod(f[14]), 1.0 * core::kEllipseScale95, 1e-4);
 }
 
 TEST(TrajectoryTable, NoCovarianceLeavesTheCellsEmpty) {

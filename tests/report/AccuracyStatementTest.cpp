@@ -80,20 +80,23 @@ TEST(AccuracyStatement, NumbersAreTheErrorEllipsesAt95Percent) {
     const Eigen::Matrix3d& c = run.positionCovariance.back();
     const core::ErrorEllipses e =
         core::errorEllipses(c, 30 * kDegree, 60 * kDegree, core::kEllipseScale95);
-    EXPECT_DOUBLE_EQ(r.horizontal.semiMajor, e.horizontal.semiMajor);
-    EXPECT_DOUBLE_EQ(r.horizontal.semiMinor, e.horizontal.semiMinor);
-    EXPECT_NEAR(r.horizontal.orientation, 90 * kDegree, 1e-12);  // elongated east
-    EXPECT_NEAR(r.horizontal.semiMajor, core::kEllipseScale95 * std::sqrt(c(1, 1)), 1e-12);
-    EXPECT_NEAR(r.sigmaTvd, std::sqrt(c(2, 2)), 1e-15);
-    EXPECT_NEAR(r.tvd95, 1.959964 * r.sigmaTvd, 1e-6 * r.sigmaTvd);
+    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMajor, e.horizontal.semiMajor);
+    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMinor, e.horizontal.semiMinor);
+    EXPECT_NEAR(r.accuracy.horizontal.orientation, 90 * kDegree, 1e-12);  // elongated east
+    EXPECT_NEAR(r.accuracy.horizontal.semiMajor, core::kEllipseScale95 * std::sqrt(c(1, 1)), 1e-12);
+    EXPECT_NEAR(r.accuracy.sigmaVertical, std::sqrt(c(2, 2)), 1e-15);
+    EXPECT_NEAR(r.accuracy.vertical95, 1.959964 * r.accuracy.sigmaVertical,
+                1e-6 * r.accuracy.sigmaVertical);
     // High side (cos θ cos A, cos θ sin A, −sin θ) and right (−sin A, cos A, 0): k σ along each.
     const double th = 30 * kDegree, az = 60 * kDegree;
     const Eigen::Vector3d hs(std::cos(th) * std::cos(az), std::cos(th) * std::sin(az),
                              -std::sin(th));
     const Eigen::Vector3d rt(-std::sin(az), std::cos(az), 0.0);
-    EXPECT_NEAR(r.highSide, core::kEllipseScale95 * std::sqrt(hs.dot(c * hs)), 1e-9);
-    EXPECT_NEAR(r.lateral, core::kEllipseScale95 * std::sqrt(rt.dot(c * rt)), 1e-9);
-    EXPECT_DOUBLE_EQ(st.rows.front().horizontal.semiMajor, 0.0);  // the reference point
+    EXPECT_NEAR(r.accuracy.highSide, core::kEllipseScale95 * std::sqrt(hs.dot(c * hs)), 1e-9);
+    EXPECT_NEAR(r.accuracy.lateral, core::kEllipseScale95 * std::sqrt(rt.dot(c * rt)), 1e-9);
+    EXPECT_DOUBLE_EQ(st.rows.front().accuracy.horizontal.semiMajor, 0.0);  // the reference point
+    EXPECT_FALSE(st.rows.front().accuracy.orientationDefined);             // has no major axis
+    EXPECT_TRUE(r.accuracy.orientationDefined);
 }
 
 TEST(AccuracyStatement, WithoutACovarianceStatesTheReasonAndNoNumbers) {

@@ -79,6 +79,50 @@ TEST(UncertaintyGeometry, RingIsNormalToTheHole) {
     }
 }
 
+// Correlated covariances, so that a swapped or mirrored axis fails: in plan the far end of a
+// north-east major axis (azimuth 30°) lies up and right; in a section a positive along/down term
+// puts the far end deeper as it goes along; a ring with a large high-side variance reaches up, one
+// with a large lateral variance reaches to the right looking down-hole.
+TEST(UncertaintyGeometry, CorrelatedCovariancesPointTheRightWay) {
+    const double k = core::kEllipseScale95;
+    const double a = degToRad(30.0);
+    const Eigen::Vector3d major(std::cos(a), std::sin(a), 0.0);  // NEV
+    const Eigen::Matrix3d plan =
+        9.0 * major * major.transpose() + 0.01 * Eigen::Matrix3d::Identity();
+    const auto p = pointAt(100.0, 50.0, 900.0, 30.0, 0.0);
+    const auto outline = planOutline(p, plan, k, 720);
+    const auto far = *std::max_element(outline.begin(), outline.end(), [](auto& x, auto& y) {
+        return std::hypot(x[0] - 50.0, x[1] - 100.0) < std::hypot(y[0] - 50.0, y[1] - 100.0);
+    });
+    const double azimuth = std::atan2(far[0] - 50.0, far[1] - 100.0);  // east over north
+    EXPECT_NEAR(std::remainder(azimuth - a, core::units::kPi), 0.0, degToRad(0.5));
+
+    const Eigen::Vector3d alongDown(std::cos(0.0), 0.0, 1.0);  // north and down together
+    const Eigen::Matrix3d tilted =
+        4.0 * alongDown * alongDown.transpose() + 0.01 * Eigen::Matrix3d::Identity();
+    const auto section = sectionOutline(p, tilted, 0.0, 1.0, 720);
+    const auto deep = *std::max_element(section.begin(), section.end(), [](auto& x, auto& y) {
+        return x[0] < y[0];  // farthest along the section
+    });
+    EXPECT_LT(deep[1], -900.0);  // deeper than the point (−TVD below −900)
+
+    const double inc = degToRad(60.0), az = degToRad(45.0);
+    const auto q = pointAt(0.0, 0.0, 500.0, 60.0, 45.0);
+    const Eigen::Vector3d high = core::highSideNev(inc, az), right = core::rightSideNev(az);
+    const Eigen::Matrix3d upward = 4.0 * high * high.transpose() + 1e-4 * right * right.transpose();
+    double top = -1e9;
+    for (const auto& x : perpendicularRing(q, upward, k, 720))
+        top = std::max(top, x[2] + 500.0);
+    EXPECT_NEAR(top, k * 2.0 * std::sin(inc), 1e-3);  // the high side points up by sin θ
+    const Eigen::Matrix3d sideways =
+        4.0 * right * right.transpose() + 1e-4 * high * high.transpose();
+    // Right of the hole looking down-hole at azimuth 45°: world (east, north) ∝ (cos A, −sin A).
+    double reach = -1e9;
+    for (const auto& x : perpendicularRing(q, sideways, k, 720))
+        reach = std::max(reach, x[0] * std::cos(az) - x[1] * std::sin(az));
+    EXPECT_NEAR(reach, k * 2.0, 1e-3);
+}
+
 TEST(UncertaintyGeometry, EveryStationAndThinnedContinuousPoints) {
     std::vector<core::SurveyPoint> survey(3);
     for (int i = 0; i < 100; ++i) {
