@@ -104,7 +104,7 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
     const int groups = group.empty() ? 0 : *std::max_element(group.begin(), group.end()) + 1;
     std::vector<OneAxisErrorSource> spans(static_cast<std::size_t>(groups));
     for (int g = 0; g < groups; ++g)
-        spans[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1),
+        spans[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1) + " azimuth",
                                               std::vector<double>(n, 0.0),
                                               std::vector<double>(n, 0.0)};
     // A span's inclination error: the σ_θ of its first station (the accelerometers' fit there).
@@ -148,11 +148,19 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
         scale.azimuth[i] = sharedScale;
         latitude.azimuth[i] = sharedLatitude;
     }
+    // The span's inclination error is a source of its own: the accelerometers' residual bias has
+    // nothing to do with the closure's azimuth error (one source for both would make them fully
+    // correlated and the plan ellipse flat).
+    std::vector<OneAxisErrorSource> spanTilts(static_cast<std::size_t>(groups));
+    for (int g = 0; g < groups; ++g)
+        spanTilts[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1) + " inclination",
+                                                  std::vector<double>(n, 0.0),
+                                                  std::vector<double>(n, 0.0)};
     for (std::size_t i = 0; i < n; ++i) {
         const int g = group[i];
         if (g < 0 || survey[i].source != SurveySource::Continuous)
             continue;
-        spans[static_cast<std::size_t>(g)].inclination[i] =
+        spanTilts[static_cast<std::size_t>(g)].inclination[i] =
             spanInclination[static_cast<std::size_t>(g)].value_or(0.0);
     }
     if (settings.sharedScaleFactor) {
@@ -160,6 +168,8 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
         b.shared.push_back(std::move(latitude));
     }
     for (OneAxisErrorSource& s : spans)
+        b.shared.push_back(std::move(s));
+    for (OneAxisErrorSource& s : spanTilts)
         b.shared.push_back(std::move(s));
     return b;
 }

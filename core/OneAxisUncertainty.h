@@ -13,7 +13,8 @@
 // * a continuous span's azimuth error is dominated by the initial (and closing) station's azimuth,
 //   carried along the span: it is taken as one common error over the span, σ per point the
 //   point's own; the span's bounding stations join it. Its inclination error (the accelerometers'
-//   residual bias after the start station's fit) likewise, with the start station's σ_θ;
+//   residual bias after the start station's fit) likewise, with the start station's σ_θ, as a
+//   second source independent of the first;
 // * a station's inclination error is independent from station to station.
 //
 // The covariance is relative to the first survey point (the trajectory tied there): the course

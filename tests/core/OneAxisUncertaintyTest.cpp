@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorEllipse.h"
+#include "core/SimulationScenarios.h"
 #include "core/Units.h"
 
 namespace apsida::test {
@@ -52,6 +54,53 @@ TEST(OneAxisUncertainty, RejectsMismatchedSizes) {
     b.randomAzimuth.pop_back();
     EXPECT_FALSE(propagateOneAxis(b).ok());
     EXPECT_FALSE(propagateOneAxis(OneAxisBudget{}).ok());
+}
+
+// A continuous span's azimuth error (the closure's) and its inclination error (the accelerometers'
+// residual bias) are two sources, not one: one source for both made them fully correlated and the
+// plan ellipse flat (its minor axis a few tenths of a millimetre on the paper's well). The minor
+// axis is then at least what the inclination source alone spreads along the hole.
+TEST(OneAxisUncertainty, SpanAzimuthAndInclinationAreIndependent) {
+    ScenarioSettings settings = scenarioSettings("bystrinskoye").value();
+    settings.sampleRate = 10.0;
+    const auto sim = makeScenario("bystrinskoye", settings).value().simulate();
+    ASSERT_TRUE(sim.ok()) << sim.error();
+    const auto run = processLog(sim->log, ProcessingSettings{});
+    ASSERT_TRUE(run.ok()) << run.error();
+    const auto budget = oneAxisBudget(*run);
+    ASSERT_TRUE(budget.ok()) << budget.error();
+    OneAxisBudget tiltsOnly = *budget;
+    tiltsOnly.randomAzimuth.assign(tiltsOnly.survey.size(), 0.0);
+    tiltsOnly.randomInclination.assign(tiltsOnly.survey.size(), 0.0);
+    tiltsOnly.shared.clear();
+    int azimuthSources = 0, inclinationSources = 0;
+    for (const OneAxisErrorSource& source : budget->shared) {
+        const bool tilt = source.name.find("inclination") != std::string::npos;
+        const bool turn = source.name.find("azimuth") != std::string::npos;
+        for (std::size_t i = 0; i < source.azimuth.size(); ++i) {
+            if (tilt) {
+                EXPECT_EQ(source.azimuth[i], 0.0) << source.name;
+            }
+            if (turn) {
+                EXPECT_EQ(source.inclination[i], 0.0) << source.name;
+            }
+        }
+        azimuthSources += turn ? 1 : 0;
+        inclinationSources += tilt ? 1 : 0;
+        if (tilt)
+            tiltsOnly.shared.push_back(source);
+    }
+    EXPECT_GE(azimuthSources, 1);
+    EXPECT_EQ(inclinationSources, azimuthSources);
+    const auto full = propagateOneAxis(*budget);
+    const auto tilts = propagateOneAxis(tiltsOnly);
+    ASSERT_TRUE(full.ok() && tilts.ok());
+    const Eigen::Matrix3d& c = full->covariance.back();
+    const Eigen::Matrix3d& t = tilts->covariance.back();
+    const double tiltSpread = std::sqrt(t(0, 0) + t(1, 1));
+    ASSERT_GT(tiltSpread, 1e-3);  // millimetres at 680 m: worth the check
+    const Ellipse e = ellipseOf(c.topLeftCorner<2, 2>());
+    EXPECT_GT(e.semiMinor, 0.5 * tiltSpread) << "minor " << e.semiMinor << " m";
 }
 
 }  // namespace
