@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 
 #include "AzimuthFormulas.h"
@@ -107,13 +106,20 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
         spans[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1) + " azimuth",
                                               std::vector<double>(n, 0.0),
                                               std::vector<double>(n, 0.0)};
-    // A span's inclination error: the σ_θ of its first station (the accelerometers' fit there).
-    std::vector<std::optional<double>> spanInclination(static_cast<std::size_t>(groups));
+    // The span's inclination error is a source of its own: the accelerometers' residual bias has
+    // nothing to do with the closure's azimuth error (one source for both would make them fully
+    // correlated and the plan ellipse flat). Its size: the σ_θ of the span's start station (the
+    // accelerometers' fit there), which RunSurvey gives every continuous point.
+    std::vector<OneAxisErrorSource> spanTilts(static_cast<std::size_t>(groups));
+    for (int g = 0; g < groups; ++g)
+        spanTilts[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1) + " inclination",
+                                                  std::vector<double>(n, 0.0),
+                                                  std::vector<double>(n, 0.0)};
 
     for (std::size_t i = 0; i < n; ++i) {
         const SurveyPoint& p = survey[i];
         const double sigmaA = p.azimuthDefined ? p.azimuthSigma : 0.0;
-        double sigmaTheta = 0.0;
+        double sigmaTheta = p.inclinationSigma;
         double sharedScale = 0.0, sharedLatitude = 0.0;
         if (p.source == SurveySource::Station) {
             const StationReport* st = stationOf(run.run.point, p);
@@ -131,14 +137,11 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
         }
         const int g = group[i];
         if (g >= 0) {
-            OneAxisErrorSource& span = spans[static_cast<std::size_t>(g)];
-            span.azimuth[i] = sigmaA;
-            auto& theta = spanInclination[static_cast<std::size_t>(g)];
-            if (p.source == SurveySource::Station) {
-                if (!theta)
-                    theta = sigmaTheta;
+            spans[static_cast<std::size_t>(g)].azimuth[i] = sigmaA;
+            if (p.source == SurveySource::Station)
                 b.randomInclination[i] = sigmaTheta;
-            }
+            else
+                spanTilts[static_cast<std::size_t>(g)].inclination[i] = p.inclinationSigma;
             continue;
         }
         // Independent: what the shared parts leave of the whole σ.
@@ -147,21 +150,6 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
         b.randomInclination[i] = sigmaTheta;
         scale.azimuth[i] = sharedScale;
         latitude.azimuth[i] = sharedLatitude;
-    }
-    // The span's inclination error is a source of its own: the accelerometers' residual bias has
-    // nothing to do with the closure's azimuth error (one source for both would make them fully
-    // correlated and the plan ellipse flat).
-    std::vector<OneAxisErrorSource> spanTilts(static_cast<std::size_t>(groups));
-    for (int g = 0; g < groups; ++g)
-        spanTilts[static_cast<std::size_t>(g)] = {"span " + std::to_string(g + 1) + " inclination",
-                                                  std::vector<double>(n, 0.0),
-                                                  std::vector<double>(n, 0.0)};
-    for (std::size_t i = 0; i < n; ++i) {
-        const int g = group[i];
-        if (g < 0 || survey[i].source != SurveySource::Continuous)
-            continue;
-        spanTilts[static_cast<std::size_t>(g)].inclination[i] =
-            spanInclination[static_cast<std::size_t>(g)].value_or(0.0);
     }
     if (settings.sharedScaleFactor) {
         b.shared.push_back(std::move(scale));
@@ -201,10 +189,24 @@ Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const SurveyStation> sur
             continue;
         const auto index = static_cast<std::size_t>(g);
         while (b.shared.size() <= index)
-            b.shared.push_back({"span " + std::to_string(b.shared.size() + 1),
+            b.shared.push_back({"span " + std::to_string(b.shared.size() + 1) + " azimuth",
                                 std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)});
         b.shared[index].azimuth[i] = b.randomAzimuth[i];
         b.randomAzimuth[i] = 0.0;
+    }
+    // A span's continuous points share their inclination error too (their σ_θ is the start
+    // station's), as a source of its own; the stations keep theirs independent.
+    const std::size_t azimuthSources = b.shared.size();
+    for (std::size_t g = 0; g < azimuthSources; ++g)
+        b.shared.push_back({"span " + std::to_string(g + 1) + " inclination",
+                            std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)});
+    for (std::size_t i = 0; i < n; ++i) {
+        const int g = group[i];
+        if (g < 0 || src[i] != SurveySource::Continuous)
+            continue;
+        b.shared[azimuthSources + static_cast<std::size_t>(g)].inclination[i] =
+            b.randomInclination[i];
+        b.randomInclination[i] = 0.0;
     }
     return b;
 }

@@ -66,10 +66,11 @@ inline constexpr const char* kOneAxisModelName = "apsida-1ax";
 /// found among the solved stations.
 Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettings& settings = {});
 
-/// The budget of a survey as a file has it (the trajectory CSV's sigma_azimuth_deg and source
-/// columns): each point's σ_A, optionally its σ_θ (empty: 0) and its source (empty: all
-/// stations). Without the stations' states the shared scale-factor part cannot be split off:
-/// stations are independent, continuous spans (with their bounding stations) one common error.
+/// The budget of a survey as a file has it (the trajectory CSV's sigma_azimuth_deg,
+/// sigma_inclination_deg and source columns): each point's σ_A, optionally its σ_θ (empty: 0) and
+/// its source (empty: all stations). Without the stations' states the shared scale-factor part
+/// cannot be split off: stations are independent, a continuous span (with its bounding stations)
+/// one common azimuth error, and its continuous points one common inclination error.
 /// Errors: an empty survey, sizes that do not match.
 Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const SurveyStation> survey,
                                               std::span<const double> sigmaAzimuth,

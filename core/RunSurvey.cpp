@@ -163,6 +163,7 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
                      st.result->azimuthDefined ? st.result->azimuth.value : 0.0};
         p.azimuthDefined = st.result->azimuthDefined;
         p.azimuthSigma = st.result->azimuthDefined ? st.result->azimuth.sigma : 0.0;
+        p.inclinationSigma = st.result->inclination.sigma;
         if (fused[i]) {
             p.station.azimuth = fused[i]->value;
             p.azimuthSigma = fused[i]->sigma;
@@ -173,11 +174,16 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
     for (const ContinuousSpanReport& c : run.continuous) {
         if (!c.solved || c.result->downward != run.surveyDownward)
             continue;
+        const StationReport* start =
+            c.startStation ? &run.point.stations[*c.startStation] : nullptr;
+        const double startInclinationSigma =
+            start && start->ok ? start->result->inclination.sigma : 0.0;
         for (const ContinuousPoint& cp : c.result->points) {
             SurveyPoint p;
             p.station = {cp.measuredDepth, cp.inclination, cp.azimuth};
             p.source = SurveySource::Continuous;
             p.azimuthSigma = cp.azimuthSigma;
+            p.inclinationSigma = startInclinationSigma;
             p.bridged = cp.bridged;
             p.time = cp.time;
             run.survey.push_back(p);

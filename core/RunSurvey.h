@@ -41,7 +41,10 @@ enum class SurveySource { Station, Continuous };
 struct SurveyPoint {
     SurveyStation station;
     SurveySource source = SurveySource::Station;
-    double azimuthSigma = 0.0;   ///< [rad]; 0 where not defined (a vertical station)
+    double azimuthSigma = 0.0;  ///< [rad]; 0 where not defined (a vertical station)
+    /// 1σ of the inclination [rad]: a station's own; a continuous point's the σ of its span's start
+    /// station (the accelerometers' fit there, which the span carries: OneAxisUncertainty).
+    double inclinationSigma = 0.0;
     bool azimuthDefined = true;  ///< false: a `vertical` station, azimuth taken from a neighbour
     bool bridged = false;        ///< a continuous point held across a singular stretch
     double time = 0.0;           ///< [s]

@@ -43,7 +43,7 @@ std::string table(std::span<const core::TrajectoryPoint> points,
         << (covariance ? ",ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,"
                          "sigma_tvd_m"
                        : "")
-        << '\n';
+        << (survey ? ",sigma_inclination_deg" : "") << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
@@ -70,6 +70,8 @@ std::string table(std::span<const core::TrajectoryPoint> points,
         }
         if (covariance)
             csv << uncertaintyCells(p, *covariance, i);
+        if (survey && i < survey->size())
+            csv << ',' << formatFixed(radToDeg((*survey)[i].inclinationSigma), 6);
         csv << '\n';
     }
     return csv.str();

@@ -34,7 +34,8 @@ struct GridValues {
 /// ProcessedRun::positionCovariance; empty cells where it is empty)
 /// `ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,sigma_tvd_m`: the horizontal
 /// 95 % ellipse's semi-axes and the azimuth of its major axis (empty where it has none), and the
-/// 1σ of TVD.
+/// 1σ of TVD; last `sigma_inclination_deg` (SurveyPoint::inclinationSigma, 6 decimals), which
+/// `uncertainty --model apsida-1ax` reads back.
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
                           std::span<const Eigen::Matrix3d> covariance);

@@ -1,9 +1,11 @@
 // apsida-cli uncertainty --model apsida-1ax: the one-axis tool's own model from a trajectory CSV
-// that carries each point's σ (sigma_azimuth_deg, source); refused (exit 2) without the σ column.
+// that carries each point's σ (sigma_azimuth_deg, sigma_inclination_deg, source) — process's own
+// read back agrees with what process computed; refused (exit 2) without the σ column.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -33,6 +35,37 @@ TEST(OneAxisUncertaintyCommand, FromTheTrajectoryCsvSigma) {
     const double expected = std::pow(300.0 * 0.1 * 3.14159265358979 / 180.0, 2);
     EXPECT_NEAR(std::stod(rows.back().at("ee_m2")), expected, 1e-4 * expected);
     EXPECT_NEAR(std::stod(rows.front().at("ee_m2")), 0.0, 1e-12);
+}
+
+// process's own trajectory.csv read back by `uncertainty --model apsida-1ax`: with its
+// sigma_inclination_deg the file path gives the same vertical variance as the covariance process
+// computed (sigma_tvd_m), and nearly the same plan trace (the file cannot split off the run's
+// shared scale-factor part: 0.1 % on this well).
+TEST(OneAxisUncertaintyCommand, ProcessTrajectoryReadBackAgrees) {
+    const std::string dir = ::testing::TempDir() + "apsida-1ax-readback";
+    std::filesystem::remove_all(dir);
+    const CliRun processed =
+        runCli({"process", std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations.las",
+                "--out", dir});
+    ASSERT_EQ(processed.exitCode, 0) << processed.err;
+    const std::string trajectory = dir + "/trajectory.csv";
+    const auto own = readCsvRows(readText(trajectory));
+    const CliRun run =
+        runCli({"uncertainty", trajectory, "--model", "apsida-1ax", "--latitude", "55"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_EQ(run.err.find("inclination errors 0"), std::string::npos) << run.err;
+    const auto rows = readCsvRows(run.out);
+    ASSERT_EQ(rows.size(), own.size());
+    const double sigmaTvd = std::stod(own.back().at("sigma_tvd_m"));
+    ASSERT_GT(sigmaTvd, 0.01);
+    EXPECT_NEAR(std::sqrt(std::stod(rows.back().at("vv_m2"))), sigmaTvd, 0.02 * sigmaTvd + 1e-4);
+    const double major = std::stod(own.back().at("ellipse95_major_m"));
+    const double minor = std::stod(own.back().at("ellipse95_minor_m"));
+    const double k2 = 2.4477468306808166 * 2.4477468306808166;
+    const double trace = (major * major + minor * minor) / k2;
+    const double fileTrace =
+        std::stod(rows.back().at("nn_m2")) + std::stod(rows.back().at("ee_m2"));
+    EXPECT_NEAR(fileTrace, trace, 0.02 * trace);
 }
 
 TEST(OneAxisUncertaintyCommand, RefusedWithoutTheToolsSigma) {
