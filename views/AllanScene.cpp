@@ -10,6 +10,9 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +20,7 @@
 #include <vector>
 
 #include "ChartSupport.h"
+#include "TextStyle.h"
 #include "core/AllanDeviation.h"
 #include "io/StaticRecordAnalysis.h"
 
@@ -24,17 +28,24 @@ namespace apsida::views {
 
 namespace {
 
+/// The scene's words, through Qt's translator (apsida_ru.ts, context apsida::views::AllanScene).
+/// σ and τ need the views' TrueType font (TextStyle.h); VTK's own has no Greek.
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::AllanScene)
+};
+
 struct Rgb {
     unsigned char r, g, b;
 };
 
-vtkPlotPoints* addSeries(vtkChartXY* chart, int type, const char* name,
+vtkPlotPoints* addSeries(vtkChartXY* chart, int type, const QString& label,
                          const std::vector<double>& x, const std::vector<double>& y, Rgb colour) {
     vtkNew<vtkTable> table;
     chart::addColumn(table, "tau", x);
-    chart::addColumn(table, name, y);
+    chart::addColumn(table, "sigma", y);
     auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(type));
     plot->SetInputData(table, 0, 1);
+    plot->SetLabel(label.toStdString());  // the legend's text (UTF-8)
     plot->SetColor(colour.r, colour.g, colour.b, 255);
     return plot;
 }
@@ -61,10 +72,10 @@ double stepAbove(double v) {
     return 10.0 * d;
 }
 
-std::string format(const char* pattern, double v) {
+QString format(const char* pattern, double v) {
     char text[64];
     std::snprintf(text, sizeof text, pattern, v);
-    return text;
+    return QString::fromLatin1(text);
 }
 
 }  // namespace
@@ -88,7 +99,7 @@ void AllanScene::build(vtkChartXY* chart, const io::StaticRecordAnalysis& a) {
     if (tau.empty())
         return;
     const core::NoiseCoefficients& c = a.coefficients;
-    const std::string unit = a.gyro() ? "°/h" : "mg";
+    const QString unit = a.gyro() ? Words::tr("°/h") : Words::tr("mg");
 
     // The white-noise line over its region (at least one octave, so that it shows).
     std::vector<double> wx, wy;
@@ -112,31 +123,33 @@ void AllanScene::build(vtkChartXY* chart, const io::StaticRecordAnalysis& a) {
     const double xLo = decadeBelow(tau.front()), xHi = decadeAbove(tau.back());
     const double yLo = stepBelow(yMin / 1.1), yHi = stepAbove(yMax * 1.1);
 
-    auto* curve = addSeries(chart, vtkChart::LINE, "Allan deviation", tau, sigma, {30, 100, 230});
+    auto* curve =
+        addSeries(chart, vtkChart::LINE, Words::tr("Allan deviation"), tau, sigma, {30, 100, 230});
     curve->SetMarkerStyle(vtkPlotPoints::CIRCLE);
     curve->SetMarkerSize(7.0f);
     curve->SetWidth(2.0f);
     counts_.curvePoints = static_cast<int>(tau.size());
 
     if (!wx.empty()) {
-        auto* white = addSeries(chart, vtkChart::LINE, "white noise N/√tau", wx, wy, {20, 150, 70});
+        auto* white =
+            addSeries(chart, vtkChart::LINE, Words::tr("white noise N/√τ"), wx, wy, {20, 150, 70});
         white->SetWidth(3.0f);
         white->GetPen()->SetLineType(vtkPen::DASH_LINE);
         counts_.whiteLinePoints = static_cast<int>(wx.size());
     }
     if (floor > 0.0) {
-        auto* line = addSeries(chart, vtkChart::LINE, "bias instability floor 0.664 B", {xLo, xHi},
-                               {floor, floor}, {150, 50, 200});
+        auto* line = addSeries(chart, vtkChart::LINE, Words::tr("bias instability floor 0.664 B"),
+                               {xLo, xHi}, {floor, floor}, {150, 50, 200});
         line->SetWidth(2.0f);
         line->GetPen()->SetLineType(vtkPen::DASH_LINE);
         counts_.floor = true;
     }
     if (a.advice.dwell > 0.0 && a.advice.positionSigma > 0.0) {
-        auto* mark = addSeries(chart, vtkChart::LINE, "advised dwell",
+        auto* mark = addSeries(chart, vtkChart::LINE, Words::tr("advised dwell"),
                                {a.advice.dwell, a.advice.dwell}, {yLo, yHi}, {220, 60, 30});
         mark->SetWidth(2.0f);
-        auto* at = addSeries(chart, vtkChart::POINTS, "sigma of a position mean", {a.advice.dwell},
-                             {a.advice.positionSigma}, {220, 60, 30});
+        auto* at = addSeries(chart, vtkChart::POINTS, Words::tr("σ of a position mean"),
+                             {a.advice.dwell}, {a.advice.positionSigma}, {220, 60, 30});
         at->SetMarkerStyle(vtkPlotPoints::DIAMOND);
         at->SetMarkerSize(14.0f);
         counts_.dwell = true;
@@ -144,8 +157,8 @@ void AllanScene::build(vtkChartXY* chart, const io::StaticRecordAnalysis& a) {
 
     vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
     vtkAxis* y = chart->GetAxis(vtkAxis::LEFT);
-    x->SetTitle("Averaging time tau, s");
-    y->SetTitle("Allan deviation, " + unit);
+    x->SetTitle(Words::tr("Averaging time τ, s").toStdString());
+    y->SetTitle(Words::tr("Allan deviation, %1").arg(unit).toStdString());
     for (vtkAxis* axis : {x, y}) {
         axis->SetLogScale(true);
         axis->SetBehavior(vtkAxis::FIXED);
@@ -157,11 +170,14 @@ void AllanScene::build(vtkChartXY* chart, const io::StaticRecordAnalysis& a) {
     chart->SetShowLegend(true);
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
-    chart->SetTitle(std::string(io::toString(a.curve)) + ": " +
-                    (a.gyro() ? "ARW " + format("%.4g", a.randomWalk()) + " °/√h"
-                              : "VRW " + format("%.4g", a.randomWalk()) + " mg·√h") +
-                    ", B " + format("%.4g", c.biasInstability) + " " + unit + ", dwell " +
-                    format("%.1f", a.advice.dwell) + " s");
+    const QString walk = a.gyro() ? Words::tr("ARW %1 °/√h").arg(format("%.4g", a.randomWalk()))
+                                  : Words::tr("VRW %1 mg·√h").arg(format("%.4g", a.randomWalk()));
+    chart->SetTitle(Words::tr("%1: %2, B %3 %4, dwell %5 s")
+                        .arg(QString::fromStdString(std::string(io::toString(a.curve))), walk,
+                             format("%.4g", c.biasInstability), unit,
+                             format("%.1f", a.advice.dwell))
+                        .toStdString());
+    text::useFont(chart);
 }
 
 }  // namespace apsida::views

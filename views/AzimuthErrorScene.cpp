@@ -11,11 +11,15 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <array>
 #include <cmath>
 #include <vector>
 
 #include "ChartSupport.h"
+#include "TextStyle.h"
 #include "core/Processing.h"
 #include "core/Units.h"
 
@@ -25,19 +29,26 @@ namespace {
 
 using core::units::radToDeg;
 
+/// The scene's words, through Qt's translator (apsida_ru.ts, context
+/// apsida::views::AzimuthErrorScene).
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::AzimuthErrorScene)
+};
+
 struct Rgb {
     unsigned char r, g, b;
 };
 
-void addPoints(vtkChartXY* chart, const char* name, const std::vector<double>& x,
+void addPoints(vtkChartXY* chart, const QString& label, const std::vector<double>& x,
                const std::vector<double>& y, Rgb colour, int marker) {
     if (x.empty())
         return;
     vtkNew<vtkTable> table;
     chart::addColumn(table, "md", x);
-    chart::addColumn(table, name, y);
+    chart::addColumn(table, "sigma", y);
     auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
     plot->SetInputData(table, 0, 1);
+    plot->SetLabel(label.toStdString());  // the legend's text (UTF-8)
     plot->SetColor(colour.r, colour.g, colour.b, 255);
     plot->SetMarkerStyle(marker);
     plot->SetMarkerSize(11.0f);
@@ -45,7 +56,7 @@ void addPoints(vtkChartXY* chart, const char* name, const std::vector<double>& x
 }
 
 /// A band lo…hi along x; `valid` 0 breaks it (between continuous spans).
-void addBand(vtkChartXY* chart, const char* name, std::vector<double> x, std::vector<double> lo,
+void addBand(vtkChartXY* chart, const QString& label, std::vector<double> x, std::vector<double> lo,
              std::vector<double> hi, std::vector<char> valid, Rgb colour, unsigned char alpha) {
     if (x.empty())
         return;
@@ -55,13 +66,13 @@ void addBand(vtkChartXY* chart, const char* name, std::vector<double> x, std::ve
     hi.push_back(0.0);
     valid.push_back(0);
     const unsigned char rgba[4] = {colour.r, colour.g, colour.b, alpha};
-    vtkPlotArea* area = chart::addMaskedArea(chart, "md", x, lo, name, hi, valid, rgba);
-    area->SetLabel(name);  // not the lower array's name
+    vtkPlotArea* area = chart::addMaskedArea(chart, "md", x, lo, "hi", hi, valid, rgba);
+    area->SetLabel(label.toStdString());  // not the arrays' names
 }
 
-void style(vtkChartXY* chart, const char* yTitle) {
-    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("MD, m");
-    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+void style(vtkChartXY* chart, const QString& yTitle) {
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(Words::tr("MD, m").toStdString());
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle.toStdString());
     for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
         chart->GetAxis(a)->GetTitleProperties()->SetFontSize(14);
         chart->GetAxis(a)->GetLabelProperties()->SetFontSize(12);
@@ -69,6 +80,7 @@ void style(vtkChartXY* chart, const char* yTitle) {
     chart->SetShowLegend(true);
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    text::useFont(chart);
 }
 
 }  // namespace
@@ -99,7 +111,7 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
             ++counts_.continuousPoints;
         }
     }
-    addBand(sigmaChart, "continuous sigma", cx, clo, chi, cvalid, {255, 150, 40}, 110);
+    addBand(sigmaChart, Words::tr("continuous σ"), cx, clo, chi, cvalid, {255, 150, 40}, 110);
 
     std::array<std::vector<double>, 4> sx, sy;  // by AzimuthFormula
     for (const auto& station : run.run.point.stations) {
@@ -114,19 +126,20 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         sy[f].push_back(radToDeg(sigma));
     }
     using F = core::AzimuthFormula;
-    addPoints(sigmaChart, "sin", sx[static_cast<std::size_t>(F::Sin)],
+    addPoints(sigmaChart, Words::tr("sin"), sx[static_cast<std::size_t>(F::Sin)],
               sy[static_cast<std::size_t>(F::Sin)], {30, 100, 230}, vtkPlotPoints::CIRCLE);
-    addPoints(sigmaChart, "tg", sx[static_cast<std::size_t>(F::Tg)],
+    addPoints(sigmaChart, Words::tr("tg"), sx[static_cast<std::size_t>(F::Tg)],
               sy[static_cast<std::size_t>(F::Tg)], {150, 50, 200}, vtkPlotPoints::SQUARE);
-    addPoints(sigmaChart, "ml", sx[static_cast<std::size_t>(F::Ml)],
+    addPoints(sigmaChart, Words::tr("ml"), sx[static_cast<std::size_t>(F::Ml)],
               sy[static_cast<std::size_t>(F::Ml)], {20, 150, 70}, vtkPlotPoints::DIAMOND);
-    addPoints(sigmaChart, "vertical (heading sigma)", sx[static_cast<std::size_t>(F::Vertical)],
-              sy[static_cast<std::size_t>(F::Vertical)], {90, 90, 90}, vtkPlotPoints::CROSS);
+    addPoints(sigmaChart, Words::tr("vertical (heading σ)"),
+              sx[static_cast<std::size_t>(F::Vertical)], sy[static_cast<std::size_t>(F::Vertical)],
+              {90, 90, 90}, vtkPlotPoints::CROSS);
     counts_.sin = static_cast<int>(sx[static_cast<std::size_t>(F::Sin)].size());
     counts_.tg = static_cast<int>(sx[static_cast<std::size_t>(F::Tg)].size());
     counts_.ml = static_cast<int>(sx[static_cast<std::size_t>(F::Ml)].size());
     counts_.vertical = static_cast<int>(sx[static_cast<std::size_t>(F::Vertical)].size());
-    style(sigmaChart, "Azimuth sigma, deg");
+    style(sigmaChart, Words::tr("Azimuth σ, deg"));
 
     // In-run / out-run: the band of each row's tolerance, and the differences inside or not.
     std::vector<double> bx, blo, bhi, ax, ay, rx, ry;
@@ -141,11 +154,14 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         (row.accepted ? ay : ry).push_back(radToDeg(row.azimuthDifference));
         ++counts_.comparisonRows;
     }
-    addBand(differenceChart, "tolerance", bx, blo, bhi, bvalid, {60, 180, 90}, 80);
-    addPoints(differenceChart, "out - in, accepted", ax, ay, {20, 140, 60}, vtkPlotPoints::CIRCLE);
-    addPoints(differenceChart, "out - in, outside", rx, ry, {220, 30, 30}, vtkPlotPoints::CIRCLE);
-    style(differenceChart, "Azimuth out - in, deg");
-    differenceChart->SetTitle(run.comparison.empty() ? "No second pass to compare" : "");
+    addBand(differenceChart, Words::tr("tolerance"), bx, blo, bhi, bvalid, {60, 180, 90}, 80);
+    addPoints(differenceChart, Words::tr("out − in, accepted"), ax, ay, {20, 140, 60},
+              vtkPlotPoints::CIRCLE);
+    addPoints(differenceChart, Words::tr("out − in, outside"), rx, ry, {220, 30, 30},
+              vtkPlotPoints::CIRCLE);
+    style(differenceChart, Words::tr("Azimuth out − in, deg"));
+    differenceChart->SetTitle(
+        run.comparison.empty() ? Words::tr("No second pass to compare").toStdString() : "");
 }
 
 }  // namespace apsida::views

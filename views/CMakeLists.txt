@@ -5,6 +5,7 @@ add_library(apsida_views STATIC
   StationTableModel.cpp
   VtkWidget.cpp
   ChartSupport.cpp
+  TextStyle.cpp
   VtkView.cpp
   RunView.cpp
   WellPath.cpp

@@ -14,6 +14,9 @@
 #include <vtkTextProperty.h>
 #include <vtkVector.h>
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "ChartSupport.h"
+#include "TextStyle.h"
 #include "core/Decimation.h"
 #include "core/RawLog.h"
 #include "core/Segmentation.h"
@@ -30,17 +34,26 @@ namespace apsida::views {
 
 namespace {
 
+/// The scene's words, through Qt's translator (apsida_ru.ts, context apsida::views::RawLogScene).
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::RawLogScene)
+};
+
 struct CurveStyle {
-    const char* name;
+    const char* name;  // the legend's, translated where drawn
     unsigned char r, g, b;
 };
 constexpr CurveStyle kStyles[kRawCurves] = {
-    {"gyro, deg/h", 200, 40, 40},   {"frame angle, deg", 40, 90, 200}, {"depth, m", 30, 30, 30},
-    {"accel X, g", 220, 90, 0},     {"accel Y, g", 0, 150, 70},        {"accel Z, g", 120, 50, 180},
-    {"temperature, C", 160, 90, 30}};
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "gyro, deg/h"), 200, 40, 40},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "frame angle, deg"), 40, 90, 200},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "depth, m"), 30, 30, 30},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "accel X, g"), 220, 90, 0},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "accel Y, g"), 0, 150, 70},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "accel Z, g"), 120, 50, 180},
+    {QT_TRANSLATE_NOOP("apsida::views::RawLogScene", "temperature, C"), 160, 90, 30}};
 
 struct ChartSpec {
-    const char* title;
+    QString title;
     std::vector<RawCurve> curves;
 };
 
@@ -94,12 +107,12 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
         d.values[6] = s.temperature;
 
     std::vector<ChartSpec> specs = {
-        {"Gyro rate, deg/h", {RawCurve::Gyro}},
-        {"Frame angle, deg", {RawCurve::FrameAngle}},
-        {"Depth, m", {RawCurve::Depth}},
-        {"Accelerometers, g", {RawCurve::AccelX, RawCurve::AccelY, RawCurve::AccelZ}}};
+        {Words::tr("Gyro rate, deg/h"), {RawCurve::Gyro}},
+        {Words::tr("Frame angle, deg"), {RawCurve::FrameAngle}},
+        {Words::tr("Depth, m"), {RawCurve::Depth}},
+        {Words::tr("Accelerometers, g"), {RawCurve::AccelX, RawCurve::AccelY, RawCurve::AccelZ}}};
     if (!d.values[6].empty())
-        specs.push_back({"Temperature, C", {RawCurve::Temperature}});
+        specs.push_back({Words::tr("Temperature, C"), {RawCurve::Temperature}});
 
     const int n = static_cast<int>(specs.size());
     matrix->SetSize(vtkVector2i(1, n));
@@ -166,21 +179,23 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
             vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
             plot->SetColor(kStyles[i].r, kStyles[i].g, kStyles[i].b, 255);
             plot->SetWidth(1.5f);
+            plot->SetLabel(Words::tr(kStyles[i].name).toStdString());  // the legend's text
             d.plots[i] = plot;
         }
         chart->SetShowLegend(spec.curves.size() > 1);
         vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
         vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-        left->SetTitle(spec.title);
+        left->SetTitle(spec.title.toStdString());
         left->SetBehavior(vtkAxis::FIXED);
         left->SetRange(lo, hi);
         bottom->SetBehavior(vtkAxis::FIXED);
         bottom->SetRange(d.t0, d.t1);
-        bottom->SetTitle(k == n - 1 ? "Time, s" : "");
+        bottom->SetTitle(k == n - 1 ? Words::tr("Time, s").toStdString() : "");
         for (vtkAxis* a : {left, bottom}) {
             a->GetTitleProperties()->SetFontSize(12);
             a->GetLabelProperties()->SetFontSize(11);
         }
+        text::useFont(chart);
         if (spec.curves.front() == RawCurve::Depth)
             d.depth = chart;
     }
@@ -210,7 +225,7 @@ bool RawLogScene::update(double t0, double t1, std::size_t buckets) {
             time, std::span<const double>(d.values[c].data() + i0, i1 - i0), buckets + 2);
         vtkNew<vtkTable> table;
         chart::addColumn(table, "t", d.shown[c].time);
-        chart::addColumn(table, kStyles[c].name, d.shown[c].value);
+        chart::addColumn(table, "value", d.shown[c].value);
         d.plots[c]->SetInputData(table, 0, 1);
     }
     return true;

@@ -20,6 +20,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
@@ -27,12 +28,15 @@
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "ChartSupport.h"
+#include "TextStyle.h"
 #include "UncertaintyGeometry.h"
 #include "WellPath.h"
 #include "core/ErrorEllipse.h"
@@ -60,6 +64,12 @@ struct TrajectoryScene::Impl {
 };
 
 namespace {
+
+/// The scene's words, through Qt's translator (apsida_ru.ts, context
+/// apsida::views::TrajectoryScene).
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::TrajectoryScene)
+};
 
 constexpr double kDarkText[3] = {0.15, 0.15, 0.2};
 
@@ -117,15 +127,26 @@ vtkSmartPointer<vtkActor> actorOf(vtkAlgorithmOutput* port, double r, double g, 
 }
 
 vtkSmartPointer<vtkBillboardTextActor3D> labelAt(const std::array<double, 3>& at,
-                                                 const std::string& text, int size) {
+                                                 const QString& words, int size) {
     auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-    label->SetInput(text.c_str());
+    label->SetInput(words.toUtf8().constData());
     label->SetPosition(at[0], at[1], at[2]);
     label->SetDisplayOffset(10, 0);
     label->GetTextProperty()->SetFontSize(size);
     label->GetTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
     label->GetTextProperty()->SetVerticalJustificationToCentered();
+    text::useFont(label->GetTextProperty());
     return label;
+}
+
+/// The major tick step vtkCubeAxesActor 9.1 takes for an axis of length `range` > 0
+/// (AdjustTicksComputeRange: the power of ten below it, halved under 5 ticks, fifths under 3).
+double cubeAxesStep(double range) {
+    double power = std::log10(range);
+    power = power < 0.0 ? std::floor(power) : std::floor(power + 1e-9);
+    const double decade = std::pow(10.0, power);
+    const int ticks = static_cast<int>(std::floor(range / decade + 1e-9)) + 1;
+    return decade / (ticks <= 2 ? 5.0 : ticks < 5 ? 2.0 : 1.0);
 }
 
 /// The 95 % envelope: a ring normal to the hole at every dense point (the covariance linear in MD
@@ -282,18 +303,23 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         d.add(actor);
         vtkNew<vtkScalarBarActor> bar;
         bar->SetLookupTable(lut);
-        bar->SetTitle(settings.colourBy == ColourBy::AzimuthSigma ? "Azimuth sigma, deg"
-                      : settings.doglegPer == 30                  ? "DLS, deg/30 m"
-                                                                  : "DLS, deg/10 m");
+        const QString title = settings.colourBy == ColourBy::AzimuthSigma
+                                  ? Words::tr("Azimuth σ, deg")
+                              : settings.doglegPer == 30 ? Words::tr("DLS, deg/30 m")
+                                                         : Words::tr("DLS, deg/10 m");
+        bar->SetTitle(title.toUtf8().constData());
         bar->SetNumberOfLabels(5);
         bar->SetWidth(0.08);
         bar->SetHeight(0.45);
-        bar->SetPosition(0.9, 0.05);
+        bar->SetPosition(0.83, 0.05);  // room for the title, centred over the bar
         bar->GetTitleTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
         bar->GetLabelTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
         bar->UnconstrainedFontSizeOn();
         bar->GetTitleTextProperty()->SetFontSize(14);
         bar->GetLabelTextProperty()->SetFontSize(12);
+        text::useFont(bar->GetTitleTextProperty());
+        text::useFont(bar->GetLabelTextProperty());
+        text::useFont(bar->GetAnnotationTextProperty());
         d.add(bar);
     }
 
@@ -320,14 +346,14 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         rings->GetProperty()->SetLineWidth(2.0f);
         d.add(rings);
         d.ellipses = envelope.ringCount;
-        char caption[64];
-        std::snprintf(caption, sizeof caption,
-                      d.exaggeration > 1.0 ? "95 %% uncertainty x%.0f" : "95 %% uncertainty",
-                      d.exaggeration);
+        const QString caption =
+            d.exaggeration > 1.0 ? Words::tr("95 % uncertainty x%1").arg(d.exaggeration, 0, 'f', 0)
+                                 : Words::tr("95 % uncertainty");
         vtkNew<vtkTextActor> legend;
-        legend->SetInput(caption);
+        legend->SetInput(caption.toUtf8().constData());
         legend->GetTextProperty()->SetFontSize(13);
         legend->GetTextProperty()->SetColor(0.75, 0.35, 0.05);
+        text::useFont(legend->GetTextProperty());
         legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         legend->GetPositionCoordinate()->SetValue(0.02, 0.03);
         d.add(legend);
@@ -375,7 +401,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     head->SetYLength(0.04 * extent);
     head->SetZLength(0.01 * extent);
     d.add(actorOf(head->GetOutputPort(), 0.35, 0.35, 0.4));
-    d.add(labelAt({0, 0, 0.01 * extent}, "wellhead", 13));
+    d.add(labelAt({0, 0, 0.01 * extent}, Words::tr("wellhead"), 13));
 
     // North arrow beyond the grid's south-east corner, lying on the ground (z = 0), clear of the
     // wellhead.
@@ -389,7 +415,8 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     placed->SetInputConnection(arrow->GetOutputPort());
     placed->SetTransform(turn);
     d.add(actorOf(placed->GetOutputPort(), 0.75, 0.1, 0.1));
-    d.add(labelAt({hi[0] + 0.15 * extent, lo[1] - 0.1 * extent + 1.1 * arrowLength, 0.0}, "N", 18));
+    d.add(labelAt({hi[0] + 0.15 * extent, lo[1] - 0.1 * extent + 1.1 * arrowLength, 0.0},
+                  Words::tr("N"), 18));
 
     // MD labels every interval, beside the path.
     std::vector<double> marks;
@@ -402,20 +429,30 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         marks = chart::niceTicks(mdTop, mdBottom, 10);
     }
     for (double md : marks) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.0f m", md);
-        d.add(labelAt(worldOf(trajectoryAt(t, md)), text, 12));
+        d.add(labelAt(worldOf(trajectoryAt(t, md)), Words::tr("%1 m").arg(md, 0, 'f', 0), 12));
     }
 
-    // Axes with a grid; the vertical axis labels TVD positive downward (its range reversed).
+    // Axes with a grid.
     vtkNew<vtkCubeAxesActor> axes;
     const double pad = 0.05 * extent;
-    axes->SetBounds(lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, lo[2] - pad, 0.0);
-    axes->SetZAxisRange(-(lo[2] - pad), 0.0);
+    // The vertical axis from 0 down to a whole number of its steps, labelled by our own strings
+    // (VTK spreads them evenly from end to end): TVD positive downward, the deepest with its unit
+    // in place of the axis title. VTK 9.1 cannot label a reversed range (one stray label in 2D
+    // mode), and its 2D title of a vertical axis lies over the labels.
+    const double step = cubeAxesStep(std::max(pad - lo[2], 1.0));
+    const double steps = std::ceil((pad - lo[2]) / step - 1e-9);
+    vtkNew<vtkStringArray> depthLabels;
+    depthLabels->InsertNextValue(
+        Words::tr("%1 m TVD").arg(steps * step, 0, 'f', 0).toStdString());  // the deepest
+    for (double k = steps - 1.0; k >= 0.0; k -= 1.0)
+        depthLabels->InsertNextValue(QString::number(k * step, 'f', 0).toStdString());
+    axes->SetBounds(lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, -steps * step, 0.0);
+    axes->SetZAxisRange(-steps * step, 0.0);
+    axes->SetAxisLabels(2, depthLabels);
     axes->SetCamera(renderer->GetActiveCamera());
-    axes->SetXTitle("East, m");
-    axes->SetYTitle("North, m");
-    axes->SetZTitle("TVD, m");
+    axes->SetXTitle(Words::tr("East, m").toUtf8().constData());
+    axes->SetYTitle(Words::tr("North, m").toUtf8().constData());
+    axes->SetZTitle("");
     axes->SetXLabelFormat("%.0f");
     axes->SetYLabelFormat("%.0f");
     axes->SetZLabelFormat("%.0f");
@@ -423,12 +460,17 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     axes->SetFlyModeToOuterEdges();
     axes->SetScreenSize(7.0);  // smaller labels: at 640 px wide they ran into each other
     axes->SetLabelOffset(12.0);
+    axes->SetUse2DMode(1);  // FreeType with the views' font; vtkVectorText is ASCII only
     axes->DrawXGridlinesOn();
     axes->DrawYGridlinesOn();
     axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
     for (int k = 0; k < 3; ++k) {
         axes->GetTitleTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
         axes->GetLabelTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
+        axes->GetTitleTextProperty(k)->SetFontSize(13);
+        axes->GetLabelTextProperty(k)->SetFontSize(11);
+        text::useFont(axes->GetTitleTextProperty(k));
+        text::useFont(axes->GetLabelTextProperty(k));
     }
     axes->GetXAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
     axes->GetYAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);

@@ -11,12 +11,15 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "ChartSupport.h"
+#include "TextStyle.h"
 #include "TrajectoryScene.h"
 #include "UncertaintyGeometry.h"
 #include "WellPath.h"
@@ -27,6 +30,11 @@
 namespace apsida::views {
 
 namespace {
+
+/// The scene's words, through Qt's translator (apsida_ru.ts, context apsida::views::WellPlotScene).
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::WellPlotScene)
+};
 
 struct Projected {
     double x, y;
@@ -39,16 +47,17 @@ Projected project(const core::TrajectoryPoint& p, WellProjection projection, dou
     return {p.north * std::cos(azimuth) + p.east * std::sin(azimuth), -p.verticalDepth};
 }
 
-void addSeries(vtkChartXY* chart, int type, const char* name, const std::vector<double>& x,
+void addSeries(vtkChartXY* chart, int type, const QString& label, const std::vector<double>& x,
                const std::vector<double>& y, const std::array<double, 3>& rgb, float width,
                int marker) {
     if (x.empty())
         return;
     vtkNew<vtkTable> table;
     chart::addColumn(table, "x", x);
-    chart::addColumn(table, name, y);
+    chart::addColumn(table, "y", y);
     vtkPlot* plot = chart->AddPlot(type);
     plot->SetInputData(table, 0, 1);
+    plot->SetLabel(label.toStdString());  // the legend's text (UTF-8)
     plot->SetColor(static_cast<unsigned char>(255 * rgb[0]),
                    static_cast<unsigned char>(255 * rgb[1]),
                    static_cast<unsigned char>(255 * rgb[2]), 255);
@@ -110,9 +119,9 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
             }
             ++ellipseCount_;
         }
-        char name[48];
-        std::snprintf(name, sizeof name,
-                      exaggeration_ > 1.0 ? "95 %% ellipse x%.0f" : "95 %% ellipse", exaggeration_);
+        const QString name = exaggeration_ > 1.0
+                                 ? Words::tr("95 % ellipse x%1").arg(exaggeration_, 0, 'f', 0)
+                                 : Words::tr("95 % ellipse");
         addSeries(chart, vtkChart::LINE, name, ex, ey, {0.93, 0.5, 0.1}, 1.5f, 0);
         if (vtkPlotLine* line = ex.empty()
                                     ? nullptr
@@ -120,11 +129,11 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
                                           static_cast<vtkIdType>(chart->GetNumberOfPlots()) - 1)))
             line->PolyLineOff();
     }
-    addSeries(chart, vtkChart::LINE, "path", x, y, {0.15, 0.3, 0.7}, 3.0f, 0);
+    addSeries(chart, vtkChart::LINE, Words::tr("path"), x, y, {0.15, 0.3, 0.7}, 3.0f, 0);
 
     // Stations by QC state, one series each so that the legend explains the colours.
     const StationQc states[] = {StationQc::Ok, StationQc::Flagged, StationQc::Rejected};
-    const char* names[] = {"station", "flagged", "rejected"};
+    const QString names[] = {Words::tr("station"), Words::tr("flagged"), Words::tr("rejected")};
     for (int k = 0; k < 3; ++k) {
         std::vector<double> sx, sy;
         for (const auto& station : run.run.point.stations) {
@@ -138,21 +147,20 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
         addSeries(chart, vtkChart::POINTS, names[k], sx, sy, TrajectoryScene::colourOf(states[k]),
                   2.0f, vtkPlotPoints::CIRCLE);
     }
-    addSeries(chart, vtkChart::POINTS, "wellhead", {0.0}, {0.0}, {0.1, 0.1, 0.1}, 3.0f,
+    addSeries(chart, vtkChart::POINTS, Words::tr("wellhead"), {0.0}, {0.0}, {0.1, 0.1, 0.1}, 3.0f,
               vtkPlotPoints::PLUS);
 
     vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
     vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
     if (projection == WellProjection::Plan) {
-        bottom->SetTitle("East, m");
-        left->SetTitle("North, m");
+        bottom->SetTitle(Words::tr("East, m").toStdString());
+        left->SetTitle(Words::tr("North, m").toStdString());
         left->SetCustomTickPositions(nullptr);
     } else {
-        char title[64];
-        std::snprintf(title, sizeof title, "Displacement along %.1f deg, m",
-                      core::units::radToDeg(sectionAzimuth));
-        bottom->SetTitle(title);
-        left->SetTitle("TVD, m");
+        bottom->SetTitle(Words::tr("Displacement along %1 deg, m")
+                             .arg(core::units::radToDeg(sectionAzimuth), 0, 'f', 1)
+                             .toStdString());
+        left->SetTitle(Words::tr("TVD, m").toStdString());
     }
     for (vtkAxis* axis : {bottom, left}) {
         axis->GetTitleProperties()->SetFontSize(14);
@@ -161,6 +169,7 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
     chart->SetShowLegend(true);
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    text::useFont(chart);
 }
 
 }  // namespace apsida::views

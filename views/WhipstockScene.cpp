@@ -8,9 +8,12 @@
 #include <vtkPen.h>
 #include <vtkTextProperty.h>
 
-#include <algorithm>
-#include <cstdio>
+#include <QCoreApplication>
+#include <QString>
 
+#include <algorithm>
+
+#include "TextStyle.h"
 #include "core/Processing.h"
 #include "core/Units.h"
 
@@ -19,6 +22,12 @@ namespace apsida::views {
 namespace {
 
 using core::units::kDegree;
+
+/// The scene's words, through Qt's translator (apsida_ru.ts, context
+/// apsida::views::WhipstockScene).
+struct Words {
+    Q_DECLARE_TR_FUNCTIONS(apsida::views::WhipstockScene)
+};
 
 /// The rose: drawn from the markers each frame, at the scene's current size.
 class RoseItem : public vtkContextItem {
@@ -44,14 +53,15 @@ void setColour(vtkContext2D* painter, StationQc qc, unsigned char alpha) {
     painter->GetBrush()->SetColor(c(rgb[0]), c(rgb[1]), c(rgb[2]), alpha);
 }
 
-void text(vtkContext2D* painter, double x, double y, const char* s, int size, bool bold) {
+void drawText(vtkContext2D* painter, double x, double y, const QString& s, int size, bool bold) {
     vtkTextProperty* p = painter->GetTextProp();
     p->SetFontSize(size);
     p->SetBold(bold);
+    text::useFont(p);
     p->SetColor(0.12, 0.12, 0.18);
     p->SetJustificationToCentered();
     p->SetVerticalJustificationToCentered();
-    painter->DrawString(static_cast<float>(x), static_cast<float>(y), s);
+    painter->DrawString(static_cast<float>(x), static_cast<float>(y), s.toUtf8().constData());
 }
 
 bool RoseItem::Paint(vtkContext2D* painter) {
@@ -77,18 +87,18 @@ bool RoseItem::Paint(vtkContext2D* painter) {
         painter->GetPen()->SetWidth(deg % 30 == 0 ? 2.0f : 1.0f);
         painter->DrawLine(f(p0.x), f(p0.y), f(p1.x), f(p1.y));
         if (deg % 30 == 0 && deg % 90 != 0) {
-            char label[8];
-            std::snprintf(label, sizeof label, "%d", deg);
             const auto q = rose::at(l, a, 1.09);
-            text(painter, q.x, q.y, label, 14, false);
+            drawText(painter, q.x, q.y, QString::number(deg), 14, false);
         }
     }
     // N/E/S/W for headings; the high side and its right/low/left for toolfaces.
-    const char* heading[] = {"N", "E", "S", "W"};
-    const char* toolface[] = {"HS", "90 R", "LS", "270 L"};
+    const QString heading[] = {Words::tr("N"), Words::tr("E"), Words::tr("S"), Words::tr("W")};
+    const QString toolface[] = {Words::tr("HS"), Words::tr("90 R"), Words::tr("LS"),
+                                Words::tr("270 L")};
     for (int k = 0; k < 4; ++k) {
         const auto q = rose::at(l, k * 90.0 * kDegree, 1.14);
-        text(painter, q.x, q.y, mode == RoseMode::Toolface ? toolface[k] : heading[k], 22, true);
+        drawText(painter, q.x, q.y, mode == RoseMode::Toolface ? toolface[k] : heading[k], 22,
+                 true);
     }
 
     // Each station: its ±σ wedge on its own ring, a spoke, the marker and its number.
@@ -108,10 +118,8 @@ bool RoseItem::Paint(vtkContext2D* painter) {
         painter->GetPen()->SetWidth(1.5f);
         setColour(painter, m.qc, 255);
         painter->DrawEllipse(f(p.x), f(p.y), 9.0f, 9.0f);
-        char label[16];
-        std::snprintf(label, sizeof label, "%d", m.station + 1);
         const auto q = rose::at(l, m.angle + 9.0 * kDegree / m.ring, m.ring);
-        text(painter, q.x, q.y, label, 16, true);
+        drawText(painter, q.x, q.y, QString::number(m.station + 1), 16, true);
     }
 
     // The target face as a line from the centre through the rim.
@@ -120,16 +128,16 @@ bool RoseItem::Paint(vtkContext2D* painter) {
         painter->GetPen()->SetColor(170, 0, 150, 255);
         painter->GetPen()->SetWidth(4.0f);
         painter->DrawLine(cx, cy, f(q.x), f(q.y));
-        char label[32];
-        std::snprintf(label, sizeof label, "target %.0f", core::units::radToDeg(*target));
         const auto t = rose::at(l, *target, 0.5);
-        text(painter, t.x, t.y + 14.0, label, 16, true);
+        drawText(painter, t.x, t.y + 14.0,
+                 Words::tr("target %1").arg(core::units::radToDeg(*target), 0, 'f', 0), 16, true);
     }
 
-    const char* title = mode == RoseMode::Toolface
-                            ? "Gravity toolface: high side up, clockwise looking down-hole"
-                            : "Housing-mark heading: north up, clockwise";
-    text(painter, l.centreX, GetScene()->GetSceneHeight() - 16.0, title, 16, true);
+    const QString title =
+        mode == RoseMode::Toolface
+            ? Words::tr("Gravity toolface: high side up, clockwise looking down-hole")
+            : Words::tr("Housing-mark heading: north up, clockwise");
+    drawText(painter, l.centreX, GetScene()->GetSceneHeight() - 16.0, title, 16, true);
     return true;
 }
 

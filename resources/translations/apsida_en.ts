@@ -657,6 +657,200 @@ grid %4
     </message>
 </context>
 <context>
+    <name>apsida::views::AllanScene</name>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="102"/>
+        <source>°/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="102"/>
+        <source>mg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="127"/>
+        <source>Allan deviation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="135"/>
+        <source>white noise N/√τ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="141"/>
+        <source>bias instability floor 0.664 B</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="148"/>
+        <source>advised dwell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="151"/>
+        <source>σ of a position mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="160"/>
+        <source>Averaging time τ, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="161"/>
+        <source>Allan deviation, %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="173"/>
+        <source>ARW %1 °/√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="174"/>
+        <source>VRW %1 mg·√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="175"/>
+        <source>%1: %2, B %3 %4, dwell %5 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::AzimuthErrorScene</name>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="74"/>
+        <source>MD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="114"/>
+        <source>continuous σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="129"/>
+        <source>sin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="131"/>
+        <source>tg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="133"/>
+        <source>ml</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="135"/>
+        <source>vertical (heading σ)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="142"/>
+        <source>Azimuth σ, deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
+        <source>tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="158"/>
+        <source>out − in, accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="160"/>
+        <source>out − in, outside</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="162"/>
+        <source>Azimuth out − in, deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="164"/>
+        <source>No second pass to compare</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RawLogScene</name>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="47"/>
+        <source>gyro, deg/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="48"/>
+        <source>frame angle, deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="49"/>
+        <source>depth, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <source>accel X, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <source>accel Y, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <source>accel Z, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <source>temperature, C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="110"/>
+        <source>Gyro rate, deg/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="111"/>
+        <source>Frame angle, deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="112"/>
+        <source>Depth, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <source>Accelerometers, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <source>Temperature, C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="193"/>
+        <source>Time, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>apsida::views::StationTableModel</name>
     <message>
         <location filename="../../views/StationTableModel.cpp" line="27"/>
@@ -736,6 +930,180 @@ grid %4
     <message>
         <location filename="../../views/StationTableModel.cpp" line="154"/>
         <source>QC</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::TrajectoryScene</name>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="307"/>
+        <source>Azimuth σ, deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="308"/>
+        <source>DLS, deg/30 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="309"/>
+        <source>DLS, deg/10 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="350"/>
+        <source>95 % uncertainty x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
+        <source>95 % uncertainty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="404"/>
+        <source>wellhead</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="419"/>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="432"/>
+        <source>%1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="446"/>
+        <source>%1 m TVD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="453"/>
+        <source>East, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
+        <source>North, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WellPlotScene</name>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="123"/>
+        <source>95 % ellipse x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="124"/>
+        <source>95 % ellipse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="132"/>
+        <source>path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>flagged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>rejected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <source>wellhead</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="156"/>
+        <source>East, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="157"/>
+        <source>North, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="160"/>
+        <source>Displacement along %1 deg, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="163"/>
+        <source>TVD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WhipstockScene</name>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>S</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>W</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>HS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>90 R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>LS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
+        <source>270 L</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="133"/>
+        <source>target %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="138"/>
+        <source>Gravity toolface: high side up, clockwise looking down-hole</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="139"/>
+        <source>Housing-mark heading: north up, clockwise</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

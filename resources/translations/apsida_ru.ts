@@ -669,6 +669,200 @@ grid %4
     </message>
 </context>
 <context>
+    <name>apsida::views::AllanScene</name>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="102"/>
+        <source>°/h</source>
+        <translation>°/ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="102"/>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="127"/>
+        <source>Allan deviation</source>
+        <translation>Девиация Аллана</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="135"/>
+        <source>white noise N/√τ</source>
+        <translation>белый шум N/√τ</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="141"/>
+        <source>bias instability floor 0.664 B</source>
+        <translation>нестабильность смещения нуля 0.664 B</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="148"/>
+        <source>advised dwell</source>
+        <translation>рекомендуемая выдержка</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="151"/>
+        <source>σ of a position mean</source>
+        <translation>σ среднего в положении</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="160"/>
+        <source>Averaging time τ, s</source>
+        <translation>Время осреднения τ, с</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="161"/>
+        <source>Allan deviation, %1</source>
+        <translation>Девиация Аллана, %1</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="173"/>
+        <source>ARW %1 °/√h</source>
+        <translation>ARW %1 °/√ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="174"/>
+        <source>VRW %1 mg·√h</source>
+        <translation>VRW %1 мg·√ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/AllanScene.cpp" line="175"/>
+        <source>%1: %2, B %3 %4, dwell %5 s</source>
+        <translation>%1: %2, B %3 %4, выдержка %5 с</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::AzimuthErrorScene</name>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="74"/>
+        <source>MD, m</source>
+        <translation>Глубина по стволу, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="114"/>
+        <source>continuous σ</source>
+        <translation>σ непрерывной съёмки</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="129"/>
+        <source>sin</source>
+        <translation>sin</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="131"/>
+        <source>tg</source>
+        <translation>tg</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="133"/>
+        <source>ml</source>
+        <translation>ml</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="135"/>
+        <source>vertical (heading σ)</source>
+        <translation>вертикаль (σ азимута метки)</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="142"/>
+        <source>Azimuth σ, deg</source>
+        <translation>σ азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
+        <source>tolerance</source>
+        <translation>допуск</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="158"/>
+        <source>out − in, accepted</source>
+        <translation>подъём − спуск, в допуске</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="160"/>
+        <source>out − in, outside</source>
+        <translation>подъём − спуск, вне допуска</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="162"/>
+        <source>Azimuth out − in, deg</source>
+        <translation>Азимут: подъём − спуск, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="164"/>
+        <source>No second pass to compare</source>
+        <translation>Нет второго прохода для сравнения</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RawLogScene</name>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="47"/>
+        <source>gyro, deg/h</source>
+        <translation>ДУС, °/ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="48"/>
+        <source>frame angle, deg</source>
+        <translation>угол рамки, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="49"/>
+        <source>depth, m</source>
+        <translation>глубина, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <source>accel X, g</source>
+        <translation>акселерометр X, g</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <source>accel Y, g</source>
+        <translation>акселерометр Y, g</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <source>accel Z, g</source>
+        <translation>акселерометр Z, g</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <source>temperature, C</source>
+        <translation>температура, °C</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="110"/>
+        <source>Gyro rate, deg/h</source>
+        <translation>ДУС, °/ч</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="111"/>
+        <source>Frame angle, deg</source>
+        <translation>Рамка, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="112"/>
+        <source>Depth, m</source>
+        <translation>Глубина, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <source>Accelerometers, g</source>
+        <translation>ИУТ, g</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <source>Temperature, C</source>
+        <translation>T, °C</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogScene.cpp" line="193"/>
+        <source>Time, s</source>
+        <translation>Время, с</translation>
+    </message>
+</context>
+<context>
     <name>apsida::views::StationTableModel</name>
     <message>
         <location filename="../../views/StationTableModel.cpp" line="27"/>
@@ -749,6 +943,182 @@ grid %4
         <location filename="../../views/StationTableModel.cpp" line="154"/>
         <source>QC</source>
         <translation>Контроль</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::TrajectoryScene</name>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="307"/>
+        <source>Azimuth σ, deg</source>
+        <translation>σ азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="308"/>
+        <source>DLS, deg/30 m</source>
+        <translation>Интенсивность,
+°/30 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="309"/>
+        <source>DLS, deg/10 m</source>
+        <translation>Интенсивность,
+°/10 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="350"/>
+        <source>95 % uncertainty x%1</source>
+        <translation>погрешность 95 % ×%1</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
+        <source>95 % uncertainty</source>
+        <translation>погрешность 95 %</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="404"/>
+        <source>wellhead</source>
+        <translation>устье</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="419"/>
+        <source>N</source>
+        <translation>С</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="432"/>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="446"/>
+        <source>%1 m TVD</source>
+        <translation>%1 м по вертикали</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="453"/>
+        <source>East, m</source>
+        <translation>Восток, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
+        <source>North, m</source>
+        <translation>Север, м</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WellPlotScene</name>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="123"/>
+        <source>95 % ellipse x%1</source>
+        <translation>эллипс 95 % ×%1</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="124"/>
+        <source>95 % ellipse</source>
+        <translation>эллипс 95 %</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="132"/>
+        <source>path</source>
+        <translation>ствол</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>station</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>flagged</source>
+        <translation>с замечанием</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <source>rejected</source>
+        <translation>отбракована</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <source>wellhead</source>
+        <translation>устье</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="156"/>
+        <source>East, m</source>
+        <translation>Восток, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="157"/>
+        <source>North, m</source>
+        <translation>Север, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="160"/>
+        <source>Displacement along %1 deg, m</source>
+        <translation>Смещение по азимуту %1°, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="163"/>
+        <source>TVD, m</source>
+        <translation>Вертикальная глубина, м</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WhipstockScene</name>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>N</source>
+        <translation>С</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>E</source>
+        <translation>В</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>S</source>
+        <translation>Ю</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <source>W</source>
+        <translation>З</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>HS</source>
+        <translation>Верх</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>90 R</source>
+        <translation>90 П</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <source>LS</source>
+        <translation>Низ</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
+        <source>270 L</source>
+        <translation>270 Л</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="133"/>
+        <source>target %1</source>
+        <translation>цель %1°</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="138"/>
+        <source>Gravity toolface: high side up, clockwise looking down-hole</source>
+        <translation>Угол установки: верх ствола вверху, по часовой, взгляд к забою</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockScene.cpp" line="139"/>
+        <source>Housing-mark heading: north up, clockwise</source>
+        <translation>Азимут метки: север вверху, по часовой стрелке</translation>
     </message>
 </context>
 </TS>

@@ -2,7 +2,8 @@
 // of the size asked, compared with the reviewed baseline in tests/data/screenshots/ within a
 // tolerance (on a mismatch the new image is kept beside the test for review); bad input and usage
 // exit 2 with one line on standard error. `allan` renders a generated static record instead (and a
-// gap in it exits 2 with FILE:LINE). And the Russian translation is the trade's.
+// gap in it exits 2 with FILE:LINE). And the Russian translation is the trade's, inside the VTK
+// views too.
 
 #include <gtest/gtest.h>
 
@@ -154,6 +155,30 @@ TEST(ScreenshotCommand, BadInputAndUsageExitTwo) {
     EXPECT_FALSE(QFileInfo::exists(out));
 }
 
+// The text VTK draws inside the views goes through the translator too, in a font with Cyrillic:
+// the Russian plan is not the English one, and its axis titles are the trade's.
+TEST(Translation, RussianPlanDiffersFromTheEnglish) {
+    QImage images[2];
+    const char* languages[] = {"en", "ru"};
+    for (int k = 0; k < 2; ++k) {
+        const QString out = QDir::temp().filePath(
+            QStringLiteral("apsida-shot-plan-%1.png").arg(QString::fromLatin1(languages[k])));
+        QFile::remove(out);
+        const AppRun run =
+            runApp({QStringLiteral("--screenshot"), out, QStringLiteral("--view"),
+                    QStringLiteral("plan"), QStringLiteral("--size"), QStringLiteral("640x400"),
+                    QStringLiteral("--lang"), QString::fromLatin1(languages[k])});
+        ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+        images[k] = QImage(out).convertToFormat(QImage::Format_RGB32);
+        ASSERT_FALSE(images[k].isNull());
+        EXPECT_GT(distinctColours(images[k]), 4) << "a blank image";
+    }
+    // The same plot, other words: most pixels agree, the titles and the legend do not.
+    const double same = similarity(images[0], images[1], 0);
+    EXPECT_GT(same, 0.8);
+    EXPECT_LT(same, 0.995);
+}
+
 TEST(Translation, RussianUsesTheTradesTerms) {
     QTranslator ru;
     ASSERT_TRUE(ru.load(QStringLiteral(":/i18n/apsida_ru.qm")));
@@ -168,6 +193,15 @@ TEST(Translation, RussianUsesTheTradesTerms) {
               QString::fromUtf8("Случайное блуждание угла"));
     EXPECT_EQ(tr("apsida::app::MainWindow", "&Allan deviation…"),
               QString::fromUtf8("&Девиация Аллана…"));
+    // Inside the views (VTK's text).
+    EXPECT_EQ(tr("apsida::views::WellPlotScene", "TVD, m"),
+              QString::fromUtf8("Вертикальная глубина, м"));
+    EXPECT_EQ(tr("apsida::views::WellPlotScene", "East, m"), QString::fromUtf8("Восток, м"));
+    EXPECT_EQ(tr("apsida::views::WellPlotScene", "wellhead"), QString::fromUtf8("устье"));
+    EXPECT_EQ(tr("apsida::views::TrajectoryScene", "DLS, deg/10 m"),
+              QString::fromUtf8("Интенсивность,\n°/10 м"));
+    EXPECT_EQ(tr("apsida::views::AllanScene", "Averaging time τ, s"),
+              QString::fromUtf8("Время осреднения τ, с"));
 }
 
 }  // namespace
