@@ -126,6 +126,17 @@ vtkSmartPointer<vtkActor> actorOf(vtkAlgorithmOutput* port, double r, double g, 
     return actor;
 }
 
+/// The same for a built polydata, in one colour (its scalars, if any, not shown).
+vtkSmartPointer<vtkActor> actorOf(vtkPolyData* data, double r, double g, double b) {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(data);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(r, g, b);
+    return actor;
+}
+
 vtkSmartPointer<vtkBillboardTextActor3D> labelAt(const std::array<double, 3>& at,
                                                  const QString& words, int size) {
     auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
@@ -328,21 +339,11 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         d.exaggeration = runExaggeration(run);
         const Envelope envelope = envelopeOf(run, std::max(1.0, (mdBottom - mdTop) / 200.0),
                                              core::kEllipseScale95 * d.exaggeration);
-        vtkNew<vtkPolyDataMapper> surfaceMapper;
-        surfaceMapper->SetInputData(envelope.surface);
-        surfaceMapper->ScalarVisibilityOff();
-        vtkNew<vtkActor> surface;
-        surface->SetMapper(surfaceMapper);
-        surface->GetProperty()->SetColor(0.95, 0.6, 0.2);
+        const vtkSmartPointer<vtkActor> surface = actorOf(envelope.surface, 0.95, 0.6, 0.2);
         surface->GetProperty()->SetOpacity(0.25);
         surface->GetProperty()->BackfaceCullingOff();
         d.add(surface);
-        vtkNew<vtkPolyDataMapper> ringMapper;
-        ringMapper->SetInputData(envelope.rings);
-        ringMapper->ScalarVisibilityOff();
-        vtkNew<vtkActor> rings;
-        rings->SetMapper(ringMapper);
-        rings->GetProperty()->SetColor(0.85, 0.4, 0.05);
+        const vtkSmartPointer<vtkActor> rings = actorOf(envelope.rings, 0.85, 0.4, 0.05);
         rings->GetProperty()->SetLineWidth(2.0f);
         d.add(rings);
         d.ellipses = envelope.ringCount;
