@@ -56,9 +56,9 @@ std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& 
                                  "azimuth may be %.2f deg (180 - A)",
             quadrantSignificance(r, earth),
             units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
-        if (!report.quadrantNote.empty())
-            flags.push_back(report.quadrantNote);
     }
+    if (!report.quadrantNote.empty())
+        flags.push_back(report.quadrantNote);
     if (r.earthRateCheckSigma > 0.0 &&
         std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
         flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
@@ -95,7 +95,8 @@ constexpr double kTurnPerMetre = 0.1 * units::kPi / 180.0;
 std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport>& reports,
                                                  std::size_t i) {
     const auto firm = [&](std::size_t k) {
-        return reports[k].ok && reports[k].result->azimuthDefined && !reports[k].quadrantWeak;
+        return reports[k].ok && reports[k].result->azimuthDefined &&
+               (!reports[k].quadrantWeak || reports[k].quadrantByUser);
     };
     std::optional<std::size_t> above, below;
     for (std::size_t k = i; k-- > 0;)
@@ -130,10 +131,25 @@ std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport
 
 }  // namespace
 
+std::string_view toString(QuadrantChoice choice) {
+    return choice == QuadrantChoice::Mirror ? "mirror" : "formula";
+}
+
+Result<QuadrantChoice> quadrantChoiceFromString(std::string_view name) {
+    if (name == "formula")
+        return QuadrantChoice::Formula;
+    if (name == "mirror")
+        return QuadrantChoice::Mirror;
+    std::string message(1, '\'');
+    message.append(name);
+    message.append("' is not a quadrant choice (formula, mirror)");
+    return Error{std::move(message)};
+}
+
 void resolveQuadrants(std::vector<StationReport>& reports) {
     for (std::size_t i = 0; i < reports.size(); ++i) {
         StationReport& r = reports[i];
-        if (!r.ok || !r.quadrantWeak)
+        if (!r.ok || !r.quadrantWeak || r.quadrantByUser)
             continue;
         const std::optional<NeighbourAzimuth> expected = neighbourAzimuth(reports, i);
         if (!expected)
@@ -229,6 +245,8 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
             own.formula = *user.formula;
             userNote += "formula set by the user; ";
         }
+        if (user.quadrant)
+            userNote += "quadrant set by the user; ";
         double magnitude = 0.0;
         for (const PositionMean& m : report.positions)
             magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
@@ -242,6 +260,21 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
             report.quadrantWeak =
                 solved->azimuthDefined && quadrantSignificance(*solved, earth) < 3.0;
             report.result = std::move(solved).value();
+            if (user.quadrant && report.result->azimuthDefined) {
+                report.quadrantByUser = true;
+                const double formulas = report.result->azimuth.value;
+                if (*user.quadrant == QuadrantChoice::Mirror)
+                    mirrorQuadrant(*report.result);
+                report.quadrantNote = formatFlag(
+                    *user.quadrant == QuadrantChoice::Mirror
+                        ? "quadrant: %.2f deg set by the user (180 - A of the formulas' %.2f deg)"
+                        : "quadrant: %.2f deg, the formulas' branch, set by the user (not %.2f "
+                          "deg)",
+                    units::radToDeg(report.result->azimuth.value),
+                    units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
+                                        ? formulas
+                                        : units::wrapTwoPi(units::kPi - formulas)));
+            }
         }
         reports.push_back(std::move(report));
     }

@@ -17,13 +17,25 @@
 
 namespace apsida::core {
 
+/// The quadrant branch a user sets at a station (near horizontal a transverse gyro cannot tell A
+/// from 180° − A): the formulas' own, or its mirror.
+enum class QuadrantChoice { Formula, Mirror };
+
+std::string_view toString(QuadrantChoice choice);
+Result<QuadrantChoice> quadrantChoiceFromString(std::string_view name);
+
 /// What the user changed at one station (the desktop app's review; a project file keeps it).
 struct StationOverride {
     bool excluded = false;                       ///< leave the station out (reported as rejected)
     std::optional<FormulaPolicy> formula;        ///< the formula policy for this station only
     std::vector<std::size_t> excludedPositions;  ///< 0-based positions left out of the solution
+    /// The quadrant branch; none: the run's rule (quadrantFromNeighbours). A station set so is
+    /// firm for its neighbours' rule.
+    std::optional<QuadrantChoice> quadrant;
 
-    [[nodiscard]] bool empty() const { return !excluded && !formula && excludedPositions.empty(); }
+    [[nodiscard]] bool empty() const {
+        return !excluded && !formula && excludedPositions.empty() && !quadrant;
+    }
 };
 
 struct PointSurveySettings {
@@ -55,6 +67,7 @@ struct StationReport {
     /// result->quadrantMirrored), empty without a firm neighbour.
     bool quadrantWeak = false;
     std::string quadrantNote;
+    bool quadrantByUser = false;  ///< the branch was set by the user (StationOverride::quadrant)
     /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
     double gravityError = std::numeric_limits<double>::quiet_NaN();
 };

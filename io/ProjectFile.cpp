@@ -114,6 +114,8 @@ std::string formatProject(const std::string& path, const Project& p) {
         for (const std::size_t k : o.change.excludedPositions)
             positions.push_back(k + 1);
         e["excluded_positions"] = positions;
+        e["quadrant"] = o.change.quadrant ? json(std::string(core::toString(*o.change.quadrant)))
+                                          : json(nullptr);
         overrides.push_back(e);
     }
     j["overrides"] = overrides;
@@ -204,6 +206,12 @@ Project readProject(const std::string& path) {
                 if (!f)
                     fail("formula", f.error());
                 o.change.formula = *f;
+            }
+            if (e.contains("quadrant") && !e["quadrant"].is_null()) {
+                const auto q = core::quadrantChoiceFromString(e["quadrant"].get<std::string>());
+                if (!q)
+                    fail("quadrant", q.error());
+                o.change.quadrant = *q;
             }
             for (const json& k : e.value("excluded_positions", json::array())) {
                 const auto position = k.get<std::size_t>();

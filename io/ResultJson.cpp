@@ -185,7 +185,9 @@ json settingsJson(const core::ProcessingSettings& s) {
             {{"station", i},
              {"excluded", o.excluded},
              {"formula", o.formula ? json(std::string(core::toString(*o.formula))) : json(nullptr)},
-             {"excludedPositions", o.excludedPositions}});
+             {"excludedPositions", o.excludedPositions},
+             {"quadrant",
+              o.quadrant ? json(std::string(core::toString(*o.quadrant))) : json(nullptr)}});
     }
     json tie = nullptr;
     if (s.tieOn) {

@@ -265,6 +265,19 @@ void MainWindow::updateStationMenu() {
     addFormula(QStringLiteral("sin"), core::FormulaPolicy::Sin);
     addFormula(QStringLiteral("tg"), core::FormulaPolicy::Tg);
     addFormula(tr("ml: maximum likelihood"), core::FormulaPolicy::Ml);
+    QMenu* quadrant = stationMenu_->addMenu(tr("&Quadrant"));
+    auto addQuadrant = [&](const QString& text, std::optional<core::QuadrantChoice> choice) {
+        QAction* a = quadrant->addAction(text, this, [this, station, choice] {
+            if (station)
+                setStationQuadrant(*station, choice);
+        });
+        a->setCheckable(true);
+        a->setChecked(current.quadrant == choice);
+        a->setEnabled(ready);
+    };
+    addQuadrant(tr("As the run (the neighbouring stations decide)"), std::nullopt);
+    addQuadrant(tr("The formulas' branch A"), core::QuadrantChoice::Formula);
+    addQuadrant(tr("The mirror 180° − A"), core::QuadrantChoice::Mirror);
     QAction* exclude = stationMenu_->addAction(tr("&Exclude station"), this, [this, station] {
         if (station)
             setStationExcluded(*station, !document_.overrideOf(*station).excluded);
@@ -447,6 +460,16 @@ void MainWindow::setStationExcluded(std::size_t station, bool excluded) {
         station, before, after, [this](std::size_t s, const auto& o) { applyOverride(s, o); },
         excluded ? tr("Exclude station %1").arg(station + 1)
                  : tr("Include station %1").arg(station + 1)));
+}
+
+void MainWindow::setStationQuadrant(std::size_t station,
+                                    std::optional<core::QuadrantChoice> quadrant) {
+    const core::StationOverride before = document_.overrideOf(station);
+    core::StationOverride after = before;
+    after.quadrant = quadrant;
+    undo_->push(new StationOverrideCommand(
+        station, before, after, [this](std::size_t s, const auto& o) { applyOverride(s, o); },
+        tr("Quadrant of station %1").arg(station + 1)));
 }
 
 void MainWindow::setPositionExcluded(std::size_t station, std::size_t position, bool excluded) {

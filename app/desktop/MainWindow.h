@@ -53,6 +53,8 @@ class MainWindow : public QMainWindow {
     /// The edits of the review, each undoable (they reprocess on the worker).
     void setStationFormula(std::size_t station, std::optional<core::FormulaPolicy> formula);
     void setStationExcluded(std::size_t station, bool excluded);
+    /// The quadrant branch near horizontal (none: the run's neighbours' rule).
+    void setStationQuadrant(std::size_t station, std::optional<core::QuadrantChoice> quadrant);
     void setPositionExcluded(std::size_t station, std::size_t position, bool excluded);
     void setSettings(const io::ProjectSettings& settings);
     /// The 95 % error ellipses of the 3D, plan and section views on or off (View menu).

@@ -191,11 +191,11 @@
     <name>apsida::app::MainWindow</name>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="345"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="565"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="358"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="379"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
@@ -421,36 +421,56 @@
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
+        <source>&amp;Quadrant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="278"/>
+        <source>As the run (the neighbouring stations decide)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
+        <source>The formulas&apos; branch A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="280"/>
+        <source>The mirror 180° − A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="281"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="275"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="288"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="284"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="310"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="352"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="355"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="368"/>
         <source>Cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="359"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="372"/>
         <source>The file was refused:
 
 %1
@@ -459,62 +479,67 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="364"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="391"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="404"/>
         <source>Apsida — %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="407"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="423"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="430"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="420"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="436"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="439"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="452"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="448"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="461"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="449"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="472"/>
+        <source>Quadrant of station %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="485"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="468"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="537"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="540"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="568"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="591"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="552"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
         <source>estimator %1
 formula %2
 step %3 m
@@ -523,32 +548,32 @@ grid %4
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="576"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="580"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="587"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="610"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="611"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="622"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="600"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="623"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -936,57 +961,57 @@ grid %4
 <context>
     <name>apsida::views::TrajectoryScene</name>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="307"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="318"/>
         <source>Azimuth σ, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="308"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="319"/>
         <source>DLS, deg/30 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="309"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="320"/>
         <source>DLS, deg/10 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="350"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
         <source>95 % uncertainty x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="352"/>
         <source>95 % uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="404"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="405"/>
         <source>wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="419"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="420"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="432"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="433"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="446"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="447"/>
         <source>%1 m TVD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="453"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
         <source>East, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="455"/>
         <source>North, m</source>
         <translation type="unfinished"></translation>
     </message>

@@ -13,6 +13,7 @@
 #include <QTableView>
 #include <QTest>
 #include <QUndoStack>
+#include <cmath>
 #include <filesystem>
 
 #include "MainWindow.h"
@@ -125,6 +126,25 @@ TEST(MainWindow, FormulaChangeMovesTheStationAndTheTrajectoryAndUndoRestores) {
     o.window.undoStack().redo();
     ASSERT_TRUE(waitProcessed(o.window));
     EXPECT_NE(cell(o.window, row, StationTableModel::Azimuth), azimuth);
+}
+
+// Station ▸ Quadrant: the 89° station set to the mirror shows 180° − A in the table and moves the
+// bottom of the trajectory; undo gives the run's branch back.
+TEST(MainWindow, QuadrantOverrideIsUndoable) {
+    Opened o;
+    const int row = 13;
+    const double before = cell(o.window, row, StationTableModel::Azimuth).toDouble();
+    const double east = o.window.document().run().trajectory.back().east;
+    o.window.setStationQuadrant(static_cast<std::size_t>(row), core::QuadrantChoice::Mirror);
+    ASSERT_TRUE(waitProcessed(o.window));
+    const double after = cell(o.window, row, StationTableModel::Azimuth).toDouble();
+    EXPECT_NEAR(std::remainder(after - (180.0 - before), 360.0), 0.0, 0.02);
+    EXPECT_NE(o.window.document().run().trajectory.back().east, east);
+    EXPECT_EQ(o.window.document().overrideOf(row).quadrant, core::QuadrantChoice::Mirror);
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_DOUBLE_EQ(cell(o.window, row, StationTableModel::Azimuth).toDouble(), before);
+    EXPECT_FALSE(o.window.document().overrideOf(row).quadrant);
 }
 
 TEST(MainWindow, ExcludeAStationAndAPosition) {

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/OneAxisUncertainty.h"
 #include "core/Processing.h"
 #include "core/SimulationScenarios.h"
+#include "core/Units.h"
 
 namespace apsida::core {
 namespace {
@@ -90,6 +93,43 @@ TEST(Processing, ProgressIsReportedAndCancelStops) {
     ASSERT_FALSE(cancelled.ok());
     EXPECT_EQ(cancelled.error(), kCancelled);
     EXPECT_EQ(calls, 2);
+}
+
+// The user's quadrant: the 89° station set to the mirror takes 180° − A, its heading turns with it,
+// its toolface stays, it says so in its reason and flags; set to the formulas' branch it is the
+// run's own (no rule mirrored it here).
+TEST(Processing, QuadrantSetByTheUser) {
+    const auto base = processLog(sample().log, {});
+    ASSERT_TRUE(base.ok());
+    const StationResult& b = *base->run.point.stations[13].result;
+    ProcessingSettings cfg;
+    cfg.run.point.overrides[13].quadrant = QuadrantChoice::Mirror;
+    const auto r = processLog(sample().log, cfg);
+    ASSERT_TRUE(r.ok()) << r.error();
+    const StationReport& st = r->run.point.stations[13];
+    ASSERT_TRUE(st.ok);
+    EXPECT_TRUE(st.result->quadrantMirrored);
+    EXPECT_NEAR(
+        std::remainder(st.result->azimuth.value - (units::kPi - b.azimuth.value), 2.0 * units::kPi),
+        0.0, 1e-12);
+    EXPECT_NEAR(std::remainder(st.result->housingHeading.value - b.housingHeading.value -
+                                   (st.result->azimuth.value - b.azimuth.value),
+                               2.0 * units::kPi),
+                0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(st.result->housingToolface.value, b.housingToolface.value);
+    EXPECT_NE(st.reason.find("quadrant set by the user"), std::string::npos) << st.reason;
+    bool flagged = false;
+    for (const std::string& f : st.flags)
+        flagged = flagged || f.find("set by the user") != std::string::npos;
+    EXPECT_TRUE(flagged);
+    // The trajectory's last point follows the station.
+    EXPECT_NEAR(r->trajectory.back().station.azimuth, st.result->azimuth.value, 1e-12);
+
+    cfg.run.point.overrides[13].quadrant = QuadrantChoice::Formula;
+    const auto kept = processLog(sample().log, cfg);
+    ASSERT_TRUE(kept.ok());
+    EXPECT_FALSE(kept->run.point.stations[13].result->quadrantMirrored);
+    EXPECT_DOUBLE_EQ(kept->run.point.stations[13].result->azimuth.value, b.azimuth.value);
 }
 
 // The run carries the one-axis tool's own position covariance (the views' ellipses and the

@@ -45,6 +45,7 @@ Project sampleProject(const fs::path& dir) {
     p.overrides[0].startTime = 12.5;
     p.overrides[3].change.formula = core::FormulaPolicy::Ml;
     p.overrides[3].change.excludedPositions = {1, 4};
+    p.overrides[5].change.quadrant = core::QuadrantChoice::Mirror;
     p.overrides[3].startTime = 900.25;
     return p;
 }
@@ -59,11 +60,13 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
     EXPECT_EQ(q.logSize, p.logSize);
     EXPECT_EQ(q.logChecksum, p.logChecksum);
     EXPECT_TRUE(q.settings == p.settings);
-    ASSERT_EQ(q.overrides.size(), 2U);
+    ASSERT_EQ(q.overrides.size(), 3U);
     EXPECT_TRUE(q.overrides.at(0).change.excluded);
     EXPECT_DOUBLE_EQ(q.overrides.at(0).startTime, 12.5);
     EXPECT_EQ(q.overrides.at(3).change.formula, core::FormulaPolicy::Ml);
     EXPECT_EQ(q.overrides.at(3).change.excludedPositions, (std::vector<std::size_t>{1, 4}));
+    EXPECT_EQ(q.overrides.at(5).change.quadrant, core::QuadrantChoice::Mirror);
+    EXPECT_FALSE(q.overrides.at(3).change.quadrant);
     // Written twice, byte for byte the same; the path is relative to the project.
     EXPECT_EQ(formatProject(file, q), formatProject(file, p));
     EXPECT_NE(formatProject(file, p).find("\"logs/run.las\""), std::string::npos);
@@ -101,6 +104,11 @@ TEST(ProjectFile, BrokenFilesSayWhereAndWhat) {
               "{\n\"format\": \"apsida-project\",\n\"version\": 1,\n\"log\": {\"path\": \"x.las\"},"
               "\n\"settings\": {\n\"estimator\": \"magic\"\n}\n}\n");
     EXPECT_EQ(test::inputErrorLineOf([&] { readProject(f); }), 6U);
+    writeText(
+        f,
+        "{\n\"format\": \"apsida-project\",\n\"version\": 1,\n\"log\": {\"path\": \"x.las\"},"
+        "\n\"settings\": {},\n\"overrides\": [{\"station\": 2, \"quadrant\": \"sideways\"}]\n}\n");
+    EXPECT_NE(test::inputErrorOf([&] { readProject(f); }).find("quadrant"), std::string::npos);
     writeText(f, "");
     EXPECT_NE(test::inputErrorOf([&] { readProject(f); }).find("empty"), std::string::npos);
     EXPECT_NE(test::inputErrorOf([&] { readProject((dir / "none.apsida").string()); }), "");
