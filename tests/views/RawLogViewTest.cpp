@@ -57,7 +57,7 @@ core::RawLog longLog() {
     return log;
 }
 
-TEST(RawLogView, TwoMillionSamplesStayFluidAndKeepTheirExtremes) {
+TEST(RawLogView, TwoMillionSamplesAreDecimatedAndKeepTheirExtremes) {
     const core::RawLog log = longLog();
     core::ProcessedRun run;  // no stations: the curves alone
     RawLogView view;
@@ -67,8 +67,10 @@ TEST(RawLogView, TwoMillionSamplesStayFluidAndKeepTheirExtremes) {
     const QImage image = view.renderImage(QSize(1000, 900));
     const qint64 ms = clock.elapsed();
     test::savePng(image, "raw-log-2M");
+    // The time is printed, not asserted (timed unit tests fail on a loaded machine; the brief
+    // keeps performance in benchmarks): that the decimation does its job is the bound on the
+    // points plotted below.
     std::printf("2.16 M samples: setRun + first frame in %lld ms\n", static_cast<long long>(ms));
-    EXPECT_LT(ms, 3000) << "decimation is not doing its job";
 
     const auto& gyro = view.scene().displayed(RawCurve::Gyro);
     ASSERT_FALSE(gyro.value.empty());
