@@ -247,17 +247,22 @@ void MainWindow::updateStationMenu() {
     stationMenu_->clear();
     const auto station = currentStation();
     const bool ready = document_.isOpen() && station && !processor_.busy();
-    QMenu* formula = stationMenu_->addMenu(tr("&Formula"));
     const core::StationOverride current =
         station ? document_.overrideOf(*station) : core::StationOverride{};
-    auto addFormula = [&](const QString& text, std::optional<core::FormulaPolicy> policy) {
-        QAction* a = formula->addAction(text, this, [this, station, policy] {
+    // One checkable choice of a submenu: checked when it is the station's, applied on a click.
+    auto addChoice = [&](QMenu* menu, const QString& text, bool checked, auto apply) {
+        QAction* a = menu->addAction(text, this, [station, apply] {
             if (station)
-                setStationFormula(*station, policy);
+                apply(*station);
         });
         a->setCheckable(true);
-        a->setChecked(current.formula == policy);
+        a->setChecked(checked);
         a->setEnabled(ready);
+    };
+    QMenu* formula = stationMenu_->addMenu(tr("&Formula"));
+    auto addFormula = [&](const QString& text, std::optional<core::FormulaPolicy> policy) {
+        addChoice(formula, text, current.formula == policy,
+                  [this, policy](std::size_t s) { setStationFormula(s, policy); });
     };
     addFormula(tr("As the run (no override)"), std::nullopt);
     addFormula(tr("auto: smaller σ of sin and tg"), core::FormulaPolicy::Auto);
@@ -267,13 +272,8 @@ void MainWindow::updateStationMenu() {
     addFormula(tr("ml: maximum likelihood"), core::FormulaPolicy::Ml);
     QMenu* quadrant = stationMenu_->addMenu(tr("&Quadrant"));
     auto addQuadrant = [&](const QString& text, std::optional<core::QuadrantChoice> choice) {
-        QAction* a = quadrant->addAction(text, this, [this, station, choice] {
-            if (station)
-                setStationQuadrant(*station, choice);
-        });
-        a->setCheckable(true);
-        a->setChecked(current.quadrant == choice);
-        a->setEnabled(ready);
+        addChoice(quadrant, text, current.quadrant == choice,
+                  [this, choice](std::size_t s) { setStationQuadrant(s, choice); });
     };
     addQuadrant(tr("As the run (the neighbouring stations decide)"), std::nullopt);
     addQuadrant(tr("The formulas' branch A"), core::QuadrantChoice::Formula);

@@ -395,32 +395,32 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="264"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="269"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="272"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="273"/>
         <source>&amp;Quadrant</source>
         <translation type="unfinished"></translation>
     </message>

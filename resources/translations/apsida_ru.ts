@@ -397,32 +397,32 @@
         <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="264"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="269"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="272"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="273"/>
         <source>&amp;Quadrant</source>
         <translation>&amp;Четверть азимута</translation>
     </message>
