@@ -8,7 +8,6 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -19,6 +18,7 @@
 #include "core/MinimumCurvature.h"
 #include "core/PositionUncertainty.h"
 #include "core/Units.h"
+#include "io/CsvTable.h"
 #include "io/ErrorModelReader.h"
 #include "io/FileBytes.h"
 
@@ -35,28 +35,15 @@ struct Published {
 };
 
 std::vector<Published> readPublished() {
-    std::ifstream in(kDir + "spe90408_appendixE_well1.csv");
+    const CsvTable table = CsvTable::read(kDir + "spe90408_appendixE_well1.csv");
     std::vector<Published> out;
-    std::string line;
-    bool header = false;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        if (!header) {
-            header = true;
-            continue;
-        }
-        std::stringstream ss(line);
-        std::string cell;
-        std::vector<std::string> f;
-        while (std::getline(ss, cell, ','))
-            f.push_back(cell);
+    for (const CsvTable::Row& row : table.rows()) {
         Published p;
-        p.well = f[0];
-        p.model = std::stoi(f[1].substr(6));
-        p.md = std::stod(f[2]);
+        p.well = row.cells.at(0);
+        p.model = std::stoi(row.cells.at(1).substr(6));
+        p.md = table.number(row, 2);
         for (std::size_t i = 0; i < 6; ++i)
-            p.nev[i] = std::stod(f[3 + i]);
+            p.nev[i] = table.number(row, 3 + i);
         out.push_back(p);
     }
     return out;
@@ -64,27 +51,14 @@ std::vector<Published> readPublished() {
 
 /// MD, inclination, azimuth from the first three columns of an ISCWSA well path file.
 std::vector<core::SurveyStation> readWell(const std::string& file, double maxMd = 1e9) {
-    std::ifstream in(kDir + file);
+    const CsvTable table = CsvTable::read(kDir + file);
     std::vector<core::SurveyStation> out;
-    std::string line;
-    bool header = false;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        if (!header) {
-            header = true;
-            continue;
-        }
-        std::stringstream ss(line);
-        std::string a, b, c;
-        std::getline(ss, a, ',');
-        std::getline(ss, b, ',');
-        std::getline(ss, c, ',');
-        const double md = std::stod(a);
+    for (const CsvTable::Row& row : table.rows()) {
+        const double md = table.number(row, 0);
         if (md > maxMd + 1e-9)
             break;
-        out.push_back(
-            {md, core::units::degToRad(std::stod(b)), core::units::degToRad(std::stod(c))});
+        out.push_back({md, core::units::degToRad(table.number(row, 1)),
+                       core::units::degToRad(table.number(row, 2))});
     }
     return out;
 }
