@@ -2,11 +2,8 @@
 
 #include <vtkChartXY.h>
 #include <vtkContextInteractorStyle.h>
-#include <vtkContextScene.h>
 #include <vtkContextView.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
-#include <vtkRenderer.h>
 
 #include "VtkWidget.h"
 #include "io/StaticRecordAnalysis.h"
@@ -22,11 +19,7 @@ struct AllanView::Impl {
 
 AllanView::AllanView(QWidget* parent) : VtkView(parent), impl_(std::make_unique<Impl>()) {
     Impl& d = *impl_;
-    d.view->SetRenderWindow(vtkWidget()->renderWindow());
-    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    d.view->GetScene()->AddItem(d.chart);
-    d.style->SetScene(d.view->GetScene());
-    vtkWidget()->setInteractorStyle(d.style);
+    hostChart(d.view, d.chart, d.style);
 }
 
 AllanView::~AllanView() = default;

@@ -4,11 +4,8 @@
 #include <vtkChartMatrix.h>
 #include <vtkChartXY.h>
 #include <vtkContextInteractorStyle.h>
-#include <vtkContextScene.h>
 #include <vtkContextView.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
-#include <vtkRenderer.h>
 #include <vtkVector.h>
 
 #include "VtkWidget.h"
@@ -29,11 +26,7 @@ struct AzimuthErrorView::Impl {
 AzimuthErrorView::AzimuthErrorView(QWidget* parent)
     : RunView(parent), impl_(std::make_unique<Impl>()) {
     Impl& d = *impl_;
-    d.view->SetRenderWindow(vtkWidget()->renderWindow());
-    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    d.view->GetScene()->AddItem(d.matrix);
-    d.style->SetScene(d.view->GetScene());
-    vtkWidget()->setInteractorStyle(d.style);
+    hostChart(d.view, d.matrix, d.style);
     d.matrix->SetGutter(vtkVector2f(30.0f, 40.0f));
     layOut(false);
 }

@@ -31,11 +31,7 @@ struct RawLogView::Impl {
 
 RawLogView::RawLogView(QWidget* parent) : RunView(parent), impl_(std::make_unique<Impl>()) {
     Impl& d = *impl_;
-    d.view->SetRenderWindow(vtkWidget()->renderWindow());
-    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    d.view->GetScene()->AddItem(d.matrix);
-    d.style->SetScene(d.view->GetScene());
-    vtkWidget()->setInteractorStyle(d.style);
+    hostChart(d.view, d.matrix, d.style);
     // Zoom and pan change one chart's axes between frames; before the next frame the other
     // charts take its time range and the curves are decimated again for it.
     d.startRender->SetClientData(this);

@@ -4,6 +4,13 @@
 #include <QElapsedTimer>
 #include <QVBoxLayout>
 
+#include <vtkAbstractContextItem.h>
+#include <vtkContextInteractorStyle.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
 #include "VtkWidget.h"
 
 namespace apsida::views {
@@ -15,6 +22,15 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent), vtk_(new VtkWidget(this)) {
 }
 
 VtkView::~VtkView() = default;
+
+void VtkView::hostChart(vtkContextView* view, vtkAbstractContextItem* item,
+                        vtkContextInteractorStyle* style) {
+    view->SetRenderWindow(vtk_->renderWindow());
+    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    view->GetScene()->AddItem(item);
+    style->SetScene(view->GetScene());
+    vtk_->setInteractorStyle(style);
+}
 
 QImage VtkView::renderImage(QSize size) {
     if (isWindow()) {

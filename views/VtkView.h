@@ -7,6 +7,10 @@
 #include <QSize>
 #include <QWidget>
 
+class vtkAbstractContextItem;
+class vtkContextInteractorStyle;
+class vtkContextView;
+
 namespace apsida::views {
 
 class VtkWidget;
@@ -26,6 +30,11 @@ class VtkView : public QWidget {
     [[nodiscard]] VtkWidget* vtkWidget() const { return vtk_; }
 
   protected:
+    /// Hosts a 2D chart view in the widget: the context view renders into its window on white,
+    /// shows `item` (a chart or a chart matrix) and takes the mouse through `style`.
+    void hostChart(vtkContextView* view, vtkAbstractContextItem* item,
+                   vtkContextInteractorStyle* style);
+
     /// Called by renderImage after the first frame is laid out and before the grab: views whose
     /// scene depends on the pixel layout (equal axes) adjust it here.
     virtual void beforeGrab() {}

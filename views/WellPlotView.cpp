@@ -38,11 +38,7 @@ WellPlotView::WellPlotView(WellProjection projection, QWidget* parent)
     : RunView(parent), impl_(std::make_unique<Impl>()) {
     Impl& d = *impl_;
     d.projection = projection;
-    d.view->SetRenderWindow(vtkWidget()->renderWindow());
-    d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    d.view->GetScene()->AddItem(d.chart);
-    d.style->SetScene(d.view->GetScene());
-    vtkWidget()->setInteractorStyle(d.style);
+    hostChart(d.view, d.chart, d.style);
 
     // Before each frame: depth labels for the range the user zoomed to.
     d.beforeRender->SetClientData(this);
