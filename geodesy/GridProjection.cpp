@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "ProjContext.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::geodesy {
 

@@ -28,8 +28,8 @@
 #include <memory>
 #include <string>
 
-#include "core/MinimumCurvature.h"
-#include "core/Result.h"
+#include "core/base/Result.h"
+#include "core/trajectory/MinimumCurvature.h"
 #include "geodesy/GridSystem.h"
 
 namespace apsida::geodesy {

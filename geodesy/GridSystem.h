@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/Result.h"
+#include "core/base/Result.h"
 
 namespace apsida::geodesy {
 

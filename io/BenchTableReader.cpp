@@ -5,7 +5,7 @@
 
 #include "CsvTable.h"
 #include "InputError.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/BenchTest.h"
+#include "core/station/BenchTest.h"
 
 namespace apsida::io {
 

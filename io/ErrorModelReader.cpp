@@ -14,7 +14,7 @@
 #include "FileBytes.h"
 #include "InputError.h"
 #include "NumberParsing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "io/ErrorModelData.h"
 
 namespace apsida::io {

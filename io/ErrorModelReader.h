@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ErrorModel.h"
+#include "core/uncertainty/ErrorModel.h"
 
 namespace apsida::io {
 

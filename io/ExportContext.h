@@ -9,7 +9,7 @@
 
 #include "RawLogFile.h"
 #include "TrajectoryTable.h"
-#include "core/RawLog.h"
+#include "core/base/RawLog.h"
 
 namespace apsida::io {
 

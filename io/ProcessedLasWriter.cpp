@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "LasWriter.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -8,10 +8,10 @@
 #include <optional>
 #include <string>
 
-#include "core/PointSurvey.h"
-#include "core/RateSolver.h"
-#include "core/RawLog.h"
-#include "core/StationSettings.h"
+#include "core/base/RawLog.h"
+#include "core/processing/PointSurvey.h"
+#include "core/station/RateSolver.h"
+#include "core/station/StationSettings.h"
 
 namespace apsida::io {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "LasFile.h"
-#include "core/RawLog.h"
+#include "core/base/RawLog.h"
 
 namespace apsida::io {
 

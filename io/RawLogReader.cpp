@@ -9,7 +9,7 @@
 #include "InputError.h"
 #include "NumberParsing.h"
 #include "Text.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "LasWriter.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "RawLogFile.h"
-#include "core/RawLog.h"
+#include "core/base/RawLog.h"
 
 namespace apsida::io {
 

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "core/OneAxisUncertainty.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 
 namespace apsida::io {
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "ExportContext.h"
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::io {
 

@@ -8,7 +8,7 @@
 #include "InputError.h"
 #include "RawLogReader.h"
 #include "Text.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

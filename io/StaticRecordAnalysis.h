@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "RawLogFile.h"
-#include "core/AllanDeviation.h"
+#include "core/sensor/AllanDeviation.h"
 
 namespace apsida::io {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "CsvFormat.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -5,7 +5,7 @@
 #include <span>
 #include <string>
 
-#include "core/PointSurvey.h"
+#include "core/processing/PointSurvey.h"
 
 namespace apsida::io {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "CsvFormat.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -7,8 +7,8 @@
 #include "CsvFormat.h"
 #include "CsvTable.h"
 #include "InputError.h"
-#include "core/ErrorEllipse.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::io {
 

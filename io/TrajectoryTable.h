@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/RunComparison.h"
-#include "core/RunSurvey.h"
+#include "core/processing/RunComparison.h"
+#include "core/processing/RunSurvey.h"
+#include "core/trajectory/MinimumCurvature.h"
 
 namespace apsida::io {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "core/ProbeSimulator.h"
+#include "core/simulation/ProbeSimulator.h"
 
 namespace apsida::io {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "CsvFormat.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::io {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/ErrorEllipse.h"
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::report {
 

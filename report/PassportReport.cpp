@@ -20,8 +20,8 @@
 
 #include "AccuracyStatement.h"
 #include "PlotMapping.h"
-#include "core/OneAxisUncertainty.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 
 namespace apsida::report {
 

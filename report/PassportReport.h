@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 #include "io/RawLogFile.h"
 #include "io/TrajectoryTable.h"
 

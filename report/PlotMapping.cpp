@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::report {
 

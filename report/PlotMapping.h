@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "core/ErrorEllipse.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::report {
 

@@ -21,7 +21,7 @@
 
 #include "ChartSupport.h"
 #include "TextStyle.h"
-#include "core/AllanDeviation.h"
+#include "core/sensor/AllanDeviation.h"
 #include "io/StaticRecordAnalysis.h"
 
 namespace apsida::views {

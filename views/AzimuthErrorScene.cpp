@@ -20,8 +20,8 @@
 
 #include "ChartSupport.h"
 #include "TextStyle.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

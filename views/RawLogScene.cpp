@@ -25,10 +25,10 @@
 
 #include "ChartSupport.h"
 #include "TextStyle.h"
-#include "core/Decimation.h"
-#include "core/RawLog.h"
-#include "core/Segmentation.h"
-#include "core/Units.h"
+#include "core/base/Decimation.h"
+#include "core/base/RawLog.h"
+#include "core/base/Units.h"
+#include "core/segmentation/Segmentation.h"
 
 namespace apsida::views {
 

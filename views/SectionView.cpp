@@ -1,6 +1,6 @@
 #include "SectionView.h"
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::views {
 

@@ -5,7 +5,7 @@
 #include <QFont>
 #include <cmath>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::views {
 

@@ -6,8 +6,8 @@
 #include <QAbstractTableModel>
 #include <map>
 
-#include "core/PointSurvey.h"
-#include "core/Processing.h"
+#include "core/processing/PointSurvey.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

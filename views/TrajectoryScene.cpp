@@ -39,10 +39,10 @@
 #include "TextStyle.h"
 #include "UncertaintyGeometry.h"
 #include "WellPath.h"
-#include "core/ErrorEllipse.h"
-#include "core/MinimumCurvature.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::views {
 

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "VtkWidget.h"
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

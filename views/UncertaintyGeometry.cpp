@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "core/ErrorEllipse.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::views {
 

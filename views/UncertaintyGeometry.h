@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "WellPath.h"
-#include "core/MinimumCurvature.h"
-#include "core/Processing.h"
-#include "core/RunSurvey.h"
+#include "core/processing/Processing.h"
+#include "core/processing/RunSurvey.h"
+#include "core/trajectory/MinimumCurvature.h"
 
 namespace apsida::views {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "core/MinimumCurvature.h"
+#include "core/trajectory/MinimumCurvature.h"
 
 namespace apsida::views {
 

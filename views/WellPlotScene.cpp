@@ -23,9 +23,9 @@
 #include "TrajectoryScene.h"
 #include "UncertaintyGeometry.h"
 #include "WellPath.h"
-#include "core/ErrorEllipse.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::views {
 

@@ -15,7 +15,7 @@
 
 #include "ChartSupport.h"
 #include "VtkWidget.h"
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

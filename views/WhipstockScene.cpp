@@ -14,8 +14,8 @@
 #include <algorithm>
 
 #include "TextStyle.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

@@ -7,8 +7,8 @@
 #include <vtkRenderer.h>
 
 #include "VtkWidget.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
 
 namespace apsida::views {
 

@@ -4,8 +4,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/BenchTest.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/BenchTest.h"
 #include "io/BenchTableReader.h"
 #include "io/CsvFormat.h"
 #include "io/InputError.h"

@@ -4,7 +4,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "core/RateSolver.h"
+#include "core/station/RateSolver.h"
 
 namespace apsida::cli {
 

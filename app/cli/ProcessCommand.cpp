@@ -9,11 +9,11 @@
 #include <system_error>
 
 #include "app/Version.h"
-#include "core/ErrorEllipse.h"
-#include "core/OneAxisUncertainty.h"
-#include "core/PointSurvey.h"
-#include "core/Processing.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/PointSurvey.h"
+#include "core/processing/Processing.h"
+#include "core/uncertainty/ErrorEllipse.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 #include "geodesy/GridProjection.h"
 #include "geodesy/GridSystem.h"
 #include "io/AtomicFile.h"

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/RateSolver.h"
-#include "core/RawLog.h"
-#include "core/StationSettings.h"
+#include "core/base/RawLog.h"
+#include "core/station/RateSolver.h"
+#include "core/station/StationSettings.h"
 
 namespace apsida::cli {
 

@@ -2,7 +2,7 @@
 
 #include <ostream>
 
-#include "core/SimulationScenarios.h"
+#include "core/simulation/SimulationScenarios.h"
 #include "io/AtomicFile.h"
 #include "io/RawLogWriter.h"
 #include "io/TruthTable.h"

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
 #include "io/AtomicFile.h"
 #include "io/InputError.h"
 #include "io/NumberParsing.h"

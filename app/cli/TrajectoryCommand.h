@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "core/RawLog.h"
+#include "core/base/RawLog.h"
 
 namespace apsida::cli {
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/OneAxisUncertainty.h"
-#include "core/PositionUncertainty.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
+#include "core/uncertainty/PositionUncertainty.h"
 #include "io/AtomicFile.h"
 #include "io/CsvTable.h"
 #include "io/ErrorModelReader.h"
@@ -54,21 +54,22 @@ int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, 
                              "sigma_azimuth_deg column (the trajectory CSV of `process` has it)");
     const auto inclinationColumn = table.findColumn("sigma_inclination_deg");
     const auto sourceColumn = table.findColumn("source");
-    std::vector<double> sigmaA, sigmaI;
-    std::vector<core::SurveySource> sources;
+    std::vector<core::OneAxisSurveyPoint> points;
+    std::size_t k = 0;
     for (const io::CsvTable::Row& row : table.rows()) {
-        sigmaA.push_back(
-            core::units::degToRad(table.optionalNumber(row, *sigmaColumn).value_or(0.0)));
+        core::OneAxisSurveyPoint p;
+        p.station = survey.stations[k++];
+        p.sigmaAzimuth =
+            core::units::degToRad(table.optionalNumber(row, *sigmaColumn).value_or(0.0));
         if (inclinationColumn)
-            sigmaI.push_back(
-                core::units::degToRad(table.optionalNumber(row, *inclinationColumn).value_or(0.0)));
-        if (sourceColumn)
-            sources.push_back(*sourceColumn < row.cells.size() &&
-                                      row.cells[*sourceColumn] == "continuous"
-                                  ? core::SurveySource::Continuous
-                                  : core::SurveySource::Station);
+            p.sigmaInclination =
+                core::units::degToRad(table.optionalNumber(row, *inclinationColumn).value_or(0.0));
+        if (sourceColumn && *sourceColumn < row.cells.size() &&
+            row.cells[*sourceColumn] == "continuous")
+            p.source = core::SurveySource::Continuous;
+        points.push_back(p);
     }
-    auto budget = core::oneAxisBudgetFromSurvey(survey.stations, sigmaA, sigmaI, sources);
+    auto budget = core::oneAxisBudgetFromSurvey(points);
     if (!budget) {
         err << "apsida-cli: uncertainty: " << budget.error() << '\n';
         return 1;

@@ -15,7 +15,7 @@
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
 #include "app/Version.h"
-#include "core/RateSolver.h"
+#include "core/station/RateSolver.h"
 #include "io/InputError.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <QUndoCommand>
 #include <functional>
 
-#include "core/PointSurvey.h"
+#include "core/processing/PointSurvey.h"
 #include "io/ProjectFile.h"
 
 namespace apsida::app {

@@ -3,7 +3,7 @@
 #include <QFileInfo>
 #include <stdexcept>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "io/RawLogReader.h"
 
 namespace apsida::app {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 #include "io/ProjectFile.h"
 #include "io/RawLogFile.h"
 

@@ -14,10 +14,10 @@
 #include <optional>
 
 #include "ContinuousLog.h"
-#include "core/ContinuousSurvey.h"
-#include "core/EarthModel.h"
-#include "core/Processing.h"
-#include "core/Segmenter.h"
+#include "core/base/EarthModel.h"
+#include "core/continuous/ContinuousSurvey.h"
+#include "core/processing/Processing.h"
+#include "core/segmentation/Segmenter.h"
 
 namespace {
 

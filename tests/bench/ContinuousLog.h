@@ -13,8 +13,8 @@
 #include <variant>
 #include <vector>
 
-#include "core/ProbeSimulator.h"
-#include "core/SimulationScenarios.h"
+#include "core/simulation/ProbeSimulator.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace apsida::bench {
 

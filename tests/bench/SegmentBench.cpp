@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/RunSurvey.h"
-#include "core/Segmenter.h"
-#include "core/SimulationScenarios.h"
+#include "core/processing/RunSurvey.h"
+#include "core/segmentation/Segmenter.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/RateSolver.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/RateSolver.h"
+#include "core/station/StationSolver.h"
 
 namespace {
 

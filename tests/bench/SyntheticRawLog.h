@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/RawLog.h"
-#include "core/Units.h"
+#include "core/base/RawLog.h"
+#include "core/base/Units.h"
 #include "io/RawLogWriter.h"
 
 namespace apsida::bench {

@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/PositionUncertainty.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/PositionUncertainty.h"
 #include "io/ErrorModelReader.h"
 
 namespace {

@@ -6,9 +6,9 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/AccelerometerFit.h"
-#include "core/Conventions.h"
-#include "core/Units.h"
+#include "core/base/Conventions.h"
+#include "core/base/Units.h"
+#include "core/station/AccelerometerFit.h"
 
 namespace apsida::test {
 namespace {

@@ -11,8 +11,8 @@
 #include <limits>
 #include <vector>
 
-#include "core/AllanDeviation.h"
-#include "core/NoiseProcesses.h"
+#include "core/sensor/AllanDeviation.h"
+#include "core/simulation/NoiseProcesses.h"
 
 namespace apsida::core {
 namespace {

@@ -7,11 +7,11 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/AzimuthFormulas.h"
-#include "core/Conventions.h"
-#include "core/EarthModel.h"
-#include "core/ErrorPropagation.h"
-#include "core/Units.h"
+#include "core/base/Conventions.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
+#include "core/station/AzimuthFormulas.h"
+#include "core/station/ErrorPropagation.h"
 
 namespace apsida::test {
 namespace {

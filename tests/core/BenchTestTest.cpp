@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "core/BenchTest.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/BenchTest.h"
 
 namespace apsida::test {
 namespace {

@@ -29,11 +29,11 @@
 
 #include "ContinuousSupport.h"
 #include "Parallel.h"
-#include "core/ContinuousSurvey.h"
-#include "core/EarthModel.h"
-#include "core/RunSurvey.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
+#include "core/continuous/ContinuousSurvey.h"
+#include "core/processing/RunSurvey.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace apsida::test {
 namespace {

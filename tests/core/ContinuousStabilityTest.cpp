@@ -29,9 +29,9 @@
 
 #include "ContinuousSupport.h"
 #include "Parallel.h"
-#include "core/Processing.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace apsida::test {
 namespace {

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "core/ContinuousSurvey.h"
-#include "core/MinimumCurvature.h"
-#include "core/Segmenter.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/continuous/ContinuousSurvey.h"
+#include "core/segmentation/Segmenter.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/trajectory/MinimumCurvature.h"
 
 namespace apsida::test {
 

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "ContinuousSupport.h"
-#include "core/ContinuousSurvey.h"
-#include "core/EarthModel.h"
-#include "core/ProbeSimulator.h"
-#include "core/SignalFilter.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
-#include "core/WellProfile.h"
+#include "core/base/EarthModel.h"
+#include "core/base/SignalFilter.h"
+#include "core/base/Units.h"
+#include "core/continuous/ContinuousSurvey.h"
+#include "core/simulation/ProbeSimulator.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/simulation/WellProfile.h"
 
 namespace apsida::test {
 namespace {

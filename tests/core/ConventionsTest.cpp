@@ -7,10 +7,10 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/Conventions.h"
-#include "core/EarthModel.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Conventions.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::test {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/Decimation.h"
+#include "core/base/Decimation.h"
 
 namespace apsida::core {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/EarthModel.h"
-#include "core/Units.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
 
 namespace apsida::test {
 namespace {

@@ -1,11 +1,11 @@
-#include "core/ErrorEllipse.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 
 namespace apsida::test {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
 
 namespace apsida::core {
 namespace {

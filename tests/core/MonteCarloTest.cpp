@@ -13,8 +13,8 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::test {
 namespace {

@@ -7,9 +7,9 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/NearVertical.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/NearVertical.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::test {
 namespace {

@@ -20,11 +20,12 @@
 
 #include "ContinuousSupport.h"
 #include "Parallel.h"
-#include "core/MinimumCurvature.h"
-#include "core/OneAxisUncertainty.h"
-#include "core/Processing.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 
 namespace apsida::test {
 namespace {

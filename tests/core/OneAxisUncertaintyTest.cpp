@@ -1,10 +1,11 @@
-#include "core/OneAxisUncertainty.h"
+#include "core/processing/RunUncertainty.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 
 #include <gtest/gtest.h>
 
-#include "core/ErrorEllipse.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::test {
 namespace {

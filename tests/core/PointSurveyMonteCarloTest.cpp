@@ -31,11 +31,11 @@
 
 #include "Parallel.h"
 #include "SyntheticStation.h"
-#include "core/ErrorPropagation.h"
-#include "core/PointSurvey.h"
-#include "core/SimulationScenarios.h"
-#include "core/StationState.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/PointSurvey.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/station/ErrorPropagation.h"
+#include "core/station/StationState.h"
 
 namespace apsida::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "core/PositionStatistics.h"
+#include "core/station/PositionStatistics.h"
 
 namespace apsida::test {
 namespace {

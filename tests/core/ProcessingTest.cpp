@@ -6,10 +6,11 @@
 
 #include <cmath>
 
-#include "core/OneAxisUncertainty.h"
-#include "core/Processing.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
 
 namespace apsida::core {
 namespace {

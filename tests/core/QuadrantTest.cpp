@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "core/PointSurvey.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/PointSurvey.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::core {
 namespace {

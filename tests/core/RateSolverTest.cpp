@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "core/RateSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/RateSolver.h"
 
 namespace apsida::test {
 namespace {

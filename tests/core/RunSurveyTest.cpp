@@ -8,10 +8,10 @@
 
 #include <cmath>
 
-#include "core/RunComparison.h"
-#include "core/RunQc.h"
-#include "core/RunSurvey.h"
-#include "core/SimulationScenarios.h"
+#include "core/processing/RunComparison.h"
+#include "core/processing/RunQc.h"
+#include "core/processing/RunSurvey.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace apsida::core {
 namespace {

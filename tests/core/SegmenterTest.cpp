@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/Conventions.h"
-#include "core/Segmenter.h"
+#include "core/base/Conventions.h"
+#include "core/segmentation/Segmenter.h"
 
 namespace apsida::core {
 namespace {

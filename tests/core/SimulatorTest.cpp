@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "SyntheticStation.h"
-#include "core/Conventions.h"
-#include "core/EarthModel.h"
-#include "core/ProbeSimulator.h"
-#include "core/SimulationScenarios.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
-#include "core/WellProfile.h"
+#include "core/base/Conventions.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
+#include "core/simulation/ProbeSimulator.h"
+#include "core/simulation/SimulationScenarios.h"
+#include "core/simulation/WellProfile.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::test {
 namespace {

@@ -8,10 +8,10 @@
 #include <random>
 
 #include "SyntheticStation.h"
-#include "core/AzimuthFormulas.h"
-#include "core/NearVertical.h"
-#include "core/StationSolver.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/station/AzimuthFormulas.h"
+#include "core/station/NearVertical.h"
+#include "core/station/StationSolver.h"
 
 namespace apsida::test {
 namespace {

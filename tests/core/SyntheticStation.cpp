@@ -1,8 +1,8 @@
 #include "SyntheticStation.h"
 
-#include "core/Conventions.h"
-#include "core/EarthModel.h"
-#include "core/Units.h"
+#include "core/base/Conventions.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
 
 namespace apsida::test {
 

@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "core/PositionMean.h"
-#include "core/StationSettings.h"
+#include "core/station/PositionMean.h"
+#include "core/station/StationSettings.h"
 
 namespace apsida::test {
 

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <vector>
 
-#include "core/EarthModel.h"
-#include "core/MinimumCurvature.h"
-#include "core/PositionUncertainty.h"
-#include "core/Units.h"
-#include "core/WeightingFunctions.h"
+#include "core/base/EarthModel.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/PositionUncertainty.h"
+#include "core/uncertainty/WeightingFunctions.h"
 
 namespace apsida::core {
 namespace {

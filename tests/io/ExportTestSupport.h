@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/Processing.h"
-#include "core/SimulationScenarios.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/Processing.h"
+#include "core/simulation/SimulationScenarios.h"
 #include "io/ExportContext.h"
 
 namespace apsida::io::test {

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "ExportTestSupport.h"
-#include "core/MinimumCurvature.h"
+#include "core/trajectory/MinimumCurvature.h"
 #include "io/LasReader.h"
 
 namespace apsida::io {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "TestSupport.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "io/RawLogReader.h"
 
 namespace apsida::io {

@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "io/LasReader.h"
 #include "io/LasWriter.h"
 #include "io/RawLogReader.h"

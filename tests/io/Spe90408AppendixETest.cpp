@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "core/MinimumCurvature.h"
-#include "core/PositionUncertainty.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/PositionUncertainty.h"
 #include "io/CsvTable.h"
 #include "io/ErrorModelReader.h"
 #include "io/FileBytes.h"

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/NoiseProcesses.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/simulation/NoiseProcesses.h"
 #include "io/InputError.h"
 #include "io/RawLogReader.h"
 #include "io/StaticRecordAnalysis.h"

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <vector>
 
-#include "core/ErrorEllipse.h"
-#include "core/MinimumCurvature.h"
-#include "core/RunSurvey.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/processing/RunSurvey.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/ErrorEllipse.h"
 #include "io/TrajectoryTable.h"
 
 namespace apsida::io {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "report/AccuracyStatement.h"
 
 namespace apsida::report {

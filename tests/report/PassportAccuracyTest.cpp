@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
 #include "io/RawLogReader.h"
 #include "report/GuiEnvironment.h"
 #include "report/PassportReport.h"

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/ErrorEllipse.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/uncertainty/ErrorEllipse.h"
 #include "report/PlotMapping.h"
 
 namespace apsida::report {

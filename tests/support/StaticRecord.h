@@ -11,9 +11,9 @@
 #include <random>
 #include <string>
 
-#include "core/NoiseProcesses.h"
-#include "core/RawLog.h"
-#include "core/Units.h"
+#include "core/base/RawLog.h"
+#include "core/base/Units.h"
+#include "core/simulation/NoiseProcesses.h"
 #include "io/RawLogWriter.h"
 
 namespace apsida::test {

@@ -11,8 +11,8 @@
 #include <cmath>
 
 #include "ViewTestSupport.h"
-#include "core/Decimation.h"
-#include "core/Units.h"
+#include "core/base/Decimation.h"
+#include "core/base/Units.h"
 #include "views/RawLogView.h"
 
 namespace apsida::views {

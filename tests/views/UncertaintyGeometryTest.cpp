@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/ErrorEllipse.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
+#include "core/uncertainty/ErrorEllipse.h"
 #include "views/UncertaintyGeometry.h"
 
 namespace apsida::views {

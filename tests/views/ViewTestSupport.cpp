@@ -4,7 +4,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "core/SimulationScenarios.h"
+#include "core/simulation/SimulationScenarios.h"
 
 namespace apsida::views::test {
 

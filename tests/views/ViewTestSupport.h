@@ -6,8 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "core/ProbeSimulator.h"
-#include "core/Processing.h"
+#include "core/processing/Processing.h"
+#include "core/simulation/ProbeSimulator.h"
 
 namespace apsida::views::test {
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ViewTestSupport.h"
-#include "core/Units.h"
+#include "core/base/Units.h"
 #include "views/PlanView.h"
 #include "views/SectionView.h"
 

@@ -1,0 +1,401 @@
+#include "core/continuous/ContinuousSurvey.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/base/SignalFilter.h"
+
+namespace apsida::core {
+
+namespace {
+
+/// The inputs of the azimuth equation at one instant.
+struct Inputs {
+    double time, inclination, toolface, inclinationRate, rate;
+};
+
+/// sin and cos of an angle.
+struct SinCos {
+    double s, c;
+};
+
+SinCos sinCos(double x) {
+    return {std::sin(x), std::cos(x)};
+}
+
+/// sin and cos of `angle`, which lies `delta` from the angle of `base`: by the addition theorem
+/// with sin δ, cos δ from their series when |δ| ≤ 10⁻³ (truncation below 10⁻²⁰), else directly.
+SinCos sinCosNear(const SinCos& base, double angle, double delta) {
+    if (!(std::abs(delta) <= 1e-3))
+        return sinCos(angle);
+    constexpr double kSixth = 1.0 / 6.0, kTwelfth = 1.0 / 12.0;
+    const double d2 = delta * delta;
+    const double sd = delta - delta * d2 * kSixth;  // δ⁵/120 < 10⁻¹⁷
+    const double cd = 1.0 - d2 * (0.5 - d2 * (0.5 * kTwelfth));
+    return {base.s * cd + base.c * sd, base.c * cd - base.s * sd};
+}
+
+/// e^x for the tiny exponents of the per-step transition (|x| ≤ 10⁻³: the series to x⁴).
+double expSmall(double x) {
+    if (!(std::abs(x) <= 1e-3))
+        return std::exp(x);
+    constexpr double kThird = 1.0 / 3.0;
+    return 1.0 + x * (1.0 + x * 0.5 * (1.0 + x * kThird * (1.0 + x * 0.25)));
+}
+
+/// sin and cos of the inclination and of the frame toolface of one Inputs.
+struct Trig {
+    double sT, cT, sP, cP;
+};
+
+Trig trigOf(const Inputs& in) {
+    return {std::sin(in.inclination), std::cos(in.inclination), std::sin(in.toolface),
+            std::cos(in.toolface)};
+}
+
+Inputs mid(const Inputs& a, const Inputs& b) {
+    return {0.5 * (a.time + b.time), 0.5 * (a.inclination + b.inclination),
+            0.5 * (a.toolface + b.toolface), 0.5 * (a.inclinationRate + b.inclinationRate),
+            0.5 * (a.rate + b.rate)};
+}
+
+/// The sensitivities of the azimuth to the errors the closure estimates, from the start of the
+/// span. The azimuth error obeys δȦ = F δA + δb / (sin θ sin ψ), F = ∂Ȧ/∂A through the Earth-rate
+/// term Ω·x(A, θ, ψ): an initial error does not stay constant (it decays for 0 < A < 180° with the
+/// gyro on the high side, grows for 180° < A < 360°, at a rate Ω cos φ / tan θ), and a drift error
+/// is propagated by the same dynamics. Φ(t, s) = exp ∫_s^t F is the transition.
+struct Integrals {
+    double h0 = 1.0;  ///< Φ(t, t0): the azimuth error from the initial azimuth error
+    double w0 = 0.0;  ///< ∫ Φ(t, s) (1 − u) / (sin θ sin ψ) ds: from the drift error at the start
+    double w1 = 0.0;  ///< ∫ Φ(t, s) u / (sin θ sin ψ) ds: from the drift error at the end
+    double v = 0.0;  ///< ∫ Φ(t, s)² / (sin θ sin ψ)² ds: the random walk's, per unit density²
+};
+
+std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, f, a, b, c);
+    return buf;
+}
+
+double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t end) {
+    std::vector<double> steps;
+    for (std::size_t i = begin + 1; i < end; i += std::max<std::size_t>(1, (end - begin) / 1000))
+        steps.push_back(t[i] - t[i - 1]);
+    if (steps.empty())
+        return 0.0;
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                     steps.end());
+    return steps[steps.size() / 2];
+}
+
+}  // namespace
+
+bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSettings& cfg) {
+    if (span.end <= span.begin + 2)
+        return false;
+    const double length = std::abs(s.depth[span.end - 1] - s.depth[span.begin]);
+    if (!(length >= cfg.minimumLength))
+        return false;
+    std::vector<double> psi, housing, frame;
+    std::size_t held = 0, usable = 0;
+    const std::size_t stride = std::max<std::size_t>(1, (span.end - span.begin) / 20000);
+    for (std::size_t i = span.begin; i < span.end; i += stride) {
+        if (!std::isfinite(s.accelX[i]) || !std::isfinite(s.accelY[i]))
+            continue;
+        const double p = std::atan2(s.accelX[i], s.accelY[i]);
+        ++usable;
+        held += std::abs(std::sin(p)) >= cfg.heldSinToolface ? 1 : 0;
+        psi.push_back(p);
+        if (i < s.frameAngle.size() && std::isfinite(s.frameAngle[i])) {
+            housing.push_back(p - s.frameAngle[i]);
+            frame.push_back(s.frameAngle[i]);
+        }
+    }
+    if (usable == 0 || static_cast<double>(held) < cfg.heldShare * static_cast<double>(usable))
+        return false;
+    auto spread = [](std::vector<double>& v) {  // 5…95 % of the unwrapped angles
+        unwrapAngles(v);
+        std::sort(v.begin(), v.end());
+        return v[v.size() - 1 - v.size() / 20] - v[v.size() / 20];
+    };
+    const double psiSpread = spread(psi);
+    if (!(psiSpread <= cfg.heldSpread))
+        return false;
+    if (housing.empty())
+        return true;
+    // The motor parries the housing's twist: F turns with it, by about as much (the hold error
+    // aside). Locked to the housing, F stays put while ψ follows the housing. (Comparing ψ's
+    // spread with the housing's instead refused a held span whenever the housing turned little
+    // more than heldHousingTurn: ψ's hold error and its noise at low inclination, 5–18° for a
+    // ±3…±10° hold, then exceed half the turn.)
+    const double housingSpread = spread(housing);
+    return !(housingSpread > cfg.heldHousingTurn && spread(frame) < 0.5 * housingSpread);
+}
+
+Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& span,
+                                         const StationFix& start,
+                                         const std::optional<StationFix>& end,
+                                         const EarthModel& earth, const GyroCalibration& gyro,
+                                         const ContinuousSettings& cfg) {
+    if (!(cfg.filterWindow >= 0.0) || !(cfg.rateSpan > 0.0) || !(cfg.outputStep > 0.0))
+        return Error{"continuous settings out of range"};
+    if (span.end > s.size() || span.end < span.begin + 3)
+        return Error{"the span in motion is too short to integrate"};
+    const double dt = medianStep(s.time, span.begin, span.end);
+    if (!(dt > 0.0))
+        return Error{"no time step in the span"};
+
+    // Work on the span with a margin on each side, so that the filters have no edge inside it.
+    const auto margin = static_cast<std::size_t>(std::ceil((cfg.filterWindow + cfg.rateSpan) / dt));
+    const std::size_t lo = span.begin > margin ? span.begin - margin : 0;
+    const std::size_t hi = std::min(s.size(), span.end + margin);
+    const std::size_t n = hi - lo;
+    auto slice = [&](const std::vector<double>& v) {
+        return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(lo),
+                                   v.begin() + static_cast<std::ptrdiff_t>(hi));
+    };
+    std::vector<double> nx = slice(s.accelX), ny = slice(s.accelY), nz = slice(s.accelZ);
+    std::vector<double> rate = slice(s.gyroRate), depth = slice(s.depth);
+    ContinuousResult out;
+    out.span = span;
+    for (std::vector<double>* v : {&nx, &ny, &nz, &rate})
+        out.filledSamples += fillGaps(*v);
+    fillGaps(depth);
+    if (!std::isfinite(rate.front()) || !std::isfinite(nx.front()) || !std::isfinite(depth.front()))
+        return Error{"no usable gyro, accelerometer or depth sample in the span"};
+    for (std::size_t k = 0; k < n; ++k) {  // the start station's fitted transverse biases
+        nx[k] -= start.accelBiasX;
+        ny[k] -= start.accelBiasY;
+    }
+
+    const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
+    const auto half =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 * cfg.rateSpan / dt)));
+    // The path's tangential acceleration m̈d (the smoothed depth's second difference over the rate
+    // span) taken out of the axial specific force: z points up-hole (t = −z), so a probe speeding
+    // up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ by up
+    // to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps, the
+    // tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's well.
+    std::vector<double> scratch;  // the smoothing's ring, for all three series
+    {
+        std::vector<double> d = depth;
+        smoothZeroPhaseInPlace(d, window, scratch);
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+            const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
+            if (!(tb > tk && tk > ta))
+                continue;
+            const double acc =
+                2.0 * ((d[b] - d[k]) / (tb - tk) - (d[k] - d[a]) / (tk - ta)) / (tb - ta);
+            nz[k] += acc / units::kStandardGravity;
+        }
+    }
+
+    // The gyro rate less its g-sensitivity; θ and ψ per sample (in the place of n_x, n_y), then
+    // smoothed (the angles, never the turning components: §6).
+    const double scale = 1.0 + gyro.scaleFactor;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = nx[i], y = ny[i], z = nz[i];
+        rate[i] = rate[i] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
+        nx[i] = std::atan2(std::hypot(x, y), z);
+        ny[i] = std::atan2(x, y);
+    }
+    std::vector<double> theta = std::move(nx), psi = std::move(ny);
+    nz = {};
+    unwrapAngles(psi);
+    smoothZeroPhaseInPlace(theta, window, scratch);
+    smoothZeroPhaseInPlace(psi, window, scratch);
+    scratch = {};
+    auto inputs = [&](std::size_t k) {  // k indexes the slice
+        const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+        const double tk = s.time[lo + k];
+        const double thetaRate = (theta[b] - theta[a]) / (s.time[lo + b] - s.time[lo + a]);
+        return Inputs{tk, theta[k], psi[k], thetaRate, rate[k]};
+    };
+
+    const double omega = EarthModel::earthRate();
+    const double cphi = std::cos(earth.latitude()), sphi = std::sin(earth.latitude());
+    const double tStart = start.time, tEnd = end ? end->time : start.time;
+    auto unit = [&](double t) {
+        return end && tEnd > tStart ? std::clamp((t - tStart) / (tEnd - tStart), 0.0, 1.0) : 0.0;
+    };
+    // Everything the step needs of one instant, taken once: with w = 1 / (sin θ sin ψ),
+    //   Ȧ = c0 + α sin A + β cos A,   F = ∂Ȧ/∂A = α cos A − β sin A,
+    //   c0 = (θ̇ cos ψ + Ω sin φ sin θ sin ψ − (ω − Δω)) w,
+    //   α = −Ω cos φ cos ψ w,   β = Ω cos φ cos θ sin ψ w
+    // (Ȧ = (θ̇ cos ψ + Ω·x(A, θ, ψ) − (ω − Δω)) / (sin θ sin ψ), conventions §6). The closure's
+    // unit time u is kept for the sensitivities.
+    struct Node {
+        Inputs in;
+        Trig tr;
+        double u, w, c0, alpha, beta;
+    };
+    auto nodeWith = [&](const Inputs& in, const Trig& tr) {
+        const double u = unit(in.time);
+        const double drift = end ? (1.0 - u) * start.drift + u * end->drift : start.drift;
+        const double w = 1.0 / (tr.sT * tr.sP);
+        const double c0 =
+            (in.inclinationRate * tr.cP + omega * sphi * tr.sT * tr.sP - (in.rate - drift)) * w;
+        return Node{in, tr, u, w, c0, -omega * cphi * tr.cP * w, omega * cphi * tr.cT * tr.sP * w};
+    };
+    auto nodeOf = [&](const Inputs& in) { return nodeWith(in, trigOf(in)); };
+    // The midpoint's sines and cosines from a's, θ and ψ moving little over a sample.
+    auto midNode = [&](const Node& a, const Node& b) {
+        const Inputs m = mid(a.in, b.in);
+        const SinCos t =
+            sinCosNear({a.tr.sT, a.tr.cT}, m.inclination, m.inclination - a.in.inclination);
+        const SinCos p = sinCosNear({a.tr.sP, a.tr.cP}, m.toolface, m.toolface - a.in.toolface);
+        return nodeWith(m, Trig{t.s, t.c, p.s, p.c});
+    };
+    auto singular = [&](const Node& x) {
+        return x.in.inclination < cfg.minimumInclination ||
+               std::abs(x.tr.sP) < cfg.minimumSinToolface;
+    };
+    auto azimuthRate = [](const Node& x, const SinCos& az) {
+        return x.c0 + x.alpha * az.s + x.beta * az.c;
+    };
+    // Ȧ at A + δ from A's sine and cosine, δ = h·Ȧ/2 or h·Ȧ of an RK4 stage (some 10⁻⁵):
+    // c0 + P cos δ + Q sin δ with P = α sin A + β cos A, Q = α cos A − β sin A, the series to
+    // δ³ (for |δ| ≤ 10⁻⁴ the rest is below 10⁻¹⁹ rad/s); a short chain of multiplications where
+    // each stage waits for the one before.
+    auto stageRate = [&](const Node& x, const SinCos& az, double a0, double delta) {
+        if (!(std::abs(delta) <= 1e-4))
+            return azimuthRate(x, sinCos(a0 + delta));
+        constexpr double kSixth = 1.0 / 6.0;
+        const double p = x.alpha * az.s + x.beta * az.c;
+        const double q = x.alpha * az.c - x.beta * az.s;
+        return (x.c0 + p + q * delta) - delta * delta * (0.5 * p + delta * (kSixth * q));
+    };
+    auto slope = [](const Node& x, const SinCos& az) { return x.alpha * az.c - x.beta * az.s; };
+
+    // Integrate by RK4 from sample to sample, the inputs linear in between.
+    const double sign = depth[span.end - 1 - lo] >= depth[span.begin - lo] ? 1.0 : -1.0;
+    out.downward = sign > 0.0;
+    double target =
+        sign * (std::floor(sign * depth[span.begin - lo] / cfg.outputStep) + 1.0) * cfg.outputStep;
+    double azimuth = start.azimuth;
+    SinCos azTrig = sinCos(azimuth);  // always of `azimuth`
+    int sinceExact = 0;               // steps since azTrig was taken directly
+    Integrals acc;
+    bool inSingular = false;
+    double singularFrom = 0.0;
+    struct Raw {
+        ContinuousPoint point;
+        Integrals at;
+    };
+    std::vector<Raw> raw;
+    Node a = nodeOf(inputs(span.begin - lo));
+    double slopeA = slope(a, azTrig);  // of a, at `azimuth`
+    for (std::size_t k = span.begin - lo; k + 1 < span.end - lo; ++k) {
+        const Node b = nodeOf(inputs(k + 1));
+        const double h = b.in.time - a.in.time;
+        const bool hold = singular(a) || singular(b);
+        double next = azimuth;
+        SinCos nextTrig = azTrig;
+        Integrals step = acc;
+        if (hold) {
+            out.singularSeconds += h;
+            if (!inSingular)
+                singularFrom = depth[k];
+        } else {
+            // The stages' azimuths and the step's end lie within h·Ȧ of `azimuth`: their sines
+            // by the addition theorem, the end's taken afresh every 64 steps so that no rounding
+            // accumulates (it stays within ~10⁻¹⁴, times Ω w in Ȧ).
+            const Node m = midNode(a, b);
+            const double k1 = azimuthRate(a, azTrig);
+            const double k2 = stageRate(m, azTrig, azimuth, 0.5 * h * k1);
+            const double k3 = stageRate(m, azTrig, azimuth, 0.5 * h * k2);
+            const double k4 = stageRate(b, azTrig, azimuth, h * k3);
+            const double change = h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            next = azimuth + change;
+            nextTrig = ++sinceExact < 64 ? sinCosNear(azTrig, next, change)
+                                         : (sinceExact = 0, sinCos(next));
+        }
+        const double slopeB = slope(b, nextTrig);
+        if (!hold) {
+            // The sensitivities over the step: s' = F s + g, F averaged over the step (exact
+            // transition φ for it), the forcing g by the trapezoid.
+            const double phi = expSmall(0.5 * h * (slopeA + slopeB));
+            const double wa = a.w, wb = b.w;
+            step.h0 = phi * acc.h0;
+            step.w0 = phi * acc.w0 + 0.5 * h * (phi * (1.0 - a.u) * wa + (1.0 - b.u) * wb);
+            step.w1 = phi * acc.w1 + 0.5 * h * (phi * a.u * wa + b.u * wb);
+            step.v = phi * phi * acc.v + 0.5 * h * (phi * phi * wa * wa + wb * wb);
+        }
+        if (hold != inSingular) {
+            if (!hold)
+                out.flags.push_back(
+                    format("singular (inclination or frame toolface) from %.1f m "
+                           "to %.1f m: azimuth held, not integrated",
+                           singularFrom, depth[k]));
+            inSingular = hold;
+        }
+        // Output points where the depth crosses a multiple of the step.
+        while (sign * (depth[k + 1] - target) >= 0.0 && sign * (target - depth[k]) > 0.0) {
+            const double f = (target - depth[k]) / (depth[k + 1] - depth[k]);
+            Raw r;
+            r.point.time = a.in.time + f * h;
+            r.point.measuredDepth = target;
+            r.point.inclination = a.in.inclination + f * (b.in.inclination - a.in.inclination);
+            r.point.frameToolface =
+                units::wrapTwoPi(a.in.toolface + f * (b.in.toolface - a.in.toolface));
+            r.point.azimuthOpen = azimuth + f * (next - azimuth);
+            r.point.bridged = hold;
+            r.at = {acc.h0 + f * (step.h0 - acc.h0), acc.w0 + f * (step.w0 - acc.w0),
+                    acc.w1 + f * (step.w1 - acc.w1), acc.v + f * (step.v - acc.v)};
+            raw.push_back(r);
+            target += sign * cfg.outputStep;
+        }
+        azimuth = next;
+        azTrig = nextTrig;
+        acc = step;
+        a = b;
+        slopeA = slopeB;
+    }
+    if (inSingular)
+        out.flags.push_back(
+            format("singular from %.1f m to the end of the span at %.1f m: azimuth "
+                   "held, not integrated",
+                   singularFrom, depth[span.end - 1 - lo]));
+
+    // Closure: the errors x = (initial azimuth, drift at the start, drift at the end) from the
+    // misfit at the closing station, by the least-squares update of their prior covariance.
+    const double noise2 = start.noiseDensity * start.noiseDensity;
+    Eigen::Vector3d xhat = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d p = Eigen::Vector3d(start.azimuthSigma * start.azimuthSigma,
+                                        start.driftSigma * start.driftSigma,
+                                        end ? end->driftSigma * end->driftSigma : 0.0)
+                            .asDiagonal();
+    if (end) {
+        const Eigen::Vector3d hT(acc.h0, acc.w0, acc.w1);
+        const double r = end->azimuthSigma * end->azimuthSigma + noise2 * acc.v;
+        const double sInnov = hT.dot(p * hT) + r;
+        const double misfit = units::wrapPi(azimuth - end->azimuth);
+        const Eigen::Vector3d gain = p * hT / sInnov;
+        xhat = gain * misfit;
+        p -= gain * hT.transpose() * p;
+        out.closure = {true, misfit, std::sqrt(sInnov), xhat(0), xhat(1), xhat(2)};
+        if (std::abs(misfit) > 3.0 * std::sqrt(sInnov))
+            out.flags.push_back(format("closure misfit %.3f deg is beyond 3 sigma (%.3f deg)",
+                                       units::radToDeg(misfit),
+                                       units::radToDeg(std::sqrt(sInnov))));
+    }
+    out.startAzimuth = {units::wrapTwoPi(start.azimuth - xhat(0)),
+                        std::sqrt(std::max(0.0, p(0, 0)))};
+    const Eigen::Vector3d hEnd(acc.h0, acc.w0, acc.w1);
+    out.endAzimuth = {units::wrapTwoPi(azimuth - hEnd.dot(xhat)),
+                      std::sqrt(std::max(0.0, hEnd.dot(p * hEnd)) + noise2 * acc.v)};
+    for (const Raw& r : raw) {
+        ContinuousPoint pt = r.point;
+        const Eigen::Vector3d h(r.at.h0, r.at.w0, r.at.w1);
+        pt.azimuth = units::wrapTwoPi(pt.azimuthOpen - h.dot(xhat));
+        pt.azimuthOpen = units::wrapTwoPi(pt.azimuthOpen);
+        pt.azimuthSigma = std::sqrt(std::max(0.0, h.dot(p * h)) + noise2 * r.at.v);
+        out.points.push_back(pt);
+    }
+    return out;
+}
+
+}  // namespace apsida::core

@@ -1,0 +1,306 @@
+#include "core/processing/PointSurvey.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include "core/base/Conventions.h"
+#include "core/segmentation/Segmenter.h"
+#include "core/station/PositionStatistics.h"
+
+namespace apsida::core {
+
+namespace {
+
+/// Mean and variance of one curve over [begin, end), NULLs skipped.
+MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, std::size_t end,
+                           std::vector<double>& scratch) {
+    scratch.clear();
+    for (std::size_t i = begin; i < end; ++i)
+        if (std::isfinite(curve[i]))
+            scratch.push_back(curve[i]);
+    return meanWithVariance(scratch);
+}
+
+std::string formatFlag(const char* format, double a, double b) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, format, a, b);
+    return buf;
+}
+
+/// How many σ the sign of cos A stands from zero: near horizontal it rests on C / cos θ = R cos A
+/// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
+/// apart). The same for either branch (|cos A| is).
+double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
+    const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
+    const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
+    const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
+    const double rc =
+        earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
+    return sigmaC > 0.0 ? std::abs(rc) / sigmaC : std::numeric_limits<double>::infinity();
+}
+
+/// The QC flags of a solved station (after the quadrant rule).
+std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& earth,
+                                 const PointSurveySettings& cfg) {
+    const StationResult& r = *report.result;
+    const std::vector<PositionMean>& means = report.positions;
+    std::vector<std::string> flags;
+    if (report.quadrantWeak) {
+        flags.push_back(formatFlag(
+            r.quadrantMirrored ? "quadrant: R cos A cos inc is %.1f sigma from zero; the "
+                                 "formulas gave %.2f deg (180 - A)"
+                               : "quadrant: R cos A cos inc is %.1f sigma from zero; the "
+                                 "azimuth may be %.2f deg (180 - A)",
+            quadrantSignificance(r, earth),
+            units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+    }
+    if (!report.quadrantNote.empty())
+        flags.push_back(report.quadrantNote);
+    if (r.earthRateCheckSigma > 0.0 &&
+        std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
+        flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
+                                   units::radpsToDegph(r.earthRateCheck),
+                                   std::abs(r.earthRateCheck) / r.earthRateCheckSigma));
+    const auto& res = r.rates.residuals;
+    for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
+        const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
+        if (sigma > 0.0 && std::abs(res(k)) > cfg.residualSigmas * sigma) {
+            flags.push_back(formatFlag("residual: position %.0f off by %.4f deg/h",
+                                       static_cast<double>(k + 1), units::radpsToDegph(res(k))));
+            break;
+        }
+    }
+    return flags;
+}
+
+/// What the firm stations around a station say of its azimuth: the value at its MD, the
+/// neighbours' own σ, and a bound on how far the well may have turned from it.
+struct NeighbourAzimuth {
+    double value = 0.0;  ///< [rad]
+    double sigma = 0.0;  ///< the neighbours' σ_A [rad]
+    double turn = 0.0;   ///< bound on the well's turn between them and the station [rad]
+};
+
+/// The turn bound: the turn between two firm neighbours, 1°/10 m of MD to the farther one (a turn
+/// rate a drilled well rarely exceeds), at least 10° (15° beside one neighbour), so that a far
+/// neighbour — the last build station above a horizontal lateral — cannot overrule the station's
+/// own formula, nor can neighbours near A = 90°, where the two branches lie close.
+constexpr double kTwoSidedFloor = 10.0 * units::kPi / 180.0;
+constexpr double kOneSidedFloor = 15.0 * units::kPi / 180.0;
+constexpr double kTurnPerMetre = 0.1 * units::kPi / 180.0;
+
+std::optional<NeighbourAzimuth> neighbourAzimuth(const std::vector<StationReport>& reports,
+                                                 std::size_t i) {
+    const auto firm = [&](std::size_t k) {
+        return reports[k].ok && reports[k].result->azimuthDefined &&
+               (!reports[k].quadrantWeak || reports[k].quadrantByUser);
+    };
+    std::optional<std::size_t> above, below;
+    for (std::size_t k = i; k-- > 0;)
+        if (firm(k)) {
+            above = k;
+            break;
+        }
+    for (std::size_t k = i + 1; k < reports.size(); ++k)
+        if (firm(k)) {
+            below = k;
+            break;
+        }
+    if (!above && !below)
+        return std::nullopt;
+    const double md = reports[i].segment.depth;
+    if (!above || !below) {
+        const StationReport& only = reports[above ? *above : *below];
+        const double reach = kTurnPerMetre * std::abs(only.segment.depth - md);
+        return NeighbourAzimuth{only.result->azimuth.value, only.result->azimuth.sigma,
+                                std::max(kOneSidedFloor, reach)};
+    }
+    const AngleEstimate& a0 = reports[*above].result->azimuth;
+    const AngleEstimate& a1 = reports[*below].result->azimuth;
+    // In time order: on an out-run MD decreases from `above` to `below`.
+    const double md0 = reports[*above].segment.depth, md1 = reports[*below].segment.depth;
+    const double f = md1 != md0 ? std::clamp((md - md0) / (md1 - md0), 0.0, 1.0) : 0.5;
+    const double turn = std::remainder(a1.value - a0.value, 2.0 * units::kPi);
+    const double reach = kTurnPerMetre * std::max(std::abs(md - md0), std::abs(md1 - md));
+    return NeighbourAzimuth{units::wrapTwoPi(a0.value + f * turn), std::max(a0.sigma, a1.sigma),
+                            std::max({kTwoSidedFloor, std::abs(turn), reach})};
+}
+
+}  // namespace
+
+std::string_view toString(QuadrantChoice choice) {
+    return choice == QuadrantChoice::Mirror ? "mirror" : "formula";
+}
+
+Result<QuadrantChoice> quadrantChoiceFromString(std::string_view name) {
+    if (name == "formula")
+        return QuadrantChoice::Formula;
+    if (name == "mirror")
+        return QuadrantChoice::Mirror;
+    std::string message(1, '\'');
+    message.append(name);
+    message.append("' is not a quadrant choice (formula, mirror)");
+    return Error{std::move(message)};
+}
+
+void resolveQuadrants(std::vector<StationReport>& reports) {
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        StationReport& r = reports[i];
+        if (!r.ok || !r.quadrantWeak || r.quadrantByUser)
+            continue;
+        const std::optional<NeighbourAzimuth> expected = neighbourAzimuth(reports, i);
+        if (!expected)
+            continue;
+        StationResult& s = *r.result;
+        const double a = s.azimuth.value, b = units::wrapTwoPi(units::kPi - a);
+        const double offA = std::abs(std::remainder(a - expected->value, 2.0 * units::kPi));
+        const double offB = std::abs(std::remainder(b - expected->value, 2.0 * units::kPi));
+        // Mirror only when the neighbours tell the branches apart: the formula's branch lies
+        // farther from them than the mirror by 3σ of both (the station's and the neighbours') plus
+        // the bound on the well's turn.
+        const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->sigma) + expected->turn;
+        char note[200];
+        if (offA - offB > margin) {
+            mirrorQuadrant(s);
+            std::snprintf(note, sizeof note,
+                          "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
+                          "stations' %.2f deg",
+                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value));
+        } else {
+            std::snprintf(note, sizeof note,
+                          "quadrant: %.2f deg kept, the neighbouring stations give %.2f deg (the "
+                          "mirror %.2f deg would have to lie %.1f deg nearer)",
+                          units::radToDeg(a), units::radToDeg(expected->value), units::radToDeg(b),
+                          units::radToDeg(margin));
+        }
+        r.quadrantNote = note;
+    }
+}
+
+PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
+    std::vector<double> scratch;
+    scratch.reserve(p.end - p.begin);
+    PositionMean m;
+    m.frameAngle = p.frameAngle;
+    const MeanWithVariance time = curveMean(s.time, p.begin, p.end, scratch);
+    m.time = time.mean;
+    const MeanWithVariance rate = curveMean(s.gyroRate, p.begin, p.end, scratch);
+    m.rate = rate.mean;
+    m.rateVariance = rate.varianceOfMean;
+    m.samples = static_cast<int>(scratch.size());
+    const std::vector<double>* axes[3] = {&s.accelX, &s.accelY, &s.accelZ};
+    for (int a = 0; a < 3; ++a) {
+        const MeanWithVariance f = curveMean(*axes[a], p.begin, p.end, scratch);
+        m.specificForce(a) = f.mean;
+        m.specificForceVariance(a) = f.varianceOfMean;
+    }
+    return m;
+}
+
+std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
+                                         const PointSurveySettings& cfg) {
+    StationSettings stationSettings = cfg.station;
+    stationSettings.gyro = log.probe.gyro;
+    const EarthModel earth(log.site.latitude, log.site.groundElevation.value_or(0.0));
+
+    std::vector<StationReport> reports;
+    reports.reserve(segmentation.stations.size());
+    for (std::size_t index = 0; index < segmentation.stations.size(); ++index) {
+        const StationSegment& seg = segmentation.stations[index];
+        const auto found = cfg.overrides.find(index);
+        const StationOverride none;
+        const StationOverride& user = found != cfg.overrides.end() ? found->second : none;
+        StationReport report;
+        report.segment = seg;
+        if (seg.rejected || user.excluded) {
+            report.reason = user.excluded ? "excluded by the user" : seg.reason;
+            reports.push_back(std::move(report));
+            continue;
+        }
+        std::string userNote;
+        for (std::size_t k = 0; k < seg.positions.size(); ++k) {
+            if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) !=
+                user.excludedPositions.end()) {
+                userNote += (userNote.empty() ? "position " : ", ") + std::to_string(k + 1);
+                continue;
+            }
+            report.positions.push_back(positionMean(log.samples, seg.positions[k]));
+        }
+        if (!userNote.empty()) {
+            // The kept positions are the station's now: its segment lists only those.
+            StationSegment kept = seg;
+            kept.positions.clear();
+            for (std::size_t k = 0; k < seg.positions.size(); ++k)
+                if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) ==
+                    user.excludedPositions.end())
+                    kept.positions.push_back(seg.positions[k]);
+            report.segment = kept;
+            userNote += " excluded by the user; ";
+        }
+        StationSettings own = stationSettings;
+        if (user.formula) {
+            own.formula = *user.formula;
+            userNote += "formula set by the user; ";
+        }
+        if (user.quadrant)
+            userNote += "quadrant set by the user; ";
+        double magnitude = 0.0;
+        for (const PositionMean& m : report.positions)
+            magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
+        report.gravityError = magnitude - earth.gravityRatio();
+        Result<StationResult> solved = solveStation(report.positions, earth, own);
+        if (!solved) {
+            report.reason = userNote + solved.error();
+        } else {
+            report.ok = true;
+            report.reason = userNote + solved->reason;
+            report.quadrantWeak =
+                solved->azimuthDefined && quadrantSignificance(*solved, earth) < 3.0;
+            report.result = std::move(solved).value();
+            if (user.quadrant && report.result->azimuthDefined) {
+                report.quadrantByUser = true;
+                const double formulas = report.result->azimuth.value;
+                if (*user.quadrant == QuadrantChoice::Mirror)
+                    mirrorQuadrant(*report.result);
+                report.quadrantNote = formatFlag(
+                    *user.quadrant == QuadrantChoice::Mirror
+                        ? "quadrant: %.2f deg set by the user (180 - A of the formulas' %.2f deg)"
+                        : "quadrant: %.2f deg, the formulas' branch, set by the user (not %.2f "
+                          "deg)",
+                    units::radToDeg(report.result->azimuth.value),
+                    units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
+                                        ? formulas
+                                        : units::wrapTwoPi(units::kPi - formulas)));
+            }
+        }
+        reports.push_back(std::move(report));
+    }
+    if (cfg.quadrantFromNeighbours)
+        resolveQuadrants(reports);
+    // The flags last: the quadrant rule can move an azimuth and with it the Earth-rate check.
+    for (StationReport& report : reports) {
+        if (!report.ok)
+            continue;
+        report.flags = qcFlags(report, earth, cfg);
+        if (std::abs(report.gravityError) > cfg.gravityTolerance)
+            report.flags.push_back(
+                formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
+                           report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
+    }
+    return reports;
+}
+
+Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& cfg) {
+    Result<Segmentation> seg = segmentRawLog(log.samples, cfg.segmentation);
+    if (!seg)
+        return Error{seg.error()};
+    PointSurvey survey;
+    survey.segmentation = std::move(seg).value();
+    survey.stations = solveStations(log, survey.segmentation, cfg);
+    return survey;
+}
+
+}  // namespace apsida::core

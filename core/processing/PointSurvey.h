@@ -1,0 +1,98 @@
+#pragma once
+// Point survey of a raw log: every station the segmenter found, solved from its position means,
+// with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md).
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/base/EarthModel.h"
+#include "core/base/RawLog.h"
+#include "core/segmentation/Segmentation.h"
+#include "core/station/PositionMean.h"
+#include "core/station/StationSolver.h"
+
+namespace apsida::core {
+
+/// The quadrant branch a user sets at a station (near horizontal a transverse gyro cannot tell A
+/// from 180° − A): the formulas' own, or its mirror.
+enum class QuadrantChoice { Formula, Mirror };
+
+std::string_view toString(QuadrantChoice choice);
+Result<QuadrantChoice> quadrantChoiceFromString(std::string_view name);
+
+/// What the user changed at one station (the desktop app's review; a project file keeps it).
+struct StationOverride {
+    bool excluded = false;                       ///< leave the station out (reported as rejected)
+    std::optional<FormulaPolicy> formula;        ///< the formula policy for this station only
+    std::vector<std::size_t> excludedPositions;  ///< 0-based positions left out of the solution
+    /// The quadrant branch; none: the run's rule (quadrantFromNeighbours). A station set so is
+    /// firm for its neighbours' rule.
+    std::optional<QuadrantChoice> quadrant;
+
+    [[nodiscard]] bool empty() const {
+        return !excluded && !formula && excludedPositions.empty() && !quadrant;
+    }
+};
+
+struct PointSurveySettings {
+    SegmentationSettings segmentation;
+    StationSettings station;  ///< its gyro calibration is replaced by the log's
+    /// A QC flag is raised when |measured − expected horizontal Earth rate| exceeds this many σ.
+    double earthRateCheckSigmas = 3.0;
+    /// ... or when a least-squares residual exceeds this many σ of its position mean.
+    double residualSigmas = 4.0;
+    /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
+    double gravityTolerance = 2e-3;
+    /// Near horizontal a transverse gyro cannot tell A from 180° − A (the `quadrant` flag): such a
+    /// station takes the mirror when its neighbouring stations with a firm quadrant clearly say so
+    /// (resolveQuadrants). False: the formula's own quadrant stays, flagged.
+    bool quadrantFromNeighbours = true;
+    /// Per station, by its 0-based index in the segmentation (stable for a log and settings).
+    std::map<std::size_t, StationOverride> overrides;
+};
+
+struct StationReport {
+    StationSegment segment;
+    bool ok = false;     ///< solved; false: rejected (segment.reason or the solver's message)
+    std::string reason;  ///< why rejected, or why the formula was chosen
+    std::optional<StationResult> result;
+    std::vector<PositionMean> positions;
+    std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
+    /// The sign of cos A was within 3σ of zero (the `quadrant` flag); what the neighbouring
+    /// stations made of it (quadrantFromNeighbours: kept, or taken as 180° − A — then
+    /// result->quadrantMirrored), empty without a firm neighbour.
+    bool quadrantWeak = false;
+    std::string quadrantNote;
+    bool quadrantByUser = false;  ///< the branch was set by the user (StationOverride::quadrant)
+    /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
+    double gravityError = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct PointSurvey {
+    Segmentation segmentation;
+    std::vector<StationReport> stations;
+};
+
+/// The means and variances of one position's usable samples (NULLs skipped per curve).
+PositionMean positionMean(const RawSamples& samples, const PositionSegment& position);
+
+/// Segments the log and solves every station; fails only on unusable settings.
+Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
+
+/// The quadrantFromNeighbours rule over solved stations (solveStations applies it before the QC
+/// flags): a station with quadrantWeak takes 180° − A (mirrorQuadrant) when that lies nearer its
+/// firm neighbours' azimuth at its MD than A does by more than 3σ of both (the station's σ_A, the
+/// neighbours') plus a bound on the well's turn: the turn between the neighbours, 1°/10 m of MD to
+/// the farther one, at least 10° (15° beside one neighbour only). quadrantNote says what was kept
+/// or taken. Stations without a firm neighbour are left as they are.
+void resolveQuadrants(std::vector<StationReport>& stations);
+
+/// Solves the stations of an existing segmentation.
+std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
+                                         const PointSurveySettings& settings);
+
+}  // namespace apsida::core

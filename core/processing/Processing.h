@@ -1,0 +1,46 @@
+#pragma once
+// The whole processing of a raw log as the CLI and the desktop app both run it: the run (stations
+// and continuous spans), the trajectory with its tie-on, the in-run / out-run comparison and the
+// run's QC. One call, one result; the user's settings and overrides in, nothing else.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/RawLog.h"
+#include "core/base/Result.h"
+#include "core/processing/RunComparison.h"
+#include "core/processing/RunQc.h"
+#include "core/processing/RunSurvey.h"
+#include "core/trajectory/MinimumCurvature.h"
+
+namespace apsida::core {
+
+struct ProcessingSettings {
+    RunSettings run;             ///< estimator, formula, step, overrides (run.point)
+    std::optional<TieOn> tieOn;  ///< overrides the log's TIE* parameters
+    ComparisonSettings comparison;
+    RunQcSettings qc;
+};
+
+struct ProcessedRun {
+    RunSurvey run;
+    std::vector<TrajectoryPoint> trajectory;  ///< one per run.survey point
+    std::vector<ComparisonRow> comparison;
+    RunQc qc;
+    std::string tieNote;  ///< where the trajectory's start comes from, in words
+    bool tieFromLog = false;
+    /// The one-axis tool's own model (`apsida-1ax`, OneAxisUncertainty.h): the 1σ covariance of
+    /// (north, east, vertical down) [m²] per trajectory point, relative to the first survey point.
+    /// Empty when it could not be computed; uncertaintyNote then says why.
+    std::vector<Eigen::Matrix3d> positionCovariance;
+    std::string uncertaintyNote;
+};
+
+/// Processes the run, then its trajectory, comparison, QC and position uncertainty. A run whose
+/// uncertainty cannot be propagated is still returned (positionCovariance empty, the reason in
+/// uncertaintyNote): the passport then says the accuracy is not stated, never a zero.
+Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings);
+
+}  // namespace apsida::core

@@ -1,0 +1,247 @@
+#include "core/station/StationSolver.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/base/Conventions.h"
+#include "core/base/Units.h"
+#include "core/station/AzimuthFormulas.h"
+#include "core/station/ErrorPropagation.h"
+#include "core/station/NearVertical.h"
+
+namespace apsida::core {
+
+namespace {
+
+std::string formatDeg(double rad) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", units::radToDeg(rad));
+    return buf;
+}
+
+std::vector<RateObservation> calibratedRates(std::span<const PositionMean> positions,
+                                             const GyroCalibration& gyro) {
+    std::vector<RateObservation> obs;
+    obs.reserve(positions.size());
+    const double scale = 1.0 + gyro.scaleFactor;
+    for (const PositionMean& p : positions) {
+        RateObservation o;
+        o.angleIncrement = p.frameAngle - positions.front().frameAngle;
+        o.time = p.time;
+        o.rate = p.rate / scale - gyro.gSensitivity.dot(p.specificForce);
+        o.variance = p.rateVariance / (scale * scale);
+        obs.push_back(o);
+    }
+    return obs;
+}
+
+/// Inverse covariance of (S, C) from the gyro noise of (ω1, ω2): S, C are (ω1, ω2) turned by ψ1.
+Eigen::Matrix2d mlWeight(const StateVector& x, const Eigen::Matrix2d& rateCovariance) {
+    const double psi = conventions::frameToolfaceFromAccel(x.segment<3>(kForceX));
+    Eigen::Matrix2d rot;
+    rot << -std::cos(psi), std::sin(psi), std::sin(psi), std::cos(psi);
+    const Eigen::Matrix2d cov = rot * rateCovariance * rot.transpose();
+    if (!(cov.determinant() > 0.0))
+        return Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d w = cov.inverse();
+    return w / w.trace();
+}
+
+/// The value of f at the measured state x, its σ linearised at the model state xs.
+AngleEstimate estimate(const AngleOfState& f, const StateVector& x, const StateVector& xs,
+                       const StateCovariance& p) {
+    return {f(x), angleSigma(f, xs, p)};
+}
+
+/// The noiseless state of the station's best-estimate attitude: the rates the model predicts at
+/// azimuth A with the measured tilt and latitude. Each formula's σ is linearised there, not at its
+/// own noisy output, where the sin formula can sit on its clamp |S/R| = 1 with a zero slope.
+StateVector modelState(const StateVector& x, double azimuth) {
+    const Eigen::Vector3d force = x.segment<3>(kForceX);
+    const Eigen::Matrix3d c =
+        conventions::bodyToEnu(azimuth, conventions::inclinationFromAccel(force),
+                               conventions::frameToolfaceFromAccel(force));
+    const Eigen::Vector3d rate =
+        conventions::earthRateBody(c, EarthModel::earthRate(), x(kLatitude));
+    StateVector xs = x;
+    xs(kOmega1) = rate.x();
+    xs(kOmega2) = rate.y();
+    xs(kGyroScale) = 0.0;
+    return xs;
+}
+
+/// σ of the Earth-rate check at a fixed azimuth: the measured rate moves with the state, the
+/// expected one with the latitude.
+double checkSigma(double azimuth, const StateVector& x, const StateCovariance& p) {
+    return angleSigma([azimuth](const StateVector& s) { return earthRateCheck(s, azimuth); }, x, p);
+}
+
+}  // namespace
+
+StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
+                                  const ErrorBudget& budget, std::size_t positions) {
+    StateCovariance p = StateCovariance::Zero();
+    p.block<2, 2>(kOmega1, kOmega1) = rates.covariance;
+    p.block<3, 3>(kForceX, kForceX) = accel.covariance;
+    const Eigen::Vector3d& f = accel.specificForceFirst;
+    const double s2 = budget.accelScaleSigma * budget.accelScaleSigma;
+    // The transverse biases are fitted; the z bias does not turn with the frame and stays.
+    p(kForceX, kForceX) += s2 * f.x() * f.x();
+    p(kForceY, kForceY) += s2 * f.y() * f.y();
+    p(kForceZ, kForceZ) += s2 * f.z() * f.z() + budget.accelBiasSigma * budget.accelBiasSigma;
+    p(kGyroScale, kGyroScale) = budget.gyroScaleSigma * budget.gyroScaleSigma;
+    p(kLatitude, kLatitude) = budget.latitudeSigma * budget.latitudeSigma;
+    // Frame-angle readings e_k: F_1 is off by e_1; the rate model and the accelerometer fit share
+    // the increments F_k − F_1, so both refer to a frame turned by e_1 − ē, which turns (ω1, ω2)
+    // and (n_x, n_y) together (leaving S, C and so A unchanged) and ψ_h = ψ1 − F_1 off by −ē.
+    // With correlation ρ between the readings, var(e_1 − ē) = σ²(1 − ρ)(1 − 1/K).
+    const double f2 = budget.frameAngleSigma * budget.frameAngleSigma;
+    const double shared = f2 * (1.0 - budget.frameAngleCorrelation) *
+                          (1.0 - 1.0 / static_cast<double>(std::max<std::size_t>(1, positions)));
+    StateVector along = StateVector::Zero();
+    along(kOmega1) = rates.omega2;
+    along(kOmega2) = -rates.omega1;
+    along(kForceX) = f.y();
+    along(kForceY) = -f.x();
+    p += shared * along * along.transpose();
+    p.col(kFrameAngle) += shared * along;
+    p.row(kFrameAngle) += shared * along.transpose();
+    p(kFrameAngle, kFrameAngle) = f2;
+    return p;
+}
+
+Result<StationResult> solveStation(std::span<const PositionMean> positions, const EarthModel& earth,
+                                   const StationSettings& settings) {
+    const std::vector<RateObservation> obs = calibratedRates(positions, settings.gyro);
+    Result<RateSolution> rates = solveRates(obs, settings.estimator);
+    if (!rates)
+        return Error{rates.error()};
+    Result<AccelerometerFit> accel = fitAccelerometers(positions);
+    if (!accel)
+        return Error{accel.error()};
+
+    StationResult r;
+    r.rates = std::move(rates).value();
+    r.accelerometers = std::move(accel).value();
+    StateVector& x = r.state;
+    x(kOmega1) = r.rates.omega1;
+    x(kOmega2) = r.rates.omega2;
+    x.segment<3>(kForceX) = r.accelerometers.specificForceFirst;
+    x(kGyroScale) = 0.0;
+    x(kLatitude) = earth.latitude();
+    x(kFrameAngle) = positions.front().frameAngle;
+    r.covariance = stationCovariance(r.rates, r.accelerometers, settings.budget, positions.size());
+    const StateCovariance& p = r.covariance;
+
+    r.inclination = estimate(
+        [](const StateVector& s) {
+            return conventions::inclinationFromAccel(s.segment<3>(kForceX));
+        },
+        x, x, p);
+
+    // H = A − ψ_h = A − ψ1 + F_1 (§5), through the formula that gave A.
+    const auto headingFrom = [](const AngleOfState& azimuth) -> AngleOfState {
+        return [azimuth](const StateVector& s) {
+            const double psi = conventions::frameToolfaceFromAccel(s.segment<3>(kForceX));
+            return units::wrapTwoPi(azimuth(s) - psi + s(kFrameAngle));
+        };
+    };
+    r.housingHeadingPaper =
+        estimate([](const StateVector& s) { return housingHeadingPaper(s); }, x, x, p);
+
+    if (r.inclination.value < settings.verticalInclination) {
+        r.formula = AzimuthFormula::Vertical;
+        r.reason = "inclination " + formatDeg(r.inclination.value) + " deg below " +
+                   formatDeg(settings.verticalInclination) + " deg: housing-mark heading only";
+        r.housingHeading =
+            estimate([](const StateVector& s) { return exactAttitude(s).housingHeading; }, x, x, p);
+        // Near vertical A is not defined, but atan2(S, C / cos θ) still points the horizontal
+        // rate the station measured, whose magnitude is what the check compares.
+        r.earthRateCheck = earthRateCheck(x, azimuthTg(x));
+        r.earthRateCheckSigma = checkSigma(azimuthTg(x), x, p);
+        return r;
+    }
+
+    const Eigen::Matrix2d weight = mlWeight(x, r.rates.covariance);
+    const AngleOfState sinA = [](const StateVector& s) { return azimuthSin(s); };
+    const AngleOfState tgA = [](const StateVector& s) { return azimuthTg(s); };
+    const AngleOfState mlA = [weight](const StateVector& s) { return azimuthMl(s, weight); };
+    const StateVector xs = modelState(x, mlA(x));
+    r.azimuthSin = estimate(sinA, x, xs, p);
+    r.azimuthTg = estimate(tgA, x, xs, p);
+    r.azimuthMl = estimate(mlA, x, xs, p);
+
+    switch (settings.formula) {
+        case FormulaPolicy::Auto:
+            if (r.azimuthSin.sigma < r.azimuthTg.sigma) {
+                r.formula = AzimuthFormula::Sin;
+                r.reason = "auto: sigma sin " + formatDeg(r.azimuthSin.sigma) + " < tg " +
+                           formatDeg(r.azimuthTg.sigma) + " deg";
+            } else {
+                r.formula = AzimuthFormula::Tg;
+                r.reason = "auto: sigma tg " + formatDeg(r.azimuthTg.sigma) + " <= sin " +
+                           formatDeg(r.azimuthSin.sigma) + " deg";
+            }
+            break;
+        case FormulaPolicy::Rule: {
+            // The rule is evaluated at the best azimuth available, the ML one.
+            const double tanA = std::abs(std::tan(r.azimuthMl.value));
+            const double secT = 1.0 / std::abs(std::cos(r.inclination.value));
+            char buf[96];
+            if (tanA < secT) {
+                r.formula = AzimuthFormula::Sin;
+                std::snprintf(buf, sizeof buf, "rule: |tan A| %.4f < sec inc %.4f", tanA, secT);
+            } else {
+                r.formula = AzimuthFormula::Tg;
+                std::snprintf(buf, sizeof buf, "rule: |tan A| %.4f >= sec inc %.4f", tanA, secT);
+            }
+            r.reason = buf;
+            break;
+        }
+        case FormulaPolicy::Sin:
+            r.formula = AzimuthFormula::Sin;
+            r.reason = "forced: sin";
+            break;
+        case FormulaPolicy::Tg:
+            r.formula = AzimuthFormula::Tg;
+            r.reason = "forced: tg";
+            break;
+        case FormulaPolicy::Ml:
+            r.formula = AzimuthFormula::Ml;
+            r.reason = "forced: ml";
+            break;
+    }
+    const AngleOfState& chosen = r.formula == AzimuthFormula::Sin  ? sinA
+                                 : r.formula == AzimuthFormula::Tg ? tgA
+                                                                   : mlA;
+    r.azimuthDefined = true;
+    r.azimuth = r.formula == AzimuthFormula::Sin  ? r.azimuthSin
+                : r.formula == AzimuthFormula::Tg ? r.azimuthTg
+                                                  : r.azimuthMl;
+    r.toolfaceDefined = true;
+    r.housingToolface = estimate([](const StateVector& s) { return housingToolface(s); }, x, xs, p);
+    r.housingHeading = estimate(headingFrom(chosen), x, xs, p);
+    r.earthRateCheck = earthRateCheck(x, r.azimuth.value);
+    r.earthRateCheckSigma = checkSigma(r.azimuth.value, xs, p);
+    return r;
+}
+
+void mirrorQuadrant(StationResult& r) {
+    if (!r.azimuthDefined)
+        return;
+    const double before = r.azimuth.value;
+    for (AngleEstimate* e : {&r.azimuth, &r.azimuthSin, &r.azimuthTg, &r.azimuthMl})
+        e->value = units::wrapTwoPi(units::kPi - e->value);
+    const double turn = r.azimuth.value - before;
+    r.housingHeading.value = units::wrapTwoPi(r.housingHeading.value + turn);
+    r.housingHeadingPaper.value = units::wrapTwoPi(r.housingHeadingPaper.value + turn);
+    r.earthRateCheck = earthRateCheck(r.state, r.azimuth.value);
+    r.earthRateCheckSigma =
+        checkSigma(r.azimuth.value, modelState(r.state, r.azimuthMl.value), r.covariance);
+    r.quadrantMirrored = !r.quadrantMirrored;
+}
+
+}  // namespace apsida::core
