@@ -30,8 +30,10 @@ find_package(FastFloat REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PROJ REQUIRED CONFIG)
 find_package(Threads REQUIRED)
-# Qt Gui always: the well passport (report/) is written by apsida-cli too.
+# Qt Gui always: the well passport module (report/) is loaded by apsida-cli too.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+# Every static library goes into the passport module too (report/CMakeLists.txt).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(APSIDA_BUILD_VIEWS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets PrintSupport
                                            Test LinguistTools)
@@ -56,6 +58,7 @@ add_subdirectory(core)
 add_subdirectory(geodesy)
 add_subdirectory(io)
 add_subdirectory(report)
+add_subdirectory(run)
 if(APSIDA_BUILD_VIEWS)
   add_subdirectory(views)
 endif()

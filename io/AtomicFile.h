@@ -17,7 +17,9 @@ class AtomicFileSet {
     /// Writes content to a temporary file beside path and flushes it to disk. Throws
     /// std::runtime_error naming the file.
     void add(const std::string& path, std::string_view content);
-    /// Renames every temporary file over its target. Throws std::runtime_error on failure.
+    /// Renames every temporary file over its target; when one rename fails, every target already
+    /// replaced gets its old file back (or is removed when it had none) before the error is
+    /// thrown: the set lands whole or not at all. Throws std::runtime_error on failure.
     void commit();
 
   private:

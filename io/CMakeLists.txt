@@ -15,6 +15,7 @@ add_library(apsida_io STATIC
   ProjectFile.cpp
   ProcessedLasWriter.cpp
   ResultJson.cpp
+  RunDescription.cpp
   SurveyCsvExport.cpp
   WitsmlTrajectoryWriter.cpp
   RawLogReader.cpp

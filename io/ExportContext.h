@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "RawLogFile.h"
+#include "RunDescription.h"
 #include "TrajectoryTable.h"
 #include "core/base/RawLog.h"
 
@@ -23,6 +24,9 @@ struct ExportContext {
     /// Start and end of the survey as xsd:dateTime with a zone ("2024-05-14T09:30:00+05:00");
     /// empty when not known (a raw log carries only elapsed time).
     std::string timeStart, timeEnd;
+    /// The processing parameters as run::describe states them (latitude of the log and used, the
+    /// tie-on's source, the grid's name, ...).
+    RunDescription description;
 
     /// The grid values of trajectory point i, if the grid is given for it.
     [[nodiscard]] const GridValues* gridAt(std::size_t i) const {

@@ -91,8 +91,9 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
     if (!context.sourceFile.empty())
         doc.otherText += " from " + context.sourceFile;
     doc.otherText += ".\n";
-    if (!run.tieNote.empty())
-        doc.otherText += "Trajectory start: " + run.tieNote + "\n";
+    if (!run.trajectory.empty())
+        doc.otherText +=
+            "Trajectory start: " + std::string(tieSourceSentence(run.tieSource)) + "\n";
 
     const double perTenMetres = 10.0 / u::kDegree;  // rad/m → °/10 m
     doc.curves = {

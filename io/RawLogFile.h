@@ -3,6 +3,7 @@
 // plus what reports and the writer need — the descriptive strings, the ~P items, the ~O text, the
 // curves beyond the profile's, the warnings and the source line of every sample.
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -59,8 +60,10 @@ struct RawLogFile {
     std::vector<LasWarning> warnings;  ///< the LAS reader's and the profile's (gaps among them)
     std::string encoding;              ///< of the source, e.g. "UTF-8"
     char decimalMark = '.';
-    bool latitudeFromOption = false;  ///< the latitude is the option's, not the file's LATI
     LasRowLines rowLines;
+
+    /// Whether the log gives its wellhead latitude (~W LATI); without it log.site.latitude is NaN.
+    [[nodiscard]] bool hasLatitude() const { return std::isfinite(log.site.latitude); }
 
     /// The source line of sample i (its first line when wrapped), for "FILE:LINE" messages.
     [[nodiscard]] std::size_t lineOf(std::size_t sample) const { return rowLines.lineOf(sample); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -173,22 +174,14 @@ class Profile {
         s.uwi = wellString("UWI");
 
         core::WellSite& site = out_.log.site;
-        if (options_.latitudeDeg) {
-            const double lat = *options_.latitudeDeg;
-            if (!std::isfinite(lat) || std::fabs(lat) > 90.0) {
-                std::ostringstream msg;
-                msg << "the latitude " << lat << " given is out of range [-90, 90]";
-                fail(0, msg.str());
-            }
-            site.latitude = lat * u::kDegree;
-            out_.latitudeFromOption = true;
-        } else {
-            const LasHeaderItem* lati = las_.wellSection.find("LATI");
-            if (lati == nullptr)
-                fail(0, "no latitude: ~W LATI is missing; give --latitude");
-            if (trim(lati->value).empty())
-                fail(0, "no latitude: ~W LATI has no value; give --latitude");
+        const LasHeaderItem* lati = las_.wellSection.find("LATI");
+        if (lati != nullptr && !trim(lati->value).empty()) {
             site.latitude = checkedAngle(lati, 90.0);
+        } else if (options_.requireLatitude) {
+            fail(0, lati == nullptr ? "no latitude: ~W LATI is missing; give --latitude"
+                                    : "no latitude: ~W LATI has no value; give --latitude");
+        } else {
+            site.latitude = std::numeric_limits<double>::quiet_NaN();
         }
         const LasHeaderItem* lon = las_.wellSection.find("LONG");
         if (lon == nullptr || trim(lon->value).empty())

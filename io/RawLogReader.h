@@ -2,8 +2,10 @@
 // The raw-log reader: the LAS 2.0 profile of shared/spec/raw-log.md on top of io/LasReader.h.
 // Every rule it breaks is an InputError "FILE:LINE: what" (or "FILE: what" where no line
 // applies):
-// * ~W LATI and LONG required and numeric, |LATI| <= 90, |LONG| <= 180; RawLogReadOptions::
-//   latitudeDeg (the CLI's --latitude) overrides LATI; ELEV, EKB optional;
+// * ~W LATI and LONG required and numeric, |LATI| <= 90, |LONG| <= 180; a missing LATI is
+//   accepted (site.latitude NaN) when RawLogReadOptions::requireLatitude is false, because the
+//   run's settings give one (the override is the processing's, never written into the log's
+//   values); ELEV, EKB optional;
 // * curves TIME DEPT GYRO ACCX ACCY ACCZ FRAM required (case-insensitive), TEMP optional, each
 //   with a known unit (synonyms and conversions in RawLogReader.cpp); others kept as read;
 // * ~P GKX GKY GKZ GSF FOFS TIE* numeric with known units; the tie-on TIEMD TIETVD TIEN TIEE all
@@ -24,8 +26,10 @@ namespace apsida::io {
 struct RawLogReadOptions {
     std::string encoding;  ///< passed to the LAS reader; empty: detect
     LasReadOptions::DecimalMark decimalMark = LasReadOptions::DecimalMark::Detect;
-    /// Wellhead latitude [deg], overriding ~W LATI (the CLI's --latitude).
-    std::optional<double> latitudeDeg;
+    /// False: a log without ~W LATI (or with an empty one) is read, its site.latitude NaN; the
+    /// caller supplies the latitude to the processing (the CLI's --latitude, the desktop's
+    /// settings). A LATI that is there is always checked.
+    bool requireLatitude = true;
     /// A step in time more than gapFactor times the median step is reported as a gap.
     double gapFactor = 5.0;
 };

@@ -236,6 +236,7 @@ json settingsJson(const core::ProcessingSettings& s) {
               {"depthSpike_m", num(s.qc.depthSpike)},
               {"depthReversal_m", num(s.qc.depthReversal)}}},
             {"tieOn", std::move(tie)},
+            {"latitude_deg", deg(s.run.latitude)},
             {"overrides", std::move(overrides)}};
 }
 
@@ -249,6 +250,7 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                 {"software", {{"name", "Apsida"}, {"version", context.softwareVersion}}},
                 {"source",
                  {{"file", context.sourceFile},
+                  {"size_bytes", context.description.logSize},
                   {"company", s.company},
                   {"well", s.well},
                   {"field", s.field},
@@ -262,10 +264,15 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                   {"timeEnd", context.timeEnd}}},
                 {"site",
                  {{"latitude_deg", deg(context.site.latitude)},
+                  {"latitudeOfLog_deg", deg(context.description.latitudeOfLog)},
+                  {"latitudeFromSettings", context.description.latitudeFromSettings},
                   {"longitude_deg", deg(context.site.longitude)},
                   {"groundElevation_m", num(context.site.groundElevation)},
                   {"rotaryTableElevation_m", num(context.site.rotaryTableElevation)}}},
                 {"settings", settingsJson(settings)}};
+    doc["settings"]["grid"] = context.description.grid;
+    doc["settings"]["gridName"] = context.description.gridName;
+    doc["settings"]["doglegPer_m"] = context.description.doglegPer;
 
     json stations = json::array();
     for (std::size_t i = 0; i < run.run.point.stations.size(); ++i)
@@ -325,7 +332,8 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                            "first survey point"},
                           {"stated", !run.positionCovariance.empty()},
                           {"note", run.uncertaintyNote}};
-    doc["tieOn"] = {{"note", run.tieNote}, {"fromLog", run.tieFromLog}};
+    doc["tieOn"] = {{"source", std::string(tieSourceCode(run.tieSource))},
+                    {"fromLog", run.tieSource == core::TieSource::Log}};
 
     json comparison = json::array();
     for (const core::ComparisonRow& r : run.comparison)

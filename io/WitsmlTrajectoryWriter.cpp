@@ -158,8 +158,8 @@ std::string witsmlTrajectory(const core::ProcessedRun& run, const ExportContext&
     if (!context.sourceFile.empty())
         comment += " from " + context.sourceFile;
     comment += "; minimum curvature";
-    if (!run.tieNote.empty())
-        comment += "; start: " + run.tieNote;
+    if (!run.trajectory.empty())
+        comment += "; start: " + std::string(tieSourceSentence(run.tieSource));
     text(common, "comments", comment);
 
     std::ostringstream out;

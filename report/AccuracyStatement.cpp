@@ -56,8 +56,7 @@ AccuracyRow rowOf(const core::ProcessedRun& run, std::size_t i) {
     r.measuredDepth = p.station.measuredDepth;
     r.north = p.north;
     r.east = p.east;
-    r.accuracy =
-        core::pointAccuracy(run.positionCovariance[i], p.station.inclination, p.station.azimuth);
+    r.accuracy = run.accuracy[i];
     return r;
 }
 
@@ -66,7 +65,7 @@ AccuracyRow rowOf(const core::ProcessedRun& run, std::size_t i) {
 AccuracyStatement accuracyStatement(const core::ProcessedRun& run, std::size_t maxContinuousRows) {
     AccuracyStatement out;
     const std::size_t n = run.trajectory.size();
-    if (n == 0 || run.positionCovariance.size() != n || run.run.survey.size() != n) {
+    if (n == 0 || run.accuracy.size() != n || run.run.survey.size() != n) {
         out.note = !run.uncertaintyNote.empty() ? run.uncertaintyNote
                    : n == 0                     ? std::string("no survey")
                                                 : std::string("no position covariance");

@@ -1,6 +1,7 @@
 # apsida_report: the well passport (PDF). Qt Gui only (QPdfWriter, QPainter, QTextDocument): no
-# widgets, no VTK, no display, so that apsida-cli writes it on the offscreen platform; built in
-# every configuration (the sanitizer build of the CLI too).
+# widgets, no VTK, no display. Built as a static library (its tests link it) and as the module
+# libapsida_passport.so that run/PassportModule loads on demand, so that a program which writes
+# no passport never maps Qt Gui; built in every configuration (the sanitizer build of the CLI too).
 add_library(apsida_report STATIC
   AccuracyStatement.cpp
   GuiEnvironment.cpp
@@ -10,3 +11,14 @@ add_library(apsida_report STATIC
 target_include_directories(apsida_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida_report PUBLIC apsida_io apsida_core Qt6::Gui)
 apsida_target_options(apsida_report)
+
+# The module: one exported symbol (apsida_render_passport); its own copies of core and io stay
+# hidden inside it.
+add_library(apsida_passport MODULE PassportModule.cpp)
+target_link_libraries(apsida_passport PRIVATE apsida_report)
+set_target_properties(apsida_passport PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/apsida)
+target_link_options(apsida_passport PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+apsida_target_options(apsida_passport)
+install(TARGETS apsida_passport LIBRARY DESTINATION lib/apsida)

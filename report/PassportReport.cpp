@@ -1,7 +1,8 @@
 #include "PassportReport.h"
 
 #include <QAbstractTextDocumentLayout>
-#include <QFileInfo>
+#include <QBuffer>
+#include <QDateTime>
 #include <QFontMetricsF>
 #include <QPageLayout>
 #include <QPageSize>
@@ -9,7 +10,6 @@
 #include <QPainterPath>
 #include <QPalette>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QTextCursor>
@@ -329,6 +329,109 @@ QString accuracyHtml(const AccuracyStatement& acc, const Words& w) {
     return h;
 }
 
+/// The words of the processing parameters' table.
+struct ParameterWords {
+    QString estimator, estimatorName[3], formula, formulaName[5], step, spans, spansClosed,
+        spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieSource[3], tieValues,
+        doglegPer, log, logValue, software, processedAt;
+};
+
+ParameterWords parameterWords(const QString& lang) {
+    if (lang == QStringLiteral("ru"))
+        return {
+            QString::fromUtf8("Оценка составляющих скорости"),
+            {QString::fromUtf8("метод наименьших квадратов (LSQ)"),
+             QString::fromUtf8("замкнутая форма, исправленная"),
+             QString::fromUtf8("замкнутая форма статьи")},
+            QString::fromUtf8("Формула азимута"),
+            {QString::fromUtf8("автоматически: меньшая σ из sin и tg"),
+             QString::fromUtf8("правило статьи (sin или tg)"), QStringLiteral("sin"),
+             QStringLiteral("tg"), QString::fromUtf8("максимальное правдоподобие (ML)")},
+            QString::fromUtf8("Шаг точек непрерывной съёмки"),
+            QString::fromUtf8("Интервалы непрерывной съёмки"),
+            QString::fromUtf8("увязаны по точке в конце интервала"),
+            QString::fromUtf8("без увязки в конце"),
+            QString::fromUtf8("Картографическая проекция"),
+            QString::fromUtf8("не задана"),
+            QString::fromUtf8("Широта, принятая в расчёте"),
+            QString::fromUtf8("из файла замера"),
+            QString::fromUtf8("задана пользователем"),
+            QString::fromUtf8("Начало траектории"),
+            {QString::fromUtf8("точка привязки, заданная пользователем"),
+             QString::fromUtf8("точка привязки из файла замера (TIE*)"),
+             QString::fromUtf8("точки привязки нет: ствол выше первой точки принят "
+                               "вертикальным от устья")},
+            QString::fromUtf8("глубина %1 м, вертикальная глубина %2 м, север %3 м, восток %4 м"),
+            QString::fromUtf8("Интенсивность искривления на"),
+            QString::fromUtf8("Файл замера"),
+            QString::fromUtf8("%1 (%2 байт)"),
+            QString::fromUtf8("Программа"),
+            QString::fromUtf8("Дата обработки")};
+    return {QStringLiteral("Rate estimator"),
+            {QStringLiteral("least squares (LSQ)"), QStringLiteral("closed form, corrected"),
+             QStringLiteral("the paper's closed form")},
+            QStringLiteral("Azimuth formula"),
+            {QStringLiteral("automatic: the smaller σ of sin and tg"),
+             QStringLiteral("the paper's rule (sin or tg)"), QStringLiteral("sin"),
+             QStringLiteral("tg"), QStringLiteral("maximum likelihood (ML)")},
+            QStringLiteral("Continuous output step"),
+            QStringLiteral("Continuous spans"),
+            QStringLiteral("closed on the station after them"),
+            QStringLiteral("open-ended"),
+            QStringLiteral("Map grid"),
+            QStringLiteral("none"),
+            QStringLiteral("Latitude used"),
+            QStringLiteral("the log's"),
+            QStringLiteral("set by the user"),
+            QStringLiteral("Trajectory start"),
+            {QStringLiteral("the user's tie-on"), QStringLiteral("the log's tie-on (TIE*)"),
+             QStringLiteral("no tie-on: the path above the first point is taken as vertical from "
+                            "the wellhead")},
+            QStringLiteral("MD %1 m, TVD %2 m, north %3 m, east %4 m"),
+            QStringLiteral("Dogleg severity per"),
+            QStringLiteral("Raw log"),
+            QStringLiteral("%1 (%2 bytes)"),
+            QStringLiteral("Software"),
+            QStringLiteral("Processed on")};
+}
+
+/// The processing parameters of run::describe, worded: one (name, value) per row.
+std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
+                                                       const ParameterWords& w) {
+    const io::RunDescription& d = in.description;
+    const QString metre =
+        in.language == QStringLiteral("ru") ? QString::fromUtf8(" м") : QStringLiteral(" m");
+    std::vector<std::pair<QString, QString>> rows;
+    const int estimator = d.estimator == core::RateEstimator::LeastSquares ? 0
+                          : d.estimator == core::RateEstimator::Corrected  ? 1
+                                                                           : 2;
+    rows.emplace_back(w.estimator, w.estimatorName[estimator]);
+    // FormulaPolicy: Auto, Rule, Sin, Tg, Ml (core/station/StationSettings.h), in that order.
+    rows.emplace_back(w.formula, w.formulaName[static_cast<int>(d.formula)]);
+    rows.emplace_back(w.step, num(d.outputStep, 2) + metre);
+    rows.emplace_back(w.spans, d.spansClosed ? w.spansClosed : w.spansOpen);
+    rows.emplace_back(w.grid, d.gridName.empty() ? w.gridNone : QString::fromStdString(d.gridName));
+    rows.emplace_back(w.latitude, deg(d.latitudeUsed, 6) + QStringLiteral(" °, ") +
+                                      (d.latitudeFromSettings ? w.fromSettings : w.fromLog));
+    // TieSource: User, Log, VerticalAbove (core/processing/Processing.h), in that order.
+    QString start = w.tieSource[static_cast<int>(d.tieSource)];
+    if (d.tieOn && d.tieSource != core::TieSource::VerticalAbove)
+        start += QStringLiteral(": ") +
+                 w.tieValues.arg(num(d.tieOn->measuredDepth, 2), num(d.tieOn->verticalDepth, 2),
+                                 num(d.tieOn->north, 2), num(d.tieOn->east, 2));
+    rows.emplace_back(w.start, start);
+    rows.emplace_back(w.doglegPer, QString::number(d.doglegPer) + metre);
+    rows.emplace_back(
+        w.log,
+        w.logValue.arg(QString::fromStdString(d.logName)).arg(static_cast<qulonglong>(d.logSize)));
+    rows.emplace_back(w.software,
+                      QStringLiteral("Apsida ") + QString::fromStdString(d.softwareVersion));
+    rows.emplace_back(w.processedAt, QDateTime::fromSecsSinceEpoch(in.processedAt, Qt::UTC)
+                                             .toString(QStringLiteral("yyyy-MM-dd HH:mm")) +
+                                         QStringLiteral(" UTC"));
+    return rows;
+}
+
 QString html(const PassportInput& in, const Words& w, const AccuracyStatement& acc) {
     const core::ProcessedRun& run = *in.run;
     const io::RawLogFile& f = *in.log;
@@ -363,10 +466,12 @@ QString html(const PassportInput& in, const Words& w, const AccuracyStatement& a
                   ? QString()
                   : QStringLiteral("%1 – %2 %3").arg(num(mdMin, 2), num(mdMax, 2), w.metre));
     h += item(w.crew, param("CREW"));
-    h += item(w.lat, deg(site.latitude, 6) + QStringLiteral(" °"));
+    const io::RunDescription& d = in.description;
+    const ParameterWords pw = parameterWords(in.language);
+    // The log's own LATI here (blank when it has none); the latitude the processing took, and
+    // where it came from, among the processing parameters below.
+    h += item(w.lat, d.latitudeOfLog ? deg(*d.latitudeOfLog, 6) + QStringLiteral(" °") : QString());
     h += item(w.lon, deg(site.longitude, 6) + QStringLiteral(" °"));
-    h += item(w.latitudeUsed, deg(site.latitude, 6) + QStringLiteral(" °") +
-                                  (f.latitudeFromOption ? QStringLiteral(" (option)") : QString()));
     h += item(w.grid, in.gridName);
     h += item(w.wellheadGrid, in.wellheadGrid
                                   ? QStringLiteral("%1, %2").arg(num(in.wellheadGrid->northing, 2),
@@ -447,11 +552,10 @@ QString html(const PassportInput& in, const Words& w, const AccuracyStatement& a
         }
         h += QStringLiteral("</table>");
     }
-    h += QStringLiteral("<h3>%1</h3><pre style='font-size:7pt'>%2</pre>")
-             .arg(esc(w.settings), esc(in.settingsText));
-    h += QStringLiteral("<p>%1: Apsida %2 — %3</p>")
-             .arg(esc(w.version), esc(in.version),
-                  esc(QFileInfo(QString::fromStdString(f.path)).fileName()));
+    h += QStringLiteral("<h3>%1</h3><table width='100%' cellpadding='1'>").arg(esc(w.settings));
+    for (const auto& [name, value] : parameterRows(in, pw))
+        h += item(name, value);
+    h += QStringLiteral("</table>");
     return h + QStringLiteral("</body></html>");
 }
 
@@ -632,7 +736,7 @@ void drawPlots(QPainter& p, const QRectF& page, const PassportInput& in, const W
 
 }  // namespace
 
-bool writePassport(const QString& path, const PassportInput& in, QString* error) {
+bool renderPassport(const PassportInput& in, QByteArray* pdfBytes, QString* error) {
     if (!in.run || !in.log) {
         if (error)
             *error = QStringLiteral("nothing to report");
@@ -640,10 +744,10 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
     }
     const Words w = words(in.language);
     const AccuracyStatement acc = accuracyStatement(*in.run);
-    QSaveFile file(path);
+    QBuffer file(pdfBytes);
     if (!file.open(QIODevice::WriteOnly)) {
         if (error)
-            *error = path + QStringLiteral(": cannot write: ") + file.errorString();
+            *error = QStringLiteral("passport: ") + file.errorString();
         return false;
     }
     {
@@ -654,7 +758,8 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
         pdf.setResolution(300);
         pdf.setTitle(w.title + QStringLiteral(" — ") +
                      QString::fromStdString(in.log->header.strings.well));
-        pdf.setCreator(QStringLiteral("Apsida ") + in.version);
+        pdf.setCreator(QStringLiteral("Apsida ") +
+                       QString::fromStdString(in.description.softwareVersion));
         QPainter painter(&pdf);
         const QRectF page = pdf.pageLayout().paintRectPixels(pdf.resolution());
         const double scale = pdf.resolution() / 72.0;  // points → device pixels
@@ -709,11 +814,7 @@ bool writePassport(const QString& path, const PassportInput& in, QString* error)
                          QStringLiteral("%1 %2 / %3").arg(w.page).arg(pages + 1).arg(pages + 1));
         painter.end();
     }
-    if (!file.commit()) {
-        if (error)
-            *error = path + QStringLiteral(": cannot write: ") + file.errorString();
-        return false;
-    }
+    file.close();
     return true;
 }
 

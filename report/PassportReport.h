@@ -1,17 +1,22 @@
 #pragma once
 // The well passport (паспорт скважины) as PDF, in English or Russian: the header items, the
 // inclinometry table of the trade, the station QC table, the whipstock orientation, plots drawn as
-// vector graphics with QPainter, and the processing settings with the software version. The same
-// code runs from the desktop app and from `apsida-cli process --report`, and needs no display
-// (QPdfWriter on any QGuiApplication, the offscreen platform included).
+// vector graphics with QPainter, and the processing parameters with the software version. It is
+// built into the module libapsida_passport.so (PassportModule.cpp), which run/PassportModule
+// loads for both front ends when a passport is asked for; it needs no display (QPdfWriter on any
+// QGuiApplication, the offscreen platform included). This header is the module's interface: it
+// holds only plain and QtCore types.
 
+#include <QByteArray>
 #include <QString>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/processing/Processing.h"
 #include "io/RawLogFile.h"
+#include "io/RunDescription.h"
 #include "io/TrajectoryTable.h"
 
 namespace apsida::report {
@@ -19,6 +24,7 @@ namespace apsida::report {
 struct PassportInput {
     const core::ProcessedRun* run = nullptr;
     const io::RawLogFile* log = nullptr;
+    core::WellSite site;  ///< as processed: the log's, with the settings' latitude
     QString language = QStringLiteral("en");  ///< "en" or "ru"
     /// Grid coordinates per trajectory point, the grid's name, the wellhead on it and the
     /// meridian convergence; empty when no grid was asked for.
@@ -26,11 +32,16 @@ struct PassportInput {
     QString gridName;
     std::optional<io::GridValues> wellheadGrid;
     std::optional<double> convergence;  ///< γ [rad]
-    QString settingsText;               ///< the processing settings, one line each
-    QString version;                    ///< the software's
+    io::RunDescription description;     ///< the processing parameters (run::describe)
+    std::int64_t processedAt = 0;       ///< when the run was processed [s since 1970, UTC]
 };
 
-/// Writes the PDF (A4) whole or not at all; false with the reason in `error`.
-bool writePassport(const QString& path, const PassportInput& input, QString* error);
+/// The PDF (A4) as bytes; false with the reason in `error`.
+bool renderPassport(const PassportInput& input, QByteArray* pdf, QString* error);
+
+/// The module's entry point, `extern "C"` so that run/PassportModule finds it by this name:
+/// bool apsida_render_passport(const PassportInput*, QByteArray*, QString*), renderPassport
+/// after making sure a QGuiApplication exists.
+inline constexpr const char* kPassportEntry = "apsida_render_passport";
 
 }  // namespace apsida::report

@@ -8,27 +8,12 @@
 #include <ostream>
 #include <system_error>
 
-#include "app/Version.h"
 #include "core/base/Units.h"
-#include "core/processing/PointSurvey.h"
-#include "core/processing/Processing.h"
-#include "core/uncertainty/ErrorEllipse.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
-#include "geodesy/GridProjection.h"
-#include "geodesy/GridSystem.h"
-#include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
-#include "io/ExportContext.h"
 #include "io/InputError.h"
-#include "io/ProcessedLasWriter.h"
-#include "io/RawLogReader.h"
-#include "io/ResultJson.h"
-#include "io/StationTable.h"
-#include "io/SurveyCsvExport.h"
-#include "io/TrajectoryTable.h"
-#include "io/WitsmlTrajectoryWriter.h"
-#include "report/GuiEnvironment.h"
-#include "report/PassportReport.h"
+#include "io/RunDescription.h"
+#include "run/Run.h"
 
 namespace apsida::cli {
 
@@ -39,39 +24,37 @@ using io::formatFixed;
 namespace {
 
 /// The folder the results go to: the option, else `<stem>-apsida/` beside the log, else the same
-/// name in the current folder when the log's folder is not writable.
-fs::path outputFolder(const ProcessOptions& options, std::ostream& err) {
-    if (!options.outDir.empty()) {
-        std::error_code ec;
-        fs::create_directories(options.outDir, ec);
-        if (ec)
-            throw std::runtime_error(options.outDir +
-                                     ": cannot create the folder: " + ec.message());
-        return options.outDir;
-    }
-    const fs::path log(options.logPath);
+/// name in the current folder when the log's folder is not writable. Nothing is created here:
+/// run::writeOutputs creates it with the files.
+fs::path outputFolder(const ProcessRequest& request, std::ostream& err) {
+    if (!request.outDir.empty())
+        return request.outDir;
+    const fs::path log(request.logPath);
     const std::string name = log.stem().string() + "-apsida";
-    const fs::path beside = log.parent_path() / name;
-    std::error_code ec;
-    fs::create_directories(beside, ec);
-    if (!ec && ::access(beside.c_str(), W_OK) == 0)
-        return beside;
+    const fs::path parent = log.parent_path().empty() ? fs::path(".") : log.parent_path();
+    const fs::path beside = parent / name;
+    const bool writable = fs::exists(beside) ? ::access(beside.c_str(), W_OK) == 0
+                                             : ::access(parent.c_str(), W_OK) == 0;
+    if (writable)
+        return log.parent_path() / name;
     err << "apsida-cli: " << beside.string() << " is not writable; writing to ./" << name << '\n';
-    fs::create_directories(name, ec);
-    if (ec)
-        throw std::runtime_error(name + ": cannot create the folder: " + ec.message());
     return name;
 }
 
-void printSummary(const io::RawLogFile& file, const core::PointSurvey& survey,
-                  const ProcessOptions& options, std::ostream& out) {
+void printSummary(const run::Run& run, std::ostream& out) {
+    const io::RawLogFile& file = *run.log;
+    const core::PointSurvey& survey = run.result.run.point;
+    const io::RunDescription& d = run.description;
     const core::RawSamples& s = file.log.samples;
     out << file.path << ": " << s.size() << " samples, " << formatFixed(s.time.front(), 1) << " to "
         << formatFixed(s.time.back(), 1) << " s; latitude "
-        << formatFixed(radToDeg(file.log.site.latitude), 6) << " deg ("
-        << (file.latitudeFromOption ? "--latitude" : "LATI") << "); estimator "
-        << core::toString(options.estimator) << ", formula " << core::toString(options.formula)
-        << '\n';
+        << formatFixed(radToDeg(d.latitudeUsed), 6) << " deg ("
+        << (d.latitudeFromSettings ? "--latitude" : "LATI");
+    // Both where they differ: the log keeps its own value, the option is the processing's.
+    if (d.latitudeFromSettings && d.latitudeOfLog && *d.latitudeOfLog != d.latitudeUsed)
+        out << "; the log's LATI " << formatFixed(radToDeg(*d.latitudeOfLog), 6) << " deg";
+    out << "); estimator " << core::toString(d.estimator) << ", formula "
+        << core::toString(d.formula) << '\n';
     for (const io::RawLogTimeGap& gap : file.timeGaps)
         out << "  gap in time at line " << gap.line << ": " << formatFixed(gap.seconds, 3)
             << " s\n";
@@ -161,14 +144,13 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
 
 /// The accuracy at the deepest point by the tool's own model (the passport states the same).
 void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
-    if (r.positionCovariance.empty()) {
+    if (r.accuracy.empty()) {
         if (!r.uncertaintyNote.empty())
             out << "uncertainty: " << r.uncertaintyNote << '\n';
         return;
     }
     const core::TrajectoryPoint& p = r.trajectory.back();
-    const core::PointAccuracy a =
-        core::pointAccuracy(r.positionCovariance.back(), p.station.inclination, p.station.azimuth);
+    const core::PointAccuracy& a = r.accuracy.back();
     out << "uncertainty " << core::kOneAxisModelName << " at MD "
         << formatFixed(p.station.measuredDepth, 1) << " m: 95 % horizontal ellipse "
         << formatFixed(a.horizontal.semiMajor, 2) << " x " << formatFixed(a.horizontal.semiMinor, 2)
@@ -180,139 +162,36 @@ void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
         << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m\n";
 }
 
-std::string settingsText(const ProcessOptions& o, const core::ProcessedRun& r) {
-    std::string s = "estimator " + std::string(core::toString(o.estimator)) + "\nformula " +
-                    std::string(core::toString(o.formula)) + "\nstep " + formatFixed(o.step, 2) +
-                    " m\ngrid " + o.grid + "\ncontinuous spans " +
-                    (o.openEnded ? "open-ended" : "closed on the next station") + "\n" + r.tieNote +
-                    "\nlog " + o.logPath;
-    if (o.latitudeDeg)
-        s += "\nlatitude " + formatFixed(*o.latitudeDeg, 6) + " deg (option)";
-    return s;
-}
-
 }  // namespace
 
-int runProcess(const ProcessOptions& options, std::ostream& out, std::ostream& err) {
-    io::RawLogReadOptions read;
-    read.latitudeDeg = options.latitudeDeg;
-    const io::RawLogFile file = io::readRawLog(options.logPath, read);
-
-    core::ProcessingSettings settings;
-    settings.run.point.station.estimator = options.estimator;
-    settings.run.point.station.formula = options.formula;
-    settings.run.continuous.outputStep = options.step;
-    settings.run.continuous.closeOnStations = !options.openEnded;
-    settings.tieOn = options.tieOn;
-    const core::Result<core::ProcessedRun> processed = core::processLog(file.log, settings);
-    if (!processed)
-        throw io::InputError(options.logPath, processed.error());
-    const core::ProcessedRun& result = processed.value();
+int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& err) {
+    const auto log = run::readLog(request.logPath, request.settings);
+    const run::Run processed = run::process(log, request.settings, {});
+    const core::ProcessedRun& result = processed.result;
 
     // Everything is computed before anything is written; the files land together or not at all.
-    const std::string stations =
-        io::stationsCsv(result.run.point.stations, file.log.probe.whipstockOffset);
-    std::string trajectory, gridNote;
-    report::PassportInput passport;
-    if (options.grid == "none") {
-        trajectory =
-            io::trajectoryCsv(result.trajectory, result.run.survey, result.positionCovariance);
-    } else {
-        const auto system = geodesy::GridSystem::parse(options.grid);
-        if (!system)
-            throw io::InputError("--grid", system.error());
-        const auto projection = geodesy::GridProjection::create(
-            system.value(), file.log.site.latitude, file.log.site.longitude);
-        if (!projection)
-            throw io::InputError(options.logPath,
-                                 "grid " + options.grid + ": " + projection.error());
-        std::vector<io::GridValues> grid;
-        for (const core::TrajectoryPoint& p : result.trajectory) {
-            const auto g = projection->toGridExact(p.north, p.east);
-            if (!g)
-                throw std::runtime_error("grid " + options.grid + ": " + g.error());
-            grid.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
-        }
-        trajectory = io::trajectoryCsv(result.trajectory, result.run.survey,
-                                       result.positionCovariance, grid);
-        passport.grid = grid;
-        passport.gridName = QString::fromStdString(projection->crsName());
-        passport.wellheadGrid =
-            io::GridValues{projection->wellhead().easting, projection->wellhead().northing, 0.0};
-        passport.convergence = projection->convergence();
-        gridNote = "grid " + projection->crsName() + ": wellhead E " +
-                   formatFixed(projection->wellhead().easting, 2) + " N " +
-                   formatFixed(projection->wellhead().northing, 2) + ", convergence " +
-                   formatFixed(radToDeg(projection->convergence()), 4) + " deg, scale " +
-                   formatFixed(projection->scale(), 6) +
-                   (projection->withinAreaOfUse() ? "" : " (wellhead outside its area of use)");
-    }
-    // Every text first (an export can still refuse), then the passport, then the tables: a
-    // failure leaves no file of this run behind.
-    std::vector<std::pair<std::string, std::string>> texts = {{"stations.csv", stations},
-                                                              {"trajectory.csv", trajectory}};
-    if (!result.comparison.empty())
-        texts.emplace_back("inrun-outrun.csv", io::comparisonCsv(result.comparison));
-    std::vector<std::string> exported;
-    if (!options.exports.empty()) {
-        io::ExportContext context;
-        context.strings = file.header.strings;
-        context.site = file.log.site;
-        context.grid = passport.grid;
-        context.softwareVersion = apsida::kVersion;
-        context.sourceFile = fs::path(options.logPath).filename().string();
-        for (const std::string& format : options.exports) {
-            if (format == "csv") {
-                io::SurveyCsvOptions csv;
-                csv.locale =
-                    options.csvLocale == "comma" ? io::CsvLocale::Comma : io::CsvLocale::Point;
-                texts.emplace_back("survey.csv", io::surveyCsv(result, context, csv));
-            } else if (format == "las") {
-                texts.emplace_back("survey.las", io::processedLas(result, context));
-            } else if (format == "witsml") {
-                texts.emplace_back("trajectory.xml", io::witsmlTrajectory(result, context));
-            } else if (format == "json") {
-                texts.emplace_back("result.json", io::resultJson(result, settings, context));
-            } else {
-                continue;
-            }
-            exported.push_back(texts.back().first);
-        }
-    }
-    const fs::path folder = outputFolder(options, err);
-    if (!options.reportPath.empty()) {
-        passport.run = &result;
-        passport.log = &file;
-        passport.language = QString::fromStdString(options.language);
-        passport.version = QString::fromUtf8(apsida::kVersion);
-        passport.settingsText = QString::fromStdString(settingsText(options, result));
-        QString error;
-        report::ensureGuiApplication();
-        if (!report::writePassport(QString::fromStdString(options.reportPath), passport, &error))
-            throw std::runtime_error(error.toStdString());
-    }
-    io::AtomicFileSet files;
-    for (const auto& [name, text] : texts)
-        files.add((folder / name).string(), text);
-    files.commit();
+    run::OutputRequest outputs = request.outputs;
+    outputs.folder = outputFolder(request, err).string();
+    const std::vector<std::string> written = run::writeOutputs(processed, outputs);
 
-    printSummary(file, result.run.point, options, out);
+    printSummary(processed, out);
     printContinuous(result.run, out);
     printComparison(result.comparison, out);
     for (const std::string& flag : result.qc.flags)
         out << "QC run: " << flag << '\n';
     if (!result.trajectory.empty())
-        out << "trajectory: " << result.trajectory.size() << " points; " << result.tieNote << '\n';
+        out << "trajectory: " << result.trajectory.size() << " points; "
+            << io::tieSourceSentence(result.tieSource) << '\n';
     printUncertainty(result, out);
-    if (!gridNote.empty())
-        out << gridNote << '\n';
-    if (!options.reportPath.empty())
-        out << "wrote the well passport " << options.reportPath << '\n';
-    for (const std::string& name : exported)
-        out << "exported " << (folder / name).string() << '\n';
-    out << "wrote " << (folder / "stations.csv").string() << ", "
-        << (folder / "trajectory.csv").string()
-        << (result.comparison.empty() ? "" : " and inrun-outrun.csv") << '\n';
+    if (processed.grid) {
+        const run::GridTrajectory& g = *processed.grid;
+        out << "grid " << g.crsName << ": wellhead E " << formatFixed(g.wellhead.easting, 2)
+            << " N " << formatFixed(g.wellhead.northing, 2) << ", convergence "
+            << formatFixed(radToDeg(g.convergence), 4) << " deg, scale " << formatFixed(g.scale, 6)
+            << (g.withinAreaOfUse ? "" : " (wellhead outside its area of use)") << '\n';
+    }
+    for (const std::string& path : written)
+        out << "wrote " << path << '\n';
     return 0;
 }
 

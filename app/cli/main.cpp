@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "AllanCommand.h"
 #include "BenchCommand.h"
@@ -14,9 +15,9 @@
 #include "SimulateCommand.h"
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
-#include "app/Version.h"
 #include "core/station/RateSolver.h"
 #include "io/InputError.h"
+#include "run/Version.h"
 
 namespace {
 constexpr int kExitBadInput = 2;
@@ -36,10 +37,12 @@ int main(int argc, char** argv) {
     bench->add_option("--estimator", benchEstimator, "lsq, corrected or paper")
         ->check(CLI::IsMember({"lsq", "corrected", "paper"}));
 
-    apsida::cli::ProcessOptions process;
+    apsida::cli::ProcessRequest process;
     std::string processEstimator = "lsq";
     std::string processFormula = "auto";
     std::optional<double> processLatitude;
+    std::vector<std::string> processExports;
+    std::string processCsvLocale = "point";
     CLI::App* processCmd = app.add_subcommand(
         "process", "Find and solve the stations of a raw probe log; write stations.csv");
     processCmd
@@ -54,24 +57,26 @@ int main(int argc, char** argv) {
     processCmd->add_option("--formula", processFormula, "auto, rule, sin, tg or ml")
         ->check(CLI::IsMember({"auto", "rule", "sin", "tg", "ml"}));
     processCmd
-        ->add_option("--step", process.step, "metres between output points of a continuous span")
+        ->add_option("--step", process.settings.step,
+                     "metres between output points of a continuous span")
         ->check(CLI::PositiveNumber);
-    processCmd->add_flag("--open-ended", process.openEnded,
+    processCmd->add_flag("--open-ended", process.settings.openEnded,
                          "do not close continuous spans on the station after them");
-    processCmd->add_option("--grid", process.grid,
+    processCmd->add_option("--grid", process.settings.grid,
                            "map grid: utm[:ZONE[N|S]], gk-sk42[:ZONE], gk-gsk2011[:ZONE], "
                            "EPSG:n or none (default utm)");
-    processCmd->add_option("--report", process.reportPath, "write the well passport (PDF) here");
-    processCmd->add_option("--lang", process.language, "language of the passport: en or ru")
+    processCmd->add_option("--report", process.outputs.passportPath,
+                           "write the well passport (PDF) here");
+    processCmd->add_option("--lang", process.outputs.language, "language of the passport: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
     processCmd
-        ->add_option("--export", process.exports,
+        ->add_option("--export", processExports,
                      "also write csv (survey.csv), las (survey.las), witsml (trajectory.xml), "
                      "json (result.json)")
         ->delimiter(',')
         ->check(CLI::IsMember({"csv", "las", "witsml", "json"}));
     processCmd
-        ->add_option("--csv-locale", process.csvLocale,
+        ->add_option("--csv-locale", processCsvLocale,
                      "survey.csv: point (, and .) or comma (; and , for Russian spreadsheets)")
         ->check(CLI::IsMember({"point", "comma"}));
     std::string processTieOn;
@@ -161,11 +166,19 @@ int main(int argc, char** argv) {
             return apsida::cli::runBench(benchTable, *estimator, std::cout, std::cerr);
         }
         if (processCmd->parsed()) {
-            process.estimator = *apsida::core::rateEstimatorFromString(processEstimator);
-            process.formula = *apsida::core::formulaPolicyFromString(processFormula);
-            process.latitudeDeg = processLatitude;
+            process.settings.estimator = *apsida::core::rateEstimatorFromString(processEstimator);
+            process.settings.formula = *apsida::core::formulaPolicyFromString(processFormula);
+            process.settings.latitudeDeg = processLatitude;
             if (!processTieOn.empty())
-                process.tieOn = apsida::cli::parseTieOn(processTieOn);
+                process.settings.tieOn = apsida::cli::parseTieOn(processTieOn);
+            for (const std::string& name : processExports) {
+                const auto format = apsida::run::exportFormatFromString(name);
+                if (!format)
+                    throw apsida::io::InputError("--export", "'" + name + "' is not a format");
+                process.outputs.exports.push_back(*format);
+            }
+            process.outputs.csvLocale = processCsvLocale == "comma" ? apsida::io::CsvLocale::Comma
+                                                                    : apsida::io::CsvLocale::Point;
             return apsida::cli::runProcess(process, std::cout, std::cerr);
         }
         if (simulateCmd->parsed()) {

@@ -12,14 +12,14 @@ add_library(apsida_desktop STATIC
 )
 set_target_properties(apsida_desktop PROPERTIES AUTOMOC ON)
 target_include_directories(apsida_desktop PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apsida_desktop PUBLIC apsida_views apsida_report apsida_geodesy apsida_version apsida_io apsida_core Qt6::Widgets
+target_link_libraries(apsida_desktop PUBLIC apsida_run apsida_views apsida_report apsida_geodesy apsida_io apsida_core Qt6::Widgets
   Qt6::Test)
 apsida_target_options(apsida_desktop)
 
 add_executable(apsida main.cpp)
 target_compile_definitions(apsida PRIVATE
   APSIDA_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
-target_link_libraries(apsida PRIVATE apsida_desktop apsida_version)
+target_link_libraries(apsida PRIVATE apsida_desktop)
 apsida_target_options(apsida)
 
 # English and Russian (the trade's terms: shared/notes/glossary.md). `apsida_desktop_lupdate` refreshes

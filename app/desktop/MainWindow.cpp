@@ -22,22 +22,18 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QUndoStack>
+#include <filesystem>
+#include <functional>
 
 #include "AllanDialog.h"
 #include "Commands.h"
 #include "SettingsDialog.h"
-#include "app/Version.h"
-#include "geodesy/GridProjection.h"
-#include "geodesy/GridSystem.h"
 #include "io/AtomicFile.h"
-#include "io/ExportContext.h"
-#include "io/ProcessedLasWriter.h"
-#include "io/RawLogReader.h"
-#include "io/ResultJson.h"
-#include "io/SurveyCsvExport.h"
-#include "io/WitsmlTrajectoryWriter.h"
-#include "report/PassportReport.h"
+#include "run/Outputs.h"
+#include "run/PassportModule.h"
+#include "run/Version.h"
 #include "views/AzimuthErrorView.h"
+#include "views/DependencyInfo.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
 #include "views/SectionView.h"
@@ -149,10 +145,20 @@ void MainWindow::buildMenus() {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export the well passport"),
                                                           tr("passport.pdf"), tr("PDF (*.pdf)"));
         if (!path.isEmpty())
-            exportPassport(path, QLocale().language() == QLocale::Russian ? QStringLiteral("ru")
-                                                                          : QStringLiteral("en"));
+            exportPassport(path, uiLanguage());
     });
     QMenu* exports = file->addMenu(tr("E&xport"));
+    QAction* all = exports->addAction(tr("&Everything to a folder…"), this, [this] {
+        if (!document_.isOpen())
+            return;
+        const QString folder = QFileDialog::getExistingDirectory(
+            this, tr("Export the run's tables, exports and passport into"), {},
+            QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog);
+        if (!folder.isEmpty())
+            exportAll(folder, uiLanguage());
+    });
+    all->setObjectName(QStringLiteral("exportAll"));
+    exports->addSeparator();
     const std::pair<QString, QString> formats[] = {
         {QStringLiteral("csv"), tr("Survey table (CSV)…")},
         {QStringLiteral("las"), tr("Processed LAS 2.0…")},
@@ -222,8 +228,13 @@ void MainWindow::buildMenus() {
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Apsida"), this, [this] {
-        QMessageBox::about(this, tr("About Apsida"),
-                           tr("Apsida: post-processing of one-axis gyroscopic inclinometer logs."));
+        const views::DependencyInfo d = views::dependencyInfo();
+        QMessageBox::about(
+            this, tr("About Apsida"),
+            tr("Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.\n\n"
+               "Qt %2, VTK %3.")
+                .arg(QString::fromUtf8(apsida::kVersion), QString::fromStdString(d.qtVersion),
+                     QString::fromStdString(d.vtkVersion)));
     });
 }
 
@@ -421,21 +432,9 @@ void MainWindow::applyOverride(std::size_t station, const core::StationOverride&
 }
 
 void MainWindow::applySettings(const io::ProjectSettings& settings) {
+    // Every setting is the processing's, the latitude too: the log is not read again.
     const auto log = document_.logPointer();
     const auto overrides = document_.overrides();
-    if (settings.latitudeDeg != document_.settings().latitudeDeg) {
-        // The latitude is read with the log: read it again.
-        const std::string path = log->path;
-        startJob(
-            [path, settings, overrides](const core::ProgressCallback& p) {
-                io::RawLogReadOptions options;
-                options.latitudeDeg = settings.latitudeDeg;
-                auto fresh = std::make_shared<const io::RawLogFile>(io::readRawLog(path, options));
-                return reprocess(fresh, settings, overrides, p);
-            },
-            tr("Processing…"));
-        return;
-    }
     startJob(
         [log, settings, overrides](const core::ProgressCallback& p) {
             return reprocess(log, settings, overrides, p);
@@ -491,105 +490,67 @@ void MainWindow::setSettings(const io::ProjectSettings& settings) {
         tr("Processing settings")));
 }
 
-namespace {
-
-/// The trajectory on the map grid of the settings (empty for "none" or a grid that cannot hold
-/// the wellhead), with the grid's name, the wellhead on it and the convergence.
-struct GridResult {
-    std::vector<io::GridValues> values;
-    QString name;
-    std::optional<io::GridValues> wellhead;
-    std::optional<double> convergence;
-};
-
-GridResult gridOf(const RunDocument& doc) {
-    GridResult out;
-    const std::string& text = doc.settings().grid;
-    if (text == "none")
-        return out;
-    const auto system = geodesy::GridSystem::parse(text);
-    if (!system)
-        return out;
-    const auto& site = doc.log().log.site;
-    const auto projection =
-        geodesy::GridProjection::create(system.value(), site.latitude, site.longitude);
-    if (!projection)
-        return out;
-    for (const core::TrajectoryPoint& p : doc.run().trajectory) {
-        const auto g = projection->toGridExact(p.north, p.east);
-        if (!g)
-            return {};
-        out.values.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
-    }
-    out.name = QString::fromStdString(projection->crsName());
-    out.wellhead =
-        io::GridValues{projection->wellhead().easting, projection->wellhead().northing, 0.0};
-    out.convergence = projection->convergence();
-    return out;
+QString MainWindow::uiLanguage() const {
+    return QLocale().language() == QLocale::Russian ? QStringLiteral("ru") : QStringLiteral("en");
 }
 
-}  // namespace
-
-bool MainWindow::exportData(const QString& path, const QString& format) {
-    io::ExportContext context;
-    context.strings = document_.log().header.strings;
-    context.site = document_.log().log.site;
-    context.grid = gridOf(document_).values;
-    context.softwareVersion = apsida::kVersion;
-    context.sourceFile =
-        QFileInfo(QString::fromStdString(document_.log().path)).fileName().toStdString();
+bool MainWindow::writeFiles(const std::function<std::vector<std::string>()>& write,
+                            const QString& what) {
     try {
-        std::string text;
-        if (format == QStringLiteral("csv")) {
-            io::SurveyCsvOptions csv;
-            csv.locale = QLocale().language() == QLocale::Russian ? io::CsvLocale::Comma
-                                                                  : io::CsvLocale::Point;
-            text = io::surveyCsv(document_.run(), context, csv);
-        } else if (format == QStringLiteral("las")) {
-            text = io::processedLas(document_.run(), context);
-        } else if (format == QStringLiteral("witsml")) {
-            text = io::witsmlTrajectory(document_.run(), context);
-        } else {
-            text = io::resultJson(document_.run(),
-                                  processingSettings(document_.settings(), document_.overrides()),
-                                  context);
-        }
-        io::writeFileAtomically(path.toStdString(), text);
+        const std::vector<std::string> written = write();
+        status_->setText(
+            tr("Wrote %1")
+                .arg(written.size() == 1 ? QString::fromStdString(written.front()) : what));
+        return true;
     } catch (const std::exception& e) {
         if (!property("quiet").toBool())
             QMessageBox::warning(this, tr("Apsida"), tr("Could not export: %1").arg(e.what()));
         return false;
     }
-    status_->setText(tr("Wrote %1").arg(path));
-    return true;
+}
+
+bool MainWindow::exportData(const QString& path, const QString& format) {
+    const auto f = run::exportFormatFromString(format.toStdString());
+    if (!f || !document_.isOpen())
+        return false;
+    const io::CsvLocale locale =
+        uiLanguage() == QStringLiteral("ru") ? io::CsvLocale::Comma : io::CsvLocale::Point;
+    return writeFiles(
+        [&] {
+            io::writeFileAtomically(path.toStdString(),
+                                    run::exportText(document_.processed(), *f, locale));
+            return std::vector<std::string>{path.toStdString()};
+        },
+        path);
 }
 
 bool MainWindow::exportPassport(const QString& path, const QString& language) {
-    report::PassportInput in;
-    in.run = &document_.run();
-    in.log = &document_.log();
-    in.language = language;
-    in.version = QString::fromUtf8(apsida::kVersion);
-    const io::ProjectSettings& s = document_.settings();
-    in.settingsText =
-        tr("estimator %1\nformula %2\nstep %3 m\ngrid %4\n%5")
-            .arg(QString::fromUtf8(core::toString(s.estimator).data()),
-                 QString::fromUtf8(core::toString(s.formula).data()))
-            .arg(s.step)
-            .arg(QString::fromStdString(s.grid), QString::fromStdString(document_.run().tieNote));
-    const GridResult grid = gridOf(document_);
-    in.grid = grid.values;
-    in.gridName = grid.name;
-    in.wellheadGrid = grid.wellhead;
-    in.convergence = grid.convergence;
-    QString error;
-    if (!report::writePassport(path, in, &error)) {
-        if (!property("quiet").toBool())
-            QMessageBox::warning(this, tr("Apsida"), error);
+    if (!document_.isOpen())
         return false;
-    }
-    status_->setText(tr("Wrote %1").arg(path));
-    return true;
+    return writeFiles(
+        [&] {
+            const std::string pdf =
+                run::renderPassport(document_.processed(), language.toStdString(),
+                                    run::processedAt(run::OutputRequest{}));
+            io::writeFileAtomically(path.toStdString(), pdf);
+            return std::vector<std::string>{path.toStdString()};
+        },
+        path);
+}
+
+bool MainWindow::exportAll(const QString& folder, const QString& language) {
+    if (!document_.isOpen())
+        return false;
+    // The same request apsida-cli process makes with --export csv,las,witsml,json --report
+    // FOLDER/passport.pdf: the same files from the same code.
+    run::OutputRequest request;
+    request.folder = folder.toStdString();
+    request.exports.assign(std::begin(run::kAllExports), std::end(run::kAllExports));
+    request.passportPath = (std::filesystem::path(request.folder) / "passport.pdf").string();
+    request.language = language.toStdString();
+    request.csvLocale =
+        language == QStringLiteral("ru") ? io::CsvLocale::Comma : io::CsvLocale::Point;
+    return writeFiles([&] { return run::writeOutputs(document_.processed(), request); }, folder);
 }
 
 bool MainWindow::saveProject(const QString& path) {

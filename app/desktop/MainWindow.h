@@ -4,6 +4,8 @@
 
 #include <QMainWindow>
 #include <QStringList>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "Processor.h"
@@ -39,6 +41,9 @@ class MainWindow : public QMainWindow {
     bool exportPassport(const QString& path, const QString& language);
     /// Writes one export of the open run atomically: csv, las, witsml or json.
     bool exportData(const QString& path, const QString& format);
+    /// File ▸ Export ▸ Everything: the tables, result.json, every export and passport.pdf into the
+    /// folder, committed together — the files apsida-cli process writes, from the same code.
+    bool exportAll(const QString& folder, const QString& language);
 
     [[nodiscard]] RunDocument& document() { return document_; }
     [[nodiscard]] QUndoStack& undoStack() { return *undo_; }
@@ -71,6 +76,8 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildMenus();
+    [[nodiscard]] QString uiLanguage() const;
+    bool writeFiles(const std::function<std::vector<std::string>()>& write, const QString& what);
     void buildViews();
     void refresh();
     void startJob(Processor::Job job, const QString& what);

@@ -3,92 +3,64 @@
 #include <QFileInfo>
 #include <stdexcept>
 
-#include "core/base/Units.h"
 #include "io/RawLogReader.h"
 
 namespace apsida::app {
 
-core::ProcessingSettings processingSettings(
-    const io::ProjectSettings& s, const std::map<std::size_t, core::StationOverride>& overrides) {
-    core::ProcessingSettings p;
-    p.run.point.station.estimator = s.estimator;
-    p.run.point.station.formula = s.formula;
-    p.run.point.overrides = overrides;
-    p.run.continuous.outputStep = s.step;
-    p.run.continuous.closeOnStations = !s.openEnded;
-    p.tieOn = s.tieOn;
-    return p;
-}
-
 namespace {
 
-std::shared_ptr<const core::ProcessedRun> process(
-    const io::RawLogFile& log, const io::ProjectSettings& settings,
-    const std::map<std::size_t, core::StationOverride>& overrides,
-    const core::ProgressCallback& progress) {
-    core::ProcessingSettings p = processingSettings(settings, overrides);
-    p.run.progress = progress;
-    core::Result<core::ProcessedRun> r = core::processLog(log.log, p);
-    if (!r)
-        throw std::runtime_error(log.path + ": " + r.error());
-    return std::make_shared<const core::ProcessedRun>(std::move(r).value());
-}
-
-std::shared_ptr<const io::RawLogFile> readLog(const std::string& path,
-                                              const std::optional<double>& latitudeDeg) {
-    io::RawLogReadOptions options;
-    options.latitudeDeg = latitudeDeg;
-    return std::make_shared<const io::RawLogFile>(io::readRawLog(path, options));
+/// The overrides that change something (an empty one is no override).
+run::Overrides effective(const run::Overrides& overrides) {
+    run::Overrides out;
+    for (const auto& [index, o] : overrides)
+        if (!o.empty())
+            out[index] = o;
+    return out;
 }
 
 }  // namespace
 
 RunOutcome loadAndProcess(const QString& path, const core::ProgressCallback& progress) {
     RunOutcome out;
+    io::ProjectSettings settings;
+    run::Overrides overrides;
+    std::string logPath = path.toStdString();
     if (QFileInfo(path).suffix().compare(QStringLiteral("apsida"), Qt::CaseInsensitive) == 0) {
         const io::Project project = io::readProject(path.toStdString());
         out.projectPath = path;
-        out.settings = project.settings;
-        out.log = readLog(project.logPath, project.settings.latitudeDeg);
-        if (!project.logChecksum.empty() &&
-            io::fileChecksum(project.logPath) != project.logChecksum)
+        settings = project.settings;
+        logPath = project.logPath;
+        if (!project.logChecksum.empty() && io::fileChecksum(logPath) != project.logChecksum)
             out.warning = QObject::tr(
                 "The raw log changed since the project was saved; the "
                 "station overrides may no longer fit it.");
         for (const auto& [index, o] : project.overrides)
-            out.overrides[index] = o.change;
-    } else {
-        out.log = readLog(path.toStdString(), std::nullopt);
+            overrides[index] = o.change;
     }
-    out.run = process(*out.log, out.settings, out.overrides, progress);
+    const auto log = run::readLog(logPath, settings);
+    out.run = std::make_shared<const run::Run>(
+        run::process(log, settings, effective(overrides), progress));
     return out;
 }
 
 RunOutcome reprocess(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings& settings,
-                     const std::map<std::size_t, core::StationOverride>& overrides,
-                     const core::ProgressCallback& progress) {
+                     const run::Overrides& overrides, const core::ProgressCallback& progress) {
     RunOutcome out;
-    out.log = std::move(log);
-    out.settings = settings;
-    out.overrides = overrides;
-    out.run = process(*out.log, settings, overrides, progress);
+    out.run = std::make_shared<const run::Run>(
+        run::process(std::move(log), settings, effective(overrides), progress));
     return out;
 }
 
 RunDocument::RunDocument(QObject* parent) : QObject(parent) {}
 
 core::StationOverride RunDocument::overrideOf(std::size_t station) const {
-    const auto it = overrides_.find(station);
-    return it == overrides_.end() ? core::StationOverride{} : it->second;
+    if (!run_)
+        return {};
+    const auto it = run_->overrides.find(station);
+    return it == run_->overrides.end() ? core::StationOverride{} : it->second;
 }
 
 void RunDocument::install(RunOutcome outcome) {
-    log_ = std::move(outcome.log);
-    settings_ = outcome.settings;
-    overrides_.clear();
-    for (auto& [index, o] : outcome.overrides)
-        if (!o.empty())
-            overrides_[index] = o;
     run_ = std::move(outcome.run);
     if (!outcome.projectPath.isEmpty())
         projectPath_ = outcome.projectPath;
@@ -97,15 +69,16 @@ void RunDocument::install(RunOutcome outcome) {
 
 io::Project RunDocument::project() const {
     io::Project p;
-    p.logPath = log_->path;
-    p.logSize = static_cast<std::uintmax_t>(QFileInfo(QString::fromStdString(log_->path)).size());
-    p.logChecksum = io::fileChecksum(log_->path);
-    p.settings = settings_;
-    for (const auto& [index, o] : overrides_) {
+    p.logPath = run_->log->path;
+    p.logSize =
+        static_cast<std::uintmax_t>(QFileInfo(QString::fromStdString(run_->log->path)).size());
+    p.logChecksum = io::fileChecksum(run_->log->path);
+    p.settings = run_->settings;
+    for (const auto& [index, o] : run_->overrides) {
         io::ProjectOverride po;
         po.change = o;
-        if (index < run_->run.point.stations.size())
-            po.startTime = run_->run.point.stations[index].segment.startTime;
+        if (index < run_->result.run.point.stations.size())
+            po.startTime = run_->result.run.point.stations[index].segment.startTime;
         p.overrides[index] = po;
     }
     return p;

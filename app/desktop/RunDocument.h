@@ -1,7 +1,8 @@
 #pragma once
 // What the desktop app has open: the raw log as read, the user's settings and station overrides,
-// and the processed run they give. Changing settings or overrides goes through reprocess(); the
-// MainWindow runs the heavy parts on a worker (Processor) and installs the outcome here.
+// and the processed run they give (run::Run, the run layer both front ends share). Changing
+// settings or overrides goes through reprocess(); the MainWindow runs the heavy parts on a worker
+// (Processor) and installs the outcome here.
 
 #include <QObject>
 #include <QString>
@@ -9,35 +10,28 @@
 #include <memory>
 #include <optional>
 
-#include "core/processing/Processing.h"
 #include "io/ProjectFile.h"
 #include "io/RawLogFile.h"
+#include "run/Run.h"
 
 namespace apsida::app {
 
 /// Everything one processing job produces; made on a worker, installed on the GUI thread.
 struct RunOutcome {
-    std::shared_ptr<const io::RawLogFile> log;
-    io::ProjectSettings settings;
-    std::map<std::size_t, core::StationOverride> overrides;
-    std::shared_ptr<const core::ProcessedRun> run;
+    std::shared_ptr<const run::Run> run;
     QString projectPath;  ///< empty for a log opened without a project
     QString warning;      ///< e.g. the log changed since the project was saved
 };
 
-/// The processing settings of core for the user's settings and overrides.
-core::ProcessingSettings processingSettings(
-    const io::ProjectSettings& settings,
-    const std::map<std::size_t, core::StationOverride>& overrides);
-
 /// Reads a raw log or a project (by its extension, `.apsida`) and processes it; throws
-/// io::InputError on a bad file, std::runtime_error when processing fails or is cancelled.
+/// io::InputError on a bad file, std::runtime_error when processing fails (run::Cancelled when
+/// cancelled).
 RunOutcome loadAndProcess(const QString& path, const core::ProgressCallback& progress);
 
-/// Processes an open log again with other settings or overrides.
+/// Processes an open log again with other settings or overrides; the log is not read again (a
+/// latitude or any other override is the processing's).
 RunOutcome reprocess(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings& settings,
-                     const std::map<std::size_t, core::StationOverride>& overrides,
-                     const core::ProgressCallback& progress);
+                     const run::Overrides& overrides, const core::ProgressCallback& progress);
 
 class RunDocument : public QObject {
     Q_OBJECT
@@ -45,13 +39,13 @@ class RunDocument : public QObject {
     explicit RunDocument(QObject* parent = nullptr);
 
     [[nodiscard]] bool isOpen() const { return static_cast<bool>(run_); }
-    [[nodiscard]] const io::RawLogFile& log() const { return *log_; }
-    [[nodiscard]] std::shared_ptr<const io::RawLogFile> logPointer() const { return log_; }
-    [[nodiscard]] const core::ProcessedRun& run() const { return *run_; }
-    [[nodiscard]] const io::ProjectSettings& settings() const { return settings_; }
-    [[nodiscard]] const std::map<std::size_t, core::StationOverride>& overrides() const {
-        return overrides_;
-    }
+    [[nodiscard]] const io::RawLogFile& log() const { return *run_->log; }
+    [[nodiscard]] std::shared_ptr<const io::RawLogFile> logPointer() const { return run_->log; }
+    /// The processed run (core's result) and the whole run of the run layer.
+    [[nodiscard]] const core::ProcessedRun& run() const { return run_->result; }
+    [[nodiscard]] const run::Run& processed() const { return *run_; }
+    [[nodiscard]] const io::ProjectSettings& settings() const { return run_->settings; }
+    [[nodiscard]] const run::Overrides& overrides() const { return run_->overrides; }
     [[nodiscard]] core::StationOverride overrideOf(std::size_t station) const;
     [[nodiscard]] const QString& projectPath() const { return projectPath_; }
 
@@ -66,10 +60,7 @@ class RunDocument : public QObject {
     void changed();
 
   private:
-    std::shared_ptr<const io::RawLogFile> log_;
-    io::ProjectSettings settings_;
-    std::map<std::size_t, core::StationOverride> overrides_;
-    std::shared_ptr<const core::ProcessedRun> run_;
+    std::shared_ptr<const run::Run> run_;
     QString projectPath_;
 };
 

@@ -126,7 +126,7 @@ int takeScreenshot(const ScreenshotRequest& r) {
     QImage image;
     if (table) {
         views::StationTableModel model;
-        model.setRun(outcome.run.get(), outcome.overrides);
+        model.setRun(&outcome.run->result, outcome.run->overrides);
         QTableView tableView;
         tableView.setModel(&model);
         tableView.verticalHeader()->hide();
@@ -141,7 +141,7 @@ int takeScreenshot(const ScreenshotRequest& r) {
         }
         image = tableView.grab().toImage();
     } else {
-        view->setRun(*outcome.run, outcome.log->log);
+        view->setRun(outcome.run->result, outcome.run->log->log);
         image = view->renderImage(size);
     }
     return writeImage(image, r.output);

@@ -15,8 +15,8 @@
 
 #include "MainWindow.h"
 #include "Screenshot.h"
-#include "app/Version.h"
 #include "report/GuiEnvironment.h"
+#include "run/Version.h"
 #include "views/VtkWidget.h"
 
 namespace {

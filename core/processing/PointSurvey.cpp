@@ -201,10 +201,9 @@ PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
 }
 
 std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
-                                         const PointSurveySettings& cfg) {
+                                         const PointSurveySettings& cfg, const EarthModel& earth) {
     StationSettings stationSettings = cfg.station;
     stationSettings.gyro = log.probe.gyro;
-    const EarthModel earth(log.site.latitude, log.site.groundElevation.value_or(0.0));
 
     std::vector<StationReport> reports;
     reports.reserve(segmentation.stations.size());
@@ -299,7 +298,9 @@ Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySetti
         return Error{seg.error()};
     PointSurvey survey;
     survey.segmentation = std::move(seg).value();
-    survey.stations = solveStations(log, survey.segmentation, cfg);
+    survey.stations =
+        solveStations(log, survey.segmentation, cfg,
+                      EarthModel(log.site.latitude, log.site.groundElevation.value_or(0.0)));
     return survey;
 }
 

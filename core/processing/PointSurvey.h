@@ -91,8 +91,9 @@ Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySetti
 /// or taken. Stations without a firm neighbour are left as they are.
 void resolveQuadrants(std::vector<StationReport>& stations);
 
-/// Solves the stations of an existing segmentation.
+/// Solves the stations of an existing segmentation on the Earth at the wellhead.
 std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& segmentation,
-                                         const PointSurveySettings& settings);
+                                         const PointSurveySettings& settings,
+                                         const EarthModel& earth);
 
 }  // namespace apsida::core

@@ -14,9 +14,8 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
     if (!stations.empty()) {
         std::optional<TieOn> tie = settings.tieOn ? settings.tieOn : log.probe.tieOn;
         if (tie) {
-            out.tieFromLog = !settings.tieOn;
-            out.tieNote =
-                settings.tieOn ? "tie-on given by the user" : "tie-on from the log's TIE*";
+            out.tieSource = settings.tieOn ? TieSource::User : TieSource::Log;
+            out.tieOn = tie;
         } else {
             // Without a tie-on the path is taken as vertical from MD 0 to the first station.
             tie = TieOn{stations.front().measuredDepth,
@@ -25,7 +24,7 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
                         0.0,
                         std::nullopt,
                         std::nullopt};
-            out.tieNote = "no tie-on: the path is taken as vertical from MD 0 to the first station";
+            out.tieSource = TieSource::VerticalAbove;
         }
         Result<std::vector<TrajectoryPoint>> path = minimumCurvature(stations, tie);
         if (!path)
@@ -38,6 +37,12 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
         out.uncertaintyNote = "no survey: no position uncertainty";
     } else if (Result<OneAxisUncertainty> u = oneAxisUncertainty(out); u) {
         out.positionCovariance = std::move(u).value().covariance;
+        out.accuracy.reserve(out.positionCovariance.size());
+        for (std::size_t i = 0; i < out.positionCovariance.size(); ++i) {
+            const SurveyStation& s = out.trajectory[i].station;
+            out.accuracy.push_back(
+                pointAccuracy(out.positionCovariance[i], s.inclination, s.azimuth));
+        }
     } else {
         out.uncertaintyNote = "position uncertainty not computed: " + u.error();
     }

@@ -14,11 +14,16 @@
 #include "core/processing/RunQc.h"
 #include "core/processing/RunSurvey.h"
 #include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/ErrorEllipse.h"
 
 namespace apsida::core {
 
+/// Where a trajectory starts: the user's tie-on, the log's TIE* parameters, or (neither) the path
+/// taken as vertical from MD 0 to the first survey point.
+enum class TieSource { User, Log, VerticalAbove };
+
 struct ProcessingSettings {
-    RunSettings run;             ///< estimator, formula, step, overrides (run.point)
+    RunSettings run;             ///< estimator, formula, step, latitude, overrides (run.point)
     std::optional<TieOn> tieOn;  ///< overrides the log's TIE* parameters
     ComparisonSettings comparison;
     RunQcSettings qc;
@@ -29,12 +34,16 @@ struct ProcessedRun {
     std::vector<TrajectoryPoint> trajectory;  ///< one per run.survey point
     std::vector<ComparisonRow> comparison;
     RunQc qc;
-    std::string tieNote;  ///< where the trajectory's start comes from, in words
-    bool tieFromLog = false;
+    /// Where the trajectory's start comes from, and the tie-on it used (none: vertical above).
+    TieSource tieSource = TieSource::VerticalAbove;
+    std::optional<TieOn> tieOn;
     /// The one-axis tool's own model (`apsida-1ax`, OneAxisUncertainty.h): the 1σ covariance of
     /// (north, east, vertical down) [m²] per trajectory point, relative to the first survey point.
     /// Empty when it could not be computed; uncertaintyNote then says why.
     std::vector<Eigen::Matrix3d> positionCovariance;
+    /// The accuracy of each trajectory point as every output states it (core::pointAccuracy of its
+    /// covariance, computed once here); empty with positionCovariance.
+    std::vector<PointAccuracy> accuracy;
     std::string uncertaintyNote;
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/segmentation/Segmenter.h"
 
@@ -85,6 +86,10 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
     auto report = [&](double done) { return !cfg.progress || cfg.progress(done); };
     if (!report(0.0))
         return Error{kCancelled};
+    const double latitude = cfg.latitude.value_or(log.site.latitude);
+    if (!std::isfinite(latitude) || std::abs(latitude) > 0.5 * std::numbers::pi)
+        return Error{"no latitude: the log has no LATI and none was given"};
+    const EarthModel earth(latitude, log.site.groundElevation.value_or(0.0));
     Result<Segmentation> seg = segmentRawLog(log.samples, cfg.point.segmentation);
     if (!seg)
         return Error{seg.error()};
@@ -92,10 +97,9 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
     run.point.segmentation = std::move(seg).value();
     if (!report(0.2))
         return Error{kCancelled};
-    run.point.stations = solveStations(log, run.point.segmentation, cfg.point);
+    run.point.stations = solveStations(log, run.point.segmentation, cfg.point, earth);
     if (!report(0.5))
         return Error{kCancelled};
-    const EarthModel earth(log.site.latitude, log.site.groundElevation.value_or(0.0));
 
     const auto& moving = run.point.segmentation.moving;
     for (std::size_t m = 0; m < moving.size(); ++m) {

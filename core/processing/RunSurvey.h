@@ -21,6 +21,9 @@ using ProgressCallback = std::function<bool(double done)>;
 struct RunSettings {
     PointSurveySettings point;
     ContinuousSettings continuous;
+    /// The latitude [rad] the processing takes; none: the log's (RawLog::site), which must then be
+    /// finite (a log without LATI carries NaN).
+    std::optional<double> latitude;
     ProgressCallback progress;  ///< optional
 };
 

@@ -3,14 +3,16 @@
 add_executable(apsida_app_tests
   ../views/ViewsTestMain.cpp
   AllanDialogTest.cpp
+  ExportIdentityTest.cpp
   MainWindowTest.cpp
   ScreenshotTest.cpp
 )
 target_link_libraries(apsida_app_tests PRIVATE apsida_desktop GTest::gtest Qt6::Test)
 target_compile_definitions(apsida_app_tests PRIVATE
   APSIDA_APP="$<TARGET_FILE:apsida>"
+  APSIDA_CLI="$<TARGET_FILE:apsida-cli>"
   APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
   APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}")
-add_dependencies(apsida_app_tests apsida)
+add_dependencies(apsida_app_tests apsida apsida-cli)
 apsida_target_options(apsida_app_tests)
 apsida_add_gtest(apsida_app_tests views)

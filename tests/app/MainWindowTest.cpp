@@ -17,6 +17,8 @@
 #include <filesystem>
 
 #include "MainWindow.h"
+#include "core/base/Units.h"
+#include "io/ProjectFile.h"
 #include "views/PlanView.h"
 #include "views/SectionView.h"
 #include "views/StationTableModel.h"
@@ -214,6 +216,45 @@ TEST(MainWindow, ExportsFromTheMenu) {
         ASSERT_TRUE(o.window.exportData(path, QString::fromLatin1(format))) << format;
         EXPECT_GT(QFileInfo(path).size(), 500) << format;
     }
+}
+
+TEST(MainWindow, ALatitudeChangeReprocessesWithoutReadingTheLogAgain) {
+    // The latitude is a processing setting (run::processingSettings): the log keeps its LATI and
+    // is not read again; the passport and result.json state both.
+    Opened o;
+    const auto log = o.window.document().logPointer();
+    const double azimuth = o.window.document().run().run.point.stations[5].result->azimuth.value;
+    io::ProjectSettings s = o.window.document().settings();
+    s.latitudeDeg = 52.0;
+    o.window.setSettings(s);
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(o.window.document().logPointer(), log) << "the log was read again";
+    EXPECT_DOUBLE_EQ(o.window.document().log().log.site.latitude, 60.0 * core::units::kDegree);
+    EXPECT_DOUBLE_EQ(o.window.document().processed().site.latitude, 52.0 * core::units::kDegree);
+    EXPECT_TRUE(o.window.document().processed().description.latitudeFromSettings);
+    EXPECT_NE(o.window.document().run().run.point.stations[5].result->azimuth.value, azimuth);
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_DOUBLE_EQ(o.window.document().run().run.point.stations[5].result->azimuth.value,
+                     azimuth);
+}
+
+TEST(MainWindow, AProjectGivesALatitudeToALogWithout) {
+    const fs::path dir = fs::temp_directory_path() / "apsida-gui-latitude";
+    fs::create_directories(dir);
+    io::Project project;
+    project.logPath = APSIDA_TEST_DATA_DIR "/rawlog/bad/no-latitude.las";
+    project.settings.latitudeDeg = 61.5;
+    const std::string path = (dir / "no-latitude.apsida").string();
+    io::writeProject(path, project);
+    MainWindow w;
+    w.setProperty("quiet", true);
+    w.show();
+    ASSERT_TRUE(w.openFile(QString::fromStdString(path)));
+    ASSERT_TRUE(waitProcessed(w));
+    EXPECT_FALSE(w.document().log().hasLatitude());
+    EXPECT_DOUBLE_EQ(w.document().processed().site.latitude, 61.5 * core::units::kDegree);
+    fs::remove_all(dir);
 }
 
 TEST(MainWindow, ARefusedLogLeavesTheOpenRun) {

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
         }
         io::RawLogReadOptions options;
         if (argc == 4)
-            options.latitudeDeg = std::strtod(argv[3], nullptr);
+            options.requireLatitude = false;  // the latitude is the processing's, not the read's
         const auto start = std::chrono::steady_clock::now();
         const io::RawLogFile f = io::readRawLog(argv[1], options);
         const double seconds =

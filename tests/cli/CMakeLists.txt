@@ -2,6 +2,7 @@
 # (shared/spec/cli.md). Label `cli`.
 add_executable(apsida_cli_tests
   CliRunner.cpp
+  PassportModuleTest.cpp
   AllanCommandTest.cpp
   BenchCommandTest.cpp
   BadInputTest.cpp

@@ -30,7 +30,8 @@ TEST(Processing, DefaultsGiveOnePointPerSolvedStation) {
     EXPECT_EQ(r->run.point.stations.size(), 14U);
     EXPECT_EQ(r->trajectory.size(), 14U);
     EXPECT_NEAR(r->trajectory.front().verticalDepth, 50.0, 1e-9);  // vertical above the first
-    EXPECT_NE(r->tieNote.find("vertical"), std::string::npos);
+    EXPECT_EQ(r->tieSource, TieSource::VerticalAbove);
+    EXPECT_FALSE(r->tieOn);
     EXPECT_TRUE(r->comparison.empty());
 }
 
@@ -72,7 +73,9 @@ TEST(Processing, TieOnMovesTheTrajectory) {
     ASSERT_TRUE(r.ok());
     EXPECT_NEAR(r->trajectory.front().verticalDepth, 49.0, 1e-9);
     EXPECT_NEAR(r->trajectory.front().north, 3.0, 1e-9);
-    EXPECT_NE(r->tieNote.find("user"), std::string::npos);
+    EXPECT_EQ(r->tieSource, TieSource::User);
+    ASSERT_TRUE(r->tieOn);
+    EXPECT_DOUBLE_EQ(r->tieOn->verticalDepth, 49.0);
 }
 
 TEST(Processing, ProgressIsReportedAndCancelStops) {

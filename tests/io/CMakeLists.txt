@@ -1,6 +1,7 @@
 # apsida_io_tests: the readers of io/ on strings, on the shipped sample and on the bad tables of
 # tests/data/bench/. Label `io`.
 add_executable(apsida_io_tests
+  AtomicFileTest.cpp
   BenchTableReaderTest.cpp
   CsvTableTest.cpp
   ProcessedLasWriterTest.cpp

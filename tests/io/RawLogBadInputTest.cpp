@@ -95,14 +95,14 @@ TEST_P(RawLogBadFile, RefusedWithFileLineAndReason) {
     EXPECT_EQ(test::inputErrorLineOf([&] { (void)parseRawLog(bytes.str(), path); }), e.line);
 }
 
-TEST_P(RawLogBadFile, TheLatitudeOptionFixesOnlyAMissingLatitude) {
+TEST_P(RawLogBadFile, NotRequiringTheLatitudeFixesOnlyAMissingLatitude) {
     const Expected& e = GetParam();
     RawLogReadOptions options;
-    options.latitudeDeg = 55.75;
+    options.requireLatitude = false;  // the settings give one (run::readLog)
     const std::string path = (kBad / e.file).string();
     if (kFixedByLatitudeOption.count(e.file) > 0) {
         const RawLogFile f = readRawLog(path, options);
-        EXPECT_TRUE(f.latitudeFromOption);
+        EXPECT_FALSE(f.hasLatitude());
         EXPECT_EQ(f.log.samples.size(), 20u);
     } else if (e.fragment.find("LATI") == std::string::npos &&
                e.fragment.find("latitude") == std::string::npos &&
@@ -141,11 +141,11 @@ TEST(RawLogBadInput, AMissingFileIsRefused) {
               "/nonexistent/raw.las: cannot open the file");
 }
 
-TEST(RawLogBadInput, AnOutOfRangeLatitudeOptionIsRefused) {
+TEST(RawLogBadInput, ALatitudeThatIsThereIsCheckedEvenWhenNotRequired) {
     RawLogReadOptions options;
-    options.latitudeDeg = 91.0;
+    options.requireLatitude = false;
     EXPECT_NE(test::inputErrorOf([&] {
-                  (void)readRawLog((kDir / "good-small.las").string(), options);
+                  (void)readRawLog((kBad / "latitude-out-of-range.las").string(), options);
               }).find("out of range"),
               std::string::npos);
 }

@@ -94,12 +94,17 @@ TEST(RawLogReader, UnitSynonymsAndConversions) {
     EXPECT_FALSE(f.log.probe.tieOn.has_value());
 }
 
-TEST(RawLogReader, TheLatitudeOptionOverridesLati) {
+TEST(RawLogReader, TheLogKeepsItsOwnLatitudeAndMayLackOne) {
+    // The reader never takes an override: the log's LATI is kept as read, and a log without one
+    // is read when the caller will give the processing a latitude.
     RawLogReadOptions options;
-    options.latitudeDeg = -33.5;
+    options.requireLatitude = false;
     const RawLogFile f = parseRawLog(rawLog(kWell, "", kCurves, kRows), "t.las", options);
-    EXPECT_DOUBLE_EQ(f.log.site.latitude, -33.5 * u::kDegree);
-    EXPECT_TRUE(f.latitudeFromOption);
+    EXPECT_TRUE(f.hasLatitude());
+    EXPECT_DOUBLE_EQ(f.log.site.latitude, 60.0 * u::kDegree);
+    const RawLogFile none =
+        parseRawLog(rawLog(" LONG.DEG 1 :\n", "", kCurves, kRows), "t.las", options);
+    EXPECT_FALSE(none.hasLatitude());
     EXPECT_EQ(test::inputErrorOf([] {
                   (void)parseRawLog(rawLog(" LONG.DEG 1 :\n", "", kCurves, kRows), "t.las");
               }),

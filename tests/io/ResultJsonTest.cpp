@@ -83,7 +83,7 @@ TEST(ResultJson, ParsesBackWithEveryStation) {
               std::string(core::toString(settings.run.point.station.estimator)));
     ASSERT_EQ(doc["settings"]["overrides"].size(), 1U);
     EXPECT_EQ(doc["settings"]["overrides"][0]["station"], 3);
-    EXPECT_EQ(doc["tieOn"]["note"], run.tieNote);
+    EXPECT_EQ(doc["tieOn"]["source"], std::string(tieSourceCode(run.tieSource)));
 }
 
 TEST(ResultJson, NotANumberIsNull) {

@@ -28,6 +28,9 @@ void add(core::ProcessedRun& run, double md, core::SurveySource source) {
     // Growing with depth, elongated east; zero at the first point (the reference).
     const double g = md - 100.0;
     run.positionCovariance.push_back(Eigen::Vector3d(1e-4 * g, 4e-4 * g, 1e-5 * g).asDiagonal());
+    // As core::processLog states every point once.
+    run.accuracy.push_back(core::pointAccuracy(run.positionCovariance.back(), s.station.inclination,
+                                               s.station.azimuth));
 }
 
 core::ProcessedRun makeRun(double continuousStep) {
@@ -102,6 +105,7 @@ TEST(AccuracyStatement, NumbersAreTheErrorEllipsesAt95Percent) {
 TEST(AccuracyStatement, WithoutACovarianceStatesTheReasonAndNoNumbers) {
     core::ProcessedRun run = makeRun(25.0);
     run.positionCovariance.clear();
+    run.accuracy.clear();
     run.uncertaintyNote = "position uncertainty not computed: MD not increasing";
     const AccuracyStatement st = accuracyStatement(run);
     EXPECT_FALSE(st.stated);

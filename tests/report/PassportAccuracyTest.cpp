@@ -50,6 +50,7 @@ TEST(PassportAccuracy, WithoutACovarianceTheAccuracyIsNotStated) {
     core::ProcessedRun run = std::move(processed).value();
     ASSERT_FALSE(run.positionCovariance.empty());
     run.positionCovariance.clear();
+    run.accuracy.clear();
     run.uncertaintyNote = "position uncertainty not computed: a made-up reason";
 
     const fs::path dir =
@@ -58,9 +59,14 @@ TEST(PassportAccuracy, WithoutACovarianceTheAccuracyIsNotStated) {
     PassportInput in;
     in.run = &run;
     in.log = &log;
+    in.site = log.log.site;
     QString error;
-    ASSERT_TRUE(writePassport(QString::fromStdString((dir / "p.pdf").string()), in, &error))
-        << error.toStdString();
+    QByteArray pdf;
+    ASSERT_TRUE(renderPassport(in, &pdf, &error)) << error.toStdString();
+    {
+        std::ofstream file(dir / "p.pdf", std::ios::binary);
+        file.write(pdf.constData(), pdf.size());
+    }
     const std::string text = pdfText(dir / "p.pdf");
     EXPECT_NE(text.find("Accuracy statement"), std::string::npos);
     EXPECT_NE(text.find("Accuracy not stated: position uncertainty not computed: a made-up "

@@ -1,0 +1,108 @@
+#include "run/PassportModule.h"
+
+#include <dlfcn.h>
+
+#include <QByteArray>
+#include <QString>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include "report/PassportReport.h"
+
+namespace apsida::run {
+
+namespace {
+
+using Entry = bool (*)(const report::PassportInput*, QByteArray*, QString*);
+
+struct Module {
+    Entry entry = nullptr;
+    std::string error;
+};
+
+std::filesystem::path programDirectory() {
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path() : exe.parent_path();
+}
+
+bool& loadedFlag() {
+    static bool loaded = false;
+    return loaded;
+}
+
+Module& module() {
+    static Module m;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        std::string tried;
+        for (const std::string& path : passportModuleCandidates()) {
+            if (!std::filesystem::exists(path))
+                continue;
+            // Local: the module's own copies of core and io stay its own.
+            void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+            if (handle == nullptr) {
+                tried += std::string(tried.empty() ? "" : "; ") + ::dlerror();
+                continue;
+            }
+            void* symbol = ::dlsym(handle, report::kPassportEntry);
+            if (symbol == nullptr) {
+                tried += "; " + path + ": no " + report::kPassportEntry;
+                continue;
+            }
+            m.entry = reinterpret_cast<Entry>(symbol);
+            loadedFlag() = true;
+            return;
+        }
+        m.error = "the passport module libapsida_passport.so was not found or did not load" +
+                  (tried.empty() ? std::string() : " (" + tried + ")");
+    });
+    return m;
+}
+
+}  // namespace
+
+std::vector<std::string> passportModuleCandidates() {
+    std::vector<std::string> out;
+    if (const char* env = std::getenv("APSIDA_PASSPORT_MODULE"); env != nullptr && *env != '\0')
+        out.emplace_back(env);
+    const std::filesystem::path dir = programDirectory();
+    if (!dir.empty())
+        out.push_back((dir / ".." / "lib" / "apsida" / "libapsida_passport.so").lexically_normal());
+#ifdef APSIDA_PASSPORT_MODULE_BUILD_PATH
+    out.emplace_back(APSIDA_PASSPORT_MODULE_BUILD_PATH);
+#endif
+    return out;
+}
+
+bool passportModuleLoaded() {
+    return loadedFlag();
+}
+
+std::string renderPassport(const Run& run, const std::string& language, std::int64_t processedAt) {
+    const Module& m = module();
+    if (m.entry == nullptr)
+        throw std::runtime_error(m.error);
+    report::PassportInput in;
+    in.run = &run.result;
+    in.log = run.log.get();
+    in.site = run.site;
+    in.language = QString::fromStdString(language);
+    in.description = run.description;
+    in.processedAt = processedAt;
+    if (run.grid) {
+        in.grid = run.grid->values;
+        in.gridName = QString::fromStdString(run.grid->crsName);
+        in.wellheadGrid = run.grid->wellhead;
+        in.convergence = run.grid->convergence;
+    }
+    QByteArray pdf;
+    QString error;
+    if (!m.entry(&in, &pdf, &error))
+        throw std::runtime_error(error.toStdString());
+    return pdf.toStdString();
+}
+
+}  // namespace apsida::run

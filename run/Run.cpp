@@ -1,0 +1,119 @@
+#include "run/Run.h"
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/base/Units.h"
+#include "geodesy/GridProjection.h"
+#include "geodesy/GridSystem.h"
+#include "io/InputError.h"
+#include "io/RawLogReader.h"
+#include "run/Version.h"
+
+namespace apsida::run {
+
+std::shared_ptr<const io::RawLogFile> readLog(const std::string& path,
+                                              const io::ProjectSettings& settings) {
+    io::RawLogReadOptions options;
+    options.requireLatitude = !settings.latitudeDeg.has_value();
+    return std::make_shared<const io::RawLogFile>(io::readRawLog(path, options));
+}
+
+core::ProcessingSettings processingSettings(const io::ProjectSettings& s,
+                                            const Overrides& overrides) {
+    core::ProcessingSettings p;
+    p.run.point.station.estimator = s.estimator;
+    p.run.point.station.formula = s.formula;
+    p.run.point.overrides = overrides;
+    p.run.continuous.outputStep = s.step;
+    p.run.continuous.closeOnStations = !s.openEnded;
+    if (s.latitudeDeg)
+        p.run.latitude = core::units::degToRad(*s.latitudeDeg);
+    p.tieOn = s.tieOn;
+    return p;
+}
+
+std::optional<GridTrajectory> gridTrajectory(const std::vector<core::TrajectoryPoint>& trajectory,
+                                             const core::WellSite& site, const std::string& text) {
+    if (text == "none")
+        return std::nullopt;
+    const auto system = geodesy::GridSystem::parse(text);
+    if (!system)
+        throw io::InputError("grid", system.error());
+    const auto projection =
+        geodesy::GridProjection::create(system.value(), site.latitude, site.longitude);
+    if (!projection)
+        throw io::InputError("grid", text + ": " + projection.error());
+    GridTrajectory out;
+    out.values.reserve(trajectory.size());
+    for (const core::TrajectoryPoint& p : trajectory) {
+        const auto g = projection->toGridExact(p.north, p.east);
+        if (!g)
+            throw std::runtime_error("grid " + text + ": " + g.error());
+        out.values.push_back({g->easting, g->northing, projection->gridAzimuth(p.station.azimuth)});
+    }
+    out.crsName = projection->crsName();
+    out.wellhead = {projection->wellhead().easting, projection->wellhead().northing, 0.0};
+    out.convergence = projection->convergence();
+    out.scale = projection->scale();
+    out.withinAreaOfUse = projection->withinAreaOfUse();
+    return out;
+}
+
+io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings& settings,
+                            const core::ProcessedRun& result,
+                            const std::optional<GridTrajectory>& grid, const core::WellSite& site) {
+    io::RunDescription d;
+    d.estimator = settings.estimator;
+    d.formula = settings.formula;
+    d.outputStep = settings.step;
+    d.spansClosed = !settings.openEnded;
+    d.doglegPer = settings.doglegPer;
+    d.grid = settings.grid;
+    d.gridName = grid ? grid->crsName : std::string();
+    d.latitudeUsed = site.latitude;
+    if (log.hasLatitude())
+        d.latitudeOfLog = log.log.site.latitude;
+    d.latitudeFromSettings = settings.latitudeDeg.has_value();
+    d.tieSource = result.tieSource;
+    d.tieOn = result.tieOn;
+    d.logName = std::filesystem::path(log.path).filename().string();
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(log.path, ec);
+    d.logSize = ec ? 0 : size;
+    d.softwareVersion = kVersion;
+    return d;
+}
+
+Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings& settings,
+            const Overrides& overrides, const core::ProgressCallback& progress) {
+    Run run;
+    run.log = std::move(log);
+    run.settings = settings;
+    run.overrides = overrides;
+    run.site = run.log->log.site;
+    if (settings.latitudeDeg) {
+        const double lat = *settings.latitudeDeg;
+        if (!std::isfinite(lat) || std::abs(lat) > 90.0)
+            throw io::InputError("latitude", "the latitude given is out of range [-90, 90]");
+        run.site.latitude = core::units::degToRad(lat);
+    } else if (!run.log->hasLatitude()) {
+        throw io::InputError(run.log->path, "no latitude: ~W LATI is missing; give --latitude");
+    }
+    core::ProcessingSettings p = processingSettings(settings, overrides);
+    p.run.progress = progress;
+    core::Result<core::ProcessedRun> r = core::processLog(run.log->log, p);
+    if (!r) {
+        if (r.error() == core::kCancelled)
+            throw Cancelled();
+        throw io::InputError(run.log->path, r.error());
+    }
+    run.result = std::move(r).value();
+    run.grid = gridTrajectory(run.result.trajectory, run.site, settings.grid);
+    run.description = describe(*run.log, settings, run.result, run.grid, run.site);
+    return run;
+}
+
+}  // namespace apsida::run
