@@ -12,8 +12,7 @@ add_library(apsida_desktop STATIC
 )
 set_target_properties(apsida_desktop PROPERTIES AUTOMOC ON)
 target_include_directories(apsida_desktop PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apsida_desktop PUBLIC apsida_views apsida_report apsida_geodesy apsida_version apsida_io apsida_core Qt6::Widgets
-  Qt6::Test)
+target_link_libraries(apsida_desktop PUBLIC apsida_views apsida_report apsida_geodesy apsida_version apsida_io apsida_core Qt6::Widgets)
 apsida_target_options(apsida_desktop)
 
 add_executable(apsida main.cpp)

@@ -1,12 +1,14 @@
 #include "Screenshot.h"
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QHeaderView>
 #include <QImage>
 #include <QRegularExpression>
 #include <QSaveFile>
 #include <QTableView>
-#include <QTest>
+#include <QThread>
+#include <QWindow>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -26,6 +28,22 @@
 namespace apsida::app {
 
 namespace {
+
+// What QTest::qWaitForWindowExposed did, without linking the test library into the shipped
+// program: events are processed until the window system shows the widget, 5 s at most.
+bool waitForExposed(QWidget& widget) {
+    constexpr qint64 timeoutMs = 5000;
+    QElapsedTimer timer;
+    timer.start();
+    while (true) {
+        if (const QWindow* window = widget.windowHandle(); window && window->isExposed())
+            return true;
+        if (timer.elapsed() >= timeoutMs)
+            return false;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(10);
+    }
+}
 
 std::unique_ptr<views::RunView> makeView(const QString& name) {
     if (name == QStringLiteral("trajectory"))
@@ -135,7 +153,7 @@ int takeScreenshot(const ScreenshotRequest& r) {
         tableView.resizeColumnsToContents();
         tableView.horizontalHeader()->setStretchLastSection(true);
         tableView.show();
-        if (!QTest::qWaitForWindowExposed(&tableView)) {
+        if (!waitForExposed(tableView)) {
             std::fprintf(stderr, "apsida: no display to render on\n");
             return 1;
         }
