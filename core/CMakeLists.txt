@@ -1,6 +1,7 @@
 # apsida_core: the mathematics, in parts that name what they own (each part's README.md). It links
 # Eigen and GeographicLib only, includes no Qt, no VTK and opens no files; each part includes
-# only the parts listed as its dependencies below (tests/CheckLayering.cmake checks both).
+# only the parts listed as its dependencies below (tests/CheckLayering.cmake checks both, reading
+# the parts from the apsida_core_part calls of this file: keep each call's arguments plain names).
 function(apsida_core_part part)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
   add_library(apsida_core_${part} STATIC ${sources})
@@ -27,7 +28,3 @@ apsida_core_part(simulation base sensor)
 add_library(apsida_core INTERFACE)
 target_link_libraries(apsida_core INTERFACE apsida_core_base apsida_core_sensor apsida_core_segmentation apsida_core_station apsida_core_continuous apsida_core_trajectory apsida_core_uncertainty apsida_core_processing apsida_core_simulation)
 add_library(apsida::core ALIAS apsida_core)
-
-# The part order the layering check enforces (a part may include those before it that it
-# names): written once here, read by tests/CheckLayering.cmake.
-set(APSIDA_CORE_PARTS "base:;sensor:base;segmentation:base;station:base;continuous:base,segmentation,station;trajectory:base;uncertainty:base,trajectory;processing:base,segmentation,station,continuous,trajectory,uncertainty;simulation:base,sensor" CACHE INTERNAL "core parts and their dependencies")

@@ -27,16 +27,26 @@ if(APSIDA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# The layers' direction: core, geodesy and io include no Qt and no VTK (shared/design.md).
-add_test(NAME layering.core_io_include_no_qt_or_vtk
-         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
-set_tests_properties(layering.core_io_include_no_qt_or_vtk PROPERTIES LABELS "core;geodesy;io")
+# The layering (tests/CheckLayering.cmake, docs/ARCHITECTURE.md): which layer may include which,
+# which part of core which part, the third-party headers of each layer, at most 800 lines a file.
+# QT_INCLUDE_DIR lets it tell a Qt class header's module (<QTableView> is QtWidgets).
+set(layering_args -DROOT=${PROJECT_SOURCE_DIR})
+get_target_property(qt_core_includes Qt6::Core INTERFACE_INCLUDE_DIRECTORIES)
+foreach(dir ${qt_core_includes})
+  if(dir MATCHES "^(.*)/QtCore$" AND IS_DIRECTORY "${dir}")
+    list(APPEND layering_args -DQT_INCLUDE_DIR=${CMAKE_MATCH_1})
+    break()
+  endif()
+endforeach()
+add_test(NAME layering.check
+         COMMAND ${CMAKE_COMMAND} ${layering_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
+# core|geodesy|io: the sanitizer preset runs it too.
+set_tests_properties(layering.check PROPERTIES LABELS "core;geodesy;io;lint")
 # … and the build itself fails on a violation, before any test runs.
 add_custom_target(check_layering ALL
-                  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                  COMMAND ${CMAKE_COMMAND} ${layering_args}
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake
-                  COMMENT "Checking that core/, geodesy/ and io/ include no Qt or VTK")
+                  COMMENT "Checking the layering (tests/CheckLayering.cmake)")
 
 # Formatting: CI fails on unformatted code.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
