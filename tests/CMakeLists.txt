@@ -47,6 +47,12 @@ add_custom_target(check_layering ALL
                   COMMAND ${CMAKE_COMMAND} ${layering_args}
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake
                   COMMENT "Checking the layering (tests/CheckLayering.cmake)")
+# The check itself fails: violations planted in a copy of the sources, one at a time.
+add_test(NAME layering.check_fails_on_planted_violations
+         COMMAND ${CMAKE_COMMAND} ${layering_args}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-planted
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayeringPlanted.cmake)
+set_tests_properties(layering.check_fails_on_planted_violations PROPERTIES LABELS lint)
 
 # Formatting: CI fails on unformatted code.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
