@@ -53,6 +53,8 @@ add_test(NAME layering.check_fails_on_planted_violations
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-planted
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayeringPlanted.cmake)
 set_tests_properties(layering.check_fails_on_planted_violations PROPERTIES LABELS lint)
+# No test-only library in a shipped program (configure time, and on the built binaries).
+include(ShippedPrograms.cmake)
 
 # Formatting: CI fails on unformatted code.
 find_program(CLANG_FORMAT NAMES clang-format clang-format-14)
