@@ -5,7 +5,9 @@
 add_library(apsida_report STATIC
   AccuracyStatement.cpp
   GuiEnvironment.cpp
+  PassportPlots.cpp
   PassportReport.cpp
+  PassportWords.cpp
   PlotMapping.cpp
 )
 target_include_directories(apsida_report PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,271 @@
+#include "PassportWords.h"
+
+namespace apsida::report {
+
+PassportWords passportWords(const QString& lang) {
+    if (lang == QStringLiteral("ru"))
+        return {QString::fromUtf8("Паспорт скважины: инклинометрия"),
+                QString::fromUtf8("Данные скважины"),
+                QString::fromUtf8("Месторождение"),
+                QString::fromUtf8("Куст / площадь"),
+                QString::fromUtf8("Скважина"),
+                QString::fromUtf8("Недропользователь"),
+                QString::fromUtf8("Сервисная компания"),
+                QString::fromUtf8("Прибор"),
+                QString::fromUtf8("Заводской номер"),
+                QString::fromUtf8("Дата поверки"),
+                QString::fromUtf8("Дата замера"),
+                QString::fromUtf8("Интервал замера"),
+                QString::fromUtf8("Исполнители"),
+                QString::fromUtf8("Широта устья"),
+                QString::fromUtf8("Долгота устья"),
+                QString::fromUtf8("Широта, принятая в расчёте"),
+                QString::fromUtf8("Картографическая проекция"),
+                QString::fromUtf8("Устье в проекции (X, Y)"),
+                QString::fromUtf8("Сближение меридианов"),
+                QString::fromUtf8("Альтитуда стола ротора"),
+                QString::fromUtf8("Альтитуда устья"),
+                QString::fromUtf8("Инклинометрия"),
+                QString::fromUtf8("Глубина по стволу, м"),
+                QString::fromUtf8("Зенитный угол, °"),
+                QString::fromUtf8("Азимут истинный, °"),
+                QString::fromUtf8("Дирекционный угол, °"),
+                QString::fromUtf8("Вертикальная глубина, м"),
+                QString::fromUtf8("Удлинение, м"),
+                QString::fromUtf8("Абс. отметка, м"),
+                QString::fromUtf8("X (север), м"),
+                QString::fromUtf8("Y (восток), м"),
+                QString::fromUtf8("Смещение, м"),
+                QString::fromUtf8("Азимут смещения, °"),
+                QString::fromUtf8("Интенсивность, °/10 м"),
+                QString::fromUtf8("Контроль качества по точкам"),
+                QString::fromUtf8("Точка"),
+                QString::fromUtf8("Состояние"),
+                QString::fromUtf8("Положений"),
+                QString::fromUtf8("Формула"),
+                QString::fromUtf8("Причина"),
+                QString::fromUtf8("σ азимута, °"),
+                QString::fromUtf8("Контроль Ω гор., °/ч"),
+                QString::fromUtf8("Замечания"),
+                QString::fromUtf8("Сравнение спуска и подъёма"),
+                QString::fromUtf8("Ориентирование отклонителя"),
+                QString::fromUtf8("Азимут метки, °"),
+                QString::fromUtf8("Угол установки, °"),
+                QString::fromUtf8("σ, °"),
+                QString::fromUtf8("Графики"),
+                QString::fromUtf8("План"),
+                QString::fromUtf8("Вертикальный профиль"),
+                QString::fromUtf8("Погрешность азимута по глубине"),
+                QString::fromUtf8("Ориентирование отклонителя (по часовой, взгляд вниз)"),
+                QString::fromUtf8("Параметры обработки"),
+                QString::fromUtf8("Программа"),
+                QString::fromUtf8("принята"),
+                QString::fromUtf8("отбракована"),
+                QString::fromUtf8("—"),
+                QString::fromUtf8("стр."),
+                QString::fromUtf8("ΔЗУ, °"),
+                QString::fromUtf8("ΔАз, °"),
+                QString::fromUtf8("Допуск"),
+                QString::fromUtf8("да"),
+                QString::fromUtf8("нет"),
+                QString::fromUtf8("м"),
+                QString::fromUtf8("Оценка точности"),
+                QString::fromUtf8("Вид съёмки"),
+                QString::fromUtf8("точечная"),
+                QString::fromUtf8("непрерывная"),
+                QString::fromUtf8("Эллипс в плане 95 %: большая полуось, м"),
+                QString::fromUtf8("Малая полуось, м"),
+                QString::fromUtf8("Азимут большой оси, °"),
+                QString::fromUtf8("В апсидальной плоскости ±, м"),
+                QString::fromUtf8("Поперёк апсидальной плоскости ±, м"),
+                QString::fromUtf8("σ вертикальной глубины, м"),
+                QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
+                QString::fromUtf8(
+                    "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
+                    "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
+                    "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
+                    "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
+                    "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
+                    "интервала и двух его точек; распространены по интервалам метода минимальной "
+                    "кривизны."),
+                QString::fromUtf8(
+                    "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси "
+                    "k = 2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
+                    "Относительно первой точки замера (глубина по стволу %1 м): участок выше неё "
+                    "(от точки привязки или устья) не учтён."),
+                QString::fromUtf8(
+                    "«В апсидальной плоскости» и «поперёк апсидальной плоскости»: полуширина "
+                    "эллипса 95 % в плоскости, нормальной к оси скважины, вдоль апсидальной "
+                    "плоскости и поперёк неё."),
+                QString::fromUtf8("Приведены все точки точечной съёмки; из точек непрерывной "
+                                  "съёмки — первая на каждые %1 м (все точки — в таблице "
+                                  "инклинометрии) и самая глубокая."),
+                QString::fromUtf8(
+                    "На глубине по стволу %1 м положение забоя находится внутри эллипса с "
+                    "полуосями %2 м × %3 м (95 %), азимут большой оси %4°; вертикальная глубина "
+                    "± %5 м (95 %)."),
+                QString::fromUtf8("Точность не оценена: %1."),
+                QString::fromUtf8("Эллипсы погрешностей 95 % (%1)"),
+                QString::fromUtf8("увеличены ×%1"),
+                QString::fromUtf8("в масштабе плана")};
+    return {QStringLiteral("Well passport: directional survey"),
+            QStringLiteral("Well data"),
+            QStringLiteral("Field"),
+            QStringLiteral("Pad / location"),
+            QStringLiteral("Well"),
+            QStringLiteral("Operator"),
+            QStringLiteral("Service company"),
+            QStringLiteral("Tool"),
+            QStringLiteral("Serial number"),
+            QStringLiteral("Calibration date"),
+            QStringLiteral("Survey date"),
+            QStringLiteral("Survey interval"),
+            QStringLiteral("Crew"),
+            QStringLiteral("Wellhead latitude"),
+            QStringLiteral("Wellhead longitude"),
+            QStringLiteral("Latitude used"),
+            QStringLiteral("Map grid"),
+            QStringLiteral("Wellhead on the grid (X, Y)"),
+            QStringLiteral("Meridian convergence"),
+            QStringLiteral("Rotary-table elevation (EKB)"),
+            QStringLiteral("Ground elevation"),
+            QStringLiteral("Inclinometry"),
+            QStringLiteral("MD, m"),
+            QStringLiteral("Inclination, °"),
+            QStringLiteral("True azimuth, °"),
+            QStringLiteral("Grid azimuth, °"),
+            QStringLiteral("TVD, m"),
+            QStringLiteral("MD − TVD, m"),
+            QStringLiteral("Abs. depth, m"),
+            QStringLiteral("X (north), m"),
+            QStringLiteral("Y (east), m"),
+            QStringLiteral("Displacement, m"),
+            QStringLiteral("Its azimuth, °"),
+            QStringLiteral("Dogleg, °/10 m"),
+            QStringLiteral("Station QC"),
+            QStringLiteral("Station"),
+            QStringLiteral("Status"),
+            QStringLiteral("Positions"),
+            QStringLiteral("Formula"),
+            QStringLiteral("Why"),
+            QStringLiteral("σ azimuth, °"),
+            QStringLiteral("Earth-rate check, °/h"),
+            QStringLiteral("Flags"),
+            QStringLiteral("In-run / out-run"),
+            QStringLiteral("Whipstock orientation"),
+            QStringLiteral("Housing-mark heading, °"),
+            QStringLiteral("Gravity toolface, °"),
+            QStringLiteral("σ, °"),
+            QStringLiteral("Plots"),
+            QStringLiteral("Plan view"),
+            QStringLiteral("Vertical section"),
+            QStringLiteral("Azimuth error against depth"),
+            QStringLiteral("Whipstock orientation (clockwise, looking down-hole)"),
+            QStringLiteral("Processing settings"),
+            QStringLiteral("Software"),
+            QStringLiteral("ok"),
+            QStringLiteral("rejected"),
+            QStringLiteral("—"),
+            QStringLiteral("page"),
+            QStringLiteral("ΔInc, °"),
+            QStringLiteral("ΔAz, °"),
+            QStringLiteral("Accepted"),
+            QStringLiteral("yes"),
+            QStringLiteral("no"),
+            QStringLiteral("m"),
+            QStringLiteral("Accuracy statement"),
+            QStringLiteral("Source"),
+            QStringLiteral("station"),
+            QStringLiteral("continuous"),
+            QStringLiteral("Plan ellipse 95 %: semi-major, m"),
+            QStringLiteral("Semi-minor, m"),
+            QStringLiteral("Major-axis azimuth, °"),
+            QStringLiteral("High side ±, m"),
+            QStringLiteral("Lateral ±, m"),
+            QStringLiteral("σ TVD, m"),
+            QStringLiteral("TVD ± 95 %, m"),
+            QStringLiteral("Model: %1, the tool's own (conventions §3–§7): each station carries "
+                           "the predicted σ of the azimuth formula selected for it and its σ of "
+                           "inclination, each continuous point its σ of azimuth after the span's "
+                           "closure on its stations; the gyro scale factor and the latitude are "
+                           "errors common to the run, a continuous span's azimuth error is common "
+                           "to the span and its two stations; propagated through the "
+                           "minimum-curvature courses."),
+            QStringLiteral("Confidence: the error ellipses 95 % in 2D (semi-axes k = 2.45 σ); TVD "
+                           "± 95 % in 1D (1.96 σ). Relative to the first survey point (MD %1 m): "
+                           "the course above it (from the tie-on or the wellhead) is not "
+                           "included."),
+            QStringLiteral("High side and lateral: the half-widths of the 95 % ellipse in the "
+                           "plane normal to the hole, along the high side and across it."),
+            QStringLiteral("Every station is listed; of the continuous points the first of every "
+                           "%1 m (the inclinometry table has them all) and the deepest point."),
+            QStringLiteral("At MD %1 m the bottom-hole position lies within an ellipse of %2 m × "
+                           "%3 m semi-axes (95 %), major axis at azimuth %4°; TVD ± %5 m (95 %)."),
+            QStringLiteral("Accuracy not stated: %1."),
+            QStringLiteral("95 % ellipses (%1)"),
+            QStringLiteral("drawn %1× enlarged"),
+            QStringLiteral("to the plan's scale")};
+}
+
+ParameterWords parameterWords(const QString& lang) {
+    if (lang == QStringLiteral("ru"))
+        return {
+            QString::fromUtf8("Оценка составляющих скорости"),
+            {QString::fromUtf8("метод наименьших квадратов (LSQ)"),
+             QString::fromUtf8("замкнутая форма, исправленная"),
+             QString::fromUtf8("замкнутая форма статьи")},
+            QString::fromUtf8("Формула азимута"),
+            {QString::fromUtf8("автоматически: меньшая σ из sin и tg"),
+             QString::fromUtf8("правило статьи (sin или tg)"), QStringLiteral("sin"),
+             QStringLiteral("tg"), QString::fromUtf8("максимальное правдоподобие (ML)")},
+            QString::fromUtf8("Шаг точек непрерывной съёмки"),
+            QString::fromUtf8("Интервалы непрерывной съёмки"),
+            QString::fromUtf8("увязаны по точке в конце интервала"),
+            QString::fromUtf8("без увязки в конце"),
+            QString::fromUtf8("Картографическая проекция"),
+            QString::fromUtf8("не задана"),
+            QString::fromUtf8("Широта, принятая в расчёте"),
+            QString::fromUtf8("из файла замера"),
+            QString::fromUtf8("задана пользователем"),
+            QString::fromUtf8("Начало траектории"),
+            {QString::fromUtf8("точка привязки, заданная пользователем"),
+             QString::fromUtf8("точка привязки из файла замера (TIE*)"),
+             QString::fromUtf8("точки привязки нет: ствол выше первой точки принят "
+                               "вертикальным от устья")},
+            QString::fromUtf8("глубина %1 м, вертикальная глубина %2 м, север %3 м, восток %4 м"),
+            QString::fromUtf8("Интенсивность искривления на"),
+            QString::fromUtf8("Файл замера"),
+            QString::fromUtf8("%1 (%2 байт)"),
+            QString::fromUtf8("Программа"),
+            QString::fromUtf8("Дата обработки")};
+    return {QStringLiteral("Rate estimator"),
+            {QStringLiteral("least squares (LSQ)"), QStringLiteral("closed form, corrected"),
+             QStringLiteral("the paper's closed form")},
+            QStringLiteral("Azimuth formula"),
+            {QStringLiteral("automatic: the smaller σ of sin and tg"),
+             QStringLiteral("the paper's rule (sin or tg)"), QStringLiteral("sin"),
+             QStringLiteral("tg"), QStringLiteral("maximum likelihood (ML)")},
+            QStringLiteral("Continuous output step"),
+            QStringLiteral("Continuous spans"),
+            QStringLiteral("closed on the station after them"),
+            QStringLiteral("open-ended"),
+            QStringLiteral("Map grid"),
+            QStringLiteral("none"),
+            QStringLiteral("Latitude used"),
+            QStringLiteral("the log's"),
+            QStringLiteral("set by the user"),
+            QStringLiteral("Trajectory start"),
+            {QStringLiteral("the user's tie-on"), QStringLiteral("the log's tie-on (TIE*)"),
+             QStringLiteral("no tie-on: the path above the first point is taken as vertical from "
+                            "the wellhead")},
+            QStringLiteral("MD %1 m, TVD %2 m, north %3 m, east %4 m"),
+            QStringLiteral("Dogleg severity per"),
+            QStringLiteral("Raw log"),
+            QStringLiteral("%1 (%2 bytes)"),
+            QStringLiteral("Software"),
+            QStringLiteral("Processed on")};
+}
+
+/// The processing parameters of run::describe, worded: one (name, value) per row.
+
+}  // namespace apsida::report
