@@ -9,6 +9,8 @@ add_library(apsida_io STATIC
   FileBytes.cpp
   InputError.cpp
   LasFile.cpp
+  LasHeaderParser.cpp
+  LasDataParser.cpp
   LasReader.cpp
   LasWriter.cpp
   NumberParsing.cpp

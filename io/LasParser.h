@@ -1,0 +1,119 @@
+#pragma once
+// The LAS parser shared by io/LasHeaderParser.cpp (the sections and header items, up to the ~A
+// line), io/LasDataParser.cpp (the rows of the ~A section) and io/LasReader.cpp (the whole-file
+// and the streamed read). Internal to apsida_io; the rules it follows are those of io/LasReader.h.
+
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fast_float/fast_float.h>
+
+#include "InputError.h"
+#include "LasFile.h"
+#include "LasReader.h"
+#include "Text.h"
+
+namespace apsida::io::detail {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+inline bool isBlank(char c) {
+    return c == ' ' || c == '\t';
+}
+
+enum class Kind { None, Version, Well, Curve, Parameter, Other, Data, Extra };
+
+class LasParser {
+  public:
+    LasParser(std::string path, const LasReadOptions& options)
+        : path_(std::move(path)), options_(options) {}
+
+    /// The whole file at once (parseLas; files that cannot be streamed).
+    LasFile parse(std::string_view bytes);
+
+    /// Streaming, first step: header holds the file up to the end of its ~A line, ASCII-
+    /// compatible. False when the file must be read whole after all (LAS 3.0 data sets).
+    bool streamHeader(std::string_view header);
+    /// Streaming, the first data lines: they decide the decimal mark, then are read.
+    void streamFirstLines(const std::vector<TextLine>& lines);
+    void streamLine(const TextLine& line) { sectionLine(line); }
+    /// Room for about rows rows in every curve, so that growing never copies.
+    void reserveRows(std::size_t rows) {
+        for (LasCurve& c : file_.curves)
+            c.values.reserve(rows);
+    }
+    [[nodiscard]] std::size_t rowsSoFar() const { return file_.rowCount(); }
+    [[nodiscard]] std::size_t firstDataLine() const { return nextLine_; }
+    LasFile finishStream() {
+        finishData();
+        return std::move(file_);
+    }
+
+  private:
+    [[noreturn]] void fail(std::size_t line, const std::string& what) const {
+        throw InputError(path_, line, what);
+    }
+    void warn(std::size_t line, std::string message) {
+        file_.warnings.push_back({line, std::move(message)});
+    }
+    bool isLas3() const { return file_.version.starts_with("3"); }
+
+    // The header (LasHeaderParser.cpp).
+    void decodeHeader(std::string_view bytes);
+    Kind kindOf(std::string_view title) const;
+    LasSection* sectionOf(Kind kind);
+    /// One line of the file, in order: section lines, header items, text, data. In streaming mode
+    /// a data line is parsed at once, otherwise it is kept until the header is interpreted.
+    void sectionLine(const TextLine& line);
+    void checkSawSection() const;
+    std::optional<LasHeaderItem> splitItem(std::string_view text, std::size_t lineNo) const;
+    void addItem(Kind kind, LasSection& section, const TextLine& line);
+    void interpretHeader();
+
+    // The data (LasDataParser.cpp).
+    void detectDecimalMark(const std::vector<TextLine>& dataLines);
+    template <class F>
+    static void forEachBlankToken(std::string_view text, F&& f);
+    std::vector<std::string> tokens(std::string_view text) const;
+    bool mendRunOn(std::vector<std::string>& row, std::size_t lineNo);
+    double value(const std::string& token, std::size_t curve, std::size_t lineNo) const;
+    void addRow(std::vector<std::string>& row, std::size_t lineNo);
+    void beginData();
+    bool fastRow(std::string_view text, std::size_t lineNo);
+    void dataLine(std::string_view text, std::size_t lineNo);
+    void finishData();
+    void checkIndexRange();
+
+    std::string path_;
+    const LasReadOptions& options_;
+    LasFile file_;
+    std::string text_;
+    std::vector<TextLine> lines_;
+    std::vector<TextLine> dataLines_;
+    Kind kind_ = Kind::None;
+    LasSection* section_ = nullptr;
+    bool dataDone_ = false;
+    bool sawSection_ = false;
+    bool streaming_ = false;
+    std::size_t nextLine_ = 1;
+    bool fastRows_ = false;
+    fast_float::parse_options numberFormat_;
+    std::vector<double> rowValues_;
+    std::vector<std::string> record_;
+    std::size_t recordLine_ = 0;
+    std::map<const LasSection*, std::map<std::string, int>> seen_;
+    std::vector<bool> isText_;
+    char delimiter_ = ' ';
+    bool commaDecimal_ = false;
+    bool hasNull_ = false;
+    double nullValue_ = 0.0;
+    std::size_t runOnSplit_ = 0;
+    std::size_t runOnLost_ = 0;
+};
+
+}  // namespace apsida::io::detail
