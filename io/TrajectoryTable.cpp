@@ -114,12 +114,56 @@ std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {
     return csv.str();
 }
 
+std::vector<core::SurveyStation> SurveyTable::stations() const {
+    std::vector<core::SurveyStation> out;
+    out.reserve(rows.size());
+    for (const SurveyRow& row : rows)
+        out.push_back(row.station);
+    return out;
+}
+
+namespace {
+
+/// A σ cell [deg] as radians; empty: not defined. Refused when negative.
+std::optional<double> sigmaCell(const CsvTable& table, const CsvTable::Row& row,
+                                std::size_t column) {
+    const std::optional<double> deg = table.optionalNumber(row, column);
+    if (deg && *deg < 0.0)
+        throw InputError(table.path(), row.line,
+                         "column '" + table.header()[column] + "': " + formatFixed(*deg) +
+                             " deg is negative (a 1 sigma)");
+    return deg ? std::optional<double>(core::units::degToRad(*deg)) : std::nullopt;
+}
+
+core::SurveySource sourceCell(const CsvTable& table, const CsvTable::Row& row, std::size_t column) {
+    if (column >= row.cells.size())
+        throw InputError(table.path(), row.line,
+                         "expected " + std::to_string(table.header().size()) + " values, found " +
+                             std::to_string(row.cells.size()));
+    const std::string& cell = row.cells[column];
+    if (cell == "station")
+        return core::SurveySource::Station;
+    if (cell == "continuous")
+        return core::SurveySource::Continuous;
+    throw InputError(table.path(), row.line,
+                     "column 'source': '" + cell + "' is neither station nor continuous");
+}
+
+}  // namespace
+
 SurveyTable readSurveyTable(const std::string& path) {
     const CsvTable table = CsvTable::read(path);
     if (table.header().size() < 3)
         throw InputError(path, table.headerLine(),
                          "a survey needs three columns: MD [m], inclination and azimuth [deg]");
+    const auto sigmaAzimuth = table.findColumn("sigma_azimuth_deg");
+    const auto sigmaInclination = table.findColumn("sigma_inclination_deg");
+    const auto source = table.findColumn("source");
     SurveyTable out;
+    out.headerLine = table.headerLine();
+    out.hasSigmaAzimuth = sigmaAzimuth.has_value();
+    out.hasSigmaInclination = sigmaInclination.has_value();
+    out.hasSource = source.has_value();
     for (const CsvTable::Row& row : table.rows()) {
         const double md = table.number(row, 0);
         const double inc = table.number(row, 1);
@@ -127,14 +171,22 @@ SurveyTable readSurveyTable(const std::string& path) {
         if (inc < 0.0 || inc > 180.0)
             throw InputError(path, row.line,
                              "inclination " + formatFixed(inc) + " deg outside 0...180");
-        if (!out.stations.empty() && !(md > out.stations.back().measuredDepth))
+        if (!out.rows.empty() && !(md > out.rows.back().station.measuredDepth))
             throw InputError(path, row.line,
                              "measured depth " + formatFixed(md) + " m does not increase");
-        out.stations.push_back(
-            {md, core::units::degToRad(inc), core::units::wrapTwoPi(core::units::degToRad(az))});
-        out.lines.push_back(row.line);
+        SurveyRow r;
+        r.station = {md, core::units::degToRad(inc),
+                     core::units::wrapTwoPi(core::units::degToRad(az))};
+        r.line = row.line;
+        if (sigmaAzimuth)
+            r.sigmaAzimuth = sigmaCell(table, row, *sigmaAzimuth);
+        if (sigmaInclination)
+            r.sigmaInclination = sigmaCell(table, row, *sigmaInclination);
+        if (source)
+            r.source = sourceCell(table, row, *source);
+        out.rows.push_back(r);
     }
-    if (out.stations.empty())
+    if (out.rows.empty())
         throw InputError(path, "no survey rows");
     return out;
 }

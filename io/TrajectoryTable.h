@@ -1,9 +1,12 @@
 #pragma once
 // The trajectory tables of shared/spec/cli.md: trajectory.csv of `process` (with its `source`
-// column) and the output of `trajectory`; and the survey CSV that `trajectory` and `uncertainty`
-// read (first three columns MD [m], inclination and true azimuth [deg]).
+// column) and the output of `trajectory`; and, beside their writer, the reader of the survey CSV
+// that `trajectory` and `uncertainty` read (first three columns MD [m], inclination and true
+// azimuth [deg]; trajectory.csv's σ and source columns where the file has them).
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -51,14 +54,36 @@ std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
 /// differences, the azimuth tolerance applied and `accepted` (yes/no).
 std::string comparisonCsv(std::span<const core::ComparisonRow> rows);
 
-struct SurveyTable {
-    std::vector<core::SurveyStation> stations;  ///< SI units
-    std::vector<std::size_t> lines;             ///< the source line of each
+/// One row of a survey CSV, in SI units.
+struct SurveyRow {
+    core::SurveyStation station;
+    std::size_t line = 0;  ///< its line in the file
+    /// 1σ of the azimuth and of the inclination [rad] (sigma_azimuth_deg, sigma_inclination_deg);
+    /// none without the column or where its cell is empty (not defined: a vertical station).
+    std::optional<double> sigmaAzimuth;
+    std::optional<double> sigmaInclination;
+    /// The `source` column (station or continuous); Station without the column.
+    core::SurveySource source = core::SurveySource::Station;
 };
 
-/// Reads a survey CSV: one header row, '#' comments, at least three numeric columns. Throws
-/// InputError "FILE:LINE: what" on a bad cell, an inclination outside 0…180°, or MD that does
-/// not increase.
+struct SurveyTable {
+    std::vector<SurveyRow> rows;
+    std::size_t headerLine = 0;  ///< the header's line in the file
+    /// Which of the optional columns, found by their header names, the file has.
+    bool hasSigmaAzimuth = false;
+    bool hasSigmaInclination = false;
+    bool hasSource = false;
+
+    /// The rows' stations, for minimum curvature.
+    [[nodiscard]] std::vector<core::SurveyStation> stations() const;
+};
+
+/// Reads a survey CSV: one header row, '#' comments, at least three columns, the first three MD
+/// [m], inclination and true azimuth [deg]; and, where the header names them (the trajectory.csv
+/// of `process`), `sigma_azimuth_deg` and `sigma_inclination_deg` (1σ [deg], empty cells: not
+/// defined) and `source` (`station` or `continuous`). Throws InputError "FILE:LINE: what" on a bad
+/// or missing cell, an inclination outside 0…180°, a negative σ, a source of another name, or MD
+/// that does not increase.
 SurveyTable readSurveyTable(const std::string& path);
 
 }  // namespace apsida::io

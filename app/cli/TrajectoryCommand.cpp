@@ -38,7 +38,7 @@ core::TieOn parseTieOn(const std::string& text) {
 int runTrajectory(const std::string& surveyPath, const std::string& outPath,
                   const std::optional<core::TieOn>& tieOn, std::ostream& out, std::ostream& err) {
     const io::SurveyTable survey = io::readSurveyTable(surveyPath);
-    const auto path = core::minimumCurvature(survey.stations, tieOn);
+    const auto path = core::minimumCurvature(survey.stations(), tieOn);
     if (!path)
         throw io::InputError(surveyPath, path.error());
     const std::string csv = io::trajectoryCsv(path.value());
@@ -46,8 +46,7 @@ int runTrajectory(const std::string& surveyPath, const std::string& outPath,
         out << csv;
     } else {
         io::writeFileAtomically(outPath, csv);
-        err << "trajectory: " << survey.stations.size() << " stations written to " << outPath
-            << '\n';
+        err << "trajectory: " << survey.rows.size() << " stations written to " << outPath << '\n';
     }
     return 0;
 }

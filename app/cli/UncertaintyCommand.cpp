@@ -10,7 +10,6 @@
 #include "core/uncertainty/OneAxisUncertainty.h"
 #include "core/uncertainty/PositionUncertainty.h"
 #include "io/AtomicFile.h"
-#include "io/CsvTable.h"
 #include "io/ErrorModelReader.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
@@ -25,19 +24,19 @@ int writeCovariances(const io::SurveyTable& survey, const std::vector<Eigen::Mat
                      const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
     std::string csv = "md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2\n";
     char line[256];
-    for (std::size_t k = 0; k < survey.stations.size(); ++k) {
+    for (std::size_t k = 0; k < survey.rows.size(); ++k) {
         const auto& c = covariance[k];
         std::snprintf(line, sizeof line, "%.4f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                      survey.stations[k].measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2),
-                      c(2, 2));
+                      survey.rows[k].station.measuredDepth, c(0, 0), c(0, 1), c(0, 2), c(1, 1),
+                      c(1, 2), c(2, 2));
         csv += line;
     }
     if (options.outPath.empty()) {
         out << csv;
     } else {
         io::writeFileAtomically(options.outPath, csv);
-        err << "uncertainty: " << survey.stations.size() << " stations written to "
-            << options.outPath << '\n';
+        err << "uncertainty: " << survey.rows.size() << " stations written to " << options.outPath
+            << '\n';
     }
     return 0;
 }
@@ -46,27 +45,18 @@ int writeCovariances(const io::SurveyTable& survey, const std::vector<Eigen::Mat
 /// σ (the trajectory CSV of `process`: sigma_azimuth_deg, source; sigma_inclination_deg if there).
 int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, std::ostream& err) {
     const io::SurveyTable survey = io::readSurveyTable(options.surveyPath);
-    const io::CsvTable table = io::CsvTable::read(options.surveyPath);
-    const auto sigmaColumn = table.findColumn("sigma_azimuth_deg");
-    if (!sigmaColumn)
-        throw io::InputError(options.surveyPath, table.headerLine(),
+    if (!survey.hasSigmaAzimuth)
+        throw io::InputError(options.surveyPath, survey.headerLine,
                              "the apsida-1ax model needs the tool's own σ per point: a "
                              "sigma_azimuth_deg column (the trajectory CSV of `process` has it)");
-    const auto inclinationColumn = table.findColumn("sigma_inclination_deg");
-    const auto sourceColumn = table.findColumn("source");
     std::vector<core::OneAxisSurveyPoint> points;
-    std::size_t k = 0;
-    for (const io::CsvTable::Row& row : table.rows()) {
+    points.reserve(survey.rows.size());
+    for (const io::SurveyRow& row : survey.rows) {
         core::OneAxisSurveyPoint p;
-        p.station = survey.stations[k++];
-        p.sigmaAzimuth =
-            core::units::degToRad(table.optionalNumber(row, *sigmaColumn).value_or(0.0));
-        if (inclinationColumn)
-            p.sigmaInclination =
-                core::units::degToRad(table.optionalNumber(row, *inclinationColumn).value_or(0.0));
-        if (sourceColumn && *sourceColumn < row.cells.size() &&
-            row.cells[*sourceColumn] == "continuous")
-            p.source = core::SurveySource::Continuous;
+        p.station = row.station;
+        p.sigmaAzimuth = row.sigmaAzimuth.value_or(0.0);
+        p.sigmaInclination = row.sigmaInclination.value_or(0.0);
+        p.source = row.source;
         points.push_back(p);
     }
     auto budget = core::oneAxisBudgetFromSurvey(points);
@@ -76,7 +66,8 @@ int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, 
     }
     err << "uncertainty: apsida-1ax from the file's σ: stations independent, continuous spans "
            "one common azimuth error"
-        << (inclinationColumn ? "" : "; no sigma_inclination_deg column: inclination errors 0")
+        << (survey.hasSigmaInclination ? ""
+                                       : "; no sigma_inclination_deg column: inclination errors 0")
         << '\n';
     const auto result = core::propagateOneAxis(*budget);
     if (!result) {
@@ -93,7 +84,7 @@ int runUncertainty(const UncertaintyOptions& options, std::ostream& out, std::os
         return runOneAxisUncertainty(options, out, err);
     const core::ErrorModel model = io::loadErrorModel(options.model);
     const io::SurveyTable survey = io::readSurveyTable(options.surveyPath);
-    const auto path = core::minimumCurvature(survey.stations);
+    const auto path = core::minimumCurvature(survey.stations());
     if (!path)
         throw io::InputError(options.surveyPath, path.error());
     for (const std::string& note : model.assumptions)
