@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/base/Units.h"
+
 namespace apsida::io {
 
 std::string formatFixed(double value, int decimals) {
@@ -21,6 +23,14 @@ std::string formatFixed(double value, int decimals) {
 
 std::string formatFixed(const std::optional<double>& value, int decimals) {
     return value ? formatFixed(*value, decimals) : std::string{};
+}
+
+std::string formatDegrees(double radians, int decimals) {
+    return formatFixed(core::units::radToDeg(radians), decimals);
+}
+
+std::string formatDegrees(const std::optional<double>& radians, int decimals) {
+    return radians ? formatDegrees(*radians, decimals) : std::string{};
 }
 
 std::string csvField(std::string_view text, char separator) {

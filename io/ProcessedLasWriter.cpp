@@ -60,7 +60,7 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
         c.tvd.push_back(p.verticalDepth);
         c.ns.push_back(p.north);
         c.ew.push_back(p.east);
-        c.dls.push_back(p.doglegSeverity);
+        c.dls.push_back(p.doglegPer(10.0));
         const core::SurveyPoint* sp = i < run.run.survey.size() ? &run.run.survey[i] : nullptr;
         c.azSigma.push_back(sp && sp->azimuthDefined ? sp->azimuthSigma : kNaN);
         const GridValues* g = context.gridAt(i);
@@ -94,7 +94,6 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
     if (!run.tieNote.empty())
         doc.otherText += "Trajectory start: " + run.tieNote + "\n";
 
-    const double perTenMetres = 10.0 / u::kDegree;  // rad/m → °/10 m
     doc.curves = {
         {"DEPT", "M", "MEASURED DEPTH", &c.md, 3, 1.0},
         {"INCL", "DEG", "INCLINATION", &c.inc, 4, 1.0 / u::kDegree},
@@ -102,7 +101,7 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
         {"TVD", "M", "TRUE VERTICAL DEPTH", &c.tvd, 3, 1.0},
         {"NS", "M", "NORTH(+)/SOUTH(-) FROM WELLHEAD", &c.ns, 3, 1.0},
         {"EW", "M", "EAST(+)/WEST(-) FROM WELLHEAD", &c.ew, 3, 1.0},
-        {"DLS", "DEG/10M", "DOGLEG SEVERITY", &c.dls, 4, perTenMetres},
+        {"DLS", "DEG/10M", "DOGLEG SEVERITY", &c.dls, 4, 1.0 / u::kDegree},  // rad/10 m → °/10 m
         {"AZSD", "DEG", "AZIMUTH 1 SIGMA", &c.azSigma, 4, 1.0 / u::kDegree},
     };
     if (!context.grid.empty())

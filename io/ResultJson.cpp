@@ -301,7 +301,7 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                   {"north_m", num(p.north)},
                   {"east_m", num(p.east)},
                   {"dogleg_deg", deg(p.dogleg)},
-                  {"dls_deg_per_10m", num(u::radToDeg(p.doglegSeverity) * 10.0)},
+                  {"dls_deg_per_10m", deg(p.doglegPer(10.0))},
                   {"displacement_m", num(p.displacement())},
                   {"displacementAzimuth_deg", deg(p.displacementAzimuth())}};
         if (context.site.rotaryTableElevation)
@@ -309,7 +309,7 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
         if (const GridValues* g = context.gridAt(i))
             t["grid"] = {{"easting_m", num(g->easting)},
                          {"northing_m", num(g->northing)},
-                         {"azimuth_deg", num(u::wrap360(u::radToDeg(g->gridAzimuth)))}};
+                         {"azimuth_deg", deg(u::wrapTwoPi(g->gridAzimuth))}};
         if (i < run.positionCovariance.size()) {
             const Eigen::Matrix3d& c = run.positionCovariance[i];
             t["covarianceNev_m2"] = {{"nn", num(c(0, 0))}, {"ne", num(c(0, 1))},

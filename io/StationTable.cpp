@@ -12,7 +12,6 @@ namespace apsida::io {
 namespace {
 
 using core::units::radpsToDegph;
-using core::units::radToDeg;
 
 constexpr const char* kHeader =
     "station,status,reason,md_m,t_start_s,t_end_s,positions,inclination_deg,azimuth_deg,"
@@ -25,8 +24,9 @@ constexpr const char* kHeader =
     "sigma_heading_paper_deg,bias_trend_degph_per_h,sigma_earth_rate_check_degph,"
     "lsq_residual_dof,gravity_error_mg,flags\n";
 
-std::optional<double> deg(bool defined, double rad) {
-    return defined ? std::optional<double>(radToDeg(rad)) : std::nullopt;
+/// An angle [rad] as degree text where it is defined, an empty cell where not.
+std::string degreesWhere(bool defined, double rad) {
+    return defined ? formatDegrees(rad) : std::string{};
 }
 
 std::string join(const std::vector<std::string>& flags) {
@@ -53,27 +53,23 @@ std::string stationsCsv(std::span<const core::StationReport> stations, double wh
         }
         const core::StationResult& r = *s.result;
         const bool az = r.azimuthDefined, tf = r.toolfaceDefined;
-        csv << formatFixed(radToDeg(r.inclination.value)) << ','
-            << formatFixed(deg(az, r.azimuth.value)) << ',' << formatFixed(deg(az, r.azimuth.sigma))
-            << ',' << core::toString(r.formula) << ',' << formatFixed(deg(az, r.azimuthMl.value))
-            << ',' << formatFixed(deg(tf, r.housingToolface.value)) << ','
-            << formatFixed(deg(tf, r.housingToolface.sigma)) << ','
-            << formatFixed(radToDeg(r.housingHeading.value)) << ','
-            << formatFixed(radToDeg(r.housingHeading.sigma)) << ','
-            << formatFixed(radpsToDegph(r.rates.omega1)) << ','
+        csv << formatDegrees(r.inclination.value) << ',' << degreesWhere(az, r.azimuth.value) << ','
+            << degreesWhere(az, r.azimuth.sigma) << ',' << core::toString(r.formula) << ','
+            << degreesWhere(az, r.azimuthMl.value) << ','
+            << degreesWhere(tf, r.housingToolface.value) << ','
+            << degreesWhere(tf, r.housingToolface.sigma) << ','
+            << formatDegrees(r.housingHeading.value) << ',' << formatDegrees(r.housingHeading.sigma)
+            << ',' << formatFixed(radpsToDegph(r.rates.omega1)) << ','
             << formatFixed(radpsToDegph(r.rates.omega2)) << ','
             << formatFixed(radpsToDegph(r.rates.bias)) << ','
             << formatFixed(radpsToDegph(r.earthRateCheck)) << ',';
-        csv << formatFixed(radToDeg(r.inclination.sigma)) << ','
-            << formatFixed(deg(az, r.azimuthSin.value)) << ','
-            << formatFixed(deg(az, r.azimuthSin.sigma)) << ','
-            << formatFixed(deg(az, r.azimuthTg.value)) << ','
-            << formatFixed(deg(az, r.azimuthTg.sigma)) << ','
-            << formatFixed(deg(az, r.azimuthMl.sigma)) << ','
-            << formatFixed(
-                   deg(tf, core::units::wrapTwoPi(r.housingToolface.value + whipstockOffset)))
-            << ',' << formatFixed(radToDeg(r.housingHeadingPaper.value)) << ','
-            << formatFixed(radToDeg(r.housingHeadingPaper.sigma)) << ','
+        csv << formatDegrees(r.inclination.sigma) << ',' << degreesWhere(az, r.azimuthSin.value)
+            << ',' << degreesWhere(az, r.azimuthSin.sigma) << ','
+            << degreesWhere(az, r.azimuthTg.value) << ',' << degreesWhere(az, r.azimuthTg.sigma)
+            << ',' << degreesWhere(az, r.azimuthMl.sigma) << ','
+            << degreesWhere(tf, core::units::wrapTwoPi(r.housingToolface.value + whipstockOffset))
+            << ',' << formatDegrees(r.housingHeadingPaper.value) << ','
+            << formatDegrees(r.housingHeadingPaper.sigma) << ','
             << formatFixed(radpsToDegph(r.rates.biasTrend) * core::units::kHour) << ','
             << formatFixed(radpsToDegph(r.earthRateCheckSigma)) << ',' << r.rates.degreesOfFreedom
             << ',' << formatFixed(s.gravityError * 1e3) << ',' << csvField(join(s.flags)) << '\n';

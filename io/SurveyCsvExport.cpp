@@ -8,8 +8,6 @@
 
 namespace apsida::io {
 
-using core::units::radToDeg;
-
 namespace {
 
 struct Column {
@@ -49,21 +47,25 @@ std::string surveyCsv(const core::ProcessedRun& run, const ExportContext& contex
     }
     out += '\n';
 
-    const auto number = [&](double value, int decimals) {
-        std::string s = formatFixed(value, decimals);
+    const auto decimalMark = [&](std::string s) {
         if (comma)
             std::replace(s.begin(), s.end(), '.', ',');
         return s;
     };
+    const auto number = [&](double value, int decimals) {
+        return decimalMark(formatFixed(value, decimals));
+    };
+    const auto degrees = [&](double radians, int decimals) {
+        return decimalMark(formatDegrees(radians, decimals));
+    };
     for (std::size_t i = 0; i < run.trajectory.size(); ++i) {
         const core::TrajectoryPoint& p = run.trajectory[i];
         std::vector<std::string> cells = {number(p.station.measuredDepth, 2),
-                                          number(radToDeg(p.station.inclination), 2),
-                                          number(radToDeg(p.station.azimuth), 2)};
+                                          degrees(p.station.inclination, 2),
+                                          degrees(p.station.azimuth, 2)};
         if (withGrid) {
             const GridValues* g = context.gridAt(i);
-            cells.push_back(g ? number(core::units::wrap360(radToDeg(g->gridAzimuth)), 2)
-                              : std::string{});
+            cells.push_back(g ? degrees(core::units::wrapTwoPi(g->gridAzimuth), 2) : std::string{});
         }
         cells.push_back(number(p.verticalDepth, 2));
         cells.push_back(number(p.station.measuredDepth - p.verticalDepth, 2));
@@ -72,8 +74,8 @@ std::string surveyCsv(const core::ProcessedRun& run, const ExportContext& contex
         cells.push_back(number(p.north, 2));
         cells.push_back(number(p.east, 2));
         cells.push_back(number(p.displacement(), 2));
-        cells.push_back(number(radToDeg(p.displacementAzimuth()), 2));
-        cells.push_back(number(radToDeg(p.doglegSeverity) * 10.0, 3));
+        cells.push_back(degrees(p.displacementAzimuth(), 2));
+        cells.push_back(degrees(p.doglegPer(10.0), 3));
         for (std::size_t k = 0; k < cells.size(); ++k) {
             if (k > 0)
                 out += separator;

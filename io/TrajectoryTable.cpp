@@ -12,8 +12,6 @@
 
 namespace apsida::io {
 
-using core::units::radToDeg;
-
 namespace {
 
 /// The horizontal 95 % ellipse and σ_TVD of one point (core::pointAccuracy), or four empty cells
@@ -26,7 +24,7 @@ std::string uncertaintyCells(const core::TrajectoryPoint& p,
         core::pointAccuracy(covariance[i], p.station.inclination, p.station.azimuth);
     return ',' + formatFixed(a.horizontal.semiMajor, 4) + ',' +
            formatFixed(a.horizontal.semiMinor, 4) + ',' +
-           (a.orientationDefined ? formatFixed(radToDeg(a.horizontal.orientation), 4) : "") + ',' +
+           (a.orientationDefined ? formatDegrees(a.horizontal.orientation, 4) : "") + ',' +
            formatFixed(a.sigmaVertical, 4);
 }
 
@@ -47,31 +45,29 @@ std::string table(std::span<const core::TrajectoryPoint> points,
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
-            << formatFixed(radToDeg(p.station.inclination), 4) << ','
-            << formatFixed(radToDeg(p.station.azimuth), 4) << ',' << formatFixed(p.verticalDepth, 4)
-            << ',' << formatFixed(p.north, 4) << ',' << formatFixed(p.east, 4) << ','
-            << formatFixed(radToDeg(p.doglegSeverity) * 10.0, 4);
+            << formatDegrees(p.station.inclination, 4) << ',' << formatDegrees(p.station.azimuth, 4)
+            << ',' << formatFixed(p.verticalDepth, 4) << ',' << formatFixed(p.north, 4) << ','
+            << formatFixed(p.east, 4) << ',' << formatDegrees(p.doglegPer(10.0), 4);
         if (survey && i < survey->size()) {
             const core::SurveyPoint& sp = (*survey)[i];
             csv << ',' << (sp.source == core::SurveySource::Station ? "station" : "continuous")
-                << ',' << formatFixed(radToDeg(p.doglegSeverity) * 30.0, 4) << ','
+                << ',' << formatDegrees(p.doglegPer(30.0), 4) << ','
                 << formatFixed(p.displacement(), 4) << ','
-                << formatFixed(radToDeg(p.displacementAzimuth()), 4) << ','
-                << (sp.azimuthDefined ? formatFixed(radToDeg(sp.azimuthSigma), 4) : std::string{})
-                << ','
+                << formatDegrees(p.displacementAzimuth(), 4) << ','
+                << (sp.azimuthDefined ? formatDegrees(sp.azimuthSigma, 4) : std::string{}) << ','
                 << (sp.bridged          ? "bridged"
                     : sp.azimuthDefined ? "ok"
                                         : "vertical");
         }
         if (grid && i < grid->size()) {
             const GridValues& g = (*grid)[i];
-            csv << ',' << formatFixed(radToDeg(g.gridAzimuth), 4) << ','
-                << formatFixed(g.easting, 3) << ',' << formatFixed(g.northing, 3);
+            csv << ',' << formatDegrees(g.gridAzimuth, 4) << ',' << formatFixed(g.easting, 3) << ','
+                << formatFixed(g.northing, 3);
         }
         if (covariance)
             csv << uncertaintyCells(p, *covariance, i);
         if (survey && i < survey->size())
-            csv << ',' << formatFixed(radToDeg((*survey)[i].inclinationSigma), 6);
+            csv << ',' << formatDegrees((*survey)[i].inclinationSigma, 6);
         csv << '\n';
     }
     return csv.str();
@@ -103,12 +99,10 @@ std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {
     for (const core::ComparisonRow& r : rows) {
         csv << formatFixed(r.measuredDepth, 3) << ','
             << (r.kind == core::ComparisonRow::Kind::Continuous ? "continuous" : "station") << ','
-            << formatFixed(radToDeg(r.inclinationIn)) << ','
-            << formatFixed(radToDeg(r.inclinationOut)) << ',' << formatFixed(radToDeg(r.azimuthIn))
-            << ',' << formatFixed(radToDeg(r.azimuthOut)) << ','
-            << formatFixed(radToDeg(r.inclinationDifference)) << ','
-            << formatFixed(radToDeg(r.azimuthDifference)) << ','
-            << formatFixed(radToDeg(r.azimuthTolerance)) << ',' << (r.accepted ? "yes" : "no")
+            << formatDegrees(r.inclinationIn) << ',' << formatDegrees(r.inclinationOut) << ','
+            << formatDegrees(r.azimuthIn) << ',' << formatDegrees(r.azimuthOut) << ','
+            << formatDegrees(r.inclinationDifference) << ',' << formatDegrees(r.azimuthDifference)
+            << ',' << formatDegrees(r.azimuthTolerance) << ',' << (r.accepted ? "yes" : "no")
             << '\n';
     }
     return csv.str();

@@ -42,10 +42,14 @@ void text(pugi::xml_node parent, const char* name, const std::string& value) {
     parent.append_child(name).text().set(value.c_str());
 }
 
-void measure(pugi::xml_node parent, const char* name, const char* uom, double value, int decimals) {
+void measure(pugi::xml_node parent, const char* name, const char* uom, const std::string& value) {
     pugi::xml_node n = parent.append_child(name);
     n.append_attribute("uom") = uom;
-    n.text().set(formatFixed(value, decimals).c_str());
+    n.text().set(value.c_str());
+}
+
+void measure(pugi::xml_node parent, const char* name, const char* uom, double value, int decimals) {
+    measure(parent, name, uom, formatFixed(value, decimals));
 }
 
 /// The tool's own model (apsida-1ax) as the station's modelToolError and matrixCov
@@ -120,7 +124,7 @@ std::string witsmlTrajectory(const core::ProcessedRun& run, const ExportContext&
         text(traj, "serviceCompany", s.serviceCompany);
     if (options.verticalSectionAzimuth)
         measure(traj, "aziVertSect", "dega",
-                u::wrap360(u::radToDeg(*options.verticalSectionAzimuth)), 4);
+                formatDegrees(u::wrapTwoPi(*options.verticalSectionAzimuth), 4));
     text(traj, "aziRef", grid ? "grid north" : "true north");
 
     for (std::size_t i = 0; i < n; ++i) {
@@ -137,8 +141,8 @@ std::string witsmlTrajectory(const core::ProcessedRun& run, const ExportContext&
         text(st, "typeSurveyTool", continuous ? "gyroscopic inertial" : "gyroscopic north seeking");
         measure(st, "md", "m", p.station.measuredDepth, 3);
         measure(st, "tvd", "m", p.verticalDepth, 3);
-        measure(st, "incl", "dega", u::radToDeg(p.station.inclination), 4);
-        measure(st, "azi", "dega", u::wrap360(u::radToDeg(azimuth)), 4);
+        measure(st, "incl", "dega", formatDegrees(p.station.inclination, 4));
+        measure(st, "azi", "dega", formatDegrees(u::wrapTwoPi(azimuth), 4));
         measure(st, "dispNs", "m", north, 3);
         measure(st, "dispEw", "m", east, 3);
         if (options.verticalSectionAzimuth) {
@@ -146,7 +150,7 @@ std::string witsmlTrajectory(const core::ProcessedRun& run, const ExportContext&
             measure(st, "vertSect", "m", north * std::cos(a) + east * std::sin(a), 3);
         }
         // rad/m → °/30 m (the 1.4.1.1 anglePerLengthUom has dega/30m and dega/m, not /10 m).
-        measure(st, "dls", "dega/30m", u::radToDeg(p.doglegSeverity) * 30.0, 4);
+        measure(st, "dls", "dega/30m", formatDegrees(p.doglegPer(30.0), 4));
         if (run.positionCovariance.size() == n)
             covariance(st, run.positionCovariance[i], cosG, sinG);
     }

@@ -13,7 +13,7 @@
 namespace apsida::cli {
 
 using core::units::radpsToDegph;
-using core::units::radToDeg;
+using io::formatDegrees;
 using io::formatFixed;
 
 int runBench(const std::string& tablePath, core::RateEstimator estimator, std::ostream& out,
@@ -28,24 +28,21 @@ int runBench(const std::string& tablePath, core::RateEstimator estimator, std::o
         const auto result = core::evaluateBenchRow(r.row, estimator);
         if (!result)
             throw io::InputError(tablePath, r.line, result.error());
-        std::optional<double> reference, error;
-        if (r.row.referenceAzimuth)
-            reference = radToDeg(*r.row.referenceAzimuth);
         if (result->error) {
-            error = radToDeg(*result->error);
-            maxError = std::max(maxError, std::abs(*error));
-            sumSq += *error * *error;
+            maxError = std::max(maxError, std::abs(*result->error));
+            sumSq += *result->error * *result->error;
             ++withReference;
         }
-        csv << formatFixed(reference) << ',' << formatFixed(radpsToDegph(result->omega1)) << ','
-            << formatFixed(radpsToDegph(result->omega2)) << ','
-            << formatFixed(radToDeg(result->azimuth)) << ',' << formatFixed(error) << '\n';
+        csv << formatDegrees(r.row.referenceAzimuth) << ','
+            << formatFixed(radpsToDegph(result->omega1)) << ','
+            << formatFixed(radpsToDegph(result->omega2)) << ',' << formatDegrees(result->azimuth)
+            << ',' << formatDegrees(result->error) << '\n';
     }
     out << csv.str();
     log << "bench: " << rows.size() << " rows, estimator " << core::toString(estimator);
     if (withReference > 0) {
-        log << ", max |error| " << formatFixed(maxError) << " deg, rms "
-            << formatFixed(std::sqrt(sumSq / withReference)) << " deg";
+        log << ", max |error| " << formatDegrees(maxError) << " deg, rms "
+            << formatDegrees(std::sqrt(sumSq / withReference)) << " deg";
     }
     log << '\n';
     return 0;

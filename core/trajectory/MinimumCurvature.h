@@ -23,6 +23,12 @@ struct TrajectoryPoint {
     /// Dogleg severity from the previous point [rad/m]; 0 at the first (and over zero length).
     double doglegSeverity = 0.0;
 
+    /// The dogleg severity per course length [m] (the trade's 10 m, 30 m, 100 ft): the dogleg
+    /// [rad] the curvature gives over that length. Degrees per course length are the edge's.
+    [[nodiscard]] double doglegPer(double courseLength) const {
+        return doglegSeverity * courseLength;
+    }
+
     /// Horizontal displacement from the wellhead [m] and its direction [rad, 0…2π).
     [[nodiscard]] double displacement() const;
     [[nodiscard]] double displacementAzimuth() const;

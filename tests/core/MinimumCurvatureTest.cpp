@@ -74,7 +74,7 @@ void expectWellMatches(const std::string& file) {
         EXPECT_NEAR(p.north, rows[i][3], 0.0005 + 1e-9);
         EXPECT_NEAR(p.east, rows[i][4], 0.0005 + 1e-9);
         EXPECT_NEAR(p.verticalDepth, rows[i][5], 0.0005 + 1e-9);
-        EXPECT_NEAR(p.doglegSeverity / kDeg * 30.0, rows[i][6], 0.0005 + 1e-9);
+        EXPECT_NEAR(p.doglegPer(30.0) / kDeg, rows[i][6], 0.0005 + 1e-9);
     }
 }
 
@@ -143,7 +143,10 @@ TEST(MinimumCurvature, DoglegSeverityAndDisplacement) {
                                           {10.0, 12.0 * kDeg, 30.0 * kDeg}};
     const auto path = minimumCurvature(s);
     ASSERT_TRUE(path.ok());
-    EXPECT_NEAR(path.value()[1].doglegSeverity / kDeg * 10.0, 2.0, 1e-12);  // °/10 m
+    EXPECT_NEAR(path.value()[1].doglegPer(10.0) / kDeg, 2.0, 1e-12);  // °/10 m
+    // Over a course as long as the interval the severity gives back the interval's dogleg.
+    EXPECT_NEAR(path.value()[1].doglegPer(10.0), path.value()[1].dogleg, 1e-15);
+    EXPECT_NEAR(path.value()[1].doglegPer(30.0), 3.0 * path.value()[1].dogleg, 1e-15);
     EXPECT_NEAR(path.value()[1].displacementAzimuth(), 30.0 * kDeg, 1e-12);
     EXPECT_DOUBLE_EQ(path.value()[0].dogleg, 0.0);
 }

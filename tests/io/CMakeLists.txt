@@ -2,6 +2,7 @@
 # tests/data/bench/. Label `io`.
 add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
+  CsvFormatTest.cpp
   CsvTableTest.cpp
   ProcessedLasWriterTest.cpp
   ResultJsonTest.cpp
