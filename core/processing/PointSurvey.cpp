@@ -7,7 +7,6 @@
 #include <optional>
 
 #include "core/base/Conventions.h"
-#include "core/segmentation/Segmenter.h"
 #include "core/station/PositionStatistics.h"
 
 namespace apsida::core {
@@ -291,16 +290,6 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
                            report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
     }
     return reports;
-}
-
-Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& cfg) {
-    Result<Segmentation> seg = segmentRawLog(log.samples, cfg.segmentation);
-    if (!seg)
-        return Error{seg.error()};
-    PointSurvey survey;
-    survey.segmentation = std::move(seg).value();
-    survey.stations = solveStations(log, survey.segmentation, cfg);
-    return survey;
 }
 
 }  // namespace apsida::core

@@ -1,6 +1,7 @@
 #pragma once
 // Point survey of a raw log: every station the segmenter found, solved from its position means,
-// with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md).
+// with its QC flags; rejected stations carry their reason (shared/spec/raw-log.md, cli.md). A run
+// is segmented and its stations solved by processRun (RunSurvey.h), whose `point` this is.
 
 #include <limits>
 #include <map>
@@ -79,9 +80,6 @@ struct PointSurvey {
 
 /// The means and variances of one position's usable samples (NULLs skipped per curve).
 PositionMean positionMean(const RawSamples& samples, const PositionSegment& position);
-
-/// Segments the log and solves every station; fails only on unusable settings.
-Result<PointSurvey> processPointSurvey(const RawLog& log, const PointSurveySettings& settings);
 
 /// The quadrantFromNeighbours rule over solved stations (solveStations applies it before the QC
 /// flags): a station with quadrantWeak takes 180° − A (mirrorQuadrant) when that lies nearer its

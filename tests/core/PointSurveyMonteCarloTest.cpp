@@ -1,7 +1,8 @@
 // End-to-end Monte Carlo of the point survey (simulator → segmentation → station): raw samples of
 // random wells (SimulationScenarios randomWell: latitude 40–70°, θ 3–70°, A and housing toolface
 // uniform; sensor errors of shared/reference/sample-logs/README.md, drawn afresh per well) go
-// through processPointSurvey. Every station must be found with its five positions and solved;
+// through processRun, the processing of a whole run, and its point survey (RunSurvey::point) is
+// scored. Every station must be found with its five positions and solved;
 // the inclination error stays below 0.05°; and the error of each azimuth formula (sin, tg, ML),
 // of the chosen azimuth, the housing toolface and the housing-mark heading, divided by its own
 // predicted σ (conventions §4–§5, σ of the whole budget), has an RMS within 0.8–1.25.
@@ -32,7 +33,7 @@
 #include "Parallel.h"
 #include "SyntheticStation.h"
 #include "core/base/Units.h"
-#include "core/processing/PointSurvey.h"
+#include "core/processing/RunSurvey.h"
 #include "core/simulation/SimulationScenarios.h"
 #include "core/station/ErrorPropagation.h"
 #include "core/station/StationState.h"
@@ -151,10 +152,10 @@ double azimuthError(const AngleEstimate& a, double truth, double quadrantSigmas,
 void survey(const Scenario& scenario, Tally& t) {
     const auto sim = scenario.simulate();
     ASSERT_TRUE(sim.ok()) << sim.error();
-    const auto ps = processPointSurvey(sim->log, PointSurveySettings{});
-    ASSERT_TRUE(ps.ok()) << ps.error();
+    const auto run = processRun(sim->log, RunSettings{});
+    ASSERT_TRUE(run.ok()) << run.error();
     const auto& truth = sim->truth.stations;
-    const auto& reports = ps->stations;
+    const auto& reports = run->point.stations;
     t.truthStations += static_cast<int>(truth.size());
     t.extra += std::max(0, static_cast<int>(reports.size()) - static_cast<int>(truth.size()));
     t.missing += std::max(0, static_cast<int>(truth.size()) - static_cast<int>(reports.size()));
@@ -316,11 +317,12 @@ TEST(PointSurveyEndToEnd, WhipstockHeadingAndToolfaceWithinThreeSigma) {
     {
         const auto sim = scenarioByName("whipstock")->simulate();
         ASSERT_TRUE(sim.ok()) << sim.error();
-        const auto ps = processPointSurvey(sim->log, PointSurveySettings{});
-        ASSERT_TRUE(ps.ok()) << ps.error();
-        ASSERT_EQ(ps->stations.size(), sim->truth.stations.size());
-        for (std::size_t i = 0; i < ps->stations.size(); ++i) {
-            const auto& rep = ps->stations[i];
+        const auto run = processRun(sim->log, RunSettings{});
+        ASSERT_TRUE(run.ok()) << run.error();
+        const auto& reports = run->point.stations;
+        ASSERT_EQ(reports.size(), sim->truth.stations.size());
+        for (std::size_t i = 0; i < reports.size(); ++i) {
+            const auto& rep = reports[i];
             const auto& row = sim->truth.stations[i];
             ASSERT_TRUE(rep.ok && rep.result) << rep.reason;
             const StationResult& r = *rep.result;
