@@ -188,11 +188,6 @@ GridOffset GridProjection::gridOffset(double north, double east) const {
     return {scale_ * (east * c - north * s), scale_ * (north * c + east * s)};
 }
 
-GridPoint GridProjection::toGrid(double north, double east) const {
-    const GridOffset d = gridOffset(north, east);
-    return {wellhead_.easting + d.east, wellhead_.northing + d.north};
-}
-
 core::Result<GridPoint> GridProjection::toGridExact(double north, double east) const {
     double latDeg = 0.0;
     double lonDeg = 0.0;

@@ -1,18 +1,18 @@
 #pragma once
 // A grid at one wellhead (conventions §7): the wellhead's grid coordinates, the meridian
 // convergence γ and point scale factor k there, and the trajectory's offsets (north, east from the
-// wellhead, true north, metres) put on the grid as a local similarity at the wellhead:
+// wellhead, true north, metres) put on the grid, each point projected exactly (toGridExact), with
 //
-//     grid north = k (n cos γ + e sin γ),   grid east = k (e cos γ − n sin γ),
 //     grid azimuth = true azimuth − γ.
 //
 // γ is the bearing of grid north measured clockwise from true north (GeographicLib's sign; east
-// of the central meridian in the northern hemisphere γ > 0). The similarity neglects the change of
-// k and the curvature of the geodesic's image across the offsets (second order in the offset,
-// growing with the distance from the central meridian) and the elevation factor (offsets are put
-// on at the ellipsoid's scale). Measured at 5 km (1 km): 69 mm (2.7 mm) 222 km off the central
-// meridian, 43 mm (1.7 mm) 140 km off it, 1 mm on it (tests/geodesy/GridProjectionTest.cpp);
-// toGridExact() projects each point exactly.
+// of the central meridian in the northern hemisphere γ > 0). gridOffset is the local similarity
+// at the wellhead, grid north = k (n cos γ + e sin γ), grid east = k (e cos γ − n sin γ); it
+// neglects the change of k and the curvature of the geodesic's image across the offsets (second
+// order in the offset, growing with the distance from the central meridian) and the elevation
+// factor (offsets are put on at the ellipsoid's scale). Measured at 5 km (1 km): 69 mm (2.7 mm)
+// 222 km off the central meridian, 43 mm (1.7 mm) 140 km off it, 1 mm on it
+// (tests/geodesy/GridProjectionTest.cpp), which is why the trajectory goes through toGridExact.
 //
 // "True north" is the north of the CRS's own ellipsoid (WGS84 for UTM, Krassovsky for SK-42): γ is
 // the projection's convergence there (proj_factors). WGS84 north differs from Pulkovo 1942 north
@@ -29,7 +29,6 @@
 #include <string>
 
 #include "core/base/Result.h"
-#include "core/trajectory/MinimumCurvature.h"
 #include "geodesy/GridSystem.h"
 
 namespace apsida::geodesy {
@@ -81,18 +80,13 @@ class GridProjection {
 
     /// A true azimuth [rad] as a grid azimuth [rad, 0…2π).
     [[nodiscard]] double gridAzimuth(double trueAzimuth) const;
-    /// Offsets north, east of true north [m] rotated by γ and scaled by k.
+    /// Offsets north, east of true north [m] rotated by γ and scaled by k (the similarity).
     [[nodiscard]] GridOffset gridOffset(double north, double east) const;
-    /// The wellhead plus gridOffset(north, east).
-    [[nodiscard]] GridPoint toGrid(double north, double east) const;
-    [[nodiscard]] GridPoint toGrid(const core::TrajectoryPoint& point) const {
-        return toGrid(point.north, point.east);
-    }
 
-    /// Exact, for comparison or for long offsets: the offsets taken as east, north in the tangent
-    /// plane at the wellhead of the CRS's own ellipsoid (WGS84 for UTM, Krassovsky for SK-42;
-    /// GeographicLib::LocalCartesian, height 0) and that point projected exactly. It differs from
-    /// toGrid by the similarity's second-order terms only.
+    /// A trajectory point's offsets north, east [m] on the grid, exactly: taken as east, north in
+    /// the tangent plane at the wellhead of the CRS's own ellipsoid (WGS84 for UTM, Krassovsky for
+    /// SK-42; GeographicLib::LocalCartesian, height 0) and that point projected exactly. The
+    /// wellhead plus gridOffset differs from it by the similarity's second-order terms only.
     [[nodiscard]] core::Result<GridPoint> toGridExact(double north, double east) const;
 
     /// Exact: a WGS84 point [rad] through the same transformation as the wellhead.

@@ -1,8 +1,8 @@
 // Grid coordinates, meridian convergence and scale at a wellhead (conventions §7), checked
 // against GeographicLib directly (UTM), against PROJ's own command-line tool cs2cs (SK-42 and
 // GSK-2011 Gauss–Krüger) and against GeographicLib's transverse Mercator on the Krassovsky
-// ellipsoid; and the error of the local similarity for trajectory offsets, measured against the
-// exact projection of each offset point.
+// ellipsoid; and the error a local similarity would make for trajectory offsets, measured against
+// the exact projection of each offset point (toGridExact, what the trajectory goes through).
 #include "geodesy/GridProjection.h"
 
 #include <gtest/gtest.h>
@@ -31,7 +31,16 @@ double distance(const GridPoint& a, const GridPoint& b) {
     return std::hypot(a.easting - b.easting, a.northing - b.northing);
 }
 
-/// The largest distance between toGrid and toGridExact over eight offsets of length d [m].
+/// The local similarity at the wellhead from γ and k alone: the wellhead plus the offsets turned
+/// by −γ and scaled by k (computed here; the trajectory goes through toGridExact).
+GridPoint similarity(const GridProjection& grid, double north, double east) {
+    const double c = std::cos(grid.convergence());
+    const double s = std::sin(grid.convergence());
+    return {grid.wellhead().easting + grid.scale() * (east * c - north * s),
+            grid.wellhead().northing + grid.scale() * (north * c + east * s)};
+}
+
+/// The largest distance between the similarity and toGridExact over eight offsets of length d [m].
 double similarityError(const GridProjection& grid, double d) {
     double worst = 0.0;
     for (int i = 0; i < 8; ++i) {
@@ -40,7 +49,7 @@ double similarityError(const GridProjection& grid, double d) {
         const double e = d * std::sin(az);
         const auto exact = grid.toGridExact(n, e);
         EXPECT_TRUE(exact) << exact.error();
-        worst = std::max(worst, distance(grid.toGrid(n, e), exact.value()));
+        worst = std::max(worst, distance(similarity(grid, n, e), exact.value()));
     }
     return worst;
 }
@@ -192,17 +201,16 @@ TEST(GridProjection, OffsetsAreRotatedByTheConvergence) {
                     1e-12);
     }
     EXPECT_NEAR(grid.gridAzimuth(0.0), -gamma, 1e-15);  // [0, 2π): γ < 0 gives +|γ|
-    core::TrajectoryPoint p;
-    p.north = 300.0;
-    p.east = 400.0;
-    const GridPoint g = grid.toGrid(p);
+    // gridOffset is the similarity the error test below measures.
+    const GridPoint g = similarity(grid, 300.0, 400.0);
     const GridOffset o = grid.gridOffset(300.0, 400.0);
-    EXPECT_EQ(g.easting, grid.wellhead().easting + o.east);
-    EXPECT_EQ(g.northing, grid.wellhead().northing + o.north);
+    EXPECT_NEAR(g.easting, grid.wellhead().easting + o.east, 1e-6);
+    EXPECT_NEAR(g.northing, grid.wellhead().northing + o.north, 1e-6);
 }
 
-// The similarity's error: toGrid against toGridExact (the offset point in the tangent plane of the
-// CRS's ellipsoid, projected exactly), eight directions. Measured with GeographicLib 2.1.2 and
+// The similarity's error: the similarity against toGridExact (the offset point in the tangent plane
+// of the CRS's ellipsoid, projected exactly), eight directions; what the trajectory would lose
+// were it put on the grid by the similarity instead. Measured with GeographicLib 2.1.2 and
 // PROJ 9.1.1; the error is second order in the offset (the change of k and the curvature of the
 // geodesic's image across the offset), so it grows with the distance from the central meridian:
 //   UTM 32, 60° N 5° E (222 km west of the meridian):  69 mm at 5 km, 2.7 mm at 1 km;
