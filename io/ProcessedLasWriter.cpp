@@ -46,9 +46,8 @@ struct Columns {
     std::vector<double> md, inc, az, tvd, ns, ew, dls, azSigma, gridAz;
 };
 
-template <class Write>
-auto withDocument(const core::ProcessedRun& run, const ExportContext& context, Write write) {
-    Columns c;
+/// The document; its curves point into c, which must outlive it.
+LasDocument document(const core::ProcessedRun& run, const ExportContext& context, Columns& c) {
     const std::size_t n = run.trajectory.size();
     for (auto* v : {&c.md, &c.inc, &c.az, &c.tvd, &c.ns, &c.ew, &c.dls, &c.azSigma, &c.gridAz})
         v->reserve(n);
@@ -107,21 +106,14 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
     if (!context.grid.empty())
         doc.curves.push_back(
             {"GAZM", "DEG", "AZIMUTH, GRID NORTH", &c.gridAz, 4, 1.0 / u::kDegree});
-    return write(doc);
+    return doc;
 }
 
 }  // namespace
 
 std::string processedLas(const core::ProcessedRun& run, const ExportContext& context) {
-    return withDocument(run, context, [](const LasDocument& doc) { return formatLas(doc); });
-}
-
-void writeProcessedLas(const std::string& path, const core::ProcessedRun& run,
-                       const ExportContext& context) {
-    withDocument(run, context, [&](const LasDocument& doc) {
-        writeLas(path, doc);
-        return 0;
-    });
+    Columns columns;
+    return formatLas(document(run, context, columns));
 }
 
 }  // namespace apsida::io

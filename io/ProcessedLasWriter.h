@@ -16,12 +16,7 @@
 
 namespace apsida::io {
 
-/// The LAS text.
+/// The LAS text (written, like every export, with io/AtomicFile.h writeFileAtomically).
 std::string processedLas(const core::ProcessedRun& run, const ExportContext& context);
-
-/// Writes processedLas atomically (io/LasWriter.h writeLas: throws std::runtime_error "PATH:
-/// cannot write: why").
-void writeProcessedLas(const std::string& path, const core::ProcessedRun& run,
-                       const ExportContext& context);
 
 }  // namespace apsida::io

@@ -10,6 +10,7 @@
 
 #include "ExportTestSupport.h"
 #include "core/trajectory/MinimumCurvature.h"
+#include "io/AtomicFile.h"
 #include "io/LasReader.h"
 
 namespace apsida::io {
@@ -96,7 +97,7 @@ TEST(ProcessedLasWriter, ReadsBackAsTheSameSurvey) {
 
 TEST(ProcessedLasWriter, WrittenFileReadsBackWithTheGridAzimuth) {
     const auto path = test::exportTempPath("processed.las");
-    writeProcessedLas(path.string(), test::exportRun(), test::exportContext(true));
+    writeFileAtomically(path.string(), processedLas(test::exportRun(), test::exportContext(true)));
     const LasFile las = readLas(path.string());
     std::filesystem::remove(path);
     expectSameSurvey(las);
