@@ -97,17 +97,4 @@ double ellipseDisplayScale(double largestSemiMajor, double extent, double share)
     return best;
 }
 
-ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,
-                            double k) {
-    const Eigen::Vector3d along(std::cos(azimuth), std::sin(azimuth), 0.0);
-    const Eigen::Vector3d down(0.0, 0.0, 1.0);
-    const Eigen::Matrix3d c = 0.5 * (nev + nev.transpose());
-    ErrorEllipses out;
-    out.horizontal = ellipseOf(c.topLeftCorner<2, 2>(), k);
-    out.vertical = ellipseOf(planeCovariance(c, along, down), k);
-    out.perpendicular =
-        ellipseOf(planeCovariance(c, highSideNev(inclination, azimuth), rightSideNev(azimuth)), k);
-    return out;
-}
-
 }  // namespace apsida::core

@@ -19,8 +19,8 @@ double ellipseScale(double probability);
 struct Ellipse {
     double semiMajor = 0.0;  ///< [m], scaled by k
     double semiMinor = 0.0;  ///< [m], scaled by k
-    /// Direction of the major axis [rad, 0…π), from the plane's first axis toward its second
-    /// (see ErrorEllipses for the axes of each plane).
+    /// Direction of the major axis [rad, 0…π), from the plane's first axis toward its second (in
+    /// plan north toward east: the azimuth of the major axis; in a planeCovariance u toward v).
     double orientation = 0.0;
 };
 
@@ -28,24 +28,17 @@ struct Ellipse {
 /// taken as 0). A circle has orientation 0.
 Ellipse ellipseOf(const Eigen::Matrix2d& covariance, double k = kEllipseScale1Sigma);
 
-struct ErrorEllipses {
-    /// Plan: axes north, east; orientation = azimuth of the major axis, clockwise from north.
-    Ellipse horizontal;
-    /// The vertical plane through the hole: axes the horizontal along the hole's azimuth, then
-    /// vertical down; orientation from that horizontal toward down.
-    Ellipse vertical;
-    /// Normal to the hole: axes high side, then right of it (looking down-hole); orientation from
-    /// the high side toward the right, as a gravity toolface.
-    Ellipse perpendicular;
-};
-
 /// The 2×2 covariance of a NEV covariance in the plane spanned by the unit vectors u and v (NEV
-/// components): [u v]ᵀ C [u v], symmetrised.
+/// components): [u v]ᵀ C [u v], symmetrised. The planes the views draw: plan (the top-left 2×2
+/// block: north, east); the vertical plane through the hole (the horizontal along its azimuth,
+/// then down); normal to the hole (highSideNev, then rightSideNev: an orientation from the high
+/// side toward the right, as a gravity toolface).
 Eigen::Matrix2d planeCovariance(const Eigen::Matrix3d& nev, const Eigen::Vector3d& u,
                                 const Eigen::Vector3d& v);
 
 /// The unit vectors, in NEV, of the high side and of the right of it at inclination θ and azimuth
-/// A [rad] (the axes of ErrorEllipses::perpendicular).
+/// A [rad] (the axes of the plane normal to the hole). Near vertical the high side is taken along A
+/// (the limit θ → 0).
 Eigen::Vector3d highSideNev(double inclination, double azimuth);
 Eigen::Vector3d rightSideNev(double azimuth);
 
@@ -80,10 +73,5 @@ PointAccuracy pointAccuracy(const Eigen::Matrix3d& nev, double inclination, doub
 /// exceeds it, or without an extent. True-size ellipses of a few metres vanish on a kilometre-long
 /// plot; whoever draws them states the factor (the views' legends, the passport's caption).
 double ellipseDisplayScale(double largestSemiMajor, double extent, double share);
-
-/// All three from a 3×3 NEV covariance [m²] at a point of inclination θ and azimuth A [rad].
-/// Near vertical the high side is taken along A (the limit θ → 0).
-ErrorEllipses errorEllipses(const Eigen::Matrix3d& nev, double inclination, double azimuth,
-                            double k = kEllipseScale1Sigma);
 
 }  // namespace apsida::core

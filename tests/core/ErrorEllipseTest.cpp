@@ -50,11 +50,25 @@ TEST(ErrorEllipse, DiagonalAndRotated) {
     EXPECT_EQ(e.orientation, 0.0);
 }
 
+/// The three planes as the views take them (views/UncertaintyGeometry: planeCovariance of the
+/// plan block, of the hole's vertical plane and of the plane normal to it) at inclination θ and
+/// azimuth A, k-scaled.
+struct Planes {
+    Ellipse horizontal, vertical, perpendicular;
+};
+Planes planesOf(const Eigen::Matrix3d& nev, double inc, double az, double k) {
+    const Eigen::Vector3d along(std::cos(az), std::sin(az), 0.0);
+    const Eigen::Vector3d down(0.0, 0.0, 1.0);
+    return {ellipseOf(nev.topLeftCorner<2, 2>(), k),
+            ellipseOf(planeCovariance(nev, along, down), k),
+            ellipseOf(planeCovariance(nev, highSideNev(inc, az), rightSideNev(az)), k)};
+}
+
 TEST(ErrorEllipse, ThreePlanes) {
     // The hole at θ = 90°, A = 90° (horizontal, due east); σ along the hole (east) 3 m, lateral
     // (north) 2 m, vertical 1 m.
     Eigen::Matrix3d nev = Eigen::Vector3d(4.0, 9.0, 1.0).asDiagonal();
-    ErrorEllipses e = errorEllipses(nev, degToRad(90.0), degToRad(90.0));
+    Planes e = planesOf(nev, degToRad(90.0), degToRad(90.0), kEllipseScale1Sigma);
     EXPECT_NEAR(e.horizontal.semiMajor, 3.0, 1e-12);
     EXPECT_NEAR(e.horizontal.semiMinor, 2.0, 1e-12);
     EXPECT_NEAR(e.horizontal.orientation, degToRad(90.0), 1e-12);  // major axis east
@@ -66,11 +80,22 @@ TEST(ErrorEllipse, ThreePlanes) {
     EXPECT_NEAR(e.perpendicular.semiMajor, 2.0, 1e-12);
     EXPECT_NEAR(e.perpendicular.semiMinor, 1.0, 1e-12);
     EXPECT_NEAR(e.perpendicular.orientation, degToRad(90.0), 1e-12);
+    // The statement of the CLI, the exports and the passport: the plan ellipse and the
+    // perpendicular half-widths at 95 %, σ_TVD.
+    const PointAccuracy a = pointAccuracy(nev, degToRad(90.0), degToRad(90.0));
+    EXPECT_NEAR(a.horizontal.semiMajor, 3.0 * kEllipseScale95, 1e-12);
+    EXPECT_NEAR(a.horizontal.semiMinor, 2.0 * kEllipseScale95, 1e-12);
+    EXPECT_NEAR(a.horizontal.orientation, degToRad(90.0), 1e-12);
+    EXPECT_TRUE(a.orientationDefined);
+    EXPECT_NEAR(a.highSide, 1.0 * kEllipseScale95, 1e-12);  // up
+    EXPECT_NEAR(a.lateral, 2.0 * kEllipseScale95, 1e-12);   // south
+    EXPECT_NEAR(a.sigmaVertical, 1.0, 1e-12);
+    EXPECT_NEAR(a.vertical95, kNormalScale95, 1e-12);
 
     // Vertical hole: the perpendicular ellipse is the horizontal one, seen from the high side
     // taken along A = 0 (north): the same axes.
     nev << 4.0, 1.0, 0.0, 1.0, 2.0, 0.0, 0.0, 0.0, 0.25;
-    e = errorEllipses(nev, 0.0, 0.0, kEllipseScale95);
+    e = planesOf(nev, 0.0, 0.0, kEllipseScale95);
     EXPECT_NEAR(e.perpendicular.semiMajor, e.horizontal.semiMajor, 1e-12);
     EXPECT_NEAR(e.perpendicular.semiMinor, e.horizontal.semiMinor, 1e-12);
     EXPECT_NEAR(e.perpendicular.orientation, e.horizontal.orientation, 1e-12);
@@ -78,6 +103,14 @@ TEST(ErrorEllipse, ThreePlanes) {
     // The horizontal: λ = 3 ± √2, major at ½ atan2(2, 2) = 22.5° from north.
     EXPECT_NEAR(e.horizontal.semiMajor, kEllipseScale95 * std::sqrt(3.0 + std::sqrt(2.0)), 1e-12);
     EXPECT_NEAR(e.horizontal.orientation, degToRad(22.5), 1e-12);
+    const PointAccuracy v = pointAccuracy(nev, 0.0, 0.0);
+    EXPECT_NEAR(v.horizontal.semiMajor, e.horizontal.semiMajor, 1e-12);
+    EXPECT_NEAR(v.horizontal.orientation, e.horizontal.orientation, 1e-12);
+    EXPECT_NEAR(v.highSide, 2.0 * kEllipseScale95, 1e-12);            // along north: σ_N = 2
+    EXPECT_NEAR(v.lateral, std::sqrt(2.0) * kEllipseScale95, 1e-12);  // along east
+    // A circle has no major axis.
+    EXPECT_FALSE(pointAccuracy(Eigen::Matrix3d::Identity(), 0.3, 1.0).orientationDefined);
+    EXPECT_FALSE(pointAccuracy(Eigen::Matrix3d::Zero(), 0.3, 1.0).orientationDefined);
 }
 
 // The outline drawn by the views: every point on the k-ellipse (xᵀC⁻¹x = k²), its reach along

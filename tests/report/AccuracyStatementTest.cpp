@@ -1,5 +1,5 @@
 // The accuracy statement's rows: every station, a readable subset of the continuous points, the
-// deepest point always; the numbers those of core::errorEllipses at 95 % (2D) and 1.96σ for TVD;
+// deepest point always; the numbers those of core::ellipseOf at 95 % (2D) and 1.96σ for TVD;
 // no rows (and the run's reason) without a covariance. A made-up run: stations every 100 m, a
 // continuous span every 1 m between two of them.
 
@@ -78,10 +78,9 @@ TEST(AccuracyStatement, NumbersAreTheErrorEllipsesAt95Percent) {
     const AccuracyStatement st = accuracyStatement(run);
     const AccuracyRow& r = st.rows.back();
     const Eigen::Matrix3d& c = run.positionCovariance.back();
-    const core::ErrorEllipses e =
-        core::errorEllipses(c, 30 * kDegree, 60 * kDegree, core::kEllipseScale95);
-    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMajor, e.horizontal.semiMajor);
-    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMinor, e.horizontal.semiMinor);
+    const core::Ellipse e = core::ellipseOf(c.topLeftCorner<2, 2>(), core::kEllipseScale95);
+    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMajor, e.semiMajor);
+    EXPECT_DOUBLE_EQ(r.accuracy.horizontal.semiMinor, e.semiMinor);
     EXPECT_NEAR(r.accuracy.horizontal.orientation, 90 * kDegree, 1e-12);  // elongated east
     EXPECT_NEAR(r.accuracy.horizontal.semiMajor, core::kEllipseScale95 * std::sqrt(c(1, 1)), 1e-12);
     EXPECT_NEAR(r.accuracy.sigmaVertical, std::sqrt(c(2, 2)), 1e-15);

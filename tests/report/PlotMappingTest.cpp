@@ -72,8 +72,7 @@ TEST(PlotMapping, SectionHasDepthDown) {
 TEST(PlotMapping, EllipseElongatedEastIsWideOnThePage) {
     // σ_N = 1 m, σ_E = 4 m: the 95 % ellipse 9.79 × 2.45 m, its major axis at azimuth 90°.
     Eigen::Matrix3d nev = Eigen::Vector3d(1.0, 16.0, 0.25).asDiagonal();
-    const core::Ellipse e =
-        core::errorEllipses(nev, 45 * kDegree, 10 * kDegree, core::kEllipseScale95).horizontal;
+    const core::Ellipse e = core::pointAccuracy(nev, 45 * kDegree, 10 * kDegree).horizontal;
     EXPECT_NEAR(e.orientation, 90 * kDegree, 1e-12);
     const auto outline = planEllipseOutline(200.0, 300.0, e);
     const PlotMapping m = planOf({{0, 0}, {300, 200}, {400, 400}});
@@ -87,7 +86,7 @@ TEST(PlotMapping, EllipseElongatedEastIsWideOnThePage) {
 
 TEST(PlotMapping, EllipseElongatedNorthIsTallOnThePage) {
     Eigen::Matrix3d nev = Eigen::Vector3d(9.0, 1.0, 0.25).asDiagonal();
-    const core::Ellipse e = core::errorEllipses(nev, 0.0, 0.0, core::kEllipseScale95).horizontal;
+    const core::Ellipse e = core::pointAccuracy(nev, 0.0, 0.0).horizontal;
     const PlotMapping m = planOf({{-50, -50}, {50, 50}});
     const Extent x = pageExtent(m, {0, 0}, planEllipseOutline(0.0, 0.0, e));
     EXPECT_NEAR(x.height / x.width, 3.0, 0.01);
@@ -101,7 +100,7 @@ TEST(PlotMapping, EllipseAtAzimuth30PointsNorthNorthEastOnThePage) {
     r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
     Eigen::Matrix3d nev = Eigen::Matrix3d::Identity();
     nev.topLeftCorner<2, 2>() = r * Eigen::Vector2d(25.0, 1.0).asDiagonal() * r.transpose();
-    const core::Ellipse e = core::errorEllipses(nev, 0.5, a, core::kEllipseScale95).horizontal;
+    const core::Ellipse e = core::pointAccuracy(nev, 0.5, a).horizontal;
     EXPECT_NEAR(e.orientation, a, 1e-12);
     const PlotMapping m = planOf({{-100, -100}, {100, 100}});
     const Extent x = pageExtent(m, {0, 0}, planEllipseOutline(0.0, 0.0, e));
