@@ -1,4 +1,6 @@
-# apsida_io: files in and out (CSV, LAS; later WITSML and project files). Plain C++: no Qt, no VTK.
+# apsida_io: files in and out: CSV and LAS tables, raw logs, project files (JSON), error models, and
+# the exports of a run (survey CSV, processed LAS, WITSML 1.4.1.1, result JSON). Plain C++: no Qt,
+# no VTK.
 add_library(apsida_io STATIC
   AtomicFileWriter.cpp
   BenchTableReader.cpp

@@ -12,8 +12,8 @@
 
 namespace apsida::io {
 
-/// Writes log (SI units, core/RawLog.h) with the strings, parameters, ~O text and extra curves of
-/// header. Throws std::invalid_argument when the sample vectors differ in length or time is
+/// Writes log (SI units, core/base/RawLog.h) with the strings, parameters, ~O text and extra curves
+/// of header. Throws std::invalid_argument when the sample vectors differ in length or time is
 /// empty, std::runtime_error when the file cannot be written (nothing is left behind then).
 void writeRawLog(const std::string& path, const core::RawLog& log, const RawLogHeader& header = {});
 

@@ -7,7 +7,7 @@
 //
 // Units are in the keys: "_m", "_s", "_deg", "_deg_per_h", "_g" (g0), "_deg_per_10m"; a value
 // not defined (NaN, a missing optional) is null. The station state vector and its covariance
-// are in SI units (rad, rad/s, g0) in the order of core/StationState.h.
+// are in SI units (rad, rad/s, g0) in the order of core/station/StationState.h.
 
 #include <string>
 

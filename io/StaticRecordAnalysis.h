@@ -3,7 +3,8 @@
 // the desktop's Tools ▸ Allan deviation run it, one code path for both: read the raw log, take one
 // curve in its characterisation unit (GYRO rad/s → °/h, ACCX/ACCY/ACCZ g0 → mg), refuse a record
 // with gaps in time (FILE:LINE of the first step off the record's step), and compute the
-// overlapping Allan deviation, the noise coefficients and the dwell advice (core/AllanDeviation.h).
+// overlapping Allan deviation, the noise coefficients and the dwell advice
+// (core/sensor/AllanDeviation.h).
 //
 // Bad input throws io::InputError: the reader's, "FILE:LINE: TIME steps by …" for a gap, and
 // "FILE: CURVE: …" when core refuses the series (too short, too many missing samples).

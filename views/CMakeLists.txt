@@ -1,4 +1,5 @@
-# apsida_views: Qt6 widgets, VTK scenes, table models and the report. VTK stays inside views/*.cpp
+# apsida_views: Qt6 widgets, VTK scenes and the station table model (the well passport is
+# apsida_report, report/). VTK stays inside views/*.cpp
 # and is linked privately; never VTK::GUISupportQt (Debian builds it against Qt5).
 add_library(apsida_views STATIC
   DependencyInfo.cpp

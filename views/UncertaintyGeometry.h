@@ -3,7 +3,7 @@
 // an ellipse, the covariance between survey points, and the outlines — the horizontal ellipse in
 // plan, the ellipse in a vertical section plane, and the ring normal to the hole in 3D (world
 // axes east, north, −TVD as TrajectoryScene). The covariance is ProcessedRun::positionCovariance
-// (apsida-1ax, 1σ NEV [m²]); k scales it to a confidence (core/ErrorEllipse.h).
+// (apsida-1ax, 1σ NEV [m²]); k scales it to a confidence (core/uncertainty/ErrorEllipse.h).
 
 #include <Eigen/Core>
 #include <array>

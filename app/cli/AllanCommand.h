@@ -1,7 +1,7 @@
 #pragma once
 // `apsida-cli allan LOG.las [--curve GYRO|ACCX|ACCY|ACCZ] [--min-dwell S] [--max-dwell S]`
-// (shared/spec/cli.md): the overlapping Allan deviation of a static record (core/AllanDeviation.h)
-// and what is read off it. Standard output, for GYRO:
+// (shared/spec/cli.md): the overlapping Allan deviation of a static record
+// (core/sensor/AllanDeviation.h) and what is read off it. Standard output, for GYRO:
 //
 //   tau_s,adev_degph                      one row per τ (octave-spaced, 4 per octave), 4 and 6
 //   0.1000,0.948700                       decimals

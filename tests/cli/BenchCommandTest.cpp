@@ -200,7 +200,7 @@ TEST(CliBench, DefaultEstimatorIsLeastSquares) {
 
 TEST(CliBench, ColumnsAgreeWithEachOther) {
     // azimuth = atan2(omega1, omega2) in [0, 360), error = azimuth - reference in (-180, 180]
-    // (core/BenchTest.h); the slack covers the 4-decimal rounding of omega (~7 deg/h).
+    // (core/station/BenchTest.h); the slack covers the 4-decimal rounding of omega (~7 deg/h).
     for (const char* estimator : {"paper", "corrected", "lsq"}) {
         SCOPED_TRACE(estimator);
         const auto rows = benchPaperTable({"--estimator", estimator});

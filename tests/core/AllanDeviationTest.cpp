@@ -1,8 +1,8 @@
-// The Allan deviation of a static record (core/AllanDeviation.h) on the noise of
-// core/NoiseProcesses.h: white noise alone follows N/√τ; on a record with a known angle random
-// walk, bias instability and rate random walk the coefficients read off the curve are within 10 %
-// of those injected and of the exact theoretical curve of the sampled process; the dwell advisor
-// sits at the minimum.
+// The Allan deviation of a static record (core/sensor/AllanDeviation.h) on the noise of
+// core/simulation/NoiseProcesses.h: white noise alone follows N/√τ; on a record with a known angle
+// random walk, bias instability and rate random walk the coefficients read off the curve are within
+// 10 % of those injected and of the exact theoretical curve of the sampled process; the dwell
+// advisor sits at the minimum.
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// The continuous survey of conventions §6 (core/ContinuousSurvey.h) on simulated runs: a perfect
-// probe started from the true azimuth follows the truth; a drift error grows the azimuth error as
-// δb ∫ dt / (sin θ sin ψ); the closure moves the run onto a closing station in proportion to the
-// σ's; a near-vertical stretch is held and flagged; the frame-held test tells a continuous run from
-// a travel; and the filters of core/SignalFilter.h.
+// The continuous survey of conventions §6 (core/continuous/ContinuousSurvey.h) on simulated runs: a
+// perfect probe started from the true azimuth follows the truth; a drift error grows the azimuth
+// error as δb ∫ dt / (sin θ sin ψ); the closure moves the run onto a closing station in proportion
+// to the σ's; a near-vertical stretch is held and flagged; the frame-held test tells a continuous
+// run from a travel; and the filters of core/base/SignalFilter.h.
 
 #include <gtest/gtest.h>
 

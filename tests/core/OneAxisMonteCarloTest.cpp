@@ -1,9 +1,9 @@
-// Validation of the one-axis tool's own model (`apsida-1ax`, core/OneAxisUncertainty.h) by Monte
-// Carlo: the same well simulated with different seeds (sensor errors and noise), each run processed
-// as a user has it (processLog), its trajectory tied at the first survey point to the truth; the
-// sample covariance of the north/east error at the last point against the model's mean prediction.
-// The acceptance: the predicted horizontal variance (trace of the N/E block) within 15 % of the
-// observed one, ≥ 500 runs at the scenario's own rate (`ctest -L accuracy`:
+// Validation of the one-axis tool's own model (`apsida-1ax`, core/uncertainty/OneAxisUncertainty.h)
+// by Monte Carlo: the same well simulated with different seeds (sensor errors and noise), each run
+// processed as a user has it (processLog), its trajectory tied at the first survey point to the
+// truth; the sample covariance of the north/east error at the last point against the model's mean
+// prediction. The acceptance: the predicted horizontal variance (trace of the N/E block) within
+// 15 % of the observed one, ≥ 500 runs at the scenario's own rate (`ctest -L accuracy`:
 // accuracy.one_axis_monte_carlo). CI runs the same with APSIDA_1AX_RUNS (default 60) draws at
 // APSIDA_1AX_RATE (default 10 Hz, the accelerometer noise scaled to keep its density; ≤ 0: the
 // scenario's own rate) and a looser check (40 %). APSIDA_1AX_DEBUG=1 prints every station's error.

@@ -1,8 +1,8 @@
-// The quadrant rule of the point survey (core/PointSurvey resolveQuadrants): near horizontal a
-// transverse gyro cannot tell A from 180° − A; a station whose quadrant is weak takes the one
-// nearer its firm neighbours, with every azimuth and the heading moved together, the toolface
-// kept, and a flag that says what was done. Synthetic reports: the rule reads only azimuths, MD
-// and the weak mark.
+// The quadrant rule of the point survey (core/processing/PointSurvey resolveQuadrants): near
+// horizontal a transverse gyro cannot tell A from 180° − A; a station whose quadrant is weak takes
+// the one nearer its firm neighbours, with every azimuth and the heading moved together, the
+// toolface kept, and a flag that says what was done. Synthetic reports: the rule reads only
+// azimuths, MD and the weak mark.
 
 #include <gtest/gtest.h>
 

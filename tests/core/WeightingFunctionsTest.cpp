@@ -1,8 +1,9 @@
-// The ISCWSA weighting functions (core/WeightingFunctions) and Williamson's propagation
-// (core/PositionUncertainty) on cases with closed forms: the singularity substitutes of XYM3/XYM4
-// are the limits of the regular weights at the vertical; the gyrocompass weights at their defining
-// points; the continuous recurrences of SPE 90408 Tables 6–8; a systematic azimuth error along a
-// straight horizontal well (N error = σ·MD); a random depth error on a vertical well (VV = 2σ²).
+// The ISCWSA weighting functions (core/uncertainty/WeightingFunctions) and Williamson's propagation
+// (core/uncertainty/PositionUncertainty) on cases with closed forms: the singularity substitutes of
+// XYM3/XYM4 are the limits of the regular weights at the vertical; the gyrocompass weights at their
+// defining points; the continuous recurrences of SPE 90408 Tables 6–8; a systematic azimuth error
+// along a straight horizontal well (N error = σ·MD); a random depth error on a vertical well
+// (VV = 2σ²).
 
 #include <gtest/gtest.h>
 

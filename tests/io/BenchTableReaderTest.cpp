@@ -24,7 +24,7 @@ const std::string kPaperTable =
     std::string(APSIDA_RESOURCES_DIR) + "/samples/paper-bench-table.csv";
 const std::string kBenchData = std::string(APSIDA_TEST_DATA_DIR) + "/bench";
 
-// Written out independently of core/Units.h.
+// Written out independently of core/base/Units.h.
 constexpr double kRadpsPerDegph = std::numbers::pi / 180.0 / 3600.0;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 

@@ -1,8 +1,8 @@
 // io::analyseStaticRecord, the one computation behind `apsida-cli allan` and the desktop's Tools ▸
-// Allan deviation, on the static record of tests/support/StaticRecord.h (core/NoiseProcesses.h:
-// ARW 0.005 °/√h, B 0.15 °/h, a rate random walk): the series is the logged curve in °/h or mg,
-// the curve, coefficients and advice are core's on it, the ARW comes back within 10 %, and the bad
-// records are refused with FILE:LINE.
+// Allan deviation, on the static record of tests/support/StaticRecord.h
+// (core/simulation/NoiseProcesses.h: ARW 0.005 °/√h, B 0.15 °/h, a rate random walk): the series is
+// the logged curve in °/h or mg, the curve, coefficients and advice are core's on it, the ARW comes
+// back within 10 %, and the bad records are refused with FILE:LINE.
 
 #include <gtest/gtest.h>
 
@@ -55,8 +55,9 @@ TEST(StaticRecordAnalysis, GyroInDegreesPerHourIsCoresAnalysis) {
     EXPECT_DOUBLE_EQ(a.advice.stationTime, 5.0 * advice.dwell);
 
     // What the record was made with. B against the process's own curve: the exact σ_A of the
-    // sampled process (core/NoiseProcesses.h) at its minimum over the trusted τ, / 0.664; the rate
-    // random walk lifts it above the injected 0.15 °/h. 4000 s scatter more than core's 24 h.
+    // sampled process (core/simulation/NoiseProcesses.h) at its minimum over the trusted τ,
+    // / 0.664; the rate random walk lifts it above the injected 0.15 °/h. 4000 s scatter more
+    // than core's 24 h.
     EXPECT_NEAR(a.randomWalk() / 0.005, 1.0, 0.10);
     std::vector<std::size_t> trusted;
     for (const core::AllanPoint& p : a.allan.points)

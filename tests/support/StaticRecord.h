@@ -1,9 +1,9 @@
 #pragma once
 // A static record for the sensor-characterisation tests of io, views and the desktop app: the
-// probe standing still at 50 m for `seconds` at 10 Hz, its gyro the noise of core/NoiseProcesses
-// (white, flicker and a rate random walk of a mid-grade gyro, so the Allan curve has a −1/2 slope,
-// a floor and a minimum inside the trusted τ), its accelerometers white around (0, 0, 1) g, written
-// as a raw log by io::writeRawLog. Deterministic for a seed.
+// probe standing still at 50 m for `seconds` at 10 Hz, its gyro the noise of
+// core/simulation/NoiseProcesses (white, flicker and a rate random walk of a mid-grade gyro, so the
+// Allan curve has a −1/2 slope, a floor and a minimum inside the trusted τ), its accelerometers
+// white around (0, 0, 1) g, written as a raw log by io::writeRawLog. Deterministic for a seed.
 
 #include <cmath>
 #include <cstdint>
