@@ -1,26 +1,48 @@
 #include "FileBytes.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <system_error>
 
 #include "InputError.h"
 
 namespace apsida::io {
 
-std::string readFileBytes(const std::string& path) {
+InputFile::InputFile(const std::string& path) : path_(path) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
+    if (std::filesystem::is_directory(path, ec))
         throw InputError(path, "is a directory, not a file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    file_.reset(std::fopen(path.c_str(), "rb"));
+    if (!file_)
         throw InputError(path, "cannot open the file");
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (in.bad())
-        throw InputError(path, "cannot read the file");
-    return bytes.str();
+}
+
+std::size_t InputFile::readInto(std::string& buffer, std::size_t n) {
+    const std::size_t old = buffer.size();
+    buffer.resize(old + n);
+    const std::size_t got = std::fread(buffer.data() + old, 1, n, file_.get());
+    buffer.resize(old + got);
+    if (got < n && std::ferror(file_.get()))
+        throw InputError(path_, "cannot read the file");
+    return got;
+}
+
+std::optional<std::uintmax_t> InputFile::size() const {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path_, ec);
+    if (ec)
+        return std::nullopt;
+    return bytes;
+}
+
+std::string readFileBytes(const std::string& path) {
+    InputFile file(path);
+    std::string bytes;
+    if (const auto size = file.size())
+        bytes.reserve(static_cast<std::size_t>(*size));
+    constexpr std::size_t kChunk = std::size_t{1} << 16;
+    while (file.readInto(bytes, kChunk) == kChunk) {
+    }
+    return bytes;
 }
 
 }  // namespace apsida::io

@@ -6,13 +6,12 @@
 #include "LasReader.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <memory>
 #include <optional>
 #include <vector>
 
+#include "FileBytes.h"
 #include "InputError.h"
 #include "LasParser.h"
 #include "Text.h"
@@ -48,22 +47,6 @@ LasFile parseLas(std::string_view bytes, const std::string& path, const LasReadO
 namespace {
 
 constexpr std::size_t kDefaultChunk = std::size_t{1} << 20;
-
-struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-};
-using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
-
-/// Appends up to n bytes of f to buffer; the number read.
-std::size_t readMore(std::FILE* f, std::string& buffer, std::size_t n, const std::string& path) {
-    const std::size_t old = buffer.size();
-    buffer.resize(old + n);
-    const std::size_t got = std::fread(buffer.data() + old, 1, n, f);
-    buffer.resize(old + got);
-    if (got < n && std::ferror(f))
-        throw InputError(path, "cannot read the file");
-    return got;
-}
 
 /// The offset just past the line end of the first line that opens a LAS 2.0 ~A section, if any.
 std::optional<std::size_t> endOfDataSectionLine(std::string_view bytes) {
@@ -131,20 +114,15 @@ LasFile readLas(const std::string& path, const LasReadOptions& options) {
 LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
                        std::size_t chunkBytes, std::size_t detectBytes) {
     const std::size_t chunk = std::max<std::size_t>(chunkBytes, 1);
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, "is a directory, not a file");
-    FilePtr f(std::fopen(path.c_str(), "rb"));
-    if (!f)
-        throw InputError(path, "cannot open the file");
-    const auto fileSize = std::filesystem::file_size(path, ec);
+    InputFile f(path);  // a directory, a file that cannot be opened: as every reader says it
+    const std::optional<std::uintmax_t> fileSize = f.size();
 
     // The header, up to the end of the ~A line, and the first chunk of data after it.
     std::string buffer;
     std::optional<std::size_t> dataStart;
     bool atEnd = false;
     while (!dataStart && !atEnd) {
-        atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
+        atEnd = f.readInto(buffer, chunk) < chunk;
         if (buffer.find('\0') != std::string::npos)
             break;  // UTF-16 or binary: the whole-file path decides
         dataStart = endOfDataSectionLine(buffer);
@@ -160,7 +138,7 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     LasParser parser(path, options);
     if (!asciiCompatible || !parser.streamHeader(std::string_view(buffer).substr(0, *dataStart))) {
         while (!atEnd)
-            atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
+            atEnd = f.readInto(buffer, chunk) < chunk;
         return parseLas(buffer, path, options);
     }
 
@@ -170,7 +148,7 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     const std::size_t detect = std::max<std::size_t>(detectBytes, 1);
     while (buffer.size() < detect && !atEnd) {
         const std::size_t want = std::min(chunk, detect - buffer.size());
-        atEnd = readMore(f.get(), buffer, want, path) < want;
+        atEnd = f.readInto(buffer, want) < want;
     }
     std::size_t number = parser.firstDataLine();
     std::vector<TextLine> first;
@@ -178,17 +156,17 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
         forEachLine(buffer, number, atEnd, [&](const TextLine& line) { first.push_back(line); });
     parser.streamFirstLines(first);
     consumed += used;
-    if (!atEnd && used > 0 && !ec && fileSize > consumed) {
+    if (!atEnd && used > 0 && fileSize && *fileSize > consumed) {
         const double rowsPerByte =
             static_cast<double>(parser.rowsSoFar()) / static_cast<double>(used);
         parser.reserveRows(parser.rowsSoFar() +
                            static_cast<std::size_t>(rowsPerByte * 1.02 *
-                                                    static_cast<double>(fileSize - consumed)) +
+                                                    static_cast<double>(*fileSize - consumed)) +
                            16);
     }
     while (!atEnd) {
         buffer.erase(0, used);
-        atEnd = readMore(f.get(), buffer, chunk, path) < chunk;
+        atEnd = f.readInto(buffer, chunk) < chunk;
         used = forEachLine(buffer, number, atEnd,
                            [&](const TextLine& line) { parser.streamLine(line); });
     }

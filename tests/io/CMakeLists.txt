@@ -4,6 +4,7 @@ add_executable(apsida_io_tests
   BenchTableReaderTest.cpp
   CsvFormatTest.cpp
   CsvTableTest.cpp
+  InputFileTest.cpp
   ProcessedLasWriterTest.cpp
   ResultJsonTest.cpp
   SurveyCsvExportTest.cpp
