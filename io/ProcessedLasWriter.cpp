@@ -46,9 +46,8 @@ struct Columns {
     std::vector<double> md, inc, az, tvd, ns, ew, dls, azSigma, gridAz;
 };
 
-template <class Write>
-auto withDocument(const core::ProcessedRun& run, const ExportContext& context, Write write) {
-    Columns c;
+/// The document; its curves point into c, which must outlive it.
+LasDocument document(const core::ProcessedRun& run, const ExportContext& context, Columns& c) {
     const std::size_t n = run.trajectory.size();
     for (auto* v : {&c.md, &c.inc, &c.az, &c.tvd, &c.ns, &c.ew, &c.dls, &c.azSigma, &c.gridAz})
         v->reserve(n);
@@ -60,7 +59,7 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
         c.tvd.push_back(p.verticalDepth);
         c.ns.push_back(p.north);
         c.ew.push_back(p.east);
-        c.dls.push_back(p.doglegSeverity);
+        c.dls.push_back(p.doglegPer(10.0));
         const core::SurveyPoint* sp = i < run.run.survey.size() ? &run.run.survey[i] : nullptr;
         c.azSigma.push_back(sp && sp->azimuthDefined ? sp->azimuthSigma : kNaN);
         const GridValues* g = context.gridAt(i);
@@ -95,7 +94,6 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
         doc.otherText +=
             "Trajectory start: " + std::string(tieSourceSentence(run.tieSource)) + "\n";
 
-    const double perTenMetres = 10.0 / u::kDegree;  // rad/m → °/10 m
     doc.curves = {
         {"DEPT", "M", "MEASURED DEPTH", &c.md, 3, 1.0},
         {"INCL", "DEG", "INCLINATION", &c.inc, 4, 1.0 / u::kDegree},
@@ -103,27 +101,20 @@ auto withDocument(const core::ProcessedRun& run, const ExportContext& context, W
         {"TVD", "M", "TRUE VERTICAL DEPTH", &c.tvd, 3, 1.0},
         {"NS", "M", "NORTH(+)/SOUTH(-) FROM WELLHEAD", &c.ns, 3, 1.0},
         {"EW", "M", "EAST(+)/WEST(-) FROM WELLHEAD", &c.ew, 3, 1.0},
-        {"DLS", "DEG/10M", "DOGLEG SEVERITY", &c.dls, 4, perTenMetres},
+        {"DLS", "DEG/10M", "DOGLEG SEVERITY", &c.dls, 4, 1.0 / u::kDegree},  // rad/10 m → °/10 m
         {"AZSD", "DEG", "AZIMUTH 1 SIGMA", &c.azSigma, 4, 1.0 / u::kDegree},
     };
     if (!context.grid.empty())
         doc.curves.push_back(
             {"GAZM", "DEG", "AZIMUTH, GRID NORTH", &c.gridAz, 4, 1.0 / u::kDegree});
-    return write(doc);
+    return doc;
 }
 
 }  // namespace
 
 std::string processedLas(const core::ProcessedRun& run, const ExportContext& context) {
-    return withDocument(run, context, [](const LasDocument& doc) { return formatLas(doc); });
-}
-
-void writeProcessedLas(const std::string& path, const core::ProcessedRun& run,
-                       const ExportContext& context) {
-    withDocument(run, context, [&](const LasDocument& doc) {
-        writeLas(path, doc);
-        return 0;
-    });
+    Columns columns;
+    return formatLas(document(run, context, columns));
 }
 
 }  // namespace apsida::io

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -50,16 +49,16 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
 }
 
 std::string fileChecksum(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(path, "cannot open the file");
+    InputFile in(path);  // the same messages as every reader (a directory, not openable)
     std::uint64_t h = 0xcbf29ce484222325ULL;
-    std::vector<char> buf(1 << 16);
-    while (in) {
-        in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-        const auto n = static_cast<std::size_t>(in.gcount());
-        for (std::size_t i = 0; i < n; ++i) {
-            h ^= static_cast<unsigned char>(buf[i]);
+    std::string buf;
+    buf.reserve(1 << 16);
+    for (;;) {
+        buf.clear();
+        if (in.readInto(buf, 1 << 16) == 0)
+            break;
+        for (const char c : buf) {
+            h ^= static_cast<unsigned char>(c);
             h *= 0x100000001b3ULL;
         }
     }

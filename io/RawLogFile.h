@@ -53,7 +53,7 @@ struct RawLogTimeGap {
 
 struct RawLogFile {
     std::string path;
-    core::RawLog log;  ///< SI units; see core/RawLog.h
+    core::RawLog log;  ///< SI units; see core/base/RawLog.h
     RawLogHeader header;
     std::vector<LasHeaderItem> parameters;  ///< every ~P item as read, known ones too
     std::vector<RawLogTimeGap> timeGaps;

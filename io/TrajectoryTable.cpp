@@ -12,27 +12,23 @@
 
 namespace apsida::io {
 
-using core::units::radToDeg;
-
 namespace {
 
 /// The horizontal 95 % ellipse and σ_TVD of one point (core::pointAccuracy), or four empty cells
 /// without a covariance; the major axis's azimuth empty where it has none (a circle).
-std::string uncertaintyCells(const core::TrajectoryPoint& p,
-                             const std::span<const Eigen::Matrix3d>& covariance, std::size_t i) {
-    if (i >= covariance.size())
+std::string uncertaintyCells(const std::span<const core::PointAccuracy>& accuracy, std::size_t i) {
+    if (i >= accuracy.size())
         return ",,,,";
-    const core::PointAccuracy a =
-        core::pointAccuracy(covariance[i], p.station.inclination, p.station.azimuth);
+    const core::PointAccuracy& a = accuracy[i];
     return ',' + formatFixed(a.horizontal.semiMajor, 4) + ',' +
            formatFixed(a.horizontal.semiMinor, 4) + ',' +
-           (a.orientationDefined ? formatFixed(radToDeg(a.horizontal.orientation), 4) : "") + ',' +
+           (a.orientationDefined ? formatDegrees(a.horizontal.orientation, 4) : "") + ',' +
            formatFixed(a.sigmaVertical, 4);
 }
 
 std::string table(std::span<const core::TrajectoryPoint> points,
                   const std::span<const core::SurveyPoint>* survey,
-                  const std::span<const Eigen::Matrix3d>* covariance,
+                  const std::span<const core::PointAccuracy>* covariance,
                   const std::span<const GridValues>* grid) {
     std::ostringstream csv;
     csv << "md_m,inclination_deg,azimuth_deg,tvd_m,north_m,east_m,dls_deg_per_10m"
@@ -47,31 +43,29 @@ std::string table(std::span<const core::TrajectoryPoint> points,
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
-            << formatFixed(radToDeg(p.station.inclination), 4) << ','
-            << formatFixed(radToDeg(p.station.azimuth), 4) << ',' << formatFixed(p.verticalDepth, 4)
-            << ',' << formatFixed(p.north, 4) << ',' << formatFixed(p.east, 4) << ','
-            << formatFixed(radToDeg(p.doglegSeverity) * 10.0, 4);
+            << formatDegrees(p.station.inclination, 4) << ',' << formatDegrees(p.station.azimuth, 4)
+            << ',' << formatFixed(p.verticalDepth, 4) << ',' << formatFixed(p.north, 4) << ','
+            << formatFixed(p.east, 4) << ',' << formatDegrees(p.doglegPer(10.0), 4);
         if (survey && i < survey->size()) {
             const core::SurveyPoint& sp = (*survey)[i];
             csv << ',' << (sp.source == core::SurveySource::Station ? "station" : "continuous")
-                << ',' << formatFixed(radToDeg(p.doglegSeverity) * 30.0, 4) << ','
+                << ',' << formatDegrees(p.doglegPer(30.0), 4) << ','
                 << formatFixed(p.displacement(), 4) << ','
-                << formatFixed(radToDeg(p.displacementAzimuth()), 4) << ','
-                << (sp.azimuthDefined ? formatFixed(radToDeg(sp.azimuthSigma), 4) : std::string{})
-                << ','
+                << formatDegrees(p.displacementAzimuth(), 4) << ','
+                << (sp.azimuthDefined ? formatDegrees(sp.azimuthSigma, 4) : std::string{}) << ','
                 << (sp.bridged          ? "bridged"
                     : sp.azimuthDefined ? "ok"
                                         : "vertical");
         }
         if (grid && i < grid->size()) {
             const GridValues& g = (*grid)[i];
-            csv << ',' << formatFixed(radToDeg(g.gridAzimuth), 4) << ','
-                << formatFixed(g.easting, 3) << ',' << formatFixed(g.northing, 3);
+            csv << ',' << formatDegrees(g.gridAzimuth, 4) << ',' << formatFixed(g.easting, 3) << ','
+                << formatFixed(g.northing, 3);
         }
         if (covariance)
-            csv << uncertaintyCells(p, *covariance, i);
+            csv << uncertaintyCells(*covariance, i);
         if (survey && i < survey->size())
-            csv << ',' << formatFixed(radToDeg((*survey)[i].inclinationSigma), 6);
+            csv << ',' << formatDegrees((*survey)[i].inclinationSigma, 6);
         csv << '\n';
     }
     return csv.str();
@@ -85,13 +79,13 @@ std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points) {
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
-                          std::span<const Eigen::Matrix3d> covariance) {
+                          std::span<const core::PointAccuracy> covariance) {
     return table(points, &survey, &covariance, nullptr);
 }
 
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
-                          std::span<const Eigen::Matrix3d> covariance,
+                          std::span<const core::PointAccuracy> covariance,
                           std::span<const GridValues> grid) {
     return table(points, &survey, &covariance, &grid);
 }
@@ -103,23 +97,65 @@ std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {
     for (const core::ComparisonRow& r : rows) {
         csv << formatFixed(r.measuredDepth, 3) << ','
             << (r.kind == core::ComparisonRow::Kind::Continuous ? "continuous" : "station") << ','
-            << formatFixed(radToDeg(r.inclinationIn)) << ','
-            << formatFixed(radToDeg(r.inclinationOut)) << ',' << formatFixed(radToDeg(r.azimuthIn))
-            << ',' << formatFixed(radToDeg(r.azimuthOut)) << ','
-            << formatFixed(radToDeg(r.inclinationDifference)) << ','
-            << formatFixed(radToDeg(r.azimuthDifference)) << ','
-            << formatFixed(radToDeg(r.azimuthTolerance)) << ',' << (r.accepted ? "yes" : "no")
+            << formatDegrees(r.inclinationIn) << ',' << formatDegrees(r.inclinationOut) << ','
+            << formatDegrees(r.azimuthIn) << ',' << formatDegrees(r.azimuthOut) << ','
+            << formatDegrees(r.inclinationDifference) << ',' << formatDegrees(r.azimuthDifference)
+            << ',' << formatDegrees(r.azimuthTolerance) << ',' << (r.accepted ? "yes" : "no")
             << '\n';
     }
     return csv.str();
 }
+
+std::vector<core::SurveyStation> SurveyTable::stations() const {
+    std::vector<core::SurveyStation> out;
+    out.reserve(rows.size());
+    for (const SurveyRow& row : rows)
+        out.push_back(row.station);
+    return out;
+}
+
+namespace {
+
+/// A σ cell [deg] as radians; empty: not defined. Refused when negative.
+std::optional<double> sigmaCell(const CsvTable& table, const CsvTable::Row& row,
+                                std::size_t column) {
+    const std::optional<double> deg = table.optionalNumber(row, column);
+    if (deg && *deg < 0.0)
+        throw InputError(table.path(), row.line,
+                         "column '" + table.header()[column] + "': " + formatFixed(*deg) +
+                             " deg is negative (a 1 sigma)");
+    return deg ? std::optional<double>(core::units::degToRad(*deg)) : std::nullopt;
+}
+
+core::SurveySource sourceCell(const CsvTable& table, const CsvTable::Row& row, std::size_t column) {
+    if (column >= row.cells.size())
+        throw InputError(table.path(), row.line,
+                         "expected " + std::to_string(table.header().size()) + " values, found " +
+                             std::to_string(row.cells.size()));
+    const std::string& cell = row.cells[column];
+    if (cell == "station")
+        return core::SurveySource::Station;
+    if (cell == "continuous")
+        return core::SurveySource::Continuous;
+    throw InputError(table.path(), row.line,
+                     "column 'source': '" + cell + "' is neither station nor continuous");
+}
+
+}  // namespace
 
 SurveyTable readSurveyTable(const std::string& path) {
     const CsvTable table = CsvTable::read(path);
     if (table.header().size() < 3)
         throw InputError(path, table.headerLine(),
                          "a survey needs three columns: MD [m], inclination and azimuth [deg]");
+    const auto sigmaAzimuth = table.findColumn("sigma_azimuth_deg");
+    const auto sigmaInclination = table.findColumn("sigma_inclination_deg");
+    const auto source = table.findColumn("source");
     SurveyTable out;
+    out.headerLine = table.headerLine();
+    out.hasSigmaAzimuth = sigmaAzimuth.has_value();
+    out.hasSigmaInclination = sigmaInclination.has_value();
+    out.hasSource = source.has_value();
     for (const CsvTable::Row& row : table.rows()) {
         const double md = table.number(row, 0);
         const double inc = table.number(row, 1);
@@ -127,14 +163,22 @@ SurveyTable readSurveyTable(const std::string& path) {
         if (inc < 0.0 || inc > 180.0)
             throw InputError(path, row.line,
                              "inclination " + formatFixed(inc) + " deg outside 0...180");
-        if (!out.stations.empty() && !(md > out.stations.back().measuredDepth))
+        if (!out.rows.empty() && !(md > out.rows.back().station.measuredDepth))
             throw InputError(path, row.line,
                              "measured depth " + formatFixed(md) + " m does not increase");
-        out.stations.push_back(
-            {md, core::units::degToRad(inc), core::units::wrapTwoPi(core::units::degToRad(az))});
-        out.lines.push_back(row.line);
+        SurveyRow r;
+        r.station = {md, core::units::degToRad(inc),
+                     core::units::wrapTwoPi(core::units::degToRad(az))};
+        r.line = row.line;
+        if (sigmaAzimuth)
+            r.sigmaAzimuth = sigmaCell(table, row, *sigmaAzimuth);
+        if (sigmaInclination)
+            r.sigmaInclination = sigmaCell(table, row, *sigmaInclination);
+        if (source)
+            r.source = sourceCell(table, row, *source);
+        out.rows.push_back(r);
     }
-    if (out.stations.empty())
+    if (out.rows.empty())
         throw InputError(path, "no survey rows");
     return out;
 }

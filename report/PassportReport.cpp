@@ -217,7 +217,7 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
                   deg(p.station.azimuth), grid, num(p.verticalDepth, 2),
                   num(p.station.measuredDepth - p.verticalDepth, 2), absDepth, num(p.north, 2),
                   num(p.east, 2), num(p.displacement(), 2), deg(p.displacementAzimuth()),
-                  num(p.doglegSeverity / kDegree * 10.0, 2)});
+                  deg(p.doglegPer(10.0), 2)});
     }
     h += QStringLiteral("</table>");
     h += accuracyHtml(acc, w);

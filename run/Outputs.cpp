@@ -107,9 +107,8 @@ std::vector<OutputFile> renderOutputs(const Run& run, const OutputRequest& reque
     };
     add("stations.csv", io::stationsCsv(r.run.point.stations, run.log->log.probe.whipstockOffset));
     add("trajectory.csv",
-        run.grid
-            ? io::trajectoryCsv(r.trajectory, r.run.survey, r.positionCovariance, run.grid->values)
-            : io::trajectoryCsv(r.trajectory, r.run.survey, r.positionCovariance));
+        run.grid ? io::trajectoryCsv(r.trajectory, r.run.survey, r.accuracy, run.grid->values)
+                 : io::trajectoryCsv(r.trajectory, r.run.survey, r.accuracy));
     if (!r.comparison.empty())
         add("inrun-outrun.csv", io::comparisonCsv(r.comparison));
     for (ExportFormat f : kAllExports) {

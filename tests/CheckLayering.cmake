@@ -89,8 +89,7 @@ set(max_lines 800)
 set(length_layers core geodesy io report views run app tests)
 # Allowed for now, each as path:the length it may not exceed. An entry must go as soon as its file
 # is back under max_lines or gone (the check fails until it is).
-# io/LasReader.cpp: another branch is splitting it; remove the entry when that lands.
-set(long_files_allowed "io/LasReader.cpp:875")
+set(long_files_allowed "")
 
 # The parts of core and the parts each may include: the apsida_core_part(part deps...) calls of
 # core/CMakeLists.txt, the one place they are written.

@@ -101,8 +101,8 @@ vtkSmartPointer<vtkPolyData> pathOf(const core::ProcessedRun& run, ColourBy colo
             // Dogleg severity per 10 (or 30) m: the interval's own (constant along its arc);
             // the first point takes the first interval's.
             const std::size_t j = std::min(std::max<std::size_t>(i, 1), t.size() - 1);
-            scalar->InsertNextValue(core::units::radToDeg(t[j].doglegSeverity) *
-                                    static_cast<double>(doglegPer));
+            scalar->InsertNextValue(
+                core::units::radToDeg(t[j].doglegPer(static_cast<double>(doglegPer))));
         }
     }
     vtkNew<vtkCellArray> lines;

@@ -18,7 +18,7 @@
 namespace apsida::cli {
 
 namespace fs = std::filesystem;
-using core::units::radToDeg;
+using io::formatDegrees;
 using io::formatFixed;
 
 namespace {
@@ -47,12 +47,11 @@ void printSummary(const run::Run& run, std::ostream& out) {
     const io::RunDescription& d = run.description;
     const core::RawSamples& s = file.log.samples;
     out << file.path << ": " << s.size() << " samples, " << formatFixed(s.time.front(), 1) << " to "
-        << formatFixed(s.time.back(), 1) << " s; latitude "
-        << formatFixed(radToDeg(d.latitudeUsed), 6) << " deg ("
-        << (d.latitudeFromSettings ? "--latitude" : "LATI");
+        << formatFixed(s.time.back(), 1) << " s; latitude " << formatDegrees(d.latitudeUsed, 6)
+        << " deg (" << (d.latitudeFromSettings ? "--latitude" : "LATI");
     // Both where they differ: the log keeps its own value, the option is the processing's.
     if (d.latitudeFromSettings && d.latitudeOfLog && *d.latitudeOfLog != d.latitudeUsed)
-        out << "; the log's LATI " << formatFixed(radToDeg(*d.latitudeOfLog), 6) << " deg";
+        out << "; the log's LATI " << formatDegrees(*d.latitudeOfLog, 6) << " deg";
     out << "); estimator " << core::toString(d.estimator) << ", formula "
         << core::toString(d.formula) << '\n';
     for (const io::RawLogTimeGap& gap : file.timeGaps)
@@ -82,15 +81,15 @@ void printSummary(const run::Run& run, std::ostream& out) {
             continue;
         }
         const core::StationResult& q = *r.result;
-        out << "inc " << formatFixed(radToDeg(q.inclination.value), 2) << "  ";
+        out << "inc " << formatDegrees(q.inclination.value, 2) << "  ";
         if (q.azimuthDefined)
-            out << "az " << formatFixed(radToDeg(q.azimuth.value), 2) << " +- "
-                << formatFixed(radToDeg(q.azimuth.sigma), 2) << " (" << core::toString(q.formula)
-                << ")  TF " << formatFixed(radToDeg(q.housingToolface.value), 1) << "  ";
+            out << "az " << formatDegrees(q.azimuth.value, 2) << " +- "
+                << formatDegrees(q.azimuth.sigma, 2) << " (" << core::toString(q.formula)
+                << ")  TF " << formatDegrees(q.housingToolface.value, 1) << "  ";
         else
             out << "vertical  ";
-        out << "heading " << formatFixed(radToDeg(q.housingHeading.value), 2) << " +- "
-            << formatFixed(radToDeg(q.housingHeading.sigma), 2) << '\n';
+        out << "heading " << formatDegrees(q.housingHeading.value, 2) << " +- "
+            << formatDegrees(q.housingHeading.sigma, 2) << '\n';
         if (!r.flags.empty())
             ++flagged;
         for (const std::string& flag : r.flags)
@@ -113,12 +112,12 @@ void printContinuous(const core::RunSurvey& run, std::ostream& out) {
         const core::ContinuousResult& r = *c.result;
         out << r.points.size() << " points, " << c.reason;
         if (r.closure.closed)
-            out << "; misfit " << formatFixed(radToDeg(r.closure.misfit), 3) << " +- "
-                << formatFixed(radToDeg(r.closure.misfitSigma), 3) << " deg, initial azimuth "
-                << "corrected by " << formatFixed(-radToDeg(r.closure.initialAzimuthCorrection), 3)
+            out << "; misfit " << formatDegrees(r.closure.misfit, 3) << " +- "
+                << formatDegrees(r.closure.misfitSigma, 3) << " deg, initial azimuth "
+                << "corrected by " << formatDegrees(-r.closure.initialAzimuthCorrection, 3)
                 << " deg";
         if (!r.points.empty())
-            out << "; sigma A at the end " << formatFixed(radToDeg(r.points.back().azimuthSigma), 3)
+            out << "; sigma A at the end " << formatDegrees(r.points.back().azimuthSigma, 3)
                 << " deg";
         out << '\n';
         for (const std::string& flag : r.flags)
@@ -138,8 +137,8 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
     }
     out << "in-run / out-run: " << rows.size() << " depths compared, " << accepted
         << " within the acceptance (dInc <= 0.23, dAz <= 1.0 deg above 10 deg, 5.0 below); "
-        << "largest dInc " << formatFixed(radToDeg(worstInc), 3) << ", dAz "
-        << formatFixed(radToDeg(worstAz), 3) << " deg\n";
+        << "largest dInc " << formatDegrees(worstInc, 3) << ", dAz " << formatDegrees(worstAz, 3)
+        << " deg\n";
 }
 
 /// The accuracy at the deepest point by the tool's own model (the passport states the same).
@@ -156,7 +155,7 @@ void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
         << formatFixed(a.horizontal.semiMajor, 2) << " x " << formatFixed(a.horizontal.semiMinor, 2)
         << " m"
         << (a.orientationDefined
-                ? ", major axis at " + formatFixed(radToDeg(a.horizontal.orientation), 1) + " deg"
+                ? ", major axis at " + formatDegrees(a.horizontal.orientation, 1) + " deg"
                 : std::string{})
         << "; TVD +/- " << formatFixed(a.vertical95, 2) << " m (95 %), relative to MD "
         << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m\n";
@@ -187,7 +186,7 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
         const run::GridTrajectory& g = *processed.grid;
         out << "grid " << g.crsName << ": wellhead E " << formatFixed(g.wellhead.easting, 2)
             << " N " << formatFixed(g.wellhead.northing, 2) << ", convergence "
-            << formatFixed(radToDeg(g.convergence), 4) << " deg, scale " << formatFixed(g.scale, 6)
+            << formatDegrees(g.convergence, 4) << " deg, scale " << formatFixed(g.scale, 6)
             << (g.withinAreaOfUse ? "" : " (wellhead outside its area of use)") << '\n';
     }
     for (const std::string& path : written)

@@ -3,7 +3,9 @@
 add_executable(apsida_io_tests
   AtomicFileTest.cpp
   BenchTableReaderTest.cpp
+  CsvFormatTest.cpp
   CsvTableTest.cpp
+  InputFileTest.cpp
   ProcessedLasWriterTest.cpp
   ResultJsonTest.cpp
   SurveyCsvExportTest.cpp
