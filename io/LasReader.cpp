@@ -116,13 +116,28 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     const std::size_t chunk = std::max<std::size_t>(chunkBytes, 1);
     InputFile f(path);  // a directory, a file that cannot be opened: as every reader says it
     const std::optional<std::uintmax_t> fileSize = f.size();
+    // After every piece: the share read, and a stop when the caller asks for one.
+    std::uintmax_t read = 0;
+    const auto readPiece = [&](std::string& into, std::size_t n) {
+        const std::size_t got = f.readInto(into, n);
+        read += got;
+        if (options.progress) {
+            const double done =
+                fileSize && *fileSize > 0
+                    ? std::min(1.0, static_cast<double>(read) / static_cast<double>(*fileSize))
+                    : 0.0;
+            if (!options.progress(done))
+                throw ReadCancelled();
+        }
+        return got;
+    };
 
     // The header, up to the end of the ~A line, and the first chunk of data after it.
     std::string buffer;
     std::optional<std::size_t> dataStart;
     bool atEnd = false;
     while (!dataStart && !atEnd) {
-        atEnd = f.readInto(buffer, chunk) < chunk;
+        atEnd = readPiece(buffer, chunk) < chunk;
         if (buffer.find('\0') != std::string::npos)
             break;  // UTF-16 or binary: the whole-file path decides
         dataStart = endOfDataSectionLine(buffer);
@@ -138,7 +153,7 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     LasParser parser(path, options);
     if (!asciiCompatible || !parser.streamHeader(std::string_view(buffer).substr(0, *dataStart))) {
         while (!atEnd)
-            atEnd = f.readInto(buffer, chunk) < chunk;
+            atEnd = readPiece(buffer, chunk) < chunk;
         return parseLas(buffer, path, options);
     }
 
@@ -148,7 +163,7 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     const std::size_t detect = std::max<std::size_t>(detectBytes, 1);
     while (buffer.size() < detect && !atEnd) {
         const std::size_t want = std::min(chunk, detect - buffer.size());
-        atEnd = f.readInto(buffer, want) < want;
+        atEnd = readPiece(buffer, want) < want;
     }
     std::size_t number = parser.firstDataLine();
     std::vector<TextLine> first;
@@ -166,7 +181,7 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     }
     while (!atEnd) {
         buffer.erase(0, used);
-        atEnd = f.readInto(buffer, chunk) < chunk;
+        atEnd = readPiece(buffer, chunk) < chunk;
         used = forEachLine(buffer, number, atEnd,
                            [&](const TextLine& line) { parser.streamLine(line); });
     }

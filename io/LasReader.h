@@ -19,6 +19,8 @@
 //   what".
 
 #include <cstddef>
+#include <functional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -32,6 +34,14 @@ struct LasReadOptions {
     std::string encoding;  ///< iconv name ("CP1251", "UTF-16LE", ...); empty: detect
     DecimalMark decimalMark = DecimalMark::Detect;
     bool splitRunOnNumbers = true;  ///< mend run-on numbers as described above
+    /// Told the share of the file's bytes read so far (0…1) after every piece read; returning
+    /// false stops the read with ReadCancelled. Optional (readLas only; parseLas has its bytes).
+    std::function<bool(double done)> progress;
+};
+
+/// The read was stopped by LasReadOptions::progress.
+struct ReadCancelled : std::runtime_error {
+    ReadCancelled() : std::runtime_error("cancelled") {}
 };
 
 /// Reads the file; throws InputError when it cannot be opened or is not a readable LAS file.

@@ -414,6 +414,7 @@ LasReadOptions lasOptions(const RawLogReadOptions& options) {
     LasReadOptions o;
     o.encoding = options.encoding;
     o.decimalMark = options.decimalMark;
+    o.progress = options.progress;
     return o;
 }
 

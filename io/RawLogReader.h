@@ -13,6 +13,7 @@
 // * TIME in every row and strictly increasing; a required curve with no usable sample is an
 //   error; NULL samples are NaN; frame angles wrapped to [0, 2π); gaps in time are warnings.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,6 +33,9 @@ struct RawLogReadOptions {
     bool requireLatitude = true;
     /// A step in time more than gapFactor times the median step is reported as a gap.
     double gapFactor = 5.0;
+    /// The share of the file read (LasReadOptions::progress); false stops the read with
+    /// ReadCancelled. Optional; readRawLog only.
+    std::function<bool(double done)> progress;
 };
 
 /// Reads and checks the raw log at path; throws InputError on any breach of the profile.

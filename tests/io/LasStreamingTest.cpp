@@ -15,6 +15,8 @@
 
 #include "io/InputError.h"
 #include "io/LasReader.h"
+#include "io/RawLogReader.h"
+#include "tests/bench/SyntheticRawLog.h"
 
 namespace apsida::io {
 namespace {
@@ -116,6 +118,40 @@ TEST(LasStreaming, CrAndCrlfSplitAcrossPieces) {
         EXPECT_EQ(f.rowLines.lineOf(1), 12u);
         EXPECT_EQ(f.rowLines.lineOf(3), 14u);
     }
+}
+
+// The progress of a streamed read: after every piece the share of the bytes read, rising to 1 at
+// the end; the caller's false stops the read at once (the desktop's Cancel), with ReadCancelled and
+// not an InputError, and no later report. The raw-log reader passes its callback through.
+TEST(LasStreaming, ProgressRisesToOneAndFalseStopsTheRead) {
+    const fs::path p = fs::path(::testing::TempDir()) / "progress.las";
+    writeRawLog(p.string(), bench::syntheticRawLog(60000));  // about 5 MiB: several pieces
+    std::vector<double> seen;
+    RawLogReadOptions options;
+    options.progress = [&](double done) {
+        seen.push_back(done);
+        return true;
+    };
+    const RawLogFile whole = readRawLog(p.string(), options);
+    EXPECT_EQ(whole.log.samples.size(), 60000u);
+    ASSERT_GE(seen.size(), 4u);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_GT(seen.front(), 0.0);
+    EXPECT_LT(seen.front(), 0.5);
+    EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+
+    std::vector<double> beforeStop;
+    options.progress = [&](double done) {
+        beforeStop.push_back(done);
+        return done < 0.4;
+    };
+    EXPECT_THROW(readRawLog(p.string(), options), ReadCancelled);
+    ASSERT_FALSE(beforeStop.empty());
+    EXPECT_GE(beforeStop.back(), 0.4);
+    EXPECT_LT(beforeStop.back(), 1.0) << "the read went on to the end";
+    EXPECT_EQ(
+        std::count_if(beforeStop.begin(), beforeStop.end(), [](double d) { return d >= 0.4; }), 1)
+        << "reports after the stop";
 }
 
 }  // namespace
