@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: "well" (WellData); 1 still read
 
 std::size_t lineAt(const std::string& text, std::size_t byte) {
     std::size_t line = 1;
@@ -45,7 +45,7 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
     };
     return latitudeDeg == o.latitudeDeg && estimator == o.estimator && formula == o.formula &&
            step == o.step && doglegPer == o.doglegPer && grid == o.grid &&
-           openEnded == o.openEnded && sameTie(tieOn, o.tieOn);
+           openEnded == o.openEnded && sameTie(tieOn, o.tieOn) && well == o.well;
 }
 
 std::string fileChecksum(const std::string& path) {
@@ -101,6 +101,14 @@ std::string formatProject(const std::string& path, const Project& p) {
         settings["tie_on"] = nullptr;
     }
     j["settings"] = settings;
+    const WellData& w = s.well;
+    j["well"] = {
+        {"rotary_table_elevation_m",
+         w.rotaryTableElevation ? json(*w.rotaryTableElevation) : json(nullptr)},
+        {"section_azimuth_deg", w.sectionAzimuthDeg ? json(*w.sectionAzimuthDeg) : json(nullptr)},
+        {"pad", w.pad},
+        {"crew", w.crew},
+        {"calibration_date", w.calibrationDate}};
     json overrides = json::array();
     for (const auto& [index, o] : p.overrides) {
         if (o.change.empty())
@@ -145,9 +153,10 @@ Project readProject(const std::string& path) {
     try {
         if (!j.is_object() || j.value("format", "") != "apsida-project")
             fail("format", "not an Apsida project (\"format\": \"apsida-project\" missing)");
-        if (j.value("version", 0) != kVersion)
-            fail("version", "project version " + j.value("version", json(0)).dump() + " is not " +
-                                std::to_string(kVersion));
+        const int version = j.value("version", 0);
+        if (version < 1 || version > kVersion)
+            fail("version", "project version " + j.value("version", json(0)).dump() +
+                                " is not 1 to " + std::to_string(kVersion));
         Project p;
         const json& log = j.at("log");
         fs::path logPath(log.at("path").get<std::string>());
@@ -192,6 +201,24 @@ Project readProject(const std::string& path) {
             if (t.contains("azimuth_deg"))
                 tie.azimuth = t["azimuth_deg"].get<double>() * core::units::kDegree;
             p.settings.tieOn = tie;
+        }
+        if (j.contains("well") && j["well"].is_object()) {
+            const json& w = j["well"];
+            const auto number = [&](const char* key, double lo,
+                                    double hi) -> std::optional<double> {
+                if (!w.contains(key) || w[key].is_null())
+                    return std::nullopt;
+                const double v = w[key].get<double>();
+                if (!(v >= lo && v <= hi))
+                    fail(key, std::string(key) + " out of range");
+                return v;
+            };
+            p.settings.well.rotaryTableElevation =
+                number("rotary_table_elevation_m", -12000.0, 9000.0);
+            p.settings.well.sectionAzimuthDeg = number("section_azimuth_deg", 0.0, 360.0);
+            p.settings.well.pad = w.value("pad", "");
+            p.settings.well.crew = w.value("crew", "");
+            p.settings.well.calibrationDate = w.value("calibration_date", "");
         }
         for (const json& e : j.value("overrides", json::array())) {
             const auto station = e.at("station").get<std::size_t>();

@@ -15,6 +15,19 @@
 
 namespace apsida::io {
 
+/// What a passport needs of the well that a raw log may lack or carry wrongly: entered by the user,
+/// kept in the project, and winning over the log's own values (run::describe says which came from
+/// where). Empty strings and absent values: the log's, if it has one.
+struct WellData {
+    std::optional<double> rotaryTableElevation;  ///< rotary table / KB above sea level [m]
+    std::optional<double> sectionAzimuthDeg;     ///< of the vertical section [°, 0…360)
+    std::string pad;                             ///< куст (the log's ~W LOC otherwise)
+    std::string crew;                            ///< the log's ~P CREW otherwise
+    std::string calibrationDate;                 ///< the log's ~P CALD otherwise, as written
+
+    bool operator==(const WellData&) const = default;
+};
+
 struct ProjectSettings {
     std::optional<double> latitudeDeg;  ///< overrides the log's LATI
     core::RateEstimator estimator = core::RateEstimator::LeastSquares;
@@ -24,6 +37,7 @@ struct ProjectSettings {
     std::string grid = "utm";  ///< geodesy::GridSystem text, or "none"
     bool openEnded = false;    ///< continuous spans not closed on stations
     std::optional<core::TieOn> tieOn;
+    WellData well;
 
     bool operator==(const ProjectSettings&) const;
 };
@@ -47,7 +61,8 @@ struct Project {
 std::string fileChecksum(const std::string& path);
 
 /// Reads a project; the log's path is resolved against the project's folder when relative.
-/// Throws InputError (FILE:LINE: what) on a file that is not a project of this version.
+/// Version 2 adds "well" (WellData); version 1 files are read as they are (no well data).
+/// Throws InputError (FILE:LINE: what) on a file that is not a project of a known version.
 Project readProject(const std::string& path);
 
 /// Writes atomically; the log's path is stored relative to the project's folder where it can be.

@@ -41,6 +41,11 @@ Project sampleProject(const fs::path& dir) {
     p.settings.grid = "gk-sk42:13";
     p.settings.openEnded = true;
     p.settings.tieOn = core::TieOn{100.0, 99.5, 1.5, -2.0, 0.1, 2.0};
+    p.settings.well.rotaryTableElevation = 187.4;
+    p.settings.well.sectionAzimuthDeg = 123.5;
+    p.settings.well.pad = "Куст 12";
+    p.settings.well.crew = "Иванов, Петров";
+    p.settings.well.calibrationDate = "2025-11-03";
     p.overrides[0].change.excluded = true;
     p.overrides[0].startTime = 12.5;
     p.overrides[3].change.formula = core::FormulaPolicy::Ml;
@@ -70,6 +75,33 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
     // Written twice, byte for byte the same; the path is relative to the project.
     EXPECT_EQ(formatProject(file, q), formatProject(file, p));
     EXPECT_NE(formatProject(file, p).find("\"logs/run.las\""), std::string::npos);
+}
+
+// Version 2 keeps the well data (WellData); a version 1 file, written before it, is read with
+// none, and a version from the future is refused.
+TEST(ProjectFile, WellDataRoundTripsAndVersionOneIsStillRead) {
+    const fs::path dir = freshDir("apsida-project-well");
+    const Project p = sampleProject(dir);
+    const std::string file = (dir / "run.apsida").string();
+    writeProject(file, p);
+    const Project q = readProject(file);
+    EXPECT_EQ(q.settings.well, p.settings.well);
+    EXPECT_EQ(q.settings.well.pad, "Куст 12");
+    EXPECT_NE(formatProject(file, p).find("\"version\": 2"), std::string::npos);
+
+    writeText(dir / "old.apsida",
+              "{\"format\": \"apsida-project\", \"version\": 1, \"log\": {\"path\": "
+              "\"logs/run.las\"}, \"settings\": {\"grid\": \"utm\", \"tie_on\": null}}");
+    const Project old = readProject((dir / "old.apsida").string());
+    EXPECT_EQ(old.settings.well, WellData{});
+    EXPECT_EQ(old.settings.grid, "utm");
+    writeText(dir / "future.apsida",
+              "{\"format\": \"apsida-project\", \"version\": 3, \"log\": {\"path\": "
+              "\"x.las\"}, \"settings\": {}}");
+    EXPECT_NE(test::inputErrorOf([&] {
+                  readProject((dir / "future.apsida").string());
+              }).find("project version 3"),
+              std::string::npos);
 }
 
 TEST(ProjectFile, MovedTogetherTheProjectFindsItsLog) {
