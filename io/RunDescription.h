@@ -31,8 +31,17 @@ struct RunDescription {
         false;  ///< the settings' latitude overrides (or stands in for) LATI
     core::TieSource tieSource = core::TieSource::VerticalAbove;
     std::optional<core::TieOn> tieOn;  ///< the tie-on used, when there is one
-    std::string logName;               ///< the raw log's file name, never its path
-    std::uintmax_t logSize = 0;        ///< [bytes]
+    /// The well data as the passport states them: the project's (io::WellData) where entered, else
+    /// the log's (~W LOC, ~P CREW, ~P CALD, ~W EKB); each with where it came from.
+    std::string pad, crew, calibrationDate;
+    bool padFromProject = false, crewFromProject = false, calibrationFromProject = false;
+    std::optional<double> rotaryTableElevation;  ///< [m]
+    bool elevationFromProject = false;
+    /// The vertical section's azimuth the project gives [rad]; none: the direction of the bottom
+    /// point's displacement (the trade's default).
+    std::optional<double> sectionAzimuth;
+    std::string logName;         ///< the raw log's file name, never its path
+    std::uintmax_t logSize = 0;  ///< [bytes]
     std::string softwareVersion;
 };
 

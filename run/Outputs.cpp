@@ -59,6 +59,8 @@ std::string_view exportFileName(ExportFormat format) {
 io::ExportContext exportContext(const Run& run) {
     io::ExportContext context;
     context.strings = run.log->header.strings;
+    if (!run.settings.well.pad.empty())
+        context.strings.location = run.settings.well.pad;  // the project's pad wins
     context.site = run.site;
     if (run.grid)
         context.grid = run.grid->values;

@@ -16,9 +16,11 @@ namespace apsida::run {
 namespace {
 
 using Entry = bool (*)(const report::PassportInput*, QByteArray*, QString*);
+using PaintEntry = bool (*)(const report::PassportInput*, QPagedPaintDevice*, QString*);
 
 struct Module {
     Entry entry = nullptr;
+    PaintEntry paint = nullptr;
     std::string error;
 };
 
@@ -53,6 +55,7 @@ Module& module() {
                 continue;
             }
             m.entry = reinterpret_cast<Entry>(symbol);
+            m.paint = reinterpret_cast<PaintEntry>(::dlsym(handle, report::kPassportPaintEntry));
             loadedFlag() = true;
             return;
         }
@@ -81,10 +84,10 @@ bool passportModuleLoaded() {
     return loadedFlag();
 }
 
-std::string renderPassport(const Run& run, const std::string& language, std::int64_t processedAt) {
-    const Module& m = module();
-    if (m.entry == nullptr)
-        throw std::runtime_error(m.error);
+namespace {
+
+report::PassportInput passportInput(const Run& run, const std::string& language,
+                                    std::int64_t processedAt) {
     report::PassportInput in;
     in.run = &run.result;
     in.log = run.log.get();
@@ -98,11 +101,35 @@ std::string renderPassport(const Run& run, const std::string& language, std::int
         in.wellheadGrid = run.grid->wellhead;
         in.convergence = run.grid->convergence;
     }
+    return in;
+}
+
+}  // namespace
+
+std::string renderPassport(const Run& run, const std::string& language, std::int64_t processedAt) {
+    const Module& m = module();
+    if (m.entry == nullptr)
+        throw std::runtime_error(m.error);
+    const report::PassportInput in = passportInput(run, language, processedAt);
     QByteArray pdf;
     QString error;
     if (!m.entry(&in, &pdf, &error))
         throw std::runtime_error(error.toStdString());
     return pdf.toStdString();
+}
+
+void paintPassport(const Run& run, const std::string& language, std::int64_t processedAt,
+                   QPagedPaintDevice* device) {
+    const Module& m = module();
+    if (m.entry == nullptr)
+        throw std::runtime_error(m.error);
+    if (m.paint == nullptr)
+        throw std::runtime_error(std::string("the passport module has no ") +
+                                 report::kPassportPaintEntry);
+    const report::PassportInput in = passportInput(run, language, processedAt);
+    QString error;
+    if (!m.paint(&in, device, &error))
+        throw std::runtime_error(error.toStdString());
 }
 
 }  // namespace apsida::run

@@ -9,12 +9,19 @@
 
 #include "run/Run.h"
 
+class QPagedPaintDevice;  // Qt Gui's, only passed through to the module
+
 namespace apsida::run {
 
 /// The passport of the run as PDF bytes, in `language` ("en" or "ru"), stating `processedAt`
 /// [s since 1970, UTC]. Loads the module on first use. Throws std::runtime_error when the module
 /// cannot be loaded or the passport cannot be drawn.
 std::string renderPassport(const Run& run, const std::string& language, std::int64_t processedAt);
+
+/// The same pages painted on a paged device (the desktop's QPrinter), which the module sets to A4
+/// landscape. Throws std::runtime_error as renderPassport does.
+void paintPassport(const Run& run, const std::string& language, std::int64_t processedAt,
+                   QPagedPaintDevice* device);
 
 /// Where the module is looked for, in order: $APSIDA_PASSPORT_MODULE, beside the installed
 /// program (<bindir>/../lib/apsida/libapsida_passport.so), the build tree's.

@@ -15,10 +15,16 @@
 namespace apsida::run {
 
 std::shared_ptr<const io::RawLogFile> readLog(const std::string& path,
-                                              const io::ProjectSettings& settings) {
+                                              const io::ProjectSettings& settings,
+                                              const ReadOptions& read) {
     io::RawLogReadOptions options;
-    options.requireLatitude = !settings.latitudeDeg.has_value();
-    return std::make_shared<const io::RawLogFile>(io::readRawLog(path, options));
+    options.requireLatitude = !settings.latitudeDeg.has_value() && !read.latitudeLater;
+    options.progress = read.progress;
+    try {
+        return std::make_shared<const io::RawLogFile>(io::readRawLog(path, options));
+    } catch (const io::ReadCancelled&) {
+        throw Cancelled();
+    }
 }
 
 core::ProcessingSettings processingSettings(const io::ProjectSettings& s,
@@ -77,6 +83,28 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     if (log.hasLatitude())
         d.latitudeOfLog = log.log.site.latitude;
     d.latitudeFromSettings = settings.latitudeDeg.has_value();
+    // The project's well data win over the log's (docs/ARCHITECTURE.md, "run").
+    const io::WellData& w = settings.well;
+    const auto parameter = [&](const char* mnemonic) {
+        for (const io::LasHeaderItem& p : log.parameters) {
+            std::string m = p.mnemonic;
+            for (char& c : m)
+                c = static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
+            if (m == mnemonic)
+                return p.value;
+        }
+        return std::string();
+    };
+    d.padFromProject = !w.pad.empty();
+    d.pad = d.padFromProject ? w.pad : log.header.strings.location;
+    d.crewFromProject = !w.crew.empty();
+    d.crew = d.crewFromProject ? w.crew : parameter("CREW");
+    d.calibrationFromProject = !w.calibrationDate.empty();
+    d.calibrationDate = d.calibrationFromProject ? w.calibrationDate : parameter("CALD");
+    d.elevationFromProject = w.rotaryTableElevation.has_value();
+    d.rotaryTableElevation = site.rotaryTableElevation;
+    if (w.sectionAzimuthDeg)
+        d.sectionAzimuth = core::units::degToRad(*w.sectionAzimuthDeg);
     d.tieSource = result.tieSource;
     d.tieOn = result.tieOn;
     d.logName = std::filesystem::path(log.path).filename().string();
@@ -102,6 +130,8 @@ Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings
     } else if (!run.log->hasLatitude()) {
         throw io::InputError(run.log->path, "no latitude: ~W LATI is missing; give --latitude");
     }
+    if (settings.well.rotaryTableElevation)
+        run.site.rotaryTableElevation = *settings.well.rotaryTableElevation;
     core::ProcessingSettings p = processingSettings(settings, overrides);
     p.run.progress = progress;
     core::Result<core::ProcessedRun> r = core::processLog(run.log->log, p);

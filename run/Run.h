@@ -43,11 +43,21 @@ struct Run {
     io::RunDescription description;
 };
 
+/// How a log is read beside the settings.
+struct ReadOptions {
+    /// The share of the file read (0…1); false stops the read with Cancelled. Optional.
+    core::ProgressCallback progress;
+    /// Read a log without LATI even though the settings give no latitude yet (the desktop asks
+    /// for one before it processes); process() still refuses a run without a latitude.
+    bool latitudeLater = false;
+};
+
 /// Reads a raw log for a run with these settings: a log without LATI is read when the settings
 /// give a latitude (the log's values are never replaced: the settings override them in the
-/// processing). Throws io::InputError on a bad file.
+/// processing). Throws io::InputError on a bad file, Cancelled when the progress said stop.
 std::shared_ptr<const io::RawLogFile> readLog(const std::string& path,
-                                              const io::ProjectSettings& settings);
+                                              const io::ProjectSettings& settings,
+                                              const ReadOptions& options = {});
 
 /// core's settings for the user's settings and overrides: the one mapping of both front ends.
 core::ProcessingSettings processingSettings(const io::ProjectSettings& settings,
