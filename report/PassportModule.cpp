@@ -1,5 +1,6 @@
 // The entry point of libapsida_passport.so (report/PassportReport.h): the only symbol the module
-// exports. A program without a Qt application gets a QGuiApplication on the offscreen platform.
+// exports (and apsida_paint_passport, the same pages on a printer). A program without a Qt
+// application gets a QGuiApplication on the offscreen platform.
 
 #include "GuiEnvironment.h"
 #include "PassportReport.h"
@@ -10,4 +11,12 @@ extern "C" __attribute__((visibility("default"))) bool apsida_render_passport(
         return false;
     apsida::report::ensureGuiApplication();
     return apsida::report::renderPassport(*input, pdf, error);
+}
+
+extern "C" __attribute__((visibility("default"))) bool apsida_paint_passport(
+    const apsida::report::PassportInput* input, QPagedPaintDevice* device, QString* error) {
+    if (input == nullptr || device == nullptr)
+        return false;
+    apsida::report::ensureGuiApplication();
+    return apsida::report::paintPassport(*input, device, error);
 }

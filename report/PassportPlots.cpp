@@ -177,7 +177,9 @@ void drawPassportPlots(QPainter& p, const QRectF& page, const PassportInput& in,
                              QRectF(page.left() + half + gap, top + h + gap, half, h)};
     std::vector<QPointF> plan, section, sigma;
     double sectionAz = 0.0;
-    if (!run.trajectory.empty())
+    if (in.description.sectionAzimuth)  // the project's vertical-section azimuth
+        sectionAz = *in.description.sectionAzimuth;
+    else if (!run.trajectory.empty())
         sectionAz = run.trajectory.back().displacementAzimuth();
     for (const core::TrajectoryPoint& t : run.trajectory) {
         plan.emplace_back(t.east, t.north);

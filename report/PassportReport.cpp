@@ -152,37 +152,31 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
     const core::ProcessedRun& run = *in.run;
     const io::RawLogFile& f = *in.log;
     const auto& s = f.header.strings;
-    const auto& site = f.log.site;
+    // As processed: the project's rotary-table elevation wins over the log's EKB (run::process).
+    const auto& site = in.site;
+    const io::RunDescription& d = in.description;
     QString h = QStringLiteral("<html><body style='font-family:\"DejaVu Sans\"; font-size:9pt'>");
     h += QStringLiteral("<h2>%1</h2>").arg(esc(w.title));
     h += QStringLiteral("<h3>%1</h3><table width='100%' cellpadding='1'>").arg(esc(w.wellData));
-    const auto param = [&](const char* mnemonic) {
-        for (const auto& p : f.parameters)
-            if (QString::fromStdString(p.mnemonic)
-                    .compare(QLatin1String(mnemonic), Qt::CaseInsensitive) == 0)
-                return QString::fromStdString(p.value);
-        return QString();
-    };
     double mdMin = 0.0, mdMax = 0.0;
     if (!run.trajectory.empty()) {
         mdMin = run.trajectory.front().station.measuredDepth;
         mdMax = run.trajectory.back().station.measuredDepth;
     }
     h += item(w.field, QString::fromStdString(s.field));
-    h += item(w.pad, QString::fromStdString(s.location));
+    h += item(w.pad, QString::fromStdString(d.pad));  // the project's, else ~W LOC
     h += item(w.well, QString::fromStdString(s.well));
     h += item(w.company, QString::fromStdString(s.company));
     h += item(w.service, QString::fromStdString(s.serviceCompany));
     h += item(w.tool, QString::fromStdString(s.tool));
     h += item(w.serial, QString::fromStdString(s.serialNumber));
-    h += item(w.calibration, param("CALD"));
+    h += item(w.calibration, QString::fromStdString(d.calibrationDate));
     h += item(w.surveyDate, QString::fromStdString(s.date));
     h += item(w.interval,
               run.trajectory.empty()
                   ? QString()
                   : QStringLiteral("%1 – %2 %3").arg(num(mdMin, 2), num(mdMax, 2), w.metre));
-    h += item(w.crew, param("CREW"));
-    const io::RunDescription& d = in.description;
+    h += item(w.crew, QString::fromStdString(d.crew));
     const ParameterWords pw = parameterWords(in.language);
     // The log's own LATI here (blank when it has none); the latitude the processing took, and
     // where it came from, among the processing parameters below.
@@ -277,33 +271,28 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
 
 }  // namespace
 
-bool renderPassport(const PassportInput& in, QByteArray* pdfBytes, QString* error) {
-    if (!in.run || !in.log) {
+bool paintPassport(const PassportInput& in, QPagedPaintDevice* device, QString* error) {
+    if (!in.run || !in.log || !device) {
         if (error)
             *error = QStringLiteral("nothing to report");
         return false;
     }
     const PassportWords w = passportWords(in.language);
     const AccuracyStatement acc = accuracyStatement(*in.run);
-    QBuffer file(pdfBytes);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error)
-            *error = QStringLiteral("passport: ") + file.errorString();
-        return false;
-    }
+    QPagedPaintDevice& pdf = *device;
+    pdf.setPageSize(QPageSize(QPageSize::A4));
+    pdf.setPageOrientation(QPageLayout::Landscape);  // the inclinometry table has 12 columns
+    pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+    const int resolution = pdf.logicalDpiX();
     {
-        QPdfWriter pdf(&file);
-        pdf.setPageSize(QPageSize(QPageSize::A4));
-        pdf.setPageOrientation(QPageLayout::Landscape);  // the inclinometry table has 12 columns
-        pdf.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
-        pdf.setResolution(300);
-        pdf.setTitle(w.title + QStringLiteral(" — ") +
-                     QString::fromStdString(in.log->header.strings.well));
-        pdf.setCreator(QStringLiteral("Apsida ") +
-                       QString::fromStdString(in.description.softwareVersion));
         QPainter painter(&pdf);
-        const QRectF page = pdf.pageLayout().paintRectPixels(pdf.resolution());
-        const double scale = pdf.resolution() / 72.0;  // points → device pixels
+        if (!painter.isActive()) {
+            if (error)
+                *error = QStringLiteral("passport: the device cannot be painted on");
+            return false;
+        }
+        const QRectF page = pdf.pageLayout().paintRectPixels(resolution);
+        const double scale = resolution / 72.0;  // points → device pixels
         // The layout measures fonts on the PDF device, so the page is in its pixels; a strip at
         // the bottom is left for the page number.
         const double footer = 14.0 * scale;
@@ -356,8 +345,33 @@ bool renderPassport(const PassportInput& in, QByteArray* pdfBytes, QString* erro
                          QStringLiteral("%1 %2 / %3").arg(w.page).arg(pages + 1).arg(pages + 1));
         painter.end();
     }
-    file.close();
     return true;
+}
+
+bool renderPassport(const PassportInput& in, QByteArray* pdfBytes, QString* error) {
+    if (!in.run || !in.log) {
+        if (error)
+            *error = QStringLiteral("nothing to report");
+        return false;
+    }
+    QBuffer file(pdfBytes);
+    if (!file.open(QIODevice::WriteOnly)) {
+        if (error)
+            *error = QStringLiteral("passport: ") + file.errorString();
+        return false;
+    }
+    bool ok = false;
+    {
+        QPdfWriter pdf(&file);
+        pdf.setResolution(300);
+        pdf.setTitle(passportWords(in.language).title + QStringLiteral(" — ") +
+                     QString::fromStdString(in.log->header.strings.well));
+        pdf.setCreator(QStringLiteral("Apsida ") +
+                       QString::fromStdString(in.description.softwareVersion));
+        ok = paintPassport(in, &pdf, error);
+    }
+    file.close();
+    return ok;
 }
 
 }  // namespace apsida::report

@@ -19,6 +19,8 @@
 #include "io/RunDescription.h"
 #include "io/TrajectoryTable.h"
 
+class QPagedPaintDevice;
+
 namespace apsida::report {
 
 struct PassportInput {
@@ -39,9 +41,15 @@ struct PassportInput {
 /// The PDF (A4) as bytes; false with the reason in `error`.
 bool renderPassport(const PassportInput& input, QByteArray* pdf, QString* error);
 
+/// The same pages painted on any paged device (a QPrinter: File ▸ Print the passport), which is
+/// set to A4 landscape with the passport's margins first; false with the reason in `error`.
+bool paintPassport(const PassportInput& input, QPagedPaintDevice* device, QString* error);
+
 /// The module's entry point, `extern "C"` so that run/PassportModule finds it by this name:
 /// bool apsida_render_passport(const PassportInput*, QByteArray*, QString*), renderPassport
 /// after making sure a QGuiApplication exists.
 inline constexpr const char* kPassportEntry = "apsida_render_passport";
+/// The second: bool apsida_paint_passport(const PassportInput*, QPagedPaintDevice*, QString*).
+inline constexpr const char* kPassportPaintEntry = "apsida_paint_passport";
 
 }  // namespace apsida::report
