@@ -1,9 +1,14 @@
-# apsida_views: Qt6 widgets, VTK scenes and the station table model (the well passport is
+# apsida_views: Qt6 widgets, VTK scenes, the station and continuous tables, the messages and the
+# run summary (the well passport is
 # apsida_report, report/). VTK stays inside views/*.cpp
 # and is linked privately; never VTK::GUISupportQt (Debian builds it against Qt5).
 add_library(apsida_views STATIC
   DependencyInfo.cpp
   StationTableModel.cpp
+  ContinuousTableModel.cpp
+  MessagesModel.cpp
+  RunSummaryPanel.cpp
+  SceneLabels.cpp
   VtkWidget.cpp
   ChartSupport.cpp
   TextStyle.cpp

@@ -6,10 +6,12 @@
 #include <vtkChartLegend.h>
 #include <vtkChartMatrix.h>
 #include <vtkChartXY.h>
+#include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPlot.h>
 #include <vtkPlotArea.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 #include <vtkVector.h>
@@ -19,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <span>
 #include <vector>
@@ -167,8 +170,11 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
             }
             if (x.empty())
                 continue;
-            const unsigned char rgba[4] = {90, 140, 220,
-                                           static_cast<unsigned char>(layer == 0 ? 45 : 70)};
+            // Opaque: a translucent band drawn over itself where VTK splits its polygon (it
+            // does so at the visible range's edges) came out darker on zoom.
+            const unsigned char rgba[4] = {static_cast<unsigned char>(layer == 0 ? 226 : 200),
+                                           static_cast<unsigned char>(layer == 0 ? 235 : 216),
+                                           static_cast<unsigned char>(layer == 0 ? 249 : 243), 255};
             vtkPlotArea* area = chart::addMaskedArea(
                 chart, "t", x, ylo, layer == 0 ? "station" : "position", yhi, valid, rgba);
             area->SetSelectable(false);
@@ -182,15 +188,25 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
             plot->SetLabel(Words::tr(kStyles[i].name).toStdString());  // the legend's text
             d.plots[i] = plot;
         }
-        chart->SetShowLegend(spec.curves.size() > 1);
+        // The track's name in its legend, inside the plot: a rotated axis title longer than the
+        // track ran into its neighbours'.
+        if (spec.curves.size() == 1)
+            d.plots[static_cast<std::size_t>(spec.curves.front())]->SetLabel(
+                spec.title.toStdString());
+        chart->SetShowLegend(true);
+        chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+        chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+        chart->GetLegend()->GetLabelProperties()->SetFontSize(11);
         vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
         vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
-        left->SetTitle(spec.title.toStdString());
+        left->SetTitle("");
         left->SetBehavior(vtkAxis::FIXED);
         left->SetRange(lo, hi);
         bottom->SetBehavior(vtkAxis::FIXED);
         bottom->SetRange(d.t0, d.t1);
+        // Time labels under the last track only: the tracks above keep the height.
         bottom->SetTitle(k == n - 1 ? Words::tr("Time, s").toStdString() : "");
+        bottom->SetLabelsVisible(k == n - 1);
         for (vtkAxis* a : {left, bottom}) {
             a->GetTitleProperties()->SetFontSize(12);
             a->GetLabelProperties()->SetFontSize(11);
@@ -199,7 +215,53 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
         if (spec.curves.front() == RawCurve::Depth)
             d.depth = chart;
     }
+    labelValueAxes();
     update(d.t0, d.t1, 1000);
+}
+
+void RawLogScene::labelValueAxes() {
+    Impl& d = *impl_;
+    for (std::size_t k = 0; k < d.charts.size(); ++k) {
+        vtkAxis* left = d.charts[k]->GetAxis(vtkAxis::LEFT);
+        if (d.charts[k] == d.depth) {
+            chart::labelDownward(left, 4);
+            continue;
+        }
+        // The range shown (a wheel zooms the values too), a few round ticks of it.
+        const std::vector<double> ticks =
+            chart::niceTicks(left->GetMinimum(), left->GetMaximum(), 4);
+        vtkNew<vtkDoubleArray> positions;
+        vtkNew<vtkStringArray> labels;
+        for (double t : ticks) {
+            positions->InsertNextValue(t);
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", t);
+            labels->InsertNextValue(text);
+        }
+        left->SetCustomTickPositions(positions, labels);
+    }
+}
+
+std::optional<std::size_t> RawLogScene::sampleAt(double t) const {
+    const auto& time = impl_->time;
+    if (time.empty())
+        return std::nullopt;
+    const auto it = std::lower_bound(time.begin(), time.end(), t);
+    std::size_t i = static_cast<std::size_t>(it - time.begin());
+    if (i == time.size())
+        return i - 1;
+    if (i > 0 && t - time[i - 1] < time[i] - t)
+        --i;
+    return i;
+}
+
+double RawLogScene::value(RawCurve curve, std::size_t sample) const {
+    const auto& v = impl_->values[static_cast<std::size_t>(curve)];
+    return sample < v.size() ? v[sample] : std::numeric_limits<double>::quiet_NaN();
+}
+
+double RawLogScene::time(std::size_t sample) const {
+    return sample < impl_->time.size() ? impl_->time[sample] : 0.0;
 }
 
 bool RawLogScene::update(double t0, double t1, std::size_t buckets) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 
 class vtkChartMatrix;
 class vtkChartXY;
@@ -48,6 +49,14 @@ class RawLogScene {
     [[nodiscard]] vtkChartXY* chart(std::size_t topFirst) const;
     /// The depth chart, whose axis is labelled positive downward.
     [[nodiscard]] vtkChartXY* depthChart() const;
+    /// Sets each chart's value axis to a few round ticks of its range (the depth's positive
+    /// downward); at least three per track.
+    void labelValueAxes();
+    /// The sample nearest time t, none without samples; a curve's value there in display units
+    /// (NaN where missing or not logged).
+    [[nodiscard]] std::optional<std::size_t> sampleAt(double t) const;
+    [[nodiscard]] double value(RawCurve curve, std::size_t sample) const;
+    [[nodiscard]] double time(std::size_t sample) const;
 
   private:
     struct Impl;

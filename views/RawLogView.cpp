@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QString>
+
 #include "ChartSupport.h"
 #include "VtkWidget.h"
 #include "core/processing/Processing.h"
@@ -26,7 +28,8 @@ struct RawLogView::Impl {
     vtkNew<vtkContextInteractorStyle> style;
     vtkNew<vtkCallbackCommand> startRender;
     RawLogScene scene;
-    std::array<double, 2> shared{0.0, 1.0};  // the time range all charts show
+    std::array<double, 2> shared{0.0, 1.0};       // the time range all charts show
+    std::vector<std::array<double, 2>> stations;  // each station's time span [s]
 };
 
 RawLogView::RawLogView(QWidget* parent) : RunView(parent), impl_(std::make_unique<Impl>()) {
@@ -39,6 +42,17 @@ RawLogView::RawLogView(QWidget* parent) : RunView(parent), impl_(std::make_uniqu
         static_cast<RawLogView*>(client)->beforeRender();
     });
     d.view->GetRenderer()->AddObserver(vtkCommand::StartEvent, d.startRender);
+    // A click inside a station's span selects it.
+    connect(vtkWidget(), &VtkWidget::clicked, this, [this](QPoint at) {
+        const auto t = timeAt(at);
+        if (!t)
+            return;
+        for (std::size_t i = 0; i < impl_->stations.size(); ++i)
+            if (*t >= impl_->stations[i][0] && *t <= impl_->stations[i][1]) {
+                emit stationPicked(static_cast<int>(i));
+                return;
+            }
+    });
 }
 
 RawLogView::~RawLogView() = default;
@@ -46,11 +60,15 @@ RawLogView::~RawLogView() = default;
 void RawLogView::setRun(const core::ProcessedRun& run, const core::RawLog& log) {
     impl_->scene.build(impl_->matrix, log, run.run.point.segmentation);
     impl_->shared = impl_->scene.fullRange();
+    impl_->stations.clear();
+    for (const auto& s : run.run.point.stations)
+        impl_->stations.push_back({s.segment.startTime, s.segment.endTime});
     vtkWidget()->requestRender();
 }
 
 void RawLogView::clear() {
     impl_->scene.clear();
+    impl_->stations.clear();
     vtkWidget()->requestRender();
 }
 
@@ -60,6 +78,64 @@ void RawLogView::setTimeRange(double t0, double t1) {
     for (std::size_t k = 0; k < d.scene.chartCount(); ++k)
         d.scene.chart(k)->GetAxis(vtkAxis::BOTTOM)->SetRange(t0, t1);
     vtkWidget()->requestRender();
+}
+
+void RawLogView::setHighlight(const Highlight& h) {
+    RunView::setHighlight(h);
+    Impl& d = *impl_;
+    if (h.station >= 0 && static_cast<std::size_t>(h.station) < d.stations.size()) {
+        const auto [t0, t1] = d.stations[static_cast<std::size_t>(h.station)];
+        const double margin = std::max(5.0, 0.15 * (t1 - t0));
+        setTimeRange(t0 - margin, t1 + margin);
+    } else if (h.time) {
+        const double half = 0.5 * (d.shared[1] - d.shared[0]);
+        setTimeRange(*h.time - half, *h.time + half);
+    }
+}
+
+void RawLogView::resetView() {
+    const auto full = impl_->scene.fullRange();
+    setTimeRange(full[0], full[1]);
+}
+
+std::optional<double> RawLogView::timeAt(QPoint at) const {
+    const Impl& d = *impl_;
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    const double sx = at.x() * ratio, sy = (vtkWidget()->height() - 1 - at.y()) * ratio;
+    for (std::size_t k = 0; k < d.scene.chartCount(); ++k) {
+        vtkChartXY* chart = d.scene.chart(k);
+        const int* p1 = chart->GetPoint1();
+        const int* p2 = chart->GetPoint2();
+        if (sx < p1[0] || sx > p2[0] || sy < p1[1] || sy > p2[1] || p2[0] <= p1[0])
+            continue;
+        return d.shared[0] + (sx - p1[0]) / (p2[0] - p1[0]) * (d.shared[1] - d.shared[0]);
+    }
+    return std::nullopt;
+}
+
+QString RawLogView::toolTipAt(QPoint at) const {
+    const auto t = timeAt(at);
+    if (!t)
+        return {};
+    const auto i = impl_->scene.sampleAt(*t);
+    if (!i)
+        return {};
+    const RawLogScene& s = impl_->scene;
+    const auto v = [&](RawCurve c, int decimals) {
+        const double x = s.value(c, *i);
+        return std::isfinite(x) ? QString::number(x, 'f', decimals) : QStringLiteral("—");
+    };
+    QString text = tr("t %1 s, MD %2 m\ngyro %3 °/h, frame %4°\naccel %5, %6, %7 g")
+                       .arg(QString::number(s.time(*i), 'f', 2),
+                            QString::number(-s.value(RawCurve::Depth, *i), 'f', 2),
+                            v(RawCurve::Gyro, 2), v(RawCurve::FrameAngle, 2),
+                            v(RawCurve::AccelX, 5), v(RawCurve::AccelY, 5), v(RawCurve::AccelZ, 5));
+    if (std::isfinite(s.value(RawCurve::Temperature, *i)))
+        text += tr("\ntemperature %1 °C").arg(v(RawCurve::Temperature, 2));
+    for (std::size_t k = 0; k < impl_->stations.size(); ++k)
+        if (s.time(*i) >= impl_->stations[k][0] && s.time(*i) <= impl_->stations[k][1])
+            text += tr("\nstation %1").arg(k + 1);
+    return text;
 }
 
 std::array<double, 2> RawLogView::timeRange() const {
@@ -92,8 +168,7 @@ void RawLogView::beforeRender() {
     const int* p2 = d.scene.chart(0)->GetPoint2();
     const int width = p2[0] - p1[0];
     d.scene.update(d.shared[0], d.shared[1], width > 50 ? static_cast<std::size_t>(width) : 1000);
-    if (vtkChartXY* depth = d.scene.depthChart())
-        chart::labelDownward(depth->GetAxis(vtkAxis::LEFT), 5);
+    d.scene.labelValueAxes();
 }
 
 }  // namespace apsida::views

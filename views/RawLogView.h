@@ -6,6 +6,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "RawLogScene.h"
 #include "RunView.h"
@@ -20,6 +22,15 @@ class RawLogView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+
+    /// A station: its span in view with a margin; a time: centred, the zoom kept.
+    void setHighlight(const Highlight& highlight) override;
+    /// The whole log.
+    void resetView() override;
+    /// The time under the mouse and every curve's value there (the nearest sample).
+    [[nodiscard]] QString toolTipAt(QPoint at) const override;
+    /// The time at a widget point, none outside the tracks.
+    [[nodiscard]] std::optional<double> timeAt(QPoint at) const;
 
     /// Shows [t0, t1] of the log [s] in every chart (zoom to a station, say).
     void setTimeRange(double t0, double t1);

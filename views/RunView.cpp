@@ -6,4 +6,8 @@ RunView::RunView(QWidget* parent) : VtkView(parent) {}
 
 RunView::~RunView() = default;
 
+void RunView::setHighlight(const Highlight& highlight) {
+    highlight_ = highlight;
+}
+
 }  // namespace apsida::views

@@ -2,6 +2,10 @@
 // The common shape of every view of a processed run: a VtkView fed by one call with the processed
 // run and the raw log it came from. The main window keeps a list of RunView* and feeds them all
 // the same way. A view keeps no reference to the data it is given: it builds its scene and lets go.
+// The selection the window shows in every view (a station or a continuous point) comes in through
+// setHighlight; a station the user clicks in a view goes out through stationPicked.
+
+#include <optional>
 
 #include "VtkView.h"
 
@@ -11,6 +15,15 @@ struct RawLog;
 }  // namespace apsida::core
 
 namespace apsida::views {
+
+/// What the window has selected, for the views to show: a station (its index in
+/// run.point.stations, -1 none) or a point of the survey by its MD and time.
+struct Highlight {
+    int station = -1;
+    std::optional<double> measuredDepth;  ///< [m]
+    std::optional<double> time;           ///< [s]
+    [[nodiscard]] bool empty() const { return station < 0 && !measuredDepth && !time; }
+};
 
 class RunView : public VtkView {
     Q_OBJECT
@@ -22,10 +35,17 @@ class RunView : public VtkView {
     virtual void setRun(const core::ProcessedRun& run, const core::RawLog& log) = 0;
     /// Empties the view (no run loaded).
     virtual void clear() = 0;
+    /// Shows the selection (a marker on the station or point; the raw log brings it into view).
+    /// The default shows nothing.
+    virtual void setHighlight(const Highlight& highlight);
+    [[nodiscard]] const Highlight& highlight() const { return highlight_; }
 
   signals:
     /// The user clicked a station: its index in run.point.stations.
     void stationPicked(int index);
+
+  protected:
+    Highlight highlight_;
 };
 
 }  // namespace apsida::views

@@ -16,6 +16,10 @@ void SectionView::useDefaultSectionAzimuth() {
     rebuild();
 }
 
+void SectionView::presetSectionAzimuth(std::optional<double> degrees) {
+    setAzimuthForBuild(core::units::degToRad(degrees.value_or(0.0)), !degrees.has_value());
+}
+
 double SectionView::sectionAzimuth() const {
     return core::units::radToDeg(azimuthUsed());
 }

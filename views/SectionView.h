@@ -3,6 +3,8 @@
 // downward (plotted as −TVD, labelled positive), at true scale, stations marked. The azimuth is
 // by default the direction of the bottom point's displacement.
 
+#include <optional>
+
 #include "WellPlotView.h"
 
 namespace apsida::views {
@@ -16,6 +18,8 @@ class SectionView : public WellPlotView {
     void setSectionAzimuth(double degrees);
     /// Back to the default (the bottom point's displacement direction).
     void useDefaultSectionAzimuth();
+    /// The azimuth the next setRun builds with (the project's; none: the default), no rebuild.
+    void presetSectionAzimuth(std::optional<double> degrees);
     /// The azimuth the plot was built with [degrees].
     [[nodiscard]] double sectionAzimuth() const;
 };

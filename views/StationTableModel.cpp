@@ -41,6 +41,13 @@ void StationTableModel::setRun(const core::ProcessedRun* run,
     endResetModel();
 }
 
+void StationTableModel::setChangedByEdit(std::set<std::size_t> stations, const QString& edit) {
+    changed_ = std::move(stations);
+    edit_ = edit;
+    if (rowCount() > 0)
+        emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+}
+
 int StationTableModel::rowCount(const QModelIndex& parent) const {
     if (parent.isValid() || !run_)
         return 0;
@@ -58,18 +65,43 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
     const core::StationReport& s = run_->run.point.stations.at(row);
     const auto found = overrides_.find(row);
     const bool overridden = found != overrides_.end() && !found->second.empty();
+    const core::StationOverride none;
+    const core::StationOverride& o = overridden ? found->second : none;
+    const bool changed = changed_.count(row) > 0;
+    // Which cells the user's override set: each marked in its own column only.
+    const bool marked = (index.column() == Formula && o.formula) ||
+                        (index.column() == Azimuth && o.quadrant) ||
+                        (index.column() == Status && o.excluded) ||
+                        (index.column() == Positions && !o.excludedPositions.empty());
     if (role == StationIndexRole)
         return static_cast<qulonglong>(row);
     if (role == OverriddenRole)
         return overridden;
+    if (role == ChangedByEditRole)
+        return changed;
     if (role == Qt::ForegroundRole && !s.ok)
         return QBrush(QColor(160, 40, 40));
+    if (role == Qt::BackgroundRole && changed)
+        return QBrush(QColor(255, 250, 160));
     if (role == Qt::BackgroundRole && s.ok && !s.flags.empty())
         return QBrush(QColor(255, 236, 200));
-    if (role == Qt::FontRole && overridden && index.column() == Formula) {
+    if (role == Qt::FontRole && marked) {
         QFont f;
         f.setBold(true);
         return f;
+    }
+    if (role == Qt::ToolTipRole && changed && index.column() != Reason && index.column() != Flags)
+        return tr("Changed by the last edit (%1), not by an override of its own").arg(edit_);
+    if (role == Qt::ToolTipRole && marked) {
+        if (index.column() == Formula)
+            return tr("Formula set by the user");
+        if (index.column() == Azimuth)
+            return o.quadrant == core::QuadrantChoice::Mirror
+                       ? tr("Quadrant set by the user: the mirror 180° − A")
+                       : tr("Quadrant set by the user: the formulas' branch");
+        if (index.column() == Status)
+            return tr("Excluded by the user");
+        return tr("Positions excluded by the user");
     }
     if (role == Qt::TextAlignmentRole)
         return index.column() == Reason || index.column() == Flags
@@ -98,7 +130,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
         case SigmaAzimuth:
             return r && r->azimuthDefined ? degrees(r->azimuth.sigma) : QString();
         case Formula:
-            return r ? formulaName(r->formula) + (overridden ? QStringLiteral(" *") : QString())
+            return r ? formulaName(r->formula) + (o.formula ? QStringLiteral(" *") : QString())
                      : QString();
         case Reason:
             return QString::fromStdString(s.reason);

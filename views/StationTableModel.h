@@ -5,6 +5,7 @@
 
 #include <QAbstractTableModel>
 #include <map>
+#include <set>
 
 #include "core/processing/PointSurvey.h"
 #include "core/processing/Processing.h"
@@ -30,14 +31,18 @@ class StationTableModel : public QAbstractTableModel {
         Flags,
         ColumnCount
     };
-    /// Extra roles: the station's 0-based index, and whether the user changed it.
-    enum Role { StationIndexRole = Qt::UserRole + 1, OverriddenRole };
+    /// Extra roles: the station's 0-based index, whether the user changed it, and whether the last
+    /// edit changed it as a side effect (an edit of another station).
+    enum Role { StationIndexRole = Qt::UserRole + 1, OverriddenRole, ChangedByEditRole };
 
     explicit StationTableModel(QObject* parent = nullptr);
 
     /// Replaces the content (a reset: the table shows the new run).
     void setRun(const core::ProcessedRun* run,
                 const std::map<std::size_t, core::StationOverride>& overrides);
+    /// The stations the last edit changed besides the one edited (highlighted, with a tooltip
+    /// naming the edit); empty clears the marks.
+    void setChangedByEdit(std::set<std::size_t> stations, const QString& edit);
 
     [[nodiscard]] int rowCount(const QModelIndex& parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex& parent = {}) const override;
@@ -48,6 +53,8 @@ class StationTableModel : public QAbstractTableModel {
   private:
     const core::ProcessedRun* run_ = nullptr;
     std::map<std::size_t, core::StationOverride> overrides_;
+    std::set<std::size_t> changed_;
+    QString edit_;
 };
 
 }  // namespace apsida::views

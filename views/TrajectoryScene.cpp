@@ -2,10 +2,8 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkCubeAxesActor.h>
 #include <vtkCubeSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkGlyph3D.h>
@@ -20,7 +18,6 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
-#include <vtkStringArray.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
@@ -36,6 +33,7 @@
 #include <string>
 
 #include "ChartSupport.h"
+#include "SceneLabels.h"
 #include "TextStyle.h"
 #include "UncertaintyGeometry.h"
 #include "WellPath.h"
@@ -56,6 +54,11 @@ struct TrajectoryScene::Impl {
     std::array<double, 2> colourRange{0.0, 0.0};
     std::size_t ellipses = 0;
     double exaggeration = 1.0;
+    SceneLabels labels;
+    vtkSmartPointer<vtkActor> highlight;
+    double highlightRadius = 1.0;
+    std::array<double, 6> camera{};             // position, focal point as framed by build
+    std::vector<std::array<double, 3>> points;  // the trajectory's, in world coordinates
 
     void add(vtkProp* prop) {
         renderer->AddViewProp(prop);
@@ -135,29 +138,6 @@ vtkSmartPointer<vtkActor> actorOf(vtkPolyData* data, double r, double g, double 
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(r, g, b);
     return actor;
-}
-
-vtkSmartPointer<vtkBillboardTextActor3D> labelAt(const std::array<double, 3>& at,
-                                                 const QString& words, int size) {
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-    label->SetInput(words.toUtf8().constData());
-    label->SetPosition(at[0], at[1], at[2]);
-    label->SetDisplayOffset(10, 0);
-    label->GetTextProperty()->SetFontSize(size);
-    label->GetTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
-    label->GetTextProperty()->SetVerticalJustificationToCentered();
-    text::useFont(label->GetTextProperty());
-    return label;
-}
-
-/// The major tick step vtkCubeAxesActor 9.1 takes for an axis of length `range` > 0
-/// (AdjustTicksComputeRange: the power of ten below it, halved under 5 ticks, fifths under 3).
-double cubeAxesStep(double range) {
-    double power = std::log10(range);
-    power = power < 0.0 ? std::floor(power) : std::floor(power + 1e-9);
-    const double decade = std::pow(10.0, power);
-    const int ticks = static_cast<int>(std::floor(range / decade + 1e-9)) + 1;
-    return decade / (ticks <= 2 ? 5.0 : ticks < 5 ? 2.0 : 1.0);
 }
 
 /// The 95 % envelope: a ring normal to the hole at every dense point (the covariance linear in MD
@@ -259,6 +239,9 @@ void TrajectoryScene::clear() {
         for (auto& prop : d.props)
             d.renderer->RemoveViewProp(prop);
     d.props.clear();
+    d.labels.clear();
+    d.highlight = nullptr;
+    d.points.clear();
     d.stations.clear();
     d.states.clear();
     d.ellipses = 0;
@@ -318,11 +301,15 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
                                   ? Words::tr("Azimuth σ, deg")
                               : settings.doglegPer == 30 ? Words::tr("DLS, deg/30 m")
                                                          : Words::tr("DLS, deg/10 m");
-        bar->SetTitle(title.toUtf8().constData());
+        // The title is a label of ours above the bar (the bar's own spills over its frame).
+        bar->SetTitle("");
         bar->SetNumberOfLabels(5);
         bar->SetWidth(0.08);
         bar->SetHeight(0.45);
-        bar->SetPosition(0.83, 0.05);  // room for the title, centred over the bar
+        bar->SetPosition(0.86, 0.05);
+        d.labels.addObstacle({0.86, 0.05, 0.94, 0.50}, Words::tr("colour scale"));
+        d.add(
+            d.labels.addFixed({0.80, 0.52}, title, 13, {kDarkText[0], kDarkText[1], kDarkText[2]}));
         bar->GetTitleTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
         bar->GetLabelTextProperty()->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
         bar->UnconstrainedFontSizeOn();
@@ -350,14 +337,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         const QString caption =
             d.exaggeration > 1.0 ? Words::tr("95 % uncertainty x%1").arg(d.exaggeration, 0, 'f', 0)
                                  : Words::tr("95 % uncertainty");
-        vtkNew<vtkTextActor> legend;
-        legend->SetInput(caption.toUtf8().constData());
-        legend->GetTextProperty()->SetFontSize(13);
-        legend->GetTextProperty()->SetColor(0.75, 0.35, 0.05);
-        text::useFont(legend->GetTextProperty());
-        legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-        legend->GetPositionCoordinate()->SetValue(0.02, 0.03);
-        d.add(legend);
+        d.add(d.labels.addFixed({0.02, 0.03}, caption, 13, {0.75, 0.35, 0.05}));
     }
 
     // Stations: spheres in their QC colour, at their MD on the trajectory.
@@ -402,7 +382,8 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     head->SetYLength(0.04 * extent);
     head->SetZLength(0.01 * extent);
     d.add(actorOf(head->GetOutputPort(), 0.35, 0.35, 0.4));
-    d.add(labelAt({0, 0, 0.01 * extent}, Words::tr("wellhead"), 13));
+    d.add(
+        d.labels.add({0, 0, 0.01 * extent}, Words::tr("wellhead"), 13, SceneLabels::Name, {10, 0}));
 
     // North arrow beyond the grid's south-east corner, lying on the ground (z = 0), clear of the
     // wellhead.
@@ -416,8 +397,8 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     placed->SetInputConnection(arrow->GetOutputPort());
     placed->SetTransform(turn);
     d.add(actorOf(placed->GetOutputPort(), 0.75, 0.1, 0.1));
-    d.add(labelAt({hi[0] + 0.15 * extent, lo[1] - 0.1 * extent + 1.1 * arrowLength, 0.0},
-                  Words::tr("N"), 18));
+    d.add(d.labels.add({hi[0] + 0.15 * extent, lo[1] - 0.1 * extent + 1.1 * arrowLength, 0.0},
+                       Words::tr("N"), 18, SceneLabels::Name, {0, 0}, {0.75, 0.1, 0.1}));
 
     // MD labels every interval, beside the path.
     std::vector<double> marks;
@@ -430,55 +411,78 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
         marks = chart::niceTicks(mdTop, mdBottom, 10);
     }
     for (double md : marks) {
-        d.add(labelAt(worldOf(trajectoryAt(t, md)), Words::tr("%1 m").arg(md, 0, 'f', 0), 12));
+        d.add(d.labels.add(worldOf(trajectoryAt(t, md)), Words::tr("%1 m").arg(md, 0, 'f', 0), 12,
+                           SceneLabels::Mark, {10, 0}));
     }
 
-    // Axes with a grid.
-    vtkNew<vtkCubeAxesActor> axes;
+    // Axes of our own (vtkCubeAxesActor's labels cannot be kept apart): a grid on the bottom
+    // plane, east along its south edge, north along its east edge, TVD down its south-west
+    // corner; every number a label that gives way to the titles and marks (SceneLabels).
     const double pad = 0.05 * extent;
-    // The vertical axis from 0 down to a whole number of its steps, labelled by our own strings
-    // (VTK spreads them evenly from end to end): TVD positive downward, the deepest with its unit
-    // in place of the axis title. VTK 9.1 cannot label a reversed range (one stray label in 2D
-    // mode), and its 2D title of a vertical axis lies over the labels.
-    const double step = cubeAxesStep(std::max(pad - lo[2], 1.0));
-    const double steps = std::ceil((pad - lo[2]) / step - 1e-9);
-    vtkNew<vtkStringArray> depthLabels;
-    depthLabels->InsertNextValue(
-        Words::tr("%1 m TVD").arg(steps * step, 0, 'f', 0).toStdString());  // the deepest
-    for (double k = steps - 1.0; k >= 0.0; k -= 1.0)
-        depthLabels->InsertNextValue(QString::number(k * step, 'f', 0).toStdString());
-    axes->SetBounds(lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, -steps * step, 0.0);
-    axes->SetZAxisRange(-steps * step, 0.0);
-    axes->SetAxisLabels(2, depthLabels);
-    axes->SetCamera(renderer->GetActiveCamera());
-    axes->SetXTitle(Words::tr("East, m").toUtf8().constData());
-    axes->SetYTitle(Words::tr("North, m").toUtf8().constData());
-    axes->SetZTitle("");
-    axes->SetXLabelFormat("%.0f");
-    axes->SetYLabelFormat("%.0f");
-    axes->SetZLabelFormat("%.0f");
-    axes->SetLabelScaling(false, 0, 0, 0);  // metres as they are, no ×10³
-    axes->SetFlyModeToOuterEdges();
-    axes->SetScreenSize(7.0);  // smaller labels: at 640 px wide they ran into each other
-    axes->SetLabelOffset(12.0);
-    axes->SetUse2DMode(1);  // FreeType with the views' font; vtkVectorText is ASCII only
-    axes->DrawXGridlinesOn();
-    axes->DrawYGridlinesOn();
-    axes->SetGridLineLocation(vtkCubeAxesActor::VTK_GRID_LINES_FURTHEST);
-    for (int k = 0; k < 3; ++k) {
-        axes->GetTitleTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
-        axes->GetLabelTextProperty(k)->SetColor(kDarkText[0], kDarkText[1], kDarkText[2]);
-        axes->GetTitleTextProperty(k)->SetFontSize(13);
-        axes->GetLabelTextProperty(k)->SetFontSize(11);
-        text::useFont(axes->GetTitleTextProperty(k));
-        text::useFont(axes->GetLabelTextProperty(k));
+    const double x0 = lo[0] - pad, x1 = hi[0] + pad, y0 = lo[1] - pad, y1 = hi[1] + pad;
+    const std::vector<double> depthTicks = chart::niceTicks(0.0, pad - lo[2], 5);
+    const double zBottom = depthTicks.empty() ? lo[2] - pad : -depthTicks.back();
+    const double zb = std::min(zBottom, lo[2] - 0.5 * pad);
+    vtkNew<vtkPoints> gridPoints;
+    vtkNew<vtkCellArray> gridLines, axisLines;
+    const auto segment = [&](vtkCellArray* cells, std::array<double, 3> a,
+                             std::array<double, 3> b) {
+        const vtkIdType ids[2] = {gridPoints->InsertNextPoint(a.data()),
+                                  gridPoints->InsertNextPoint(b.data())};
+        cells->InsertNextCell(2, ids);
+    };
+    const std::array<double, 3> darkText{kDarkText[0], kDarkText[1], kDarkText[2]};
+    for (double x : chart::niceTicks(x0, x1, 5)) {
+        segment(gridLines, {x, y0, zb}, {x, y1, zb});
+        d.add(d.labels.add({x, y0, zb}, QString::number(x, 'f', 0), 11, SceneLabels::Number,
+                           {0, -12}, darkText));
     }
-    axes->GetXAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
-    axes->GetYAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
-    axes->GetZAxesLinesProperty()->SetColor(0.4, 0.4, 0.45);
-    axes->GetXAxesGridlinesProperty()->SetColor(0.8, 0.8, 0.85);
-    axes->GetYAxesGridlinesProperty()->SetColor(0.8, 0.8, 0.85);
-    d.add(axes);
+    for (double y : chart::niceTicks(y0, y1, 5)) {
+        segment(gridLines, {x0, y, zb}, {x1, y, zb});
+        d.add(d.labels.add({x1, y, zb}, QString::number(y, 'f', 0), 11, SceneLabels::Number, {8, 0},
+                           darkText));
+    }
+    for (std::size_t k = 0; k < depthTicks.size(); ++k) {
+        const double z = -depthTicks[k];
+        if (z < zb)
+            break;
+        segment(axisLines, {x0, y0, z}, {x0 + 0.02 * extent, y0, z});
+        const bool deepest = k + 1 == depthTicks.size() || -depthTicks[k + 1] < zb;
+        d.add(d.labels.add({x0, y0, z},
+                           deepest ? Words::tr("%1 m TVD").arg(depthTicks[k], 0, 'f', 0)
+                                   : QString::number(depthTicks[k], 'f', 0),
+                           11, deepest ? SceneLabels::Name : SceneLabels::Number, {-8, 0},
+                           darkText));
+    }
+    segment(axisLines, {x0, y0, zb}, {x1, y0, zb});
+    segment(axisLines, {x1, y0, zb}, {x1, y1, zb});
+    segment(axisLines, {x0, y0, zb}, {x0, y0, 0.0});
+    d.add(d.labels.add({0.5 * (x0 + x1), y0, zb}, Words::tr("East, m"), 13, SceneLabels::Title,
+                       {0, -30}, darkText));
+    d.add(d.labels.add({x1, 0.5 * (y0 + y1), zb}, Words::tr("North, m"), 13, SceneLabels::Title,
+                       {45, -16}, darkText));
+    for (auto [cells, rgb] : {std::pair<vtkCellArray*, double>{gridLines, 0.82},
+                              std::pair<vtkCellArray*, double>{axisLines, 0.42}}) {
+        vtkNew<vtkPolyData> lines;
+        lines->SetPoints(gridPoints);
+        lines->SetLines(cells);
+        const vtkSmartPointer<vtkActor> actor = actorOf(lines, rgb, rgb, rgb + 0.04);
+        actor->GetProperty()->SetLineWidth(1.0f);
+        d.add(actor);
+    }
+
+    // The selection's marker (TrajectoryView::setHighlight moves it), hidden until asked for.
+    vtkNew<vtkSphereSource> marker;
+    d.highlightRadius = 0.025 * extent;
+    marker->SetRadius(d.highlightRadius);
+    marker->SetThetaResolution(24);
+    marker->SetPhiResolution(24);
+    d.highlight = actorOf(marker->GetOutputPort(), 1.0, 0.85, 0.1);
+    d.highlight->GetProperty()->SetOpacity(0.55);
+    d.highlight->VisibilityOff();
+    d.add(d.highlight);
+    for (const auto& p : t)
+        d.points.push_back(worldOf(p));
 
     // Looking from the south-east and above, z up.
     vtkCamera* camera = renderer->GetActiveCamera();
@@ -489,6 +493,47 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     camera->SetViewUp(0.0, 0.0, 1.0);
     renderer->ResetCamera();
     renderer->ResetCameraClippingRange();
+    double position[3], focal[3];
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focal);
+    d.camera = {position[0], position[1], position[2], focal[0], focal[1], focal[2]};
+}
+
+void TrajectoryScene::resetCamera() {
+    Impl& d = *impl_;
+    if (!d.renderer || d.points.empty())
+        return;
+    vtkCamera* camera = d.renderer->GetActiveCamera();
+    camera->SetPosition(d.camera[0], d.camera[1], d.camera[2]);
+    camera->SetFocalPoint(d.camera[3], d.camera[4], d.camera[5]);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    d.renderer->ResetCamera();
+    d.renderer->ResetCameraClippingRange();
+}
+
+void TrajectoryScene::setHighlight(const std::optional<std::array<double, 3>>& world) {
+    Impl& d = *impl_;
+    if (!d.highlight)
+        return;
+    d.highlight->SetVisibility(world ? 1 : 0);
+    if (world)
+        d.highlight->SetPosition((*world)[0], (*world)[1], (*world)[2]);
+}
+
+bool TrajectoryScene::highlightShown() const {
+    return impl_->highlight && impl_->highlight->GetVisibility() != 0;
+}
+
+void TrajectoryScene::declutter(vtkRenderer* renderer) {
+    impl_->labels.declutter(renderer);
+}
+
+std::vector<TextBox> TrajectoryScene::textBoxes(vtkRenderer* renderer, double pixelRatio) const {
+    return impl_->labels.boxes(renderer, pixelRatio);
+}
+
+const std::vector<std::array<double, 3>>& TrajectoryScene::pointPositions() const {
+    return impl_->points;
 }
 
 }  // namespace apsida::views

@@ -8,7 +8,10 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include "TextBox.h"
 
 class vtkRenderer;
 
@@ -51,6 +54,17 @@ class TrajectoryScene {
                const TrajectorySceneSettings& settings);
     /// Removes its props from the renderer.
     void clear();
+
+    /// The camera back to where build framed it.
+    void resetCamera();
+    /// The selection's marker at a world point, or hidden.
+    void setHighlight(const std::optional<std::array<double, 3>>& world);
+    [[nodiscard]] bool highlightShown() const;
+    /// Shows the labels that fit this frame (before each render) and says where they are.
+    void declutter(vtkRenderer* renderer);
+    [[nodiscard]] std::vector<TextBox> textBoxes(vtkRenderer* renderer, double pixelRatio) const;
+    /// World positions of the trajectory's points (run.trajectory, in order).
+    [[nodiscard]] const std::vector<std::array<double, 3>>& pointPositions() const;
 
     /// World positions (east, north, −TVD) [m] of run.point.stations, in that order.
     [[nodiscard]] const std::vector<std::array<double, 3>>& stationPositions() const;

@@ -1,5 +1,6 @@
 #include "TrajectoryView.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
@@ -9,12 +10,15 @@
 #include <optional>
 
 #include "VtkWidget.h"
+#include "WellPath.h"
+#include "core/base/Units.h"
 #include "core/processing/Processing.h"
 
 namespace apsida::views {
 
 struct TrajectoryView::Impl {
     vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkCallbackCommand> beforeRender;
     TrajectoryScene scene;
     TrajectorySceneSettings settings;
     // A copy of the run, so that a setting can rebuild the scene without the caller.
@@ -40,6 +44,13 @@ TrajectoryView::TrajectoryView(QWidget* parent) : RunView(parent), impl_(std::ma
     vtkWidget()->renderWindow()->AddRenderer(impl_->renderer);
     connect(vtkWidget(), &VtkWidget::picked, this,
             [this](vtkRenderer*, std::array<double, 3> world) { onPicked(world); });
+    // Before each frame the labels that would collide give way (SceneLabels).
+    impl_->beforeRender->SetClientData(this);
+    impl_->beforeRender->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+        auto* self = static_cast<TrajectoryView*>(client);
+        self->impl_->scene.declutter(self->impl_->renderer);
+    });
+    impl_->renderer->AddObserver(vtkCommand::StartEvent, impl_->beforeRender);
 }
 
 TrajectoryView::~TrajectoryView() = default;
@@ -92,7 +103,64 @@ const TrajectoryScene& TrajectoryView::scene() const {
 void TrajectoryView::rebuild() {
     if (impl_->run)
         impl_->scene.build(impl_->renderer, *impl_->run, impl_->settings);
+    setHighlight(highlight_);
     vtkWidget()->requestRender();
+}
+
+void TrajectoryView::setHighlight(const Highlight& h) {
+    RunView::setHighlight(h);
+    std::optional<std::array<double, 3>> at;
+    const auto& stations = impl_->scene.stationPositions();
+    if (h.station >= 0 && static_cast<std::size_t>(h.station) < stations.size())
+        at = stations[static_cast<std::size_t>(h.station)];
+    else if (h.measuredDepth && impl_->run && !impl_->run->trajectory.empty()) {
+        const auto p = trajectoryAt(impl_->run->trajectory, *h.measuredDepth);
+        at = std::array<double, 3>{p.east, p.north, -p.verticalDepth};
+    }
+    impl_->scene.setHighlight(at);
+    vtkWidget()->requestRender();
+}
+
+void TrajectoryView::resetView() {
+    impl_->scene.resetCamera();
+    vtkWidget()->requestRender();
+}
+
+QString TrajectoryView::toolTipAt(QPoint at) const {
+    if (!impl_->run)
+        return {};
+    const auto& points = impl_->scene.pointPositions();
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    const double cx = at.x() * ratio, cy = (vtkWidget()->height() - 1 - at.y()) * ratio;
+    int best = -1;
+    double bestDistance = 12.0 * ratio;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto p = toDisplay(impl_->renderer, points[i]);
+        const double distance = std::hypot(p[0] - cx, p[1] - cy);
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = static_cast<int>(i);
+        }
+    }
+    if (best < 0)
+        return {};
+    const core::ProcessedRun& run = *impl_->run;
+    const core::TrajectoryPoint& p = run.trajectory[static_cast<std::size_t>(best)];
+    const auto deg = [](double rad) { return QString::number(core::units::radToDeg(rad), 'f', 2); };
+    QString text =
+        tr("MD %1 m\ninclination %2°, azimuth %3°\nTVD %4 m, N %5 m, E %6 m")
+            .arg(QString::number(p.station.measuredDepth, 'f', 2), deg(p.station.inclination),
+                 deg(p.station.azimuth), QString::number(p.verticalDepth, 'f', 2),
+                 QString::number(p.north, 'f', 2), QString::number(p.east, 'f', 2));
+    const auto& stations = run.run.point.stations;
+    for (std::size_t i = 0; i < stations.size(); ++i)
+        if (std::abs(stations[i].segment.depth - p.station.measuredDepth) < 0.01)
+            text.prepend(tr("Station %1\n").arg(i + 1));
+    return text;
+}
+
+std::vector<TextBox> TrajectoryView::textBoxes() const {
+    return impl_->scene.textBoxes(impl_->renderer, vtkWidget()->devicePixelRatioF());
 }
 
 QPointF TrajectoryView::stationOnScreen(int index) const {

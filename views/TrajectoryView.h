@@ -18,6 +18,15 @@ class TrajectoryView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+    /// A marker on the station (at its MD on the path) or on the point at the highlight's MD.
+    void setHighlight(const Highlight& highlight) override;
+    /// The camera as first framed.
+    void resetView() override;
+    /// The survey point nearest the mouse within a few pixels: its MD, inclination, azimuth,
+    /// TVD, north, east (and its station number).
+    [[nodiscard]] QString toolTipAt(QPoint at) const override;
+    /// The labels shown in the last frame (SceneLabels: they never overlap) and the colour scale.
+    [[nodiscard]] std::vector<TextBox> textBoxes() const override;
 
     /// Recolours the tube (rebuilds the scene from the last run).
     void setColourBy(ColourBy colourBy);

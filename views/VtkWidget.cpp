@@ -11,11 +11,13 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QSurfaceFormat>
+#include <QToolTip>
 #include <QWheelEvent>
 
 namespace apsida::views {
@@ -28,6 +30,7 @@ struct VtkWidget::Impl {
     QOpenGLContext* context = nullptr;
     QPoint pressAt;
     bool dragged = false;
+    std::function<QString(QPoint)> toolTip;
     int wheelDelta = 0;
 };
 
@@ -88,6 +91,32 @@ vtkGenericOpenGLRenderWindow* VtkWidget::renderWindow() const {
 
 void VtkWidget::setInteractorStyle(vtkInteractorObserver* style) {
     impl_->interactor->SetInteractorStyle(style);
+}
+
+void VtkWidget::setToolTipProvider(std::function<QString(QPoint)> provider) {
+    impl_->toolTip = std::move(provider);
+}
+
+bool VtkWidget::event(QEvent* e) {
+    if (e->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(e);
+        const QString text = impl_->toolTip ? impl_->toolTip(help->pos()) : QString();
+        if (text.isEmpty())
+            QToolTip::hideText();
+        else
+            QToolTip::showText(help->globalPos(), text, this);
+        return true;
+    }
+    return QOpenGLWidget::event(e);
+}
+
+void VtkWidget::mouseDoubleClickEvent(QMouseEvent* e) {
+    if (e->button() == Qt::LeftButton) {
+        emit resetRequested();
+        e->accept();
+        return;
+    }
+    QOpenGLWidget::mouseDoubleClickEvent(e);
 }
 
 void VtkWidget::requestRender() {
@@ -212,7 +241,10 @@ void VtkWidget::mouseReleaseEvent(QMouseEvent* e) {
         default:
             break;
     }
+    if (e->button() == Qt::RightButton && !d.dragged)
+        emit contextMenuAt(e->position().toPoint());
     if (e->button() == Qt::LeftButton && !d.dragged) {
+        emit clicked(e->position().toPoint());
         const int* pos = d.interactor->GetEventPosition();
         vtkRenderer* renderer = d.interactor->FindPokedRenderer(pos[0], pos[1]);
         if (renderer) {
@@ -246,6 +278,11 @@ void VtkWidget::wheelEvent(QWheelEvent* e) {
 
 void VtkWidget::keyPressEvent(QKeyEvent* e) {
     Impl& d = *impl_;
+    if (e->key() == Qt::Key_Home) {
+        emit resetRequested();
+        e->accept();
+        return;
+    }
     const QPoint pos = mapFromGlobal(QCursor::pos());
     setEvent(d.interactor, this, pos, e->modifiers(), e->isAutoRepeat());
     const QByteArray text = e->text().toLatin1();

@@ -6,7 +6,9 @@
 // VTK types are only forward-declared here; the state lives in the private implementation.
 
 #include <QOpenGLWidget>
+#include <QString>
 #include <array>
+#include <functional>
 #include <memory>
 
 class vtkGenericOpenGLRenderWindow;
@@ -30,6 +32,10 @@ class VtkWidget : public QOpenGLWidget {
     /// Renders now and returns the frame (for --screenshot and tests).
     QImage grabScene();
 
+    /// What the tooltip says at a point of the widget (empty: no tooltip); asked on Qt's ToolTip
+    /// event, so it follows the mouse.
+    void setToolTipProvider(std::function<QString(QPoint)> provider);
+
     /// Sets the surface format VTK needs (OpenGL 3.2 core, depth 24, stencil 8); call once before
     /// the QApplication is made.
     static void setDefaultSurfaceFormat();
@@ -37,6 +43,12 @@ class VtkWidget : public QOpenGLWidget {
   signals:
     /// A click without a drag: the renderer under it and the world point picked (x, y, z).
     void picked(vtkRenderer* renderer, std::array<double, 3> world);
+    /// A click without a drag, at the widget's point (y down): 2D views find what is there.
+    void clicked(QPoint at);
+    /// Home or a double-click: back to the whole view.
+    void resetRequested();
+    /// A right click without a drag (a right drag zooms the camera): the view's context menu.
+    void contextMenuAt(QPoint at);
 
   protected:
     void initializeGL() override;
@@ -45,6 +57,8 @@ class VtkWidget : public QOpenGLWidget {
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    bool event(QEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void keyReleaseEvent(QKeyEvent* event) override;

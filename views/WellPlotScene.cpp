@@ -70,6 +70,28 @@ void addSeries(vtkChartXY* chart, int type, const QString& label, const std::vec
 
 }  // namespace
 
+std::array<double, 2> WellPlotScene::at(const core::ProcessedRun& run, double md) const {
+    if (run.trajectory.empty())
+        return {0.0, 0.0};
+    const Projected q = project(trajectoryAt(run.trajectory, md), projection_, azimuth_);
+    return {q.x, q.y};
+}
+
+void WellPlotScene::setHighlight(vtkChartXY* chart,
+                                 const std::optional<std::array<double, 2>>& at) {
+    if (highlight_) {
+        chart->RemovePlotInstance(highlight_);
+        highlight_ = nullptr;
+    }
+    if (!at)
+        return;
+    addSeries(chart, vtkChart::POINTS, Words::tr("selected"), {(*at)[0]}, {(*at)[1]},
+              {1.0, 0.75, 0.0}, 3.0f, vtkPlotPoints::DIAMOND);
+    highlight_ = chart->GetPlot(chart->GetNumberOfPlots() - 1);
+    if (auto* points = vtkPlotPoints::SafeDownCast(highlight_))
+        points->SetMarkerSize(18.0f);
+}
+
 double WellPlotScene::defaultSectionAzimuth(const core::ProcessedRun& run) {
     if (run.trajectory.empty() || run.trajectory.back().displacement() < 1e-6)
         return 0.0;
@@ -79,6 +101,11 @@ double WellPlotScene::defaultSectionAzimuth(const core::ProcessedRun& run) {
 void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
                           WellProjection projection, double sectionAzimuth, bool ellipses) {
     chart->ClearPlots();
+    highlight_ = nullptr;
+    projection_ = projection;
+    azimuth_ = sectionAzimuth;
+    stations_.clear();
+    points_.clear();
     const auto& t = run.trajectory;
     bounds_ = {0, 1, 0, 1};
     ellipseCount_ = 0;
@@ -130,6 +157,15 @@ void WellPlotScene::build(vtkChartXY* chart, const core::ProcessedRun& run,
             line->PolyLineOff();
     }
     addSeries(chart, vtkChart::LINE, Words::tr("path"), x, y, {0.15, 0.3, 0.7}, 3.0f, 0);
+    for (const auto& p : t) {
+        const Projected q = project(p, projection, sectionAzimuth);
+        points_.push_back({q.x, q.y});
+    }
+    for (const auto& station : run.run.point.stations) {
+        const Projected q =
+            project(trajectoryAt(t, station.segment.depth), projection, sectionAzimuth);
+        stations_.push_back({q.x, q.y});
+    }
 
     // Stations by QC state, one series each so that the legend explains the colours.
     const StationQc states[] = {StationQc::Ok, StationQc::Flagged, StationQc::Rejected};

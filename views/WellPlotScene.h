@@ -6,8 +6,11 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <vector>
 
 class vtkChartXY;
+class vtkPlot;
 
 namespace apsida::core {
 struct ProcessedRun;
@@ -31,6 +34,20 @@ class WellPlotScene {
     [[nodiscard]] std::size_t ellipseCount() const { return ellipseCount_; }
     [[nodiscard]] double ellipseExaggeration() const { return exaggeration_; }
 
+    /// A marker on a point of the plot (plot units), or none; replaces the last one.
+    void setHighlight(vtkChartXY* chart, const std::optional<std::array<double, 2>>& at);
+    [[nodiscard]] bool highlightShown() const { return highlight_ != nullptr; }
+    /// Where the stations (run.point.stations, in order) and the trajectory's points were drawn,
+    /// in plot units.
+    [[nodiscard]] const std::vector<std::array<double, 2>>& stationPoints() const {
+        return stations_;
+    }
+    [[nodiscard]] const std::vector<std::array<double, 2>>& trajectoryPoints() const {
+        return points_;
+    }
+    /// A point of the trajectory (by MD) in plot units.
+    [[nodiscard]] std::array<double, 2> at(const core::ProcessedRun& run, double md) const;
+
     /// The extent of what was plotted, in plot units: x min, x max, y min, y max [m].
     [[nodiscard]] const std::array<double, 4>& bounds() const { return bounds_; }
 
@@ -40,6 +57,10 @@ class WellPlotScene {
 
   private:
     std::array<double, 4> bounds_{0, 1, 0, 1};
+    WellProjection projection_ = WellProjection::Plan;
+    double azimuth_ = 0.0;
+    std::vector<std::array<double, 2>> stations_, points_;
+    vtkPlot* highlight_ = nullptr;  // owned by the chart
     std::size_t ellipseCount_ = 0;
     double exaggeration_ = 1.0;
 };

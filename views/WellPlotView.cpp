@@ -11,10 +11,13 @@
 #include <vtkRenderer.h>
 #include <QTimer>
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "ChartSupport.h"
 #include "VtkWidget.h"
+#include "core/base/Units.h"
 #include "core/processing/Processing.h"
 
 namespace apsida::views {
@@ -63,6 +66,95 @@ WellPlotView::WellPlotView(WellProjection projection, QWidget* parent)
         QTimer::singleShot(0, self->vtkWidget(), [self] { self->vtkWidget()->requestRender(); });
     });
     d.view->GetRenderer()->AddObserver(vtkCommand::EndEvent, d.afterRender);
+    // A click near a station selects it.
+    connect(vtkWidget(), &VtkWidget::clicked, this, [this](QPoint at) {
+        const auto& stations = impl_->scene.stationPoints();
+        int best = -1;
+        double bestDistance = 14.0;
+        for (std::size_t i = 0; i < stations.size(); ++i) {
+            const QPointF p = widgetPointOf(stations[i]);
+            const double distance = std::hypot(p.x() - at.x(), p.y() - at.y());
+            if (distance < bestDistance) {
+                bestDistance = distance;
+                best = static_cast<int>(i);
+            }
+        }
+        if (best >= 0)
+            emit stationPicked(best);
+    });
+}
+
+std::array<double, 2> WellPlotView::plotPointAt(QPoint at) const {
+    const Impl& d = *impl_;
+    const int* p1 = d.chart->GetPoint1();
+    const int* p2 = d.chart->GetPoint2();
+    vtkAxis* x = d.chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* y = d.chart->GetAxis(vtkAxis::LEFT);
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    const double sx = at.x() * ratio, sy = (vtkWidget()->height() - 1 - at.y()) * ratio;
+    const double w = std::max(1, p2[0] - p1[0]), h = std::max(1, p2[1] - p1[1]);
+    return {x->GetMinimum() + (sx - p1[0]) / w * (x->GetMaximum() - x->GetMinimum()),
+            y->GetMinimum() + (sy - p1[1]) / h * (y->GetMaximum() - y->GetMinimum())};
+}
+
+QPointF WellPlotView::widgetPointOf(const std::array<double, 2>& plot) const {
+    const Impl& d = *impl_;
+    const int* p1 = d.chart->GetPoint1();
+    const int* p2 = d.chart->GetPoint2();
+    vtkAxis* x = d.chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* y = d.chart->GetAxis(vtkAxis::LEFT);
+    const double spanX = x->GetMaximum() - x->GetMinimum(),
+                 spanY = y->GetMaximum() - y->GetMinimum();
+    if (!(spanX > 0) || !(spanY > 0))
+        return {-1.0, -1.0};
+    const double sx = p1[0] + (plot[0] - x->GetMinimum()) / spanX * (p2[0] - p1[0]);
+    const double sy = p1[1] + (plot[1] - y->GetMinimum()) / spanY * (p2[1] - p1[1]);
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    return {sx / ratio, vtkWidget()->height() - 1 - sy / ratio};
+}
+
+void WellPlotView::setHighlight(const Highlight& h) {
+    RunView::setHighlight(h);
+    Impl& d = *impl_;
+    std::optional<std::array<double, 2>> at;
+    const auto& stations = d.scene.stationPoints();
+    if (h.station >= 0 && static_cast<std::size_t>(h.station) < stations.size())
+        at = stations[static_cast<std::size_t>(h.station)];
+    else if (h.measuredDepth && d.run)
+        at = d.scene.at(*d.run, *h.measuredDepth);
+    d.scene.setHighlight(d.chart, at);
+    vtkWidget()->requestRender();
+}
+
+QString WellPlotView::toolTipAt(QPoint at) const {
+    const Impl& d = *impl_;
+    if (!d.run)
+        return {};
+    const auto& points = d.scene.trajectoryPoints();
+    int best = -1;
+    double bestDistance = 12.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const QPointF p = widgetPointOf(points[i]);
+        const double distance = std::hypot(p.x() - at.x(), p.y() - at.y());
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = static_cast<int>(i);
+        }
+    }
+    if (best < 0)
+        return {};
+    const core::TrajectoryPoint& p = d.run->trajectory[static_cast<std::size_t>(best)];
+    const auto deg = [](double rad) { return QString::number(core::units::radToDeg(rad), 'f', 2); };
+    QString text =
+        tr("MD %1 m\ninclination %2°, azimuth %3°\nTVD %4 m, N %5 m, E %6 m")
+            .arg(QString::number(p.station.measuredDepth, 'f', 2), deg(p.station.inclination),
+                 deg(p.station.azimuth), QString::number(p.verticalDepth, 'f', 2),
+                 QString::number(p.north, 'f', 2), QString::number(p.east, 'f', 2));
+    const auto& stations = d.run->run.point.stations;
+    for (std::size_t i = 0; i < stations.size(); ++i)
+        if (std::abs(stations[i].segment.depth - p.station.measuredDepth) < 0.01)
+            text.prepend(tr("Station %1\n").arg(i + 1));
+    return text;
 }
 
 WellPlotView::~WellPlotView() = default;
@@ -74,6 +166,7 @@ void WellPlotView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
 
 void WellPlotView::clear() {
     impl_->run.reset();
+    impl_->scene.setHighlight(impl_->chart, std::nullopt);
     impl_->chart->ClearPlots();
     vtkWidget()->requestRender();
 }
@@ -115,6 +208,7 @@ void WellPlotView::rebuild() {
         return;
     d.azimuthUsed = d.useDefaultAzimuth ? WellPlotScene::defaultSectionAzimuth(*d.run) : d.azimuth;
     d.scene.build(d.chart, *d.run, d.projection, d.azimuthUsed, d.ellipses);
+    setHighlight(highlight_);
     resetZoom();
 }
 

@@ -3,6 +3,7 @@
 // PlanView and SectionView. vtkChartXY's own zoom (wheel) and pan (left drag) work; the depth axis
 // of a section is relabelled positive downward before every frame.
 
+#include <array>
 #include <memory>
 
 #include "RunView.h"
@@ -21,6 +22,13 @@ class WellPlotView : public RunView {
 
     /// Back to true scale around the whole well (after a zoom).
     void resetZoom();
+    void resetView() override { resetZoom(); }
+    void setHighlight(const Highlight& highlight) override;
+    /// The station or survey point nearest the mouse within a few pixels, with its values.
+    [[nodiscard]] QString toolTipAt(QPoint at) const override;
+    /// The plot point under a widget point (plot units) and back.
+    [[nodiscard]] std::array<double, 2> plotPointAt(QPoint at) const;
+    [[nodiscard]] QPointF widgetPointOf(const std::array<double, 2>& plot) const;
     /// The 95 % error ellipses of the run's position covariance on or off (rebuilds).
     void setShowEllipses(bool show);
     [[nodiscard]] bool showEllipses() const;

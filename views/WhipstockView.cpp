@@ -6,6 +6,8 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <cmath>
+
 #include "VtkWidget.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
@@ -24,6 +26,22 @@ WhipstockView::WhipstockView(QWidget* parent) : RunView(parent), impl_(std::make
     d.view->SetRenderWindow(vtkWidget()->renderWindow());
     d.view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
     d.scene.attach(d.view->GetScene());
+    recordText(d.view);
+    // A click on or near a station's marker selects it.
+    connect(vtkWidget(), &VtkWidget::clicked, this, [this](QPoint at) {
+        int best = -1;
+        double bestDistance = 16.0;
+        for (const auto& m : impl_->scene.markers()) {
+            const QPointF p = markerPosition(m.station);
+            const double distance = std::hypot(p.x() - at.x(), p.y() - at.y());
+            if (distance < bestDistance) {
+                bestDistance = distance;
+                best = m.station;
+            }
+        }
+        if (best >= 0)
+            emit stationPicked(best);
+    });
 }
 
 WhipstockView::~WhipstockView() = default;
