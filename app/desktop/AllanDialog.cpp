@@ -19,6 +19,7 @@
 #include <exception>
 
 #include "io/InputError.h"
+#include "io/RawLogReader.h"
 #include "views/AllanView.h"
 
 namespace apsida::app {
@@ -94,9 +95,20 @@ AllanDialog::AllanDialog(QWidget* parent) : QDialog(parent) {
     form->addRow(tr("Station time, %1 positions").arg(defaults.positions), stationTime_);
     form->addRow(notes_);
 
+    staticWarning_ = valueLabel("staticWarning");
+    staticWarning_->setWordWrap(true);
+    staticWarning_->setStyleSheet(QStringLiteral("color: #a02020"));
+    staticWarning_->hide();
+    useStretch_ = new QPushButton(tr("Use the longest static stretch"));
+    useStretch_->setObjectName(QStringLiteral("useStretch"));
+    useStretch_->hide();
+    connect(useStretch_, &QPushButton::clicked, this, [this] { computeStaticStretch(); });
+
     auto* left = new QWidget;
     auto* column = new QVBoxLayout(left);
     column->addLayout(inputs);
+    column->addWidget(staticWarning_);
+    column->addWidget(useStretch_);
     column->addWidget(results);
     column->addStretch(1);
     view_ = new views::AllanView;
@@ -135,14 +147,101 @@ void AllanDialog::browse() {
     compute();
 }
 
+void AllanDialog::setLog(std::shared_ptr<const io::RawLogFile> log) {
+    if (!log)
+        return;
+    path_->setText(QString::fromStdString(log->path));
+    log_ = std::move(log);
+    onStretch_ = false;
+    analyse(*log_);
+}
+
 bool AllanDialog::compute() {
+    // The record named in the field: the open log when it is the one, else read anew (a static
+    // record rarely carries LATI: not needed here).
+    onStretch_ = false;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        if (!log_ || QString::fromStdString(log_->path) != path_->text()) {
+            io::RawLogReadOptions read;
+            read.requireLatitude = false;
+            log_ = std::make_shared<const io::RawLogFile>(
+                io::readRawLog(path_->text().toStdString(), read));
+        }
+    } catch (const io::InputError& e) {
+        QApplication::restoreOverrideCursor();
+        log_.reset();
+        showError(QString::fromStdString(e.what()));
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    return analyse(*log_);
+}
+
+bool AllanDialog::computeStaticStretch() {
+    if (!log_ || check_.end <= check_.begin)
+        return false;
+    // The stretch as a log of its own: its samples, their lines (for the messages), its path.
+    io::RawLogFile part;
+    part.path = log_->path;
+    part.log.site = log_->log.site;
+    part.log.probe = log_->log.probe;
+    const core::RawSamples& s = log_->log.samples;
+    const auto slice = [&](const std::vector<double>& v) {
+        return v.size() == s.time.size()
+                   ? std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(check_.begin),
+                                         v.begin() + static_cast<std::ptrdiff_t>(check_.end))
+                   : std::vector<double>{};
+    };
+    core::RawSamples& p = part.log.samples;
+    p.time = slice(s.time);
+    p.depth = slice(s.depth);
+    p.gyroRate = slice(s.gyroRate);
+    p.accelX = slice(s.accelX);
+    p.accelY = slice(s.accelY);
+    p.accelZ = slice(s.accelZ);
+    p.frameAngle = slice(s.frameAngle);
+    p.temperature = slice(s.temperature);
+    for (std::size_t i = check_.begin; i < check_.end; ++i)
+        part.rowLines.add(i - check_.begin, log_->lineOf(i));
+    const StaticCheck whole = check_;
+    const bool ok = analyse(part);
+    check_ = whole;  // the warning stays about the record; the numbers are the stretch's
+    onStretch_ = ok;
+    if (ok)
+        notes_->setText(tr("Computed on the longest static stretch, %1–%2 s (%3 s).")
+                            .arg(number(s.time[check_.begin], 1), number(s.time[check_.end - 1], 1),
+                                 number(check_.seconds(s), 0)) +
+                        QLatin1Char('\n') + notes_->text());
+    return ok;
+}
+
+bool AllanDialog::analyse(const io::RawLogFile& file) {
     io::StaticRecordOptions options;
     options.curve = static_cast<io::StaticCurve>(curve_->currentData().toInt());
     options.minDwell = minDwell_->value();
     options.maxDwell = maxDwell_->value();
+    check_ = checkStatic(file.log.samples);
+    if (check_.isStatic) {
+        staticWarning_->hide();
+        useStretch_->hide();
+    } else {
+        const core::RawSamples& s = file.log.samples;
+        staticWarning_->setText(
+            tr("This record is not static: the frame turned %1 time(s) and the depth moved by "
+               "%2 m. A bias instability read from it means nothing; the longest static stretch "
+               "is %3–%4 s (%5 s).")
+                .arg(check_.frameTurns)
+                .arg(number(check_.depthMove, 2))
+                .arg(number(s.time[check_.begin], 1),
+                     number(s.time[std::max(check_.end, check_.begin + 1) - 1], 1),
+                     number(check_.seconds(s), 0)));
+        staticWarning_->show();
+        useStretch_->show();
+    }
     QApplication::setOverrideCursor(Qt::WaitCursor);
     try {
-        analysis_ = io::analyseStaticRecord(path_->text().toStdString(), options);
+        analysis_ = io::analyseStaticRecord(file, options);
         error_.clear();
     } catch (const io::InputError& e) {
         QApplication::restoreOverrideCursor();

@@ -6,11 +6,14 @@
 // `apsida-cli allan`; a refused record shows the CLI's FILE:LINE message.
 
 #include <QDialog>
+#include <memory>
 #include <optional>
 
+#include "StaticStretch.h"
 #include "io/StaticRecordAnalysis.h"
 
 class QComboBox;
+class QPushButton;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
@@ -27,6 +30,14 @@ class AllanDialog : public QDialog {
     explicit AllanDialog(QWidget* parent = nullptr);
     ~AllanDialog() override;
 
+    /// Opens on a log already read (the main window's open log) and computes at once.
+    void setLog(std::shared_ptr<const io::RawLogFile> log);
+    /// Whether the record computed last is static (no frame turn, no depth move), and its longest
+    /// static stretch; the dialog warns and offers the stretch when it is not.
+    [[nodiscard]] const StaticCheck& staticCheck() const { return check_; }
+    /// Computes on the longest static stretch only (the warning's button).
+    bool computeStaticStretch();
+    [[nodiscard]] bool onStretch() const { return onStretch_; }
     /// Fills the inputs (as the user would).
     void setInputs(const QString& path, io::StaticCurve curve, double minDwell, double maxDwell);
     /// Computes with the inputs shown, on the calling thread (O(N) per τ: 71 ms for a 24 h record
@@ -44,6 +55,7 @@ class AllanDialog : public QDialog {
     void browse();
     void showResult();
     void showError(const QString& message);
+    bool analyse(const io::RawLogFile& file);
 
     QLineEdit* path_;
     QComboBox* curve_;
@@ -57,6 +69,11 @@ class AllanDialog : public QDialog {
     QLabel* positionSigma_;
     QLabel* stationTime_;
     QLabel* notes_;
+    QLabel* staticWarning_;
+    QPushButton* useStretch_;
+    std::shared_ptr<const io::RawLogFile> log_;  ///< the record computed last
+    StaticCheck check_;
+    bool onStretch_ = false;
     std::optional<io::StaticRecordAnalysis> analysis_;
     QString error_;
 };

@@ -4,16 +4,24 @@
 add_library(apsida_desktop STATIC
   AllanDialog.cpp
   Commands.cpp
+  CompanyDefaults.cpp
+  GridChooser.cpp
   MainWindow.cpp
+  MainWindowActions.cpp
+  MainWindowEdits.cpp
+  MainWindowFiles.cpp
   Processor.cpp
   RunDocument.cpp
+  RunMessages.cpp
   Screenshot.cpp
   SettingsDialog.cpp
+  StaticStretch.cpp
+  WellDataDialog.cpp
 )
 set_target_properties(apsida_desktop PROPERTIES AUTOMOC ON)
 target_include_directories(apsida_desktop PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apsida_desktop PUBLIC apsida_run apsida_views apsida_report apsida_geodesy apsida_io
-                      apsida_core Qt6::Widgets)
+                      apsida_core Qt6::Widgets Qt6::PrintSupport)
 apsida_target_options(apsida_desktop)
 
 add_executable(apsida main.cpp)

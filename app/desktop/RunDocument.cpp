@@ -20,9 +20,10 @@ run::Overrides effective(const run::Overrides& overrides) {
 
 }  // namespace
 
-RunOutcome loadAndProcess(const QString& path, const core::ProgressCallback& progress) {
+RunOutcome loadAndProcess(const QString& path, const io::ProjectSettings& logDefaults,
+                          const core::ProgressCallback& progress) {
     RunOutcome out;
-    io::ProjectSettings settings;
+    io::ProjectSettings settings = logDefaults;
     run::Overrides overrides;
     std::string logPath = path.toStdString();
     if (QFileInfo(path).suffix().compare(QStringLiteral("apsida"), Qt::CaseInsensitive) == 0) {
@@ -37,9 +38,26 @@ RunOutcome loadAndProcess(const QString& path, const core::ProgressCallback& pro
         for (const auto& [index, o] : project.overrides)
             overrides[index] = o.change;
     }
-    const auto log = run::readLog(logPath, settings);
+    constexpr double kReadShare = 0.4;  // of the bar: reading, then processing
+    run::ReadOptions read;
+    read.latitudeLater = true;
+    if (progress)
+        read.progress = [&progress](double done) { return progress(kReadShare * done); };
+    const auto log = run::readLog(logPath, settings, read);
+    if (!log->hasLatitude() && !settings.latitudeDeg) {
+        out.needsLatitude = true;
+        out.log = log;
+        out.settings = settings;
+        out.overrides = effective(overrides);
+        return out;
+    }
+    core::ProgressCallback processing;
+    if (progress)
+        processing = [&progress](double done) {
+            return progress(kReadShare + (1.0 - kReadShare) * done);
+        };
     out.run = std::make_shared<const run::Run>(
-        run::process(log, settings, effective(overrides), progress));
+        run::process(log, settings, effective(overrides), processing));
     return out;
 }
 

@@ -21,12 +21,20 @@ struct RunOutcome {
     std::shared_ptr<const run::Run> run;
     QString projectPath;  ///< empty for a log opened without a project
     QString warning;      ///< e.g. the log changed since the project was saved
+    /// A log without LATI and no latitude in the settings: read, not processed (run is null);
+    /// the window asks for a latitude and processes `log` with `settings` and `overrides`.
+    bool needsLatitude = false;
+    std::shared_ptr<const io::RawLogFile> log;
+    io::ProjectSettings settings;
+    run::Overrides overrides;
 };
 
-/// Reads a raw log or a project (by its extension, `.apsida`) and processes it; throws
+/// Reads a raw log or a project (by its extension, `.apsida`) and processes it; a bare log starts
+/// from `logDefaults` (the company defaults), a project from its own settings. Throws
 /// io::InputError on a bad file, std::runtime_error when processing fails (run::Cancelled when
-/// cancelled).
-RunOutcome loadAndProcess(const QString& path, const core::ProgressCallback& progress);
+/// cancelled). Progress: the read is the first 40 %, then the processing; both cancellable.
+RunOutcome loadAndProcess(const QString& path, const io::ProjectSettings& logDefaults,
+                          const core::ProgressCallback& progress);
 
 /// Processes an open log again with other settings or overrides; the log is not read again (a
 /// latitude or any other override is the processing's).
@@ -44,6 +52,7 @@ class RunDocument : public QObject {
     /// The processed run (core's result) and the whole run of the run layer.
     [[nodiscard]] const core::ProcessedRun& run() const { return run_->result; }
     [[nodiscard]] const run::Run& processed() const { return *run_; }
+    [[nodiscard]] std::shared_ptr<const run::Run> processedPointer() const { return run_; }
     [[nodiscard]] const io::ProjectSettings& settings() const { return run_->settings; }
     [[nodiscard]] const run::Overrides& overrides() const { return run_->overrides; }
     [[nodiscard]] core::StationOverride overrideOf(std::size_t station) const;

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QRegularExpression>
 #include <QSaveFile>
+#include <QTabWidget>
 #include <QTableView>
 #include <QThread>
 #include <QWindow>
@@ -13,11 +14,13 @@
 #include <exception>
 #include <memory>
 
+#include "MainWindow.h"
 #include "RunDocument.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
 #include "views/AllanView.h"
 #include "views/AzimuthErrorView.h"
+#include "views/ContinuousTableModel.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
 #include "views/SectionView.h"
@@ -111,6 +114,44 @@ int allanScreenshot(const QString& input, QSize size, const QString& output) {
     return writeImage(view.renderImage(size), output);
 }
 
+/// `window`: the whole main window at its size, as a user sees it after opening the input (the
+/// continuous table shown for a run with continuous points).
+int windowScreenshot(const QString& input, QSize size, const QString& output) {
+    // A store of its own: the user's remembered layout and defaults do not move the picture.
+    QCoreApplication::setOrganizationName(QStringLiteral("ApsidaScreenshot"));
+    MainWindow window;
+    window.setProperty("quiet", true);
+    window.resize(size);
+    window.show();
+    if (!waitForExposed(window)) {
+        std::fprintf(stderr, "apsida: no display to render on\n");
+        return 1;
+    }
+    bool ok = false, done = false;
+    QObject::connect(&window, &MainWindow::processed, &window, [&](bool success) {
+        ok = success;
+        done = true;
+    });
+    if (!window.openFile(input))
+        return 1;
+    QElapsedTimer timer;
+    timer.start();
+    while (!done && timer.elapsed() < 120000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (!ok) {
+        std::fprintf(stderr, "apsida: %s: %s\n", qPrintable(input),
+                     qPrintable(window.statusText()));
+        return 2;
+    }
+    if (window.continuousModel().rowCount() > 0)
+        window.tableTabs().setCurrentIndex(1);
+    for (int i = 0; i < 20; ++i) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(20);
+    }
+    return writeImage(window.grab().toImage(), output);
+}
+
 }  // namespace
 
 int takeScreenshot(const ScreenshotRequest& r) {
@@ -123,14 +164,17 @@ int takeScreenshot(const ScreenshotRequest& r) {
     const QSize size(match.captured(1).toInt(), match.captured(2).toInt());
     const bool table = r.view == QStringLiteral("stations");
     const bool allan = r.view == QStringLiteral("allan");
-    std::unique_ptr<views::RunView> view = table || allan ? nullptr : makeView(r.view);
-    if (!table && !allan && !view) {
+    const bool window = r.view == QStringLiteral("window");
+    std::unique_ptr<views::RunView> view = table || allan || window ? nullptr : makeView(r.view);
+    if (!table && !allan && !window && !view) {
         std::fprintf(stderr,
                      "apsida: unknown view '%s' (trajectory, plan, section, azimuth-error, "
-                     "whipstock, raw-log, stations, allan)\n",
+                     "whipstock, raw-log, stations, allan, window)\n",
                      qPrintable(r.view));
         return 2;
     }
+    if (window)
+        return windowScreenshot(r.input, size, r.output);
     if (allan && !r.inputGiven) {
         // The bundled sample is a station log: its frame turns, its Allan deviation means nothing.
         std::fprintf(stderr, "apsida: --view allan needs a static record (LOG.las) as its input\n");
@@ -139,8 +183,13 @@ int takeScreenshot(const ScreenshotRequest& r) {
     if (allan)
         return allanScreenshot(r.input, size, r.output);
     RunOutcome outcome;
-    if (const int failed = loadReporting([&] { outcome = loadAndProcess(r.input, {}); }))
+    if (const int failed = loadReporting([&] { outcome = loadAndProcess(r.input, {}, {}); }))
         return failed;
+    if (outcome.needsLatitude) {
+        std::fprintf(stderr, "%s: no latitude: ~W LATI is missing; give one in a project\n",
+                     qPrintable(r.input));
+        return 2;
+    }
     QImage image;
     if (table) {
         views::StationTableModel model;

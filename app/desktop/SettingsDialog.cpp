@@ -5,8 +5,6 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QHBoxLayout>
-#include <QLineEdit>
 
 namespace apsida::app {
 
@@ -14,20 +12,6 @@ SettingsDialog::SettingsDialog(const io::ProjectSettings& s, QWidget* parent)
     : QDialog(parent), initial_(s) {
     setWindowTitle(tr("Processing settings"));
     auto* form = new QFormLayout;
-    latitudeOn_ = new QCheckBox(tr("override the log's LATI"));
-    latitude_ = new QDoubleSpinBox;
-    latitude_->setRange(-90.0, 90.0);
-    latitude_->setDecimals(6);
-    latitude_->setSuffix(QStringLiteral(" °"));
-    latitudeOn_->setChecked(s.latitudeDeg.has_value());
-    latitude_->setValue(s.latitudeDeg.value_or(0.0));
-    latitude_->setEnabled(s.latitudeDeg.has_value());
-    connect(latitudeOn_, &QCheckBox::toggled, latitude_, &QWidget::setEnabled);
-    auto* row = new QHBoxLayout;
-    row->addWidget(latitudeOn_);
-    row->addWidget(latitude_);
-    form->addRow(tr("Latitude"), row);
-
     estimator_ = new QComboBox;
     estimator_->addItem(tr("least squares (lsq)"), QStringLiteral("lsq"));
     estimator_->addItem(tr("corrected closed form"), QStringLiteral("corrected"));
@@ -58,10 +42,6 @@ SettingsDialog::SettingsDialog(const io::ProjectSettings& s, QWidget* parent)
     step_->setValue(s.step);
     form->addRow(tr("Output step of continuous spans"), step_);
 
-    grid_ = new QLineEdit(QString::fromStdString(s.grid));
-    grid_->setToolTip(tr("utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 or none"));
-    form->addRow(tr("Map grid"), grid_);
-
     openEnded_ = new QCheckBox(tr("do not close continuous spans on the next station"));
     openEnded_->setChecked(s.openEnded);
     form->addRow(tr("Continuous spans"), openEnded_);
@@ -75,14 +55,11 @@ SettingsDialog::SettingsDialog(const io::ProjectSettings& s, QWidget* parent)
 
 io::ProjectSettings SettingsDialog::settings() const {
     io::ProjectSettings s = initial_;
-    s.latitudeDeg =
-        latitudeOn_->isChecked() ? std::optional<double>(latitude_->value()) : std::nullopt;
     s.estimator =
         *core::rateEstimatorFromString(estimator_->currentData().toString().toStdString());
     s.formula = *core::formulaPolicyFromString(formula_->currentData().toString().toStdString());
     s.doglegPer = dogleg_->currentData().toInt();
     s.step = step_->value();
-    s.grid = grid_->text().trimmed().toStdString();
     s.openEnded = openEnded_->isChecked();
     return s;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The processing settings of a run: latitude override, estimator, formula policy, dogleg per 10
-// or 30 m, output step, map grid, open-ended spans.
+// The processing settings of a run: estimator, formula policy, dogleg per 10 or 30 m, output step,
+// open-ended spans. The latitude and the map grid are the well's (WellDataDialog).
 
 #include <QDialog>
 
@@ -9,7 +9,6 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
-class QLineEdit;
 
 namespace apsida::app {
 
@@ -21,13 +20,10 @@ class SettingsDialog : public QDialog {
 
   private:
     io::ProjectSettings initial_;
-    QCheckBox* latitudeOn_;
-    QDoubleSpinBox* latitude_;
     QComboBox* estimator_;
     QComboBox* formula_;
     QComboBox* dogleg_;
     QDoubleSpinBox* step_;
-    QLineEdit* grid_;
     QCheckBox* openEnded_;
 };
 

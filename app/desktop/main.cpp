@@ -13,6 +13,7 @@
 #include <QTranslator>
 #include <cstdio>
 
+#include "CompanyDefaults.h"
 #include "MainWindow.h"
 #include "Screenshot.h"
 #include "report/GuiEnvironment.h"
@@ -62,8 +63,8 @@ int main(int argc, char** argv) {
                                         QStringLiteral("FILE.png"));
     const QCommandLineOption view(
         QStringLiteral("view"),
-        QStringLiteral("trajectory, plan, section, azimuth-error, whipstock, raw-log, stations "
-                       "or allan (of a static record)"),
+        QStringLiteral("trajectory, plan, section, azimuth-error, whipstock, raw-log, stations, "
+                       "allan (of a static record) or window (the whole main window)"),
         QStringLiteral("VIEW"), QStringLiteral("trajectory"));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("image size"),
                                   QStringLiteral("WxH"), QStringLiteral("1280x800"));
@@ -96,7 +97,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "apsida: --lang must be en or ru, got '%s'\n", qPrintable(language));
         return kExitBadInput;
     }
-    installTranslators(app, language);
+    // The company default's language unless --lang says otherwise (screenshots always say).
+    installTranslators(app, language.isEmpty() && !parser.isSet(screenshot)
+                                ? apsida::app::CompanyDefaults::load().language
+                                : language);
     const QString input = inputs.isEmpty() ? bundledSample() : inputs.front();
 
     if (parser.isSet(screenshot)) {
