@@ -224,12 +224,21 @@ void RawLogScene::labelValueAxes() {
     for (std::size_t k = 0; k < d.charts.size(); ++k) {
         vtkAxis* left = d.charts[k]->GetAxis(vtkAxis::LEFT);
         if (d.charts[k] == d.depth) {
-            chart::labelDownward(left, 4);
+            const int h = d.charts[k]->GetPoint2()[1] - d.charts[k]->GetPoint1()[1];
+            chart::labelDownward(left, h > 10 ? std::clamp(h / 32, 2, 5) : 4);
             continue;
         }
-        // The range shown (a wheel zooms the values too), a few round ticks of it.
-        const std::vector<double> ticks =
-            chart::niceTicks(left->GetMinimum(), left->GetMaximum(), 4);
+        // The range shown (a wheel zooms the values too), a few round ticks of it: about one per
+        // 32 pixels of the track's height, 2 to 5 (before the first layout, 4).
+        const int* p1 = d.charts[k]->GetPoint1();
+        const int* p2 = d.charts[k]->GetPoint2();
+        const int height = p2[1] - p1[1];
+        const int count = height > 10 ? std::clamp(height / 32, 2, 5) : 4;
+        // At least two ticks (three on a track of 90 px or more): a round step can leave one.
+        const std::size_t least = height >= 90 || height <= 10 ? 3 : 2;
+        std::vector<double> ticks;
+        for (int c = count; c <= 10 && ticks.size() < least; ++c)
+            ticks = chart::niceTicks(left->GetMinimum(), left->GetMaximum(), c);
         vtkNew<vtkDoubleArray> positions;
         vtkNew<vtkStringArray> labels;
         for (double t : ticks) {

@@ -152,6 +152,7 @@ void AllanDialog::setLog(std::shared_ptr<const io::RawLogFile> log) {
         return;
     path_->setText(QString::fromStdString(log->path));
     log_ = std::move(log);
+    fromDocument_ = true;
     onStretch_ = false;
     analyse(*log_);
 }
@@ -162,11 +163,12 @@ bool AllanDialog::compute() {
     onStretch_ = false;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     try {
-        if (!log_ || QString::fromStdString(log_->path) != path_->text()) {
+        if (!log_ || !fromDocument_ || QString::fromStdString(log_->path) != path_->text()) {
             io::RawLogReadOptions read;
             read.requireLatitude = false;
             log_ = std::make_shared<const io::RawLogFile>(
                 io::readRawLog(path_->text().toStdString(), read));
+            fromDocument_ = false;
         }
     } catch (const io::InputError& e) {
         QApplication::restoreOverrideCursor();

@@ -72,6 +72,7 @@ class AllanDialog : public QDialog {
     QLabel* staticWarning_;
     QPushButton* useStretch_;
     std::shared_ptr<const io::RawLogFile> log_;  ///< the record computed last
+    bool fromDocument_ = false;                  ///< log_ is the main window's open log
     StaticCheck check_;
     bool onStretch_ = false;
     std::optional<io::StaticRecordAnalysis> analysis_;

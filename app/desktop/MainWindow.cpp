@@ -84,7 +84,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The undo stack, a child deleted after this body, tells cleanChanged as it goes.
+    disconnect(undo_, nullptr, this, nullptr);
+}
 
 void MainWindow::buildLayout() {
     tabs_ = new QTabWidget;

@@ -48,7 +48,11 @@ bool Processor::start(Job job) {
         } catch (const std::exception& e) {
             message = QString::fromStdString(e.what());
         }
-        const bool cancelled = cancel_.load() && !outcome;
+        // Cancel asked for: the outcome is dropped even when the job got to its end first (the
+        // user's word stands; the run on screen stays).
+        const bool cancelled = cancel_.load();
+        if (cancelled)
+            outcome.reset();
         QMetaObject::invokeMethod(
             this,
             [this, outcome, message, badInput, cancelled] {

@@ -3,16 +3,22 @@
 add_executable(apsida_app_tests
   ../views/ViewsTestMain.cpp
   AllanDialogTest.cpp
+  DataSafetyTest.cpp
   ExportIdentityTest.cpp
+  HonestInteractionTest.cpp
+  InteractionTest.cpp
   MainWindowTest.cpp
+  RunPanelsTest.cpp
   ScreenshotTest.cpp
+  WellDataTest.cpp
 )
-target_link_libraries(apsida_app_tests PRIVATE apsida_desktop GTest::gtest Qt6::Test)
+target_link_libraries(apsida_app_tests PRIVATE apsida_desktop GTest::gtest Qt6::Test Qt6::PrintSupport)
 target_compile_definitions(apsida_app_tests PRIVATE
   APSIDA_APP="$<TARGET_FILE:apsida>"
   APSIDA_CLI="$<TARGET_FILE:apsida-cli>"
   APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"
-  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}")
+  APSIDA_RESOURCES_DIR="${APSIDA_RESOURCES_DIR}"
+  APSIDA_VIEW_IMAGES_DIR="${CMAKE_BINARY_DIR}/view-images")
 add_dependencies(apsida_app_tests apsida apsida-cli)
 apsida_target_options(apsida_app_tests)
 apsida_add_gtest(apsida_app_tests views)

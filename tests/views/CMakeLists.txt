@@ -11,6 +11,7 @@ add_executable(apsida_views_tests
   RawLogViewTest.cpp
   UncertaintyGeometryTest.cpp
   AllanViewTest.cpp
+  ReadableViewsTest.cpp
 )
 target_link_libraries(apsida_views_tests PRIVATE apsida_views GTest::gtest Qt6::Test ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views_tests MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,189 @@
+// What a passport needs, set in the desktop (issue 15, item 3): the well and run data (tie-on,
+// rotary-table elevation, vertical-section azimuth, pad, crew, calibration date) are one undoable
+// edit, reach the run's description, the passport (read back with pdftotext) and the project file,
+// and reopen as they were; the tie-on moves the trajectory's start; the map grid is chosen from a
+// validated list and a grid that cannot be used is refused on entry; a log without LATI asks for
+// the latitude (the last one offered) and opens; the company defaults start every new log.
+
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QUndoStack>
+#include <cmath>
+#include <filesystem>
+
+#include "AppTestSupport.h"
+#include "CompanyDefaults.h"
+#include "GridChooser.h"
+#include "WellDataDialog.h"
+#include "core/base/Units.h"
+
+namespace apsida::app {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Opened;
+using test::waitProcessed;
+
+QString pdfText(const QString& pdf) {
+    QProcess p;
+    p.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    p.waitForFinished(60000);
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+io::ProjectSettings withWellData(io::ProjectSettings s) {
+    s.well.pad = "Pad 7";
+    s.well.crew = "Ivanov, Petrov";
+    s.well.calibrationDate = "2026-03-14";
+    s.well.rotaryTableElevation = 187.4;
+    s.well.sectionAzimuthDeg = 35.0;
+    s.grid = "gk-sk42";
+    return s;
+}
+
+TEST(WellData, IsUndoableInTheDescriptionThePassportAndTheProject) {
+    if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
+        GTEST_SKIP() << "poppler-utils not installed";
+    const fs::path dir = fs::temp_directory_path() / "apsida-gui-well";
+    fs::create_directories(dir);
+    Opened o;
+    const io::ProjectSettings before = o.window.document().settings();
+    o.window.setSettings(withWellData(before), QStringLiteral("Well and run data"));
+    ASSERT_TRUE(waitProcessed(o.window));
+    const io::RunDescription& d = o.window.document().processed().description;
+    EXPECT_EQ(d.pad, "Pad 7");
+    EXPECT_TRUE(d.padFromProject);
+    EXPECT_EQ(d.crew, "Ivanov, Petrov");
+    EXPECT_EQ(d.calibrationDate, "2026-03-14");
+    ASSERT_TRUE(d.rotaryTableElevation);
+    EXPECT_DOUBLE_EQ(*d.rotaryTableElevation, 187.4);
+    ASSERT_TRUE(d.sectionAzimuth);
+    EXPECT_NEAR(core::units::radToDeg(*d.sectionAzimuth), 35.0, 1e-12);
+
+    const QString pdf = QString::fromStdString((dir / "passport.pdf").string());
+    ASSERT_TRUE(o.window.exportPassport(pdf, QStringLiteral("en")));
+    const QString text = pdfText(pdf);
+    for (const char* expected : {"Pad 7", "Ivanov, Petrov", "2026-03-14", "187.40"})
+        EXPECT_TRUE(text.contains(QString::fromLatin1(expected))) << expected;
+
+    const QString project = QString::fromStdString((dir / "well.apsida").string());
+    ASSERT_TRUE(o.window.saveProject(project));
+    o.window.undoStack().undo();
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_TRUE(o.window.document().settings() == before);
+    EXPECT_EQ(o.window.document().processed().description.pad,
+              o.window.document().log().header.strings.location);
+
+    MainWindow again;
+    again.setProperty("quiet", true);
+    again.show();
+    ASSERT_TRUE(again.openFile(project));
+    ASSERT_TRUE(waitProcessed(again));
+    EXPECT_TRUE(again.document().settings() == withWellData(before));
+}
+
+TEST(WellData, TheTieOnStartsTheTrajectory) {
+    Opened o;
+    io::ProjectSettings s = o.window.document().settings();
+    // The sample's first station is at 50 m, inclined 1.15°: tied on to a known point above it.
+    s.tieOn =
+        core::TieOn{30.0, 29.9, 0.4, 0.1, 1.0 * core::units::kDegree, 10.0 * core::units::kDegree};
+    o.window.setSettings(s, QStringLiteral("Well and run data"));
+    ASSERT_TRUE(waitProcessed(o.window));
+    const auto& r = o.window.document().run();
+    EXPECT_EQ(r.tieSource, core::TieSource::User);
+    ASSERT_FALSE(r.trajectory.empty());
+    // The first survey point is joined to the tie-on by minimum curvature: 20 m further down,
+    // its TVD a little under 20 m below the tie-on's and its position beyond the tie-on's.
+    const auto& first = r.trajectory.front();
+    EXPECT_NEAR(first.verticalDepth - 29.9, 20.0, 0.01);
+    EXPECT_GT(first.north, 0.4);
+}
+
+TEST(WellData, TheGridIsChosenFromAValidatedList) {
+    GridChooser chooser;
+    chooser.setWellhead(60.0, 30.0);
+    chooser.setGrid("gk-sk42:6");
+    EXPECT_EQ(chooser.grid(), "gk-sk42:6");
+    EXPECT_TRUE(chooser.valid()) << chooser.error().toStdString();
+    chooser.setGrid("utm:36N");
+    EXPECT_EQ(chooser.grid(), "utm:36N");
+    EXPECT_TRUE(chooser.valid());
+    chooser.setGrid("EPSG:28406");
+    EXPECT_EQ(chooser.grid(), "EPSG:28406");
+    EXPECT_TRUE(chooser.valid()) << chooser.error().toStdString();
+    // A code that is no projected CRS, and free text, are refused.
+    chooser.setGrid("EPSG:4326");
+    EXPECT_FALSE(chooser.valid());
+    auto* epsg = chooser.findChild<QLineEdit*>(QStringLiteral("gridEpsg"));
+    ASSERT_NE(epsg, nullptr);
+    epsg->setText(QStringLiteral("999999"));
+    EXPECT_FALSE(chooser.valid());
+    EXPECT_FALSE(chooser.error().isEmpty());
+    chooser.setGrid("foo");  // what the old free-text field accepted
+    EXPECT_EQ(chooser.grid(), "none");
+
+    // In the dialog an unusable grid disables OK.
+    Opened o;
+    WellDataDialog dialog(o.window.document().settings(), o.window.document().log());
+    auto* grid = dialog.findChild<GridChooser*>(QStringLiteral("grid"));
+    auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    ASSERT_TRUE(grid && ok);
+    EXPECT_TRUE(ok->isEnabled());
+    grid->setGrid("EPSG:4326");
+    EXPECT_FALSE(ok->isEnabled());
+    grid->setGrid("utm");
+    EXPECT_TRUE(ok->isEnabled());
+    EXPECT_EQ(dialog.settings().grid, "utm");
+}
+
+TEST(WellData, ALogWithoutLatitudeAsksForOneAndOpens) {
+    test::freshSettings();
+    CompanyDefaults::rememberLatitude(58.25);
+    MainWindow w;
+    w.setProperty("quiet", true);
+    w.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+    double offered = 0.0;
+    test::ModalAnswer<QInputDialog> answer(
+        [&offered](QInputDialog* d) {
+            offered = d->doubleValue();
+            d->setDoubleValue(61.5);
+            d->accept();
+        },
+        QStringLiteral("latitudeDialog"));
+    ASSERT_TRUE(w.openFile(QStringLiteral(APSIDA_TEST_DATA_DIR "/rawlog/bad/no-latitude.las")));
+    // The read ends in the prompt, answered; then the run is processed with the latitude given.
+    ASSERT_TRUE(waitProcessed(w));
+    EXPECT_TRUE(answer.seen());
+    EXPECT_DOUBLE_EQ(offered, 58.25) << "the remembered latitude is offered";
+    ASSERT_TRUE(w.document().isOpen());
+    EXPECT_FALSE(w.document().log().hasLatitude());
+    EXPECT_DOUBLE_EQ(w.document().processed().site.latitude, 61.5 * core::units::kDegree);
+    EXPECT_EQ(CompanyDefaults::rememberedLatitude(), 61.5);
+    EXPECT_TRUE(w.isModified()) << "the latitude given is not in a project yet";
+}
+
+TEST(WellData, CompanyDefaultsStartEveryNewLog) {
+    test::freshSettings();
+    CompanyDefaults d;
+    d.doglegPer = 30;
+    d.grid = "gk-gsk2011";
+    d.save();
+    EXPECT_EQ(CompanyDefaults::load().doglegPer, 30);
+    Opened o;
+    EXPECT_EQ(o.window.document().settings().doglegPer, 30);
+    EXPECT_EQ(o.window.document().settings().grid, "gk-gsk2011");
+    EXPECT_EQ(o.window.document().processed().description.doglegPer, 30);
+    test::freshSettings();
+}
+
+}  // namespace
+}  // namespace apsida::app
