@@ -10,12 +10,14 @@
 #include <QTableView>
 #include <QThread>
 #include <QWindow>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <memory>
 
 #include "MainWindow.h"
 #include "RunDocument.h"
+#include "core/base/Units.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
 #include "views/AllanView.h"
@@ -145,6 +147,14 @@ int windowScreenshot(const QString& input, QSize size, const QString& output) {
     }
     if (window.continuousModel().rowCount() > 0)
         window.tableTabs().setCurrentIndex(1);
+    // A near-vertical run (every station below 5°, the whipstock's case): its rose.
+    const auto& stations = window.document().run().run.point.stations;
+    const bool nearVertical =
+        !stations.empty() && std::all_of(stations.begin(), stations.end(), [](const auto& s) {
+            return s.ok && s.result && s.result->inclination.value < 5.0 * core::units::kDegree;
+        });
+    if (nearVertical)
+        window.viewTabs().setCurrentWidget(window.viewByName(QStringLiteral("whipstock")));
     for (int i = 0; i < 20; ++i) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
         QThread::msleep(20);

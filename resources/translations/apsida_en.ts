@@ -4,7 +4,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../app/desktop/RunDocument.cpp" line="55"/>
+        <location filename="../../app/desktop/RunDocument.cpp" line="35"/>
         <source>The raw log changed since the project was saved; the station overrides may no longer fit it.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -12,672 +12,1267 @@
 <context>
     <name>apsida::app::AllanDialog</name>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="44"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="270"/>
         <source>Allan deviation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
         <source>a raw log (LAS) of the probe standing still</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
         <source>Browse…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
         <source>GYRO (°/h)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
         <source>ACCX (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
         <source>ACCY (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="59"/>
         <source>ACCZ (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="66"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="284"/>
         <source> s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
         <source>Static record</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
         <source>Curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
         <source>Shortest dwell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
         <source>Longest dwell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="76"/>
         <source>&amp;Compute</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
         <source>Angle random walk</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="89"/>
         <source>Read off the curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
         <source>Bias instability</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
         <source>Advised dwell per position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
         <source>σ of one position mean</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="95"/>
         <source>Station time, %1 positions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="102"/>
+        <source>Use the longest static stretch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="142"/>
         <source>Open a static record</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="143"/>
         <source>Raw logs (*.las *.LAS);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="214"/>
+        <source>Computed on the longest static stretch, %1–%2 s (%3 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="233"/>
+        <source>This record is not static: the frame turned %1 time(s) and the depth moved by %2 m. A bias instability read from it means nothing; the longest static stretch is %3–%4 s (%5 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="254"/>
         <source>The Allan deviation failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="271"/>
         <source>The record was refused:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
         <source>°/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
         <source>mg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
         <source>Velocity random walk</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
         <source>°/√h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
         <source>mg·√h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="286"/>
         <source>%1 s plus the turns</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
         <source>%1 missing %2 samples interpolated linearly.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="295"/>
         <source>No −1/2 slope region: the random walk is read at the first point.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="297"/>
         <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="301"/>
         <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="303"/>
         <source>%1 samples at %2 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::CompanyDefaultsDialog</name>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="51"/>
+        <source>Company defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="54"/>
+        <source>Every log opened without a project starts with these; a project keeps its own settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="60"/>
+        <source>°/10 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="61"/>
+        <source>°/30 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="63"/>
+        <source>Dogleg severity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="67"/>
+        <source>Map grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="70"/>
+        <source>as the system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="74"/>
+        <source>Language (from the next start)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::GridChooser</name>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="28"/>
+        <source>none (no grid coordinates)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="29"/>
+        <source>UTM, the wellhead&apos;s zone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="30"/>
+        <source>UTM, zone…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="31"/>
+        <source>Gauss–Krüger SK-42, the wellhead&apos;s zone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="32"/>
+        <source>Gauss–Krüger SK-42, zone…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="33"/>
+        <source>Gauss–Krüger GSK-2011, the wellhead&apos;s zone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="34"/>
+        <source>Gauss–Krüger GSK-2011, zone…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="35"/>
+        <source>EPSG code…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="41"/>
+        <source>north</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="42"/>
+        <source>south</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="135"/>
+        <source>Enter an EPSG code.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="162"/>
+        <source>Not usable here: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="358"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="379"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="198"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="65"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
-        <source>Trajectory 3D</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="103"/>
+        <source>Stations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
-        <source>Plan</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="104"/>
+        <source>Continuous points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
-        <source>Vertical section</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="105"/>
+        <source>Messages</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
-        <source>Azimuth error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
-        <source>Whipstock</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
-        <source>Raw log</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
-        <source>&amp;File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
-        <source>&amp;Open log or project…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
-        <source>Open &amp;recent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
-        <source>&amp;Save project</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
-        <source>Save project &amp;as…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="146"/>
-        <source>Export the well &amp;passport (PDF)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
-        <source>Export the well passport</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
-        <source>passport.pdf</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
-        <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
-        <source>E&amp;xport</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
-        <source>Survey table (CSV)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
-        <source>Processed LAS 2.0…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
-        <source>WITSML 1.4.1.1 trajectory…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="160"/>
-        <source>The whole result (JSON)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="168"/>
-        <source>Export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
-        <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
-        <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
-        <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="180"/>
-        <source>&amp;Redo</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="130"/>
+        <source>Run summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
-        <source>&amp;Station</source>
+        <source>Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
-        <source>&amp;View</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
-        <source>Error &amp;ellipses (95 %)</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <source>Vertical section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
-        <source>Colour the path by &amp;dogleg severity</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <source>Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="202"/>
-        <source>Colour the path by azimuth &amp;σ</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <source>Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
-        <source>S&amp;ettings</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <source>Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="217"/>
-        <source>&amp;Processing…</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="236"/>
+        <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
-        <source>&amp;Tools</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <source>Apsida[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
-        <source>&amp;Allan deviation…</source>
+        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <source>Apsida — %1[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="223"/>
-        <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
-        <source>&amp;About Apsida</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
-        <source>About Apsida</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
-        <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
-        <source>&amp;Formula</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
-        <source>As the run (no override)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
-        <source>auto: smaller σ of sin and tg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="269"/>
-        <source>rule: the paper&apos;s rule</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="272"/>
-        <source>ml: maximum likelihood</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="273"/>
-        <source>&amp;Quadrant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="278"/>
-        <source>As the run (the neighbouring stations decide)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
-        <source>The formulas&apos; branch A</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="280"/>
-        <source>The mirror 180° − A</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="281"/>
-        <source>&amp;Exclude station</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="288"/>
-        <source>Exclude &amp;position</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
-        <source>Position %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="310"/>
-        <source>Opening %1…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="352"/>
-        <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="368"/>
-        <source>Cancelled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="372"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="333"/>
         <source>The file was refused:
 
 %1
 
-Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM with their units; LATI and LONG in ~W). A log without LATI opens once a latitude is set in Settings ▸ Processing.</source>
+Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM with their units; LATI and LONG in ~W).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="365"/>
+        <source>Messages (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <source>Continuous points (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="33"/>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
+        <source>&amp;Open log or project…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="37"/>
+        <source>Open &amp;recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="39"/>
+        <source>&amp;Save project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="42"/>
+        <source>Save project &amp;as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="45"/>
+        <source>Re&amp;process (read the log again)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <source>Export the well &amp;passport (PDF)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <source>Ctrl+Shift+P</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <source>Export the well passport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <source>passport.pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <source>PDF (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="59"/>
+        <source>Pr&amp;int the passport…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="62"/>
+        <source>E&amp;xport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="63"/>
+        <source>&amp;Everything to a folder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="67"/>
+        <source>Export the run&apos;s tables, exports and passport into</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="73"/>
+        <source>Ctrl+E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="76"/>
+        <source>Survey table (CSV)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="77"/>
+        <source>Processed LAS 2.0…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
+        <source>WITSML 1.4.1.1 trajectory…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
+        <source>The whole result (JSON)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="94"/>
+        <source>&amp;Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="97"/>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="98"/>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="322"/>
+        <source>&amp;Copy the selected rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="117"/>
+        <source>&amp;Well</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <source>&amp;Well and run data…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <source>Ctrl+D</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="121"/>
+        <source>&amp;Station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="124"/>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>&amp;Trajectory 3D</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>&amp;Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>Vertical &amp;section</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Azimuth error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Whipstock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Raw log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="339"/>
+        <source>Reset the &amp;zoom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="141"/>
+        <source>Error &amp;ellipses (95 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
+        <source>Colour the path by &amp;dogleg severity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="153"/>
+        <source>Colour the path by azimuth &amp;σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="167"/>
+        <source>S&amp;ettings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="168"/>
+        <source>&amp;Processing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="170"/>
+        <source>&amp;Company defaults…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="173"/>
+        <source>&amp;Tools</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="174"/>
+        <source>&amp;Allan deviation…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="177"/>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
+        <source>&amp;About Apsida</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
+        <source>About Apsida</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
+        <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
+
+Qt %2, VTK %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="190"/>
+        <source>Main</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Reprocess</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <source>Passport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <source>Print</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <source>Well data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="313"/>
+        <source>Copied %n row(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="326"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
+        <source>Station %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="330"/>
+        <source>Show in the raw log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="344"/>
+        <source>&amp;Copy the image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <source>&amp;Save the image…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <source>Save the image</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="349"/>
+        <source>PNG (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="243"/>
+        <source>&amp;Formula</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="248"/>
+        <source>As the run (no override)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="249"/>
+        <source>auto: smaller σ of sin and tg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
+        <source>rule: the paper&apos;s rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="253"/>
+        <source>ml: maximum likelihood</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="254"/>
+        <source>&amp;Quadrant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
+        <source>As the run (the neighbouring stations decide)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="260"/>
+        <source>The formulas&apos; branch A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
+        <source>The mirror 180° − A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
+        <source>&amp;Exclude station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
+        <source>Exclude &amp;position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
+        <source>Position %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="42"/>
+        <source>Opening %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="303"/>
+        <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="329"/>
+        <source>Cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="404"/>
-        <source>Apsida — %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="420"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="436"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="40"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="54"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="452"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <source>solved again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <source>now rejected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="82"/>
+        <source>azimuth %1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="84"/>
+        <source>inclination %1 → %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
+        <source>formula changed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="93"/>
+        <source>station %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="99"/>
+        <source>%1 also changed %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="101"/>
+        <source> and %n more station(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="109"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="461"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="119"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="472"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="131"/>
         <source>Quadrant of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="485"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="145"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="154"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="171"/>
+        <source>Well and run data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="179"/>
+        <source>Company defaults saved: they apply to the next log opened.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="187"/>
+        <source>Latitude of the wellhead</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="196"/>
+        <source>%1 not opened: it needs a latitude.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="214"/>
+        <source>Processing %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="591"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="76"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
-        <source>estimator %1
-formula %2
-step %3 m
-grid %4
-%5</source>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="64"/>
+        <source>Reading %1 again…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="122"/>
+        <source>The passport went to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
+        <source>Could not print: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="138"/>
+        <source>Well passport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="165"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="610"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
+        <source>The run has changes that are not saved in a project.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="202"/>
+        <source>Save them before going on?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="216"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="611"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="622"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="229"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="623"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
         <source>Apsida projects (*.apsida)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::RunMessages</name>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <source>line %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <source>log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="44"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="67"/>
+        <source>run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="48"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="52"/>
+        <source>station %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="53"/>
+        <source>rejected: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="58"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="63"/>
+        <source>span %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="59"/>
+        <source>not solved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="68"/>
+        <source>accuracy not stated: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>apsida::app::SettingsDialog</name>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="15"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="13"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
-        <source>override the log&apos;s LATI</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="29"/>
-        <source>Latitude</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="32"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="16"/>
         <source>least squares (lsq)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="33"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
         <source>corrected closed form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="18"/>
         <source>the paper&apos;s closed form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="21"/>
         <source>Estimator</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="40"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="24"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="25"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="44"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="28"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="31"/>
         <source>Azimuth formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
         <source>°/10 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="51"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="35"/>
         <source>°/30 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
         <source>Dogleg severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="43"/>
         <source>Output step of continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="62"/>
-        <source>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 or none</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="63"/>
-        <source>Map grid</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="45"/>
         <source>do not close continuous spans on the next station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="67"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
         <source>Continuous spans</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::WellDataDialog</name>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="46"/>
+        <source>Well and run data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="47"/>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="53"/>
+        <source>Wellhead and map grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="56"/>
+        <source>instead of the log&apos;s LATI (%1°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="57"/>
+        <source>the log has no LATI: required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="67"/>
+        <source>Latitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="68"/>
+        <source>Longitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="73"/>
+        <source>Map grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="76"/>
+        <source>Tie-on (where the survey joins a known path)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
+        <source>tie the first station on to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="84"/>
+        <source>with its direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="89"/>
+        <source>MD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
+        <source>TVD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
+        <source>North</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
+        <source>East</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="98"/>
+        <source>Inclination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
+        <source>Azimuth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="113"/>
+        <source>For the passport</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="116"/>
+        <source>instead of the log&apos;s EKB (%1 m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
+        <source>the log has none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="127"/>
+        <source>Rotary table / KB elevation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="128"/>
+        <source>instead of the bottom&apos;s direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="136"/>
+        <source>Vertical section azimuth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="140"/>
+        <source>Pad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="144"/>
+        <source>Crew</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="147"/>
+        <source>yyyy-mm-dd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="149"/>
+        <source>Calibration date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="150"/>
+        <source>Empty fields keep the log&apos;s values (shown greyed).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -808,70 +1403,306 @@ grid %4
     </message>
 </context>
 <context>
+    <name>apsida::views::ContinuousTableModel</name>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="84"/>
+        <source>%1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <source>in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <source>out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="96"/>
+        <source>bridged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="114"/>
+        <source>Span</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="116"/>
+        <source>MD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="118"/>
+        <source>Inclination, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="120"/>
+        <source>Azimuth, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="122"/>
+        <source>σ azimuth, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="124"/>
+        <source>Bridged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="126"/>
+        <source>QC</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::MessagesModel</name>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="48"/>
+        <source>Where</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="50"/>
+        <source>Time, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="52"/>
+        <source>Message</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>apsida::views::RawLogScene</name>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="47"/>
+        <location filename="../../views/RawLogScene.cpp" line="50"/>
         <source>gyro, deg/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="48"/>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
         <source>frame angle, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="49"/>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
         <source>depth, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
         <source>accel X, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <location filename="../../views/RawLogScene.cpp" line="54"/>
         <source>accel Y, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <location filename="../../views/RawLogScene.cpp" line="55"/>
         <source>accel Z, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <location filename="../../views/RawLogScene.cpp" line="56"/>
         <source>temperature, C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="110"/>
+        <location filename="../../views/RawLogScene.cpp" line="113"/>
         <source>Gyro rate, deg/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="111"/>
+        <location filename="../../views/RawLogScene.cpp" line="114"/>
         <source>Frame angle, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="112"/>
+        <location filename="../../views/RawLogScene.cpp" line="115"/>
         <source>Depth, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <location filename="../../views/RawLogScene.cpp" line="116"/>
         <source>Accelerometers, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <location filename="../../views/RawLogScene.cpp" line="118"/>
         <source>Temperature, C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="193"/>
+        <location filename="../../views/RawLogScene.cpp" line="208"/>
         <source>Time, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RawLogView</name>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="128"/>
+        <source>t %1 s, MD %2 m
+gyro %3 °/h, frame %4°
+accel %5, %6, %7 g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="134"/>
+        <source>
+temperature %1 °C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="137"/>
+        <source>
+station %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RunSummaryPanel</name>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <source>Stations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <source>Continuous</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <source>In / out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <source>QC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <source>At TD, 95 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="28"/>
+        <source>TVD at TD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="62"/>
+        <source>%1 solved, %2 rejected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="67"/>
+        <source>%1: %2–%3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="72"/>
+        <source>, not solved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="76"/>
+        <source>, %1, %2 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <source>in-run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <source>out-run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="80"/>
+        <source>; misfit %1 ± %2°, initial azimuth corrected by %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="84"/>
+        <source>; not closed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="86"/>
+        <source>; σA at the end %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="89"/>
+        <source>none (a point survey)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="92"/>
+        <source>no second pass</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="103"/>
+        <source>%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <source>accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <source>NOT accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="116"/>
+        <source>%1 station(s) flagged, %2 span flag(s), %3 run flag(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="125"/>
+        <source>not stated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
+        <source>not stated: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="133"/>
+        <source>MD %1 m: %2 × %3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="138"/>
+        <source>, major axis at %1°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="140"/>
+        <source>%1 ± %2 m (95 %)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -883,77 +1714,107 @@ grid %4
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <location filename="../../views/StationTableModel.cpp" line="94"/>
+        <source>Changed by the last edit (%1), not by an override of its own</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="97"/>
+        <source>Formula set by the user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="100"/>
+        <source>Quadrant set by the user: the mirror 180° − A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="101"/>
+        <source>Quadrant set by the user: the formulas&apos; branch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="103"/>
+        <source>Excluded by the user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="104"/>
+        <source>Positions excluded by the user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="123"/>
         <source>ok</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <location filename="../../views/StationTableModel.cpp" line="123"/>
         <source>rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="130"/>
+        <location filename="../../views/StationTableModel.cpp" line="162"/>
         <source>#</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="132"/>
+        <location filename="../../views/StationTableModel.cpp" line="164"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="134"/>
+        <location filename="../../views/StationTableModel.cpp" line="166"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="136"/>
+        <location filename="../../views/StationTableModel.cpp" line="168"/>
         <source>Inclination, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="138"/>
+        <location filename="../../views/StationTableModel.cpp" line="170"/>
         <source>Azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="140"/>
+        <location filename="../../views/StationTableModel.cpp" line="172"/>
         <source>σ azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="142"/>
+        <location filename="../../views/StationTableModel.cpp" line="174"/>
         <source>Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="144"/>
+        <location filename="../../views/StationTableModel.cpp" line="176"/>
         <source>Why</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="146"/>
+        <location filename="../../views/StationTableModel.cpp" line="178"/>
         <source>Positions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="148"/>
+        <location filename="../../views/StationTableModel.cpp" line="180"/>
         <source>Toolface, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="150"/>
+        <location filename="../../views/StationTableModel.cpp" line="182"/>
         <source>Heading, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="152"/>
+        <location filename="../../views/StationTableModel.cpp" line="184"/>
         <source>Earth-rate check, °/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="154"/>
+        <location filename="../../views/StationTableModel.cpp" line="186"/>
         <source>QC</source>
         <translation type="unfinished"></translation>
     </message>
@@ -961,116 +1822,158 @@ grid %4
 <context>
     <name>apsida::views::TrajectoryScene</name>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="318"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="301"/>
         <source>Azimuth σ, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="319"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="302"/>
         <source>DLS, deg/30 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="320"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="303"/>
         <source>DLS, deg/10 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="310"/>
+        <source>colour scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="338"/>
         <source>95 % uncertainty x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="352"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="339"/>
         <source>95 % uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="405"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="386"/>
         <source>wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="420"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="401"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="433"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="414"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="447"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="452"/>
         <source>%1 m TVD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="460"/>
         <source>East, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="455"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="462"/>
         <source>North, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::TrajectoryView</name>
+    <message>
+        <location filename="../../views/TrajectoryView.cpp" line="151"/>
+        <source>MD %1 m
+inclination %2°, azimuth %3°
+TVD %4 m, N %5 m, E %6 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryView.cpp" line="158"/>
+        <source>Station %1
+</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>apsida::views::WellPlotScene</name>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="123"/>
-        <source>95 % ellipse x%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/WellPlotScene.cpp" line="124"/>
-        <source>95 % ellipse</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/WellPlotScene.cpp" line="132"/>
-        <source>path</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
-        <source>station</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
-        <source>flagged</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
-        <source>rejected</source>
+        <location filename="../../views/WellPlotScene.cpp" line="88"/>
+        <source>selected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <source>95 % ellipse x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="151"/>
+        <source>95 % ellipse</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="159"/>
+        <source>path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <source>station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <source>flagged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <source>rejected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="186"/>
         <source>wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="156"/>
+        <location filename="../../views/WellPlotScene.cpp" line="192"/>
         <source>East, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="157"/>
+        <location filename="../../views/WellPlotScene.cpp" line="193"/>
         <source>North, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="160"/>
+        <location filename="../../views/WellPlotScene.cpp" line="196"/>
         <source>Displacement along %1 deg, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="163"/>
+        <location filename="../../views/WellPlotScene.cpp" line="199"/>
         <source>TVD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WellPlotView</name>
+    <message>
+        <location filename="../../views/WellPlotView.cpp" line="149"/>
+        <source>MD %1 m
+inclination %2°, azimuth %3°
+TVD %4 m, N %5 m, E %6 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotView.cpp" line="156"/>
+        <source>Station %1
+</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -4,7 +4,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../app/desktop/RunDocument.cpp" line="55"/>
+        <location filename="../../app/desktop/RunDocument.cpp" line="35"/>
         <source>The raw log changed since the project was saved; the station overrides may no longer fit it.</source>
         <translation>Исходный файл замера изменился после сохранения проекта; правки по точкам могут ему уже не соответствовать.</translation>
     </message>
@@ -12,120 +12,135 @@
 <context>
     <name>apsida::app::AllanDialog</name>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="43"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="169"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="44"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="270"/>
         <source>Allan deviation</source>
         <translation>Девиация Аллана</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
         <source>a raw log (LAS) of the probe standing still</source>
         <translation>исходный файл (LAS) неподвижного прибора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="55"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
         <source>GYRO (°/h)</source>
         <translation>GYRO, ДУС (°/ч)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
         <source>ACCX (mg)</source>
         <translation>ACCX (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
         <source>ACCY (mg)</source>
         <translation>ACCY (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="59"/>
         <source>ACCZ (mg)</source>
         <translation>ACCZ (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="65"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="183"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="66"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="284"/>
         <source> s</source>
         <translation> с</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
         <source>Static record</source>
         <translation>Статическая запись</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
         <source>Curve</source>
         <translation>Кривая</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
         <source>Shortest dwell</source>
         <translation>Наименьшая выдержка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
         <source>Longest dwell</source>
         <translation>Наибольшая выдержка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="76"/>
         <source>&amp;Compute</source>
         <translation>&amp;Рассчитать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
         <source>Angle random walk</source>
         <translation>Случайное блуждание угла</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="88"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="89"/>
         <source>Read off the curve</source>
         <translation>По кривой</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
         <source>Bias instability</source>
         <translation>Нестабильность смещения нуля</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
         <source>Advised dwell per position</source>
         <translation>Рекомендуемая выдержка в положении</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
         <source>σ of one position mean</source>
         <translation>σ среднего в одном положении</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="95"/>
         <source>Station time, %1 positions</source>
         <translation>Время на точке, положений: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="130"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="102"/>
+        <source>Use the longest static stretch</source>
+        <translation>Взять самый длинный статический участок</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="142"/>
         <source>Open a static record</source>
         <translation>Открыть статическую запись</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="131"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="143"/>
         <source>Raw logs (*.las *.LAS);;All files (*)</source>
         <translation>Исходные файлы (*.las *.LAS);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="153"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="214"/>
+        <source>Computed on the longest static stretch, %1–%2 s (%3 s).</source>
+        <translation>Рассчитано по самому длинному статическому участку, %1–%2 с (%3 с).</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="233"/>
+        <source>This record is not static: the frame turned %1 time(s) and the depth moved by %2 m. A bias instability read from it means nothing; the longest static stretch is %3–%4 s (%5 s).</source>
+        <translation>Запись не статическая: рамка поворачивалась %1 раз, глубина изменилась на %2 м. Нестабильность дрейфа по ней не имеет смысла; самый длинный статический участок — %3–%4 с (%5 с).</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="254"/>
         <source>The Allan deviation failed: %1</source>
         <translation>Расчёт девиации Аллана не удался: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="170"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="271"/>
         <source>The record was refused:
 
 %1</source>
@@ -134,358 +149,698 @@
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
         <source>°/h</source>
         <translation>°/ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="177"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
         <source>mg</source>
         <translation>мg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="179"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
         <source>Velocity random walk</source>
         <translation>Случайное блуждание скорости</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
         <source>°/√h</source>
         <translation>°/√ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
         <source>mg·√h</source>
         <translation>мg·√ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="185"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="286"/>
         <source>%1 s plus the turns</source>
         <translation>%1 с плюс повороты рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="190"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
         <source>%1 missing %2 samples interpolated linearly.</source>
         <translation>Пропущенные отсчёты %2 (%1) заполнены линейной интерполяцией.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="194"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="295"/>
         <source>No −1/2 slope region: the random walk is read at the first point.</source>
         <translation>Нет участка с наклоном −1/2: случайное блуждание взято по первой точке.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="196"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="297"/>
         <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
         <translation>Девиация ещё убывает на наибольшем надёжном τ (%1 с): нестабильность смещения нуля — лишь оценка сверху; нужна более длинная запись.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="200"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="301"/>
         <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
         <translation>Минимум при %1 с; выдержка ограничена пределами %2…%3 с.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="202"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="303"/>
         <source>%1 samples at %2 Hz.</source>
         <translation>%1 отсчётов с частотой %2 Гц.</translation>
     </message>
 </context>
 <context>
+    <name>apsida::app::CompanyDefaultsDialog</name>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="51"/>
+        <source>Company defaults</source>
+        <translation>Умолчания предприятия</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="54"/>
+        <source>Every log opened without a project starts with these; a project keeps its own settings.</source>
+        <translation>С ними открывается каждый замер без проекта; проект хранит свои настройки.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="60"/>
+        <source>°/10 m</source>
+        <translation>°/10 м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="61"/>
+        <source>°/30 m</source>
+        <translation>°/30 м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="63"/>
+        <source>Dogleg severity</source>
+        <translation>Интенсивность искривления</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="67"/>
+        <source>Map grid</source>
+        <translation>Картографическая проекция</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="70"/>
+        <source>as the system</source>
+        <translation>как в системе</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/CompanyDefaults.cpp" line="74"/>
+        <source>Language (from the next start)</source>
+        <translation>Язык (со следующего запуска)</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::GridChooser</name>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="28"/>
+        <source>none (no grid coordinates)</source>
+        <translation>нет (без плоских координат)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="29"/>
+        <source>UTM, the wellhead&apos;s zone</source>
+        <translation>UTM, зона устья</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="30"/>
+        <source>UTM, zone…</source>
+        <translation>UTM, зона…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="31"/>
+        <source>Gauss–Krüger SK-42, the wellhead&apos;s zone</source>
+        <translation>Гаусс–Крюгер СК-42, зона устья</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="32"/>
+        <source>Gauss–Krüger SK-42, zone…</source>
+        <translation>Гаусс–Крюгер СК-42, зона…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="33"/>
+        <source>Gauss–Krüger GSK-2011, the wellhead&apos;s zone</source>
+        <translation>Гаусс–Крюгер ГСК-2011, зона устья</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="34"/>
+        <source>Gauss–Krüger GSK-2011, zone…</source>
+        <translation>Гаусс–Крюгер ГСК-2011, зона…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="35"/>
+        <source>EPSG code…</source>
+        <translation>код EPSG…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="41"/>
+        <source>north</source>
+        <translation>северное</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="42"/>
+        <source>south</source>
+        <translation>южное</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="135"/>
+        <source>Enter an EPSG code.</source>
+        <translation>Введите код EPSG.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/GridChooser.cpp" line="162"/>
+        <source>Not usable here: %1</source>
+        <translation>Здесь неприменима: %1</translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="358"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="379"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="588"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="198"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="65"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="103"/>
+        <source>Stations</source>
+        <translation>Точки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="104"/>
+        <source>Continuous points</source>
+        <translation>Непрерывная съёмка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="105"/>
+        <source>Messages</source>
+        <translation>Сообщения</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="130"/>
+        <source>Run summary</source>
+        <translation>Сводка по замеру</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
         <source>Trajectory 3D</source>
         <translation>Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
         <source>Plan</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="111"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
         <source>Vertical section</source>
         <translation>Вертикальный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
         <source>Azimuth error</source>
         <translation>Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
         <source>Whipstock</source>
         <translation>Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="112"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
         <source>Raw log</source>
         <translation>Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="134"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="236"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <source>Apsida[*]</source>
+        <translation>Apsida[*]</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <source>Apsida — %1[*]</source>
+        <translation>Apsida — %1[*]</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="333"/>
+        <source>The file was refused:
+
+%1
+
+Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM with their units; LATI and LONG in ~W).</source>
+        <translation>Файл не принят:
+
+%1
+
+Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W).</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="365"/>
+        <source>Messages (%1)</source>
+        <translation>Сообщения (%1)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <source>Continuous points (%1)</source>
+        <translation>Непрерывная съёмка (%1)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="33"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="135"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
         <source>&amp;Open log or project…</source>
         <translation>&amp;Открыть замер или проект…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="37"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавние</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="138"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="39"/>
         <source>&amp;Save project</source>
         <translation>&amp;Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="144"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="42"/>
         <source>Save project &amp;as…</source>
         <translation>Сохранить проект &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="146"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="45"/>
+        <source>Re&amp;process (read the log again)</source>
+        <translation>Пере&amp;считать (прочитать замер заново)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation>Экспорт &amp;паспорта скважины (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="149"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <source>Ctrl+Shift+P</source>
+        <translation>Ctrl+Shift+P</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
         <source>Export the well passport</source>
         <translation>Экспорт паспорта скважины</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
         <source>passport.pdf</source>
         <translation>паспорт.pdf</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="150"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="59"/>
+        <source>Pr&amp;int the passport…</source>
+        <translation>Пе&amp;чать паспорта…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="62"/>
         <source>E&amp;xport</source>
         <translation>Э&amp;кспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="157"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="63"/>
+        <source>&amp;Everything to a folder…</source>
+        <translation>&amp;Всё в папку…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="67"/>
+        <source>Export the run&apos;s tables, exports and passport into</source>
+        <translation>Таблицы, экспорт и паспорт замера — в папку</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="73"/>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="76"/>
         <source>Survey table (CSV)…</source>
         <translation>Таблица инклинометрии (CSV)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="158"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="77"/>
         <source>Processed LAS 2.0…</source>
         <translation>Обработанный LAS 2.0…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="159"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation>Траектория WITSML 1.4.1.1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="160"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
         <source>The whole result (JSON)…</source>
         <translation>Весь результат (JSON)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="168"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="175"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="94"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="177"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="97"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="98"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="180"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="322"/>
+        <source>&amp;Copy the selected rows</source>
+        <translation>&amp;Копировать выбранные строки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="117"/>
+        <source>&amp;Well</source>
+        <translation>&amp;Скважина</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <source>&amp;Well and run data…</source>
+        <translation>&amp;Данные скважины и замера…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="121"/>
         <source>&amp;Station</source>
         <translation>&amp;Точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="124"/>
         <source>&amp;View</source>
         <translation>&amp;Вид</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="189"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>&amp;Trajectory 3D</source>
+        <translation>&amp;Траектория 3D</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>&amp;Plan</source>
+        <translation>&amp;План</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <source>Vertical &amp;section</source>
+        <translation>Вертикальный &amp;профиль</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Azimuth error</source>
+        <translation>&amp;Погрешность азимута</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Whipstock</source>
+        <translation>&amp;Отклонитель</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <source>&amp;Raw log</source>
+        <translation>&amp;Исходные данные</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="339"/>
+        <source>Reset the &amp;zoom</source>
+        <translation>Сбросить &amp;масштаб</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="141"/>
         <source>Error &amp;ellipses (95 %)</source>
         <translation>&amp;Эллипсы погрешностей (95 %)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="201"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
         <source>Colour the path by &amp;dogleg severity</source>
         <translation>Цвет ствола по &amp;интенсивности искривления</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="202"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="153"/>
         <source>Colour the path by azimuth &amp;σ</source>
         <translation>Цвет ствола по σ &amp;азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="216"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="167"/>
         <source>S&amp;ettings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="217"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="168"/>
         <source>&amp;Processing…</source>
         <translation>&amp;Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="219"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="170"/>
+        <source>&amp;Company defaults…</source>
+        <translation>Умолчания &amp;предприятия…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="173"/>
         <source>&amp;Tools</source>
         <translation>С&amp;ервис</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="220"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="174"/>
         <source>&amp;Allan deviation…</source>
         <translation>&amp;Девиация Аллана…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="223"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="177"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="224"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="225"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="226"/>
-        <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
-        <translation>Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
+        <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
+
+Qt %2, VTK %3.</source>
+        <translation>Apsida %1: камеральная обработка данных гироинклинометра с одноосным ДУС.
+
+Qt %2, VTK %3.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="190"/>
+        <source>Main</source>
+        <translation>Основная</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Open</source>
+        <translation>Открыть</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Save</source>
+        <translation>Сохранить</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <source>Reprocess</source>
+        <translation>Пересчитать</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <source>Passport</source>
+        <translation>Паспорт</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <source>Print</source>
+        <translation>Печать</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <source>Well data</source>
+        <translation>Данные скважины</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="313"/>
+        <source>Copied %n row(s).</source>
+        <translation>
+            <numerusform>Скопирована %n строка.</numerusform>
+            <numerusform>Скопированы %n строки.</numerusform>
+            <numerusform>Скопировано %n строк.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="326"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
+        <source>Station %1</source>
+        <translation>Точка %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="330"/>
+        <source>Show in the raw log</source>
+        <translation>Показать в исходных данных</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="344"/>
+        <source>&amp;Copy the image</source>
+        <translation>&amp;Копировать изображение</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <source>&amp;Save the image…</source>
+        <translation>&amp;Сохранить изображение…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <source>Save the image</source>
+        <translation>Сохранить изображение</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="349"/>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Apsida: post-processing of one-axis gyroscopic inclinometer logs.</source>
+        <translation type="vanished">Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="243"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="267"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="248"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="268"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="249"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="269"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="272"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="253"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="273"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="254"/>
         <source>&amp;Quadrant</source>
         <translation>&amp;Четверть азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="278"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
         <source>As the run (the neighbouring stations decide)</source>
         <translation>Как в обработке (решают соседние точки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="279"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="260"/>
         <source>The formulas&apos; branch A</source>
         <translation>Ветвь формул A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="280"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
         <source>The mirror 180° − A</source>
         <translation>Зеркальная 180° − A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="281"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="288"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="297"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="310"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="42"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="352"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="303"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="368"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="329"/>
         <source>Cancelled.</source>
         <translation>Отменено.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="372"/>
         <source>The file was refused:
 
 %1
 
 Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM with their units; LATI and LONG in ~W). A log without LATI opens once a latitude is set in Settings ▸ Processing.</source>
-        <translation>Файл не принят:
+        <translation type="vanished">Файл не принят:
 
 %1
 
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="377"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
         <source>Processing failed:
 
 %1</source>
@@ -494,203 +849,491 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="404"/>
         <source>Apsida — %1</source>
-        <translation>Apsida — %1</translation>
+        <translation type="vanished">Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="420"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="436"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="443"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="40"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="54"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="452"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <source>solved again</source>
+        <translation>снова обработана</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <source>now rejected</source>
+        <translation>теперь отбракована</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="82"/>
+        <source>azimuth %1 → %2</source>
+        <translation>азимут %1 → %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="84"/>
+        <source>inclination %1 → %2</source>
+        <translation>зенитный угол %1 → %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
+        <source>formula changed</source>
+        <translation>сменилась формула</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="93"/>
+        <source>station %1 (%2)</source>
+        <translation>точку %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="99"/>
+        <source>%1 also changed %2</source>
+        <translation>%1 изменила также %2</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="101"/>
+        <source> and %n more station(s)</source>
+        <translation>
+            <numerusform> и ещё %n точку</numerusform>
+            <numerusform> и ещё %n точки</numerusform>
+            <numerusform> и ещё %n точек</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="109"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="461"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="119"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="462"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="472"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="131"/>
         <source>Quadrant of station %1</source>
         <translation>Четверть азимута точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="485"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="145"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="491"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="154"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="560"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="171"/>
+        <source>Well and run data</source>
+        <translation>Данные скважины и замера</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="179"/>
+        <source>Company defaults saved: they apply to the next log opened.</source>
+        <translation>Умолчания предприятия сохранены: они действуют для следующего открытого замера.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="187"/>
+        <source>Latitude of the wellhead</source>
+        <translation>Широта устья</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
+        <translation>В %1 нет широты (~W LATI). Широта устья, нужная для угловой скорости Земли, в градусах (северная — положительная):</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="196"/>
+        <source>%1 not opened: it needs a latitude.</source>
+        <translation>%1 не открыт: нужна широта.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="214"/>
+        <source>Processing %1…</source>
+        <translation>Обработка %1…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
         <source>Could not export: %1</source>
         <translation>Не удалось экспортировать: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="563"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="591"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="76"/>
         <source>Wrote %1</source>
         <translation>Записано: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="575"/>
         <source>estimator %1
 formula %2
 step %3 m
 grid %4
 %5</source>
-        <translation>оценка %1
+        <translation type="vanished">оценка %1
 формула %2
 шаг %3 м
 проекция %4
 %5</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="599"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="64"/>
+        <source>Reading %1 again…</source>
+        <translation>Повторное чтение %1…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="122"/>
+        <source>The passport went to %1.</source>
+        <translation>Паспорт отправлен на %1.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
+        <source>Could not print: %1</source>
+        <translation>Не удалось напечатать: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="138"/>
+        <source>Well passport</source>
+        <translation>Паспорт скважины</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="165"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="603"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="610"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
+        <source>The run has changes that are not saved in a project.</source>
+        <translation>В замере есть изменения, не сохранённые в проекте.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="202"/>
+        <source>Save them before going on?</source>
+        <translation>Сохранить их, прежде чем продолжить?</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="216"/>
         <source>Open a raw log or a project</source>
         <translation>Открыть замер или проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="611"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="622"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="229"/>
         <source>Save the project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="623"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>
 </context>
 <context>
+    <name>apsida::app::RunMessages</name>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <source>line %1</source>
+        <translation>строка %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <source>log</source>
+        <translation>замер</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="44"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="67"/>
+        <source>run</source>
+        <translation>замер</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="48"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="52"/>
+        <source>station %1</source>
+        <translation>точка %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="53"/>
+        <source>rejected: %1</source>
+        <translation>отбракована: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="58"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="63"/>
+        <source>span %1</source>
+        <translation>участок %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="59"/>
+        <source>not solved: %1</source>
+        <translation>не обработан: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/RunMessages.cpp" line="68"/>
+        <source>accuracy not stated: %1</source>
+        <translation>точность не указана: %1</translation>
+    </message>
+</context>
+<context>
     <name>apsida::app::SettingsDialog</name>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="15"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="13"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
         <source>override the log&apos;s LATI</source>
-        <translation>вместо LATI из файла</translation>
+        <translation type="vanished">вместо LATI из файла</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="29"/>
         <source>Latitude</source>
-        <translation>Широта</translation>
+        <translation type="vanished">Широта</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="32"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="16"/>
         <source>least squares (lsq)</source>
         <translation>наименьшие квадраты (lsq)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="33"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
         <source>corrected closed form</source>
         <translation>исправленная формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="18"/>
         <source>the paper&apos;s closed form</source>
         <translation>формула статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="21"/>
         <source>Estimator</source>
         <translation>Оценка составляющих</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="40"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="24"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="25"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="44"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="28"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="31"/>
         <source>Azimuth formula</source>
         <translation>Формула азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
         <source>°/10 m</source>
         <translation>°/10 м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="51"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="35"/>
         <source>°/30 m</source>
         <translation>°/30 м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
         <source>Dogleg severity</source>
         <translation>Интенсивность искривления</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
         <source> m</source>
         <translation> м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="43"/>
         <source>Output step of continuous spans</source>
         <translation>Шаг выдачи непрерывной съёмки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="62"/>
         <source>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 or none</source>
-        <translation>utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 или none</translation>
+        <translation type="vanished">utm, utm:43N, gk-sk42, gk-sk42:13, gk-gsk2011, EPSG:28413 или none</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="63"/>
         <source>Map grid</source>
-        <translation>Картографическая проекция</translation>
+        <translation type="vanished">Картографическая проекция</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="45"/>
         <source>do not close continuous spans on the next station</source>
         <translation>не увязывать непрерывную съёмку по следующей точке</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="67"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
         <source>Continuous spans</source>
         <translation>Непрерывная съёмка</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::WellDataDialog</name>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="46"/>
+        <source>Well and run data</source>
+        <translation>Данные скважины и замера</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="47"/>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="53"/>
+        <source>Wellhead and map grid</source>
+        <translation>Устье и картографическая проекция</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="56"/>
+        <source>instead of the log&apos;s LATI (%1°)</source>
+        <translation>вместо LATI замера (%1°)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="57"/>
+        <source>the log has no LATI: required</source>
+        <translation>в замере нет LATI: обязательно</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="67"/>
+        <source>Latitude</source>
+        <translation>Широта</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="68"/>
+        <source>Longitude</source>
+        <translation>Долгота</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="73"/>
+        <source>Map grid</source>
+        <translation>Картографическая проекция</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="76"/>
+        <source>Tie-on (where the survey joins a known path)</source>
+        <translation>Привязка (где съёмка продолжает известный ствол)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
+        <source>tie the first station on to</source>
+        <translation>привязать первую точку к</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="84"/>
+        <source>with its direction</source>
+        <translation>с направлением ствола</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="89"/>
+        <source>MD</source>
+        <translation>L</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
+        <source>TVD</source>
+        <translation>H</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
+        <source>North</source>
+        <translation>Север</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
+        <source>East</source>
+        <translation>Восток</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="98"/>
+        <source>Inclination</source>
+        <translation>Зенитный угол</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
+        <source>Azimuth</source>
+        <translation>Азимут</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="113"/>
+        <source>For the passport</source>
+        <translation>Для паспорта</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="116"/>
+        <source>instead of the log&apos;s EKB (%1 m)</source>
+        <translation>вместо EKB замера (%1 м)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
+        <source>the log has none</source>
+        <translation>в замере нет</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="127"/>
+        <source>Rotary table / KB elevation</source>
+        <translation>Альтитуда стола ротора</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="128"/>
+        <source>instead of the bottom&apos;s direction</source>
+        <translation>вместо направления на забой</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="136"/>
+        <source>Vertical section azimuth</source>
+        <translation>Азимут вертикального профиля</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="140"/>
+        <source>Pad</source>
+        <translation>Куст</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="144"/>
+        <source>Crew</source>
+        <translation>Партия (исполнители)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="147"/>
+        <source>yyyy-mm-dd</source>
+        <translation>гггг-мм-дд</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="149"/>
+        <source>Calibration date</source>
+        <translation>Дата поверки</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="150"/>
+        <source>Empty fields keep the log&apos;s values (shown greyed).</source>
+        <translation>Пустые поля оставляют значения замера (показаны серым).</translation>
     </message>
 </context>
 <context>
@@ -820,71 +1463,311 @@ grid %4
     </message>
 </context>
 <context>
+    <name>apsida::views::ContinuousTableModel</name>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="84"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <source>in</source>
+        <translation>спуск</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <source>out</source>
+        <translation>подъём</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="96"/>
+        <source>bridged</source>
+        <translation>перекрыта</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="114"/>
+        <source>Span</source>
+        <translation>Участок</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="116"/>
+        <source>MD, m</source>
+        <translation>L, м</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="118"/>
+        <source>Inclination, °</source>
+        <translation>Зенитный угол, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="120"/>
+        <source>Azimuth, °</source>
+        <translation>Азимут, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="122"/>
+        <source>σ azimuth, °</source>
+        <translation>σ азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="124"/>
+        <source>Bridged</source>
+        <translation>Перекрыта</translation>
+    </message>
+    <message>
+        <location filename="../../views/ContinuousTableModel.cpp" line="126"/>
+        <source>QC</source>
+        <translation>Контроль</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::MessagesModel</name>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="48"/>
+        <source>Where</source>
+        <translation>Где</translation>
+    </message>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="50"/>
+        <source>Time, s</source>
+        <translation>Время, с</translation>
+    </message>
+    <message>
+        <location filename="../../views/MessagesModel.cpp" line="52"/>
+        <source>Message</source>
+        <translation>Сообщение</translation>
+    </message>
+</context>
+<context>
     <name>apsida::views::RawLogScene</name>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="47"/>
+        <location filename="../../views/RawLogScene.cpp" line="50"/>
         <source>gyro, deg/h</source>
         <translation>ДУС, °/ч</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="48"/>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
         <source>frame angle, deg</source>
         <translation>угол рамки, °</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="49"/>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
         <source>depth, m</source>
         <translation>глубина, м</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
         <source>accel X, g</source>
         <translation>акселерометр X, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <location filename="../../views/RawLogScene.cpp" line="54"/>
         <source>accel Y, g</source>
         <translation>акселерометр Y, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <location filename="../../views/RawLogScene.cpp" line="55"/>
         <source>accel Z, g</source>
         <translation>акселерометр Z, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <location filename="../../views/RawLogScene.cpp" line="56"/>
         <source>temperature, C</source>
         <translation>температура, °C</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="110"/>
+        <location filename="../../views/RawLogScene.cpp" line="113"/>
         <source>Gyro rate, deg/h</source>
         <translation>ДУС, °/ч</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="111"/>
+        <location filename="../../views/RawLogScene.cpp" line="114"/>
         <source>Frame angle, deg</source>
         <translation>Рамка, °</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="112"/>
+        <location filename="../../views/RawLogScene.cpp" line="115"/>
         <source>Depth, m</source>
         <translation>Глубина, м</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <location filename="../../views/RawLogScene.cpp" line="116"/>
         <source>Accelerometers, g</source>
         <translation>ИУТ, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <location filename="../../views/RawLogScene.cpp" line="118"/>
         <source>Temperature, C</source>
         <translation>T, °C</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="193"/>
+        <location filename="../../views/RawLogScene.cpp" line="208"/>
         <source>Time, s</source>
         <translation>Время, с</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RawLogView</name>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="128"/>
+        <source>t %1 s, MD %2 m
+gyro %3 °/h, frame %4°
+accel %5, %6, %7 g</source>
+        <translation>t %1 с, L %2 м
+ДУС %3 °/ч, рамка %4°
+акселерометры %5, %6, %7 g</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="134"/>
+        <source>
+temperature %1 °C</source>
+        <translation>
+температура %1 °C</translation>
+    </message>
+    <message>
+        <location filename="../../views/RawLogView.cpp" line="137"/>
+        <source>
+station %1</source>
+        <translation>
+точка %1</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::RunSummaryPanel</name>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <source>Stations</source>
+        <translation>Точки</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <source>Continuous</source>
+        <translation>Непрерывная</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <source>In / out</source>
+        <translation>Спуск / подъём</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <source>QC</source>
+        <translation>Контроль</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <source>Warnings</source>
+        <translation>Предупреждения</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <source>At TD, 95 %</source>
+        <translation>На забое, 95 %</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="28"/>
+        <source>TVD at TD</source>
+        <translation>H на забое</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="62"/>
+        <source>%1 solved, %2 rejected</source>
+        <translation>обработано %1, отбраковано %2</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="67"/>
+        <source>%1: %2–%3 m</source>
+        <translation>%1: %2–%3 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="72"/>
+        <source>, not solved: %1</source>
+        <translation>, не обработан: %1</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="76"/>
+        <source>, %1, %2 points</source>
+        <translation>, %1, точек %2</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <source>in-run</source>
+        <translation>спуск</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <source>out-run</source>
+        <translation>подъём</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="80"/>
+        <source>; misfit %1 ± %2°, initial azimuth corrected by %3°</source>
+        <translation>; невязка %1 ± %2°, начальный азимут исправлен на %3°</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="84"/>
+        <source>; not closed</source>
+        <translation>; без замыкания</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="86"/>
+        <source>; σA at the end %1°</source>
+        <translation>; σA в конце %1°</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="89"/>
+        <source>none (a point survey)</source>
+        <translation>нет (точечная съёмка)</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="92"/>
+        <source>no second pass</source>
+        <translation>повторного прохода нет</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="103"/>
+        <source>%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°</source>
+        <translation>%1: %2 из %3 глубин в допуске; наибольшие ΔЗУ %4°, ΔАз %5°</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <source>accepted</source>
+        <translation>принято</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <source>NOT accepted</source>
+        <translation>НЕ принято</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="116"/>
+        <source>%1 station(s) flagged, %2 span flag(s), %3 run flag(s)</source>
+        <translation>точек с замечаниями: %1, замечаний по участкам: %2, по замеру: %3</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="125"/>
+        <source>not stated</source>
+        <translation>не указана</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
+        <source>not stated: %1</source>
+        <translation>не указана: %1</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="133"/>
+        <source>MD %1 m: %2 × %3 m</source>
+        <translation>L %1 м: %2 × %3 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="138"/>
+        <source>, major axis at %1°</source>
+        <translation>, большая ось %1°</translation>
+    </message>
+    <message>
+        <location filename="../../views/RunSummaryPanel.cpp" line="140"/>
+        <source>%1 ± %2 m (95 %)</source>
+        <translation>%1 ± %2 м (95 %)</translation>
     </message>
 </context>
 <context>
@@ -895,77 +1778,107 @@ grid %4
         <translation>вертикаль</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <location filename="../../views/StationTableModel.cpp" line="94"/>
+        <source>Changed by the last edit (%1), not by an override of its own</source>
+        <translation>Изменена последней правкой (%1), а не своей</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="97"/>
+        <source>Formula set by the user</source>
+        <translation>Формула задана пользователем</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="100"/>
+        <source>Quadrant set by the user: the mirror 180° − A</source>
+        <translation>Четверть задана пользователем: зеркальная 180° − A</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="101"/>
+        <source>Quadrant set by the user: the formulas&apos; branch</source>
+        <translation>Четверть задана пользователем: ветвь формул</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="103"/>
+        <source>Excluded by the user</source>
+        <translation>Исключена пользователем</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="104"/>
+        <source>Positions excluded by the user</source>
+        <translation>Положения исключены пользователем</translation>
+    </message>
+    <message>
+        <location filename="../../views/StationTableModel.cpp" line="123"/>
         <source>ok</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="91"/>
+        <location filename="../../views/StationTableModel.cpp" line="123"/>
         <source>rejected</source>
         <translation>отбракована</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="130"/>
+        <location filename="../../views/StationTableModel.cpp" line="162"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="132"/>
+        <location filename="../../views/StationTableModel.cpp" line="164"/>
         <source>Status</source>
         <translation>Состояние</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="134"/>
+        <location filename="../../views/StationTableModel.cpp" line="166"/>
         <source>MD, m</source>
         <translation>Глубина по стволу, м</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="136"/>
+        <location filename="../../views/StationTableModel.cpp" line="168"/>
         <source>Inclination, °</source>
         <translation>Зенитный угол, °</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="138"/>
+        <location filename="../../views/StationTableModel.cpp" line="170"/>
         <source>Azimuth, °</source>
         <translation>Азимут, °</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="140"/>
+        <location filename="../../views/StationTableModel.cpp" line="172"/>
         <source>σ azimuth, °</source>
         <translation>σ азимута, °</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="142"/>
+        <location filename="../../views/StationTableModel.cpp" line="174"/>
         <source>Formula</source>
         <translation>Формула</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="144"/>
+        <location filename="../../views/StationTableModel.cpp" line="176"/>
         <source>Why</source>
         <translation>Причина</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="146"/>
+        <location filename="../../views/StationTableModel.cpp" line="178"/>
         <source>Positions</source>
         <translation>Положений</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="148"/>
+        <location filename="../../views/StationTableModel.cpp" line="180"/>
         <source>Toolface, °</source>
         <translation>Угол установки, °</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="150"/>
+        <location filename="../../views/StationTableModel.cpp" line="182"/>
         <source>Heading, °</source>
         <translation>Азимут метки, °</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="152"/>
+        <location filename="../../views/StationTableModel.cpp" line="184"/>
         <source>Earth-rate check, °/h</source>
         <translation>Контроль Ω гор., °/ч</translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="154"/>
+        <location filename="../../views/StationTableModel.cpp" line="186"/>
         <source>QC</source>
         <translation>Контроль</translation>
     </message>
@@ -973,119 +1886,167 @@ grid %4
 <context>
     <name>apsida::views::TrajectoryScene</name>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="318"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="301"/>
         <source>Azimuth σ, deg</source>
         <translation>σ азимута, °</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="319"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="302"/>
         <source>DLS, deg/30 m</source>
         <translation>Интенсивность,
 °/30 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="320"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="303"/>
         <source>DLS, deg/10 m</source>
         <translation>Интенсивность,
 °/10 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="351"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="310"/>
+        <source>colour scale</source>
+        <translation>шкала цвета</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="338"/>
         <source>95 % uncertainty x%1</source>
         <translation>погрешность 95 % ×%1</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="352"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="339"/>
         <source>95 % uncertainty</source>
         <translation>погрешность 95 %</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="405"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="386"/>
         <source>wellhead</source>
         <translation>устье</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="420"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="401"/>
         <source>N</source>
         <translation>С</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="433"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="414"/>
         <source>%1 m</source>
         <translation>%1 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="447"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="452"/>
         <source>%1 m TVD</source>
         <translation>%1 м по вертикали</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="460"/>
         <source>East, m</source>
         <translation>Восток, м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="455"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="462"/>
         <source>North, m</source>
         <translation>Север, м</translation>
     </message>
 </context>
 <context>
+    <name>apsida::views::TrajectoryView</name>
+    <message>
+        <location filename="../../views/TrajectoryView.cpp" line="151"/>
+        <source>MD %1 m
+inclination %2°, azimuth %3°
+TVD %4 m, N %5 m, E %6 m</source>
+        <translation>L %1 м
+зенитный угол %2°, азимут %3°
+H %4 м, С %5 м, В %6 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/TrajectoryView.cpp" line="158"/>
+        <source>Station %1
+</source>
+        <translation>Точка %1
+</translation>
+    </message>
+</context>
+<context>
     <name>apsida::views::WellPlotScene</name>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="123"/>
+        <location filename="../../views/WellPlotScene.cpp" line="88"/>
+        <source>selected</source>
+        <translation>выбрана</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotScene.cpp" line="150"/>
         <source>95 % ellipse x%1</source>
         <translation>эллипс 95 % ×%1</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="124"/>
+        <location filename="../../views/WellPlotScene.cpp" line="151"/>
         <source>95 % ellipse</source>
         <translation>эллипс 95 %</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="132"/>
+        <location filename="../../views/WellPlotScene.cpp" line="159"/>
         <source>path</source>
         <translation>ствол</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
         <source>station</source>
         <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
         <source>flagged</source>
         <translation>с замечанием</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="136"/>
+        <location filename="../../views/WellPlotScene.cpp" line="172"/>
         <source>rejected</source>
         <translation>отбракована</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <location filename="../../views/WellPlotScene.cpp" line="186"/>
         <source>wellhead</source>
         <translation>устье</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="156"/>
+        <location filename="../../views/WellPlotScene.cpp" line="192"/>
         <source>East, m</source>
         <translation>Восток, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="157"/>
+        <location filename="../../views/WellPlotScene.cpp" line="193"/>
         <source>North, m</source>
         <translation>Север, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="160"/>
+        <location filename="../../views/WellPlotScene.cpp" line="196"/>
         <source>Displacement along %1 deg, m</source>
         <translation>Смещение по азимуту %1°, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="163"/>
+        <location filename="../../views/WellPlotScene.cpp" line="199"/>
         <source>TVD, m</source>
         <translation>Вертикальная глубина, м</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WellPlotView</name>
+    <message>
+        <location filename="../../views/WellPlotView.cpp" line="149"/>
+        <source>MD %1 m
+inclination %2°, azimuth %3°
+TVD %4 m, N %5 m, E %6 m</source>
+        <translation>L %1 м
+зенитный угол %2°, азимут %3°
+H %4 м, С %5 м, В %6 м</translation>
+    </message>
+    <message>
+        <location filename="../../views/WellPlotView.cpp" line="156"/>
+        <source>Station %1
+</source>
+        <translation>Точка %1
+</translation>
     </message>
 </context>
 <context>
