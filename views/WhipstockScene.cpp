@@ -40,6 +40,7 @@ class RoseItem : public vtkContextItem {
     std::vector<RoseMarker> markers;
     RoseMode mode = RoseMode::Heading;
     std::optional<double> target;
+    int selected = -1;  ///< the station shown as the selection (a ring round its marker)
 
   protected:
     RoseItem() = default;
@@ -118,6 +119,12 @@ bool RoseItem::Paint(vtkContext2D* painter) {
         painter->GetPen()->SetWidth(1.5f);
         setColour(painter, m.qc, 255);
         painter->DrawEllipse(f(p.x), f(p.y), 9.0f, 9.0f);
+        if (m.station == selected) {  // the window's selection: a ring round the marker
+            painter->GetBrush()->SetColor(0, 0, 0, 0);
+            painter->GetPen()->SetColor(255, 190, 0, 255);
+            painter->GetPen()->SetWidth(4.0f);
+            painter->DrawEllipse(f(p.x), f(p.y), 16.0f, 16.0f);
+        }
         const auto q = rose::at(l, m.angle + 9.0 * kDegree / m.ring, m.ring);
         drawText(painter, q.x, q.y, QString::number(m.station + 1), 16, true);
     }
@@ -194,6 +201,15 @@ void WhipstockScene::build(const core::ProcessedRun& run, RoseMode mode) {
 void WhipstockScene::clear() {
     impl_->item->markers.clear();
     impl_->item->Modified();
+}
+
+void WhipstockScene::setSelected(int station) {
+    impl_->item->selected = station;
+    impl_->item->Modified();
+}
+
+int WhipstockScene::selected() const {
+    return impl_->item->selected;
 }
 
 void WhipstockScene::setTargetFace(std::optional<double> angle) {

@@ -50,6 +50,10 @@ class WhipstockScene {
     /// The target face [rad, the rose's reference], drawn as a line; none: not drawn.
     void setTargetFace(std::optional<double> angle);
 
+    /// The station drawn as the selection (a ring round its marker); -1 none.
+    void setSelected(int station);
+    [[nodiscard]] int selected() const;
+
     /// The mode in use after Auto was resolved.
     [[nodiscard]] RoseMode resolvedMode() const;
     [[nodiscard]] const std::vector<RoseMarker>& markers() const;

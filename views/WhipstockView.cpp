@@ -65,6 +65,12 @@ void WhipstockView::setMode(RoseMode mode) {
     vtkWidget()->requestRender();
 }
 
+void WhipstockView::setHighlight(const Highlight& h) {
+    RunView::setHighlight(h);
+    impl_->scene.setSelected(h.station);
+    vtkWidget()->requestRender();
+}
+
 RoseMode WhipstockView::mode() const {
     return impl_->mode;
 }

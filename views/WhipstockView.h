@@ -19,6 +19,8 @@ class WhipstockView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+    /// A ring round the selected station's marker.
+    void setHighlight(const Highlight& highlight) override;
 
     void setMode(RoseMode mode);
     [[nodiscard]] RoseMode mode() const;

@@ -34,6 +34,7 @@
 #include "views/RunSummaryPanel.h"
 #include "views/TrajectoryView.h"
 #include "views/VtkWidget.h"
+#include "views/WhipstockView.h"
 
 namespace apsida::app {
 namespace {
@@ -157,6 +158,9 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     EXPECT_EQ(trajectory->highlight().station, 5);
     EXPECT_TRUE(trajectory->scene().highlightShown());
     EXPECT_TRUE(plan->scene().highlightShown());
+    auto* rose = qobject_cast<views::WhipstockView*>(o.window.viewByName("whipstock"));
+    ASSERT_NE(rose, nullptr);
+    EXPECT_EQ(rose->scene().selected(), 5);
     const auto& st = o.window.document().run().run.point.stations[5].segment;
     const auto range = raw->timeRange();
     EXPECT_LE(range[0], st.startTime);
