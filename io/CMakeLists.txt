@@ -17,6 +17,7 @@ add_library(apsida_io STATIC
   LasWriter.cpp
   NumberParsing.cpp
   ProjectFile.cpp
+  ToolModelFile.cpp
   ProcessedLasWriter.cpp
   ResultJson.cpp
   RunDescription.cpp

@@ -9,6 +9,7 @@
 #include "AtomicFile.h"
 #include "FileBytes.h"
 #include "InputError.h"
+#include "ToolModelFile.h"
 
 namespace apsida::io {
 
@@ -45,7 +46,8 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
     };
     return latitudeDeg == o.latitudeDeg && estimator == o.estimator && formula == o.formula &&
            step == o.step && doglegPer == o.doglegPer && grid == o.grid &&
-           openEnded == o.openEnded && sameTie(tieOn, o.tieOn);
+           openEnded == o.openEnded && sameTie(tieOn, o.tieOn) &&
+           toolModelJson(tool) == toolModelJson(o.tool);
 }
 
 std::string fileChecksum(const std::string& path) {
@@ -100,6 +102,7 @@ std::string formatProject(const std::string& path, const Project& p) {
     } else {
         settings["tie_on"] = nullptr;
     }
+    settings["tool"] = toolModelJson(s.tool);
     j["settings"] = settings;
     json overrides = json::array();
     for (const auto& [index, o] : p.overrides) {
@@ -193,6 +196,8 @@ Project readProject(const std::string& path) {
                 tie.azimuth = t["azimuth_deg"].get<double>() * core::units::kDegree;
             p.settings.tieOn = tie;
         }
+        if (s.contains("tool") && !s["tool"].is_null())
+            p.settings.tool = toolModelFromJson(s["tool"], path, text);
         for (const json& e : j.value("overrides", json::array())) {
             const auto station = e.at("station").get<std::size_t>();
             if (station == 0)

@@ -10,6 +10,7 @@
 
 #include "core/base/RawLog.h"
 #include "core/processing/PointSurvey.h"
+#include "core/sensor/ToolModel.h"
 #include "core/station/RateSolver.h"
 #include "core/station/StationSettings.h"
 
@@ -24,6 +25,9 @@ struct ProjectSettings {
     std::string grid = "utm";  ///< geodesy::GridSystem text, or "none"
     bool openEnded = false;    ///< continuous spans not closed on stations
     std::optional<core::TieOn> tieOn;
+    /// The tool model the budget propagates (`--tool FILE.json`, the project's "tool"): the
+    /// data sheet's defaults unless the user gives one.
+    core::ToolModel tool = core::defaultToolModel();
 
     bool operator==(const ProjectSettings&) const;
 };

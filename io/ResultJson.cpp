@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "ToolModelFile.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
 
@@ -210,7 +211,11 @@ json settingsJson(const core::ProcessingSettings& s) {
               {"accelScaleSigma", num(p.station.budget.accelScaleSigma)},
               {"latitudeSigma_deg", deg(p.station.budget.latitudeSigma)},
               {"frameAngleSigma_deg", deg(p.station.budget.frameAngleSigma)},
-              {"frameAngleCorrelation", num(p.station.budget.frameAngleCorrelation)}}},
+              {"frameAngleCorrelation", num(p.station.budget.frameAngleCorrelation)},
+              {"misalignmentY_deg", deg(p.station.budget.misalignmentYSigma)},
+              {"gSensitivity_deg_per_h_per_g", degph(p.station.budget.gSensitivitySigma)},
+              {"instability_deg_per_h", degph(p.station.budget.instabilitySigma)},
+              {"instabilityTime_s", num(p.station.budget.instabilityTime)}}},
             {"segmentation",
              {{"depthTolerance_m", num(g.depthTolerance)},
               {"frameRateTolerance_deg_per_s", deg(g.frameRateTolerance)},
@@ -273,6 +278,7 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
     doc["settings"]["grid"] = context.description.grid;
     doc["settings"]["gridName"] = context.description.gridName;
     doc["settings"]["doglegPer_m"] = context.description.doglegPer;
+    doc["settings"]["toolModel"] = toolModelJson(settings.tool);
 
     json stations = json::array();
     for (std::size_t i = 0; i < run.run.point.stations.size(); ++i)

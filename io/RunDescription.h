@@ -10,6 +10,7 @@
 
 #include "core/base/RawLog.h"
 #include "core/processing/Processing.h"
+#include "core/sensor/ToolModel.h"
 #include "core/station/RateSolver.h"
 #include "core/station/StationSettings.h"
 
@@ -34,6 +35,7 @@ struct RunDescription {
     std::string logName;               ///< the raw log's file name, never its path
     std::uintmax_t logSize = 0;        ///< [bytes]
     std::string softwareVersion;
+    core::ToolModel tool;  ///< the tool model the budget propagated (named with its magnitudes)
 };
 
 /// A stable code of where the trajectory starts: "user", "log", "vertical-above" (result.json).

@@ -39,7 +39,9 @@ std::string table(std::span<const core::TrajectoryPoint> points,
         << (covariance ? ",ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,"
                          "sigma_tvd_m"
                        : "")
-        << (survey ? ",sigma_inclination_deg" : "") << '\n';
+        << (survey ? ",sigma_inclination_deg,sigma_azimuth_tool_deg,sigma_inclination_tool_deg"
+                   : "")
+        << '\n';
     for (std::size_t i = 0; i < points.size(); ++i) {
         const core::TrajectoryPoint& p = points[i];
         csv << formatFixed(p.station.measuredDepth, 4) << ','
@@ -65,7 +67,10 @@ std::string table(std::span<const core::TrajectoryPoint> points,
         if (covariance)
             csv << uncertaintyCells(*covariance, i);
         if (survey && i < survey->size())
-            csv << ',' << formatDegrees((*survey)[i].inclinationSigma, 6);
+            csv << ',' << formatDegrees((*survey)[i].inclinationSigma, 6) << ','
+                << ((*survey)[i].azimuthDefined ? formatDegrees((*survey)[i].azimuthSigmaTool, 6)
+                                                : std::string{})
+                << ',' << formatDegrees((*survey)[i].inclinationSigmaTool, 6);
         csv << '\n';
     }
     return csv.str();
@@ -150,6 +155,8 @@ SurveyTable readSurveyTable(const std::string& path) {
                          "a survey needs three columns: MD [m], inclination and azimuth [deg]");
     const auto sigmaAzimuth = table.findColumn("sigma_azimuth_deg");
     const auto sigmaInclination = table.findColumn("sigma_inclination_deg");
+    const auto sigmaAzimuthTool = table.findColumn("sigma_azimuth_tool_deg");
+    const auto sigmaInclinationTool = table.findColumn("sigma_inclination_tool_deg");
     const auto source = table.findColumn("source");
     SurveyTable out;
     out.headerLine = table.headerLine();
@@ -174,6 +181,10 @@ SurveyTable readSurveyTable(const std::string& path) {
             r.sigmaAzimuth = sigmaCell(table, row, *sigmaAzimuth);
         if (sigmaInclination)
             r.sigmaInclination = sigmaCell(table, row, *sigmaInclination);
+        if (sigmaAzimuthTool)
+            r.sigmaAzimuthTool = sigmaCell(table, row, *sigmaAzimuthTool);
+        if (sigmaInclinationTool)
+            r.sigmaInclinationTool = sigmaCell(table, row, *sigmaInclinationTool);
         if (source)
             r.source = sourceCell(table, row, *source);
         out.rows.push_back(r);

@@ -39,8 +39,10 @@ struct GridValues {
 /// empty)
 /// `ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,sigma_tvd_m`: the horizontal
 /// 95 % ellipse's semi-axes and the azimuth of its major axis (empty where it has none), and the
-/// 1σ of TVD; last `sigma_inclination_deg` (SurveyPoint::inclinationSigma, 6 decimals), which
-/// `uncertainty --model apsida-1ax` reads back.
+/// 1σ of TVD; last `sigma_inclination_deg` (SurveyPoint::inclinationSigma, 6 decimals) and the
+/// parts of the two σ that are the tool's errors, common to the run,
+/// `sigma_azimuth_tool_deg,sigma_inclination_tool_deg`, which `uncertainty --model apsida-1ax`
+/// reads back.
 std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const core::SurveyPoint> survey,
                           std::span<const core::PointAccuracy> accuracy);
@@ -64,6 +66,10 @@ struct SurveyRow {
     /// none without the column or where its cell is empty (not defined: a vertical station).
     std::optional<double> sigmaAzimuth;
     std::optional<double> sigmaInclination;
+    /// Their parts that are the tool's own errors, common to the run (sigma_azimuth_tool_deg,
+    /// sigma_inclination_tool_deg), likewise.
+    std::optional<double> sigmaAzimuthTool;
+    std::optional<double> sigmaInclinationTool;
     /// The `source` column (station or continuous); Station without the column.
     core::SurveySource source = core::SurveySource::Station;
 };

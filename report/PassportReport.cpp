@@ -137,6 +137,25 @@ std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
                                  num(d.tieOn->north, 2), num(d.tieOn->east, 2));
     rows.emplace_back(w.start, start);
     rows.emplace_back(w.doglegPer, QString::number(d.doglegPer) + metre);
+    const core::ToolModel& t = d.tool;
+    const double degph = core::units::kDegreePerHour;
+    rows.emplace_back(w.toolModel, w.toolGyro.arg(QString::fromStdString(t.name))
+                                           .arg(num(t.gyro.angleRandomWalk / (kDegree / 60.0), 3))
+                                           .arg(num(t.gyro.biasSigma / degph, 3))
+                                           .arg(num(t.gyro.trendSigma / (degph / 3600.0), 3))
+                                           .arg(num(t.gyro.instabilitySigma / degph, 3))
+                                           .arg(num(t.gyro.instabilityTime, 0))
+                                           .arg(num(t.gyro.temperatureCoefficient / degph, 4))
+                                           .arg(num(t.gyro.gSensitivitySigma / degph, 4))
+                                           .arg(num(t.gyro.scaleFactorSigma * 1e6, 0))
+                                           .arg(num(t.gyro.misalignmentYSigma / kDegree, 3))
+                                           .arg(num(t.gyro.misalignmentZSigma / kDegree, 3)) +
+                                       QStringLiteral("; ") +
+                                       w.toolOther.arg(num(t.accelerometers.biasSigma, 5))
+                                           .arg(num(t.accelerometers.scaleFactorSigma * 1e6, 0))
+                                           .arg(num(t.frame.indexingSigma / kDegree, 3))
+                                           .arg(num(t.depth.scaleFactorSigma * 1e6, 0))
+                                           .arg(num(t.depth.offsetSigma, 2)));
     rows.emplace_back(
         w.log,
         w.logValue.arg(QString::fromStdString(d.logName)).arg(static_cast<qulonglong>(d.logSize)));

@@ -237,7 +237,14 @@ ParameterWords parameterWords(const QString& lang) {
             QString::fromUtf8("Файл замера"),
             QString::fromUtf8("%1 (%2 байт)"),
             QString::fromUtf8("Программа"),
-            QString::fromUtf8("Дата обработки")};
+            QString::fromUtf8("Дата обработки"),
+            QString::fromUtf8("Модель прибора (1σ)"),
+            QString::fromUtf8("%1; гироскоп: случайное блуждание %2 °/√ч, смещение %3 °/ч, "
+                              "дрейф %4 °/ч за час, нестабильность %5 °/ч (τ %6 с), "
+                              "термокоэффициент %7 °/ч на °C, чувствительность к ускорению "
+                              "%8 °/ч/g, масштаб %9 ppm, перекос оси %10° и %11°"),
+            QString::fromUtf8("акселерометры: смещение %1 g, масштаб %2 ppm; погрешность "
+                              "установки рамки %3°; глубина: масштаб %4 ppm, смещение %5 м")};
     return {QStringLiteral("Rate estimator"),
             {QStringLiteral("least squares (LSQ)"), QStringLiteral("closed form, corrected"),
              QStringLiteral("the paper's closed form")},
@@ -263,7 +270,14 @@ ParameterWords parameterWords(const QString& lang) {
             QStringLiteral("Raw log"),
             QStringLiteral("%1 (%2 bytes)"),
             QStringLiteral("Software"),
-            QStringLiteral("Processed on")};
+            QStringLiteral("Processed on"),
+            QStringLiteral("Tool model (1σ)"),
+            QStringLiteral("%1; gyro: random walk %2 °/√h, bias %3 °/h, trend %4 °/h per hour, "
+                           "instability %5 °/h (τ %6 s), temperature %7 °/h per °C, "
+                           "g-sensitivity %8 °/h/g, scale %9 ppm, input axis misalignment %10° "
+                           "and %11°"),
+            QStringLiteral("accelerometers: bias %1 g, scale %2 ppm; frame indexing %3°; depth: "
+                           "scale %4 ppm, offset %5 m")};
 }
 
 /// The processing parameters of run::describe, worded: one (name, value) per row.

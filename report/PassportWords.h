@@ -24,7 +24,7 @@ struct PassportWords {
 struct ParameterWords {
     QString estimator, estimatorName[3], formula, formulaName[5], step, spans, spansClosed,
         spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieSource[3], tieValues,
-        doglegPer, log, logValue, software, processedAt;
+        doglegPer, log, logValue, software, processedAt, toolModel, toolGyro, toolOther;
 };
 
 /// "en" or "ru" (anything else: English).

@@ -32,6 +32,7 @@ core::ProcessingSettings processingSettings(const io::ProjectSettings& s,
     if (s.latitudeDeg)
         p.run.latitude = core::units::degToRad(*s.latitudeDeg);
     p.tieOn = s.tieOn;
+    p.tool = s.tool;
     return p;
 }
 
@@ -84,6 +85,7 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     const auto size = std::filesystem::file_size(log.path, ec);
     d.logSize = ec ? 0 : size;
     d.softwareVersion = kVersion;
+    d.tool = settings.tool;
     return d;
 }
 

@@ -15,6 +15,7 @@ function(apsida_add_gtest target label)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(accuracy)
 add_subdirectory(geodesy)
 add_subdirectory(io)
 add_subdirectory(cli)

@@ -10,6 +10,7 @@
 #include "core/uncertainty/OneAxisUncertainty.h"
 #include "core/uncertainty/PositionUncertainty.h"
 #include "io/AtomicFile.h"
+#include "io/CsvFormat.h"
 #include "io/ErrorModelReader.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
@@ -56,16 +57,20 @@ int runOneAxisUncertainty(const UncertaintyOptions& options, std::ostream& out, 
         p.station = row.station;
         p.sigmaAzimuth = row.sigmaAzimuth.value_or(0.0);
         p.sigmaInclination = row.sigmaInclination.value_or(0.0);
+        p.sigmaAzimuthTool = row.sigmaAzimuthTool.value_or(0.0);
+        p.sigmaInclinationTool = row.sigmaInclinationTool.value_or(0.0);
         p.source = row.source;
         points.push_back(p);
     }
-    auto budget = core::oneAxisBudgetFromSurvey(points);
+    auto budget = core::oneAxisBudgetFromSurvey(points, true, options.tool.depth.scaleFactorSigma);
     if (!budget) {
         err << "apsida-cli: uncertainty: " << budget.error() << '\n';
         return 1;
     }
-    err << "uncertainty: apsida-1ax from the file's σ: stations independent, continuous spans "
-           "one common azimuth error"
+    err << "uncertainty: apsida-1ax from the file's σ: the tool's part one error common to the "
+           "run, the rest of a station's independent, a continuous span's one common azimuth "
+           "error; the depth scale factor "
+        << io::formatFixed(options.tool.depth.scaleFactorSigma * 1e6, 0) << " ppm"
         << (survey.hasSigmaInclination ? ""
                                        : "; no sigma_inclination_deg column: inclination errors 0")
         << '\n';

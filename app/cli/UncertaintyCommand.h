@@ -5,13 +5,16 @@
 #include <iosfwd>
 #include <string>
 
+#include "core/sensor/ToolModel.h"
+
 namespace apsida::cli {
 
 struct UncertaintyOptions {
     std::string surveyPath;
     std::string model;  ///< a built-in name or the path of an ISCWSA JSON model
     double latitudeDeg = 0.0;
-    std::string outPath;  ///< empty: standard output
+    std::string outPath;   ///< empty: standard output
+    core::ToolModel tool;  ///< apsida-1ax: the tool's data sheet (`--tool FILE.json`)
 };
 
 /// Prints `md_m,nn_m2,ne_m2,nv_m2,ee_m2,ev_m2,vv_m2` (or writes it atomically to outPath); returns

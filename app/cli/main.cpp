@@ -17,6 +17,7 @@
 #include "UncertaintyCommand.h"
 #include "core/station/RateSolver.h"
 #include "io/InputError.h"
+#include "io/ToolModelFile.h"
 #include "run/Version.h"
 
 namespace {
@@ -81,6 +82,9 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"point", "comma"}));
     std::string processTieOn;
     processCmd->add_option("--tie-on", processTieOn, "MD,TVD,N,E[,INC,AZ] of a known point");
+    std::string processTool;
+    processCmd->add_option("--tool", processTool,
+                           "tool model JSON: the sensor data sheet the error budget propagates");
 
     std::string surveyPath, trajectoryOut, trajectoryTieOn;
     CLI::App* trajectoryCmd =
@@ -106,6 +110,9 @@ int main(int argc, char** argv) {
         ->required()
         ->check(CLI::Range(-89.999, 89.999));
     uncertaintyCmd->add_option("--out", uncertainty.outPath, "write the table here, not stdout");
+    std::string uncertaintyTool;
+    uncertaintyCmd->add_option("--tool", uncertaintyTool,
+                               "tool model JSON for apsida-1ax (its depth scale factor)");
 
     apsida::cli::SimulateOptions simulate;
     std::optional<std::uint64_t> simulateSeed;
@@ -171,6 +178,8 @@ int main(int argc, char** argv) {
             process.settings.latitudeDeg = processLatitude;
             if (!processTieOn.empty())
                 process.settings.tieOn = apsida::cli::parseTieOn(processTieOn);
+            if (!processTool.empty())
+                process.settings.tool = apsida::io::readToolModel(processTool);
             for (const std::string& name : processExports) {
                 const auto format = apsida::run::exportFormatFromString(name);
                 if (!format)
@@ -188,8 +197,11 @@ int main(int argc, char** argv) {
         }
         if (allanCmd->parsed())
             return apsida::cli::runAllan(allan, std::cout, std::cerr);
-        if (uncertaintyCmd->parsed())
+        if (uncertaintyCmd->parsed()) {
+            if (!uncertaintyTool.empty())
+                uncertainty.tool = apsida::io::readToolModel(uncertaintyTool);
             return apsida::cli::runUncertainty(uncertainty, std::cout, std::cerr);
+        }
         if (trajectoryCmd->parsed()) {
             std::optional<apsida::core::TieOn> tie;
             if (!trajectoryTieOn.empty())

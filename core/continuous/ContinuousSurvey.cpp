@@ -11,9 +11,10 @@ namespace apsida::core {
 
 namespace {
 
-/// The inputs of the azimuth equation at one instant.
+/// The inputs of the azimuth equation at one instant (and of the tool terms' kernels).
 struct Inputs {
     double time, inclination, toolface, inclinationRate, rate;
+    double toolfaceRate = 0.0, temperature = 0.0;
 };
 
 /// sin and cos of an angle.
@@ -56,9 +57,13 @@ Trig trigOf(const Inputs& in) {
 }
 
 Inputs mid(const Inputs& a, const Inputs& b) {
-    return {0.5 * (a.time + b.time), 0.5 * (a.inclination + b.inclination),
-            0.5 * (a.toolface + b.toolface), 0.5 * (a.inclinationRate + b.inclinationRate),
-            0.5 * (a.rate + b.rate)};
+    return {0.5 * (a.time + b.time),
+            0.5 * (a.inclination + b.inclination),
+            0.5 * (a.toolface + b.toolface),
+            0.5 * (a.inclinationRate + b.inclinationRate),
+            0.5 * (a.rate + b.rate),
+            0.5 * (a.toolfaceRate + b.toolfaceRate),
+            0.5 * (a.temperature + b.temperature)};
 }
 
 /// The sensitivities of the azimuth to the errors the closure estimates, from the start of the
@@ -71,6 +76,8 @@ struct Integrals {
     double w0 = 0.0;  ///< ∫ Φ(t, s) (1 − u) / (sin θ sin ψ) ds: from the drift error at the start
     double w1 = 0.0;  ///< ∫ Φ(t, s) u / (sin θ sin ψ) ds: from the drift error at the end
     double v = 0.0;  ///< ∫ Φ(t, s)² / (sin θ sin ψ)² ds: the random walk's, per unit density²
+    /// ∫ Φ(t, s) f_j(s) ds: from each tool term per unit of it, f_j its forcing of δȦ.
+    std::array<double, kContinuousToolTerms> s{};
 };
 
 std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
@@ -91,6 +98,28 @@ double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t e
 }
 
 }  // namespace
+
+GyroDataSheet ContinuousSettings::zeroGyroErrors() {
+    GyroDataSheet g;
+    g.angleRandomWalk = g.biasSigma = g.trendSigma = g.instabilitySigma = 0.0;
+    g.temperatureCoefficient = g.gSensitivitySigma = g.scaleFactorSigma = 0.0;
+    g.misalignmentYSigma = g.misalignmentZSigma = 0.0;
+    return g;
+}
+
+std::array<double, kContinuousToolTerms> continuousToolSigmas(const GyroDataSheet& g,
+                                                              double latitudeSigma) {
+    std::array<double, kContinuousToolTerms> out{};
+    out[kTermScale] = g.scaleFactorSigma;
+    out[kTermLatitude] = latitudeSigma;
+    out[kTermMisalignmentY] = g.misalignmentYSigma;
+    out[kTermMisalignmentZ] = g.misalignmentZSigma;
+    out[kTermGSensitivityX] = g.gSensitivitySigma;
+    out[kTermGSensitivityY] = g.gSensitivitySigma;
+    out[kTermGSensitivityZ] = g.gSensitivitySigma;
+    out[kTermTemperature] = g.temperatureCoefficient;
+    return out;
+}
 
 bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSettings& cfg) {
     if (span.end <= span.begin + 2)
@@ -158,6 +187,10 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     };
     std::vector<double> nx = slice(s.accelX), ny = slice(s.accelY), nz = slice(s.accelZ);
     std::vector<double> rate = slice(s.gyroRate), depth = slice(s.depth);
+    const bool hasTemperature = s.temperature.size() == s.size();
+    std::vector<double> temperature = hasTemperature ? slice(s.temperature) : std::vector<double>();
+    if (hasTemperature)
+        fillGaps(temperature);
     ContinuousResult out;
     out.span = span;
     for (std::vector<double>* v : {&nx, &ny, &nz, &rate})
@@ -211,8 +244,16 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     auto inputs = [&](std::size_t k) {  // k indexes the slice
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
         const double tk = s.time[lo + k];
-        const double thetaRate = (theta[b] - theta[a]) / (s.time[lo + b] - s.time[lo + a]);
-        return Inputs{tk, theta[k], psi[k], thetaRate, rate[k]};
+        const double span_ = s.time[lo + b] - s.time[lo + a];
+        const double thetaRate = (theta[b] - theta[a]) / span_;
+        const double psiRate = (psi[b] - psi[a]) / span_;
+        return Inputs{tk,
+                      theta[k],
+                      psi[k],
+                      thetaRate,
+                      rate[k],
+                      psiRate,
+                      hasTemperature && std::isfinite(temperature[k]) ? temperature[k] : 0.0};
     };
 
     const double omega = EarthModel::earthRate();
@@ -270,6 +311,58 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     };
     auto slope = [](const Node& x, const SinCos& az) { return x.alpha * az.c - x.beta * az.s; };
 
+    // The tool terms (conventions §8) force the azimuth error as δȦ = F δA + f_j: a rate error e_j
+    // per unit of the term gives f_j = −e_j / (sin θ sin ψ); the latitude, which the model's
+    // Ω·x uses, f = +∂(Ω·x)/∂φ / (sin θ sin ψ). The rate errors: k ω_x, m_y ω_y, m_z ω_z,
+    // δK·n, k_T (T − T0), ω the frame's rate (θ̇, Ȧ, ψ̇ and the Earth's), less what the stations'
+    // drift estimates took in (the constants m_z Ω_z, δK_z n_z, k_T (T − T0) at the stations).
+    const std::array<double, kContinuousToolTerms> toolSigma =
+        continuousToolSigmas(cfg.gyroErrors, cfg.latitudeSigma);
+    const bool toolTerms =
+        std::any_of(toolSigma.begin(), toolSigma.end(), [](double v) { return v > 0.0; });
+    struct Station {
+        double omegaZ, forceZ, temperature;
+    };
+    auto stationConstants = [&](const StationFix& f) {
+        return Station{omega * (-cphi * std::sin(f.inclination) * std::cos(f.azimuth) +
+                                sphi * std::cos(f.inclination)),
+                       std::cos(f.inclination), f.hasTemperature ? f.temperature : 0.0};
+    };
+    const Station atStart = stationConstants(start);
+    const Station atEnd = end ? stationConstants(*end) : atStart;
+    const double tempRef = cfg.gyroErrors.referenceTemperature;
+    auto forcing = [&](const Node& x, const SinCos& az, double azimuthRate_) {
+        std::array<double, kContinuousToolTerms> f{};
+        if (!toolTerms)
+            return f;
+        const double sT = x.tr.sT, cT = x.tr.cT, sP = x.tr.sP, cP = x.tr.cP;
+        const double ox0 = -omega * cphi * az.s;
+        const double oy0 = omega * (cphi * cT * az.c + sphi * sT);
+        const double oz = omega * (-cphi * sT * az.c + sphi * cT);
+        const double oy = -sP * ox0 + cP * oy0;
+        const double drift = end ? (1.0 - x.u) * start.drift + x.u * end->drift : start.drift;
+        const double omegaX = x.in.rate - drift;
+        const double omegaY = -x.in.inclinationRate * sP - azimuthRate_ * sT * cP + oy;
+        const double omegaZ = x.in.toolfaceRate - azimuthRate_ * cT + oz;
+        const double u = end ? x.u : 0.0;
+        const auto absorbed = [&](double s0, double s1) { return (1.0 - u) * s0 + u * s1; };
+        const double w = x.w;
+        f[kTermScale] = -omegaX * w;
+        f[kTermMisalignmentY] = -omegaY * w;
+        f[kTermMisalignmentZ] = -(omegaZ - absorbed(atStart.omegaZ, atEnd.omegaZ)) * w;
+        f[kTermGSensitivityX] = -sT * sP * w;
+        f[kTermGSensitivityY] = -sT * cP * w;
+        f[kTermGSensitivityZ] = -(cT - absorbed(atStart.forceZ, atEnd.forceZ)) * w;
+        f[kTermTemperature] =
+            hasTemperature ? -((x.in.temperature - tempRef) -
+                               (absorbed(atStart.temperature, atEnd.temperature) - tempRef)) *
+                                 w
+                           : 0.0;
+        const double dox0 = omega * sphi * az.s, doy0 = omega * (-sphi * cT * az.c + cphi * sT);
+        f[kTermLatitude] = (cP * dox0 + sP * doy0) * w;
+        return f;
+    };
+
     // Integrate by RK4 from sample to sample, the inputs linear in between.
     const double sign = depth[span.end - 1 - lo] >= depth[span.begin - lo] ? 1.0 : -1.0;
     out.downward = sign > 0.0;
@@ -280,7 +373,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     int sinceExact = 0;               // steps since azTrig was taken directly
     Integrals acc;
     bool inSingular = false;
-    double singularFrom = 0.0;
+    double singularFrom = 0.0, singularTime = 0.0;
     struct Raw {
         ContinuousPoint point;
         Integrals at;
@@ -288,6 +381,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     std::vector<Raw> raw;
     Node a = nodeOf(inputs(span.begin - lo));
     double slopeA = slope(a, azTrig);  // of a, at `azimuth`
+    std::array<double, kContinuousToolTerms> forceA = forcing(a, azTrig, azimuthRate(a, azTrig));
+    bool bridgedSoFar = false;
     for (std::size_t k = span.begin - lo; k + 1 < span.end - lo; ++k) {
         const Node b = nodeOf(inputs(k + 1));
         const double h = b.in.time - a.in.time;
@@ -314,6 +409,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                                          : (sinceExact = 0, sinCos(next));
         }
         const double slopeB = slope(b, nextTrig);
+        const std::array<double, kContinuousToolTerms> forceB =
+            forcing(b, nextTrig, hold ? 0.0 : azimuthRate(b, nextTrig));
         if (!hold) {
             // The sensitivities over the step: s' = F s + g, F averaged over the step (exact
             // transition φ for it), the forcing g by the trapezoid.
@@ -323,15 +420,26 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             step.w0 = phi * acc.w0 + 0.5 * h * (phi * (1.0 - a.u) * wa + (1.0 - b.u) * wb);
             step.w1 = phi * acc.w1 + 0.5 * h * (phi * a.u * wa + b.u * wb);
             step.v = phi * phi * acc.v + 0.5 * h * (phi * phi * wa * wa + wb * wb);
+            for (int j = 0; j < kContinuousToolTerms; ++j)
+                step.s[static_cast<std::size_t>(j)] =
+                    phi * acc.s[static_cast<std::size_t>(j)] +
+                    0.5 * h *
+                        (phi * forceA[static_cast<std::size_t>(j)] +
+                         forceB[static_cast<std::size_t>(j)]);
         }
         if (hold != inSingular) {
-            if (!hold)
+            if (!hold) {
                 out.flags.push_back(
                     format("singular (inclination or frame toolface) from %.1f m "
                            "to %.1f m: azimuth held, not integrated",
                            singularFrom, depth[k]));
+                out.bridges.push_back({singularFrom, depth[k], singularTime, a.in.time, acc.h0});
+            } else {
+                singularTime = a.in.time;
+            }
             inSingular = hold;
         }
+        bridgedSoFar = bridgedSoFar || hold;
         // Output points where the depth crosses a multiple of the step.
         while (sign * (depth[k + 1] - target) >= 0.0 && sign * (target - depth[k]) > 0.0) {
             const double f = (target - depth[k]) / (depth[k + 1] - depth[k]);
@@ -342,9 +450,14 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             r.point.frameToolface =
                 units::wrapTwoPi(a.in.toolface + f * (b.in.toolface - a.in.toolface));
             r.point.azimuthOpen = azimuth + f * (next - azimuth);
-            r.point.bridged = hold;
-            r.at = {acc.h0 + f * (step.h0 - acc.h0), acc.w0 + f * (step.w0 - acc.w0),
-                    acc.w1 + f * (step.w1 - acc.w1), acc.v + f * (step.v - acc.v)};
+            r.point.bridged = hold || bridgedSoFar;
+            r.at = {acc.h0 + f * (step.h0 - acc.h0),
+                    acc.w0 + f * (step.w0 - acc.w0),
+                    acc.w1 + f * (step.w1 - acc.w1),
+                    acc.v + f * (step.v - acc.v),
+                    {}};
+            for (std::size_t j = 0; j < acc.s.size(); ++j)
+                r.at.s[j] = acc.s[j] + f * (step.s[j] - acc.s[j]);
             raw.push_back(r);
             target += sign * cfg.outputStep;
         }
@@ -353,12 +466,38 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         acc = step;
         a = b;
         slopeA = slopeB;
+        forceA = forceB;
     }
-    if (inSingular)
+    if (inSingular) {
         out.flags.push_back(
             format("singular from %.1f m to the end of the span at %.1f m: azimuth "
                    "held, not integrated",
                    singularFrom, depth[span.end - 1 - lo]));
+        out.bridges.push_back(
+            {singularFrom, depth[span.end - 1 - lo], singularTime, a.in.time, acc.h0});
+    }
+    // A bridged stretch's error: the well's turn while the azimuth was held, carried on after it.
+    const double kappa = cfg.bridgedTurnRateSigma;
+    auto bridgeAt = [&](const BridgedStretch& b, double md, double h0) {
+        // Along the pass (an out-run's depth decreases).
+        const double x = sign * (md - b.fromDepth), length = sign * (b.toDepth - b.fromDepth);
+        if (x <= 0.0)
+            return 0.0;
+        if (x < length)
+            return kappa * x;
+        return kappa * length * (b.h0AtEnd != 0.0 ? h0 / b.h0AtEnd : 1.0);
+    };
+    const double endDepth = depth[span.end - 1 - lo];
+    // The tool terms' variance at a point [rad²], before and after the closure.
+    auto toolVariance = [&](const std::array<double, kContinuousToolTerms>& at, double g,
+                            const std::array<double, kContinuousToolTerms>& atEndOfSpan) {
+        double v = 0.0;
+        for (std::size_t j = 0; j < at.size(); ++j) {
+            const double e = toolSigma[j] * (at[j] - g * atEndOfSpan[j]);
+            v += e * e;
+        }
+        return v;
+    };
 
     // Closure: the errors x = (initial azimuth, drift at the start, drift at the end) from the
     // misfit at the closing station, by the least-squares update of their prior covariance.
@@ -368,15 +507,40 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                                         start.driftSigma * start.driftSigma,
                                         end ? end->driftSigma * end->driftSigma : 0.0)
                             .asDiagonal();
+    out.noiseDensity2 = noise2;
+    out.bridgedTurnRateSigma = cfg.bridgedTurnRateSigma;
+    out.closure.startAzimuthSigma = start.azimuthSigma;
+    out.closure.startDriftSigma = start.driftSigma;
+    out.closure.endDriftSigma = end ? end->driftSigma : 0.0;
+    out.closure.h0 = acc.h0;
+    out.closure.w0 = acc.w0;
+    out.closure.w1 = acc.w1;
+    out.closure.v = acc.v;
+    out.closure.toolSensitivity = acc.s;
+    double bridgeVarianceEnd = 0.0;
+    for (const BridgedStretch& b : out.bridges) {
+        const double e = bridgeAt(b, endDepth, acc.h0);
+        bridgeVarianceEnd += e * e;
+    }
     if (end) {
         const Eigen::Vector3d hT(acc.h0, acc.w0, acc.w1);
-        const double r = end->azimuthSigma * end->azimuthSigma + noise2 * acc.v;
+        // What the estimator's three unknowns do not hold weighs the misfit as noise: the end
+        // station, the random walk, the tool terms, the bridges.
+        const double r = end->azimuthSigma * end->azimuthSigma + noise2 * acc.v +
+                         toolVariance(acc.s, 0.0, acc.s) + bridgeVarianceEnd;
         const double sInnov = hT.dot(p * hT) + r;
         const double misfit = units::wrapPi(azimuth - end->azimuth);
         const Eigen::Vector3d gain = p * hT / sInnov;
         xhat = gain * misfit;
         p -= gain * hT.transpose() * p;
-        out.closure = {true, misfit, std::sqrt(sInnov), xhat(0), xhat(1), xhat(2)};
+        out.closure.closed = true;
+        out.closure.misfit = misfit;
+        out.closure.misfitSigma = std::sqrt(sInnov);
+        out.closure.initialAzimuthCorrection = xhat(0);
+        out.closure.driftCorrectionStart = xhat(1);
+        out.closure.driftCorrectionEnd = xhat(2);
+        out.closure.gain = gain;
+        out.closure.endAzimuthSigma = end->azimuthSigma;
         if (std::abs(misfit) > 3.0 * std::sqrt(sInnov))
             out.flags.push_back(format("closure misfit %.3f deg is beyond 3 sigma (%.3f deg)",
                                        units::radToDeg(misfit),
@@ -385,14 +549,30 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     out.startAzimuth = {units::wrapTwoPi(start.azimuth - xhat(0)),
                         std::sqrt(std::max(0.0, p(0, 0)))};
     const Eigen::Vector3d hEnd(acc.h0, acc.w0, acc.w1);
+    const double gEnd = hEnd.dot(out.closure.gain);
     out.endAzimuth = {units::wrapTwoPi(azimuth - hEnd.dot(xhat)),
-                      std::sqrt(std::max(0.0, hEnd.dot(p * hEnd)) + noise2 * acc.v)};
+                      std::sqrt(std::max(0.0, hEnd.dot(p * hEnd)) + noise2 * acc.v +
+                                toolVariance(acc.s, gEnd, acc.s) +
+                                (1.0 - gEnd) * (1.0 - gEnd) * bridgeVarianceEnd)};
     for (const Raw& r : raw) {
         ContinuousPoint pt = r.point;
         const Eigen::Vector3d h(r.at.h0, r.at.w0, r.at.w1);
+        const double g = h.dot(out.closure.gain);
+        double bridgeVariance = 0.0;
+        for (const BridgedStretch& b : out.bridges) {
+            const double e =
+                bridgeAt(b, pt.measuredDepth, r.at.h0) - g * bridgeAt(b, endDepth, acc.h0);
+            bridgeVariance += e * e;
+        }
         pt.azimuth = units::wrapTwoPi(pt.azimuthOpen - h.dot(xhat));
         pt.azimuthOpen = units::wrapTwoPi(pt.azimuthOpen);
-        pt.azimuthSigma = std::sqrt(std::max(0.0, h.dot(p * h)) + noise2 * r.at.v);
+        pt.azimuthSigma = std::sqrt(std::max(0.0, h.dot(p * h)) + noise2 * r.at.v +
+                                    toolVariance(r.at.s, g, acc.s) + bridgeVariance);
+        pt.h0 = r.at.h0;
+        pt.w0 = r.at.w0;
+        pt.w1 = r.at.w1;
+        pt.v = r.at.v;
+        pt.toolSensitivity = r.at.s;
         out.points.push_back(pt);
     }
     return out;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/base/Conventions.h"
+#include "core/station/ErrorPropagation.h"
 #include "core/station/PositionStatistics.h"
 
 namespace apsida::core {
@@ -24,7 +25,7 @@ MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, 
 }
 
 std::string formatFlag(const char* format, double a, double b) {
-    char buf[128];
+    char buf[256];
     std::snprintf(buf, sizeof buf, format, a, b);
     return buf;
 }
@@ -33,9 +34,12 @@ std::string formatFlag(const char* format, double a, double b) {
 /// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
 /// apart). The same for either branch (|cos A| is).
 double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
-    const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
-    const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
-    const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
+    // σ of C over the whole state — the gyro noise, the misalignment, the residual g-sensitivity,
+    // the accelerometers through ψ1 —, not the gyro noise alone: an optimistic σ would call a
+    // weak station firm.
+    const auto c = [](const StateVector& s) { return stationGeometry(s).c; };
+    const auto j = angleJacobian(c, r.state);
+    const double sigmaC = std::sqrt(std::max(0.0, (j * r.covariance * j.transpose())(0, 0)));
     const double rc =
         earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
     return sigmaC > 0.0 ? std::abs(rc) / sigmaC : std::numeric_limits<double>::infinity();
@@ -63,6 +67,13 @@ std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& 
         flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
                                    units::radpsToDegph(r.earthRateCheck),
                                    std::abs(r.earthRateCheck) / r.earthRateCheckSigma));
+    if (r.rates.maxAngleOffNominal > cfg.angleOffNominalLimit)
+        flags.push_back(
+            formatFlag("angles: a position %.2f deg off the nominal 90 deg steps "
+                       "(limit %.2f); the closed form takes the nominal ones, the "
+                       "error that costs is in the sigma",
+                       units::radToDeg(r.rates.maxAngleOffNominal),
+                       units::radToDeg(cfg.angleOffNominalLimit)));
     const auto& res = r.rates.residuals;
     for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
         const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
@@ -186,6 +197,7 @@ PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
     m.frameAngle = p.frameAngle;
     const MeanWithVariance time = curveMean(s.time, p.begin, p.end, scratch);
     m.time = time.mean;
+    m.duration = p.end > p.begin ? s.time[p.end - 1] - s.time[p.begin] : 0.0;
     const MeanWithVariance rate = curveMean(s.gyroRate, p.begin, p.end, scratch);
     m.rate = rate.mean;
     m.rateVariance = rate.varianceOfMean;

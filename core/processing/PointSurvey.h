@@ -12,6 +12,7 @@
 
 #include "core/base/EarthModel.h"
 #include "core/base/RawLog.h"
+#include "core/base/Units.h"
 #include "core/segmentation/Segmentation.h"
 #include "core/station/PositionMean.h"
 #include "core/station/StationSolver.h"
@@ -48,6 +49,9 @@ struct PointSurveySettings {
     double residualSigmas = 4.0;
     /// ... or when the measured gravity differs from the normal gravity by more than this [g0].
     double gravityTolerance = 2e-3;
+    /// ... or when a closed form (paper, corrected) takes positions whose measured angles are
+    /// more than this far from its nominal 90° steps [rad]; the error that costs is in the σ.
+    double angleOffNominalLimit = 0.5 * units::kDegree;
     /// Near horizontal a transverse gyro cannot tell A from 180° − A (the `quadrant` flag): such a
     /// station takes the mirror when its neighbouring stations with a firm quadrant clearly say so
     /// (resolveQuadrants). False: the formula's own quadrant stays, flagged.

@@ -4,8 +4,16 @@
 
 namespace apsida::core {
 
+ProcessingSettings::ProcessingSettings() = default;
+
 Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings) {
-    Result<RunSurvey> run = processRun(log, settings.run);
+    // The tool model's data sheet is the stations' budget (and the continuous spans', and the
+    // position uncertainty's below).
+    RunSettings runSettings = settings.run;
+    runSettings.point.station.budget = ErrorBudget::fromToolModel(settings.tool);
+    runSettings.continuous.gyroErrors = settings.tool.gyro;
+    runSettings.continuous.latitudeSigma = settings.tool.latitudeSigma;
+    Result<RunSurvey> run = processRun(log, runSettings);
     if (!run)
         return Error{run.error()};
     ProcessedRun out;
@@ -35,7 +43,21 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
     out.qc = checkRun(log.samples, out.run.point.segmentation, settings.qc);
     if (out.trajectory.empty()) {
         out.uncertaintyNote = "no survey: no position uncertainty";
-    } else if (Result<OneAxisUncertainty> u = oneAxisUncertainty(out); u) {
+    } else if (Result<OneAxisBudget> budget = oneAxisBudget(out, settings.tool); !budget) {
+        out.uncertaintyNote = "position uncertainty not computed: " + budget.error();
+    } else if (Result<OneAxisUncertainty> u = propagateOneAxis(*budget); u) {
+        // Every point states the σ of the whole budget (a continuous point's: its span's, its
+        // stations', the tool's).
+        const auto sigmas = pointSigmas(*budget);
+        for (std::size_t i = 0; i < sigmas.size() && i < out.run.survey.size(); ++i) {
+            SurveyPoint& p = out.run.survey[i];
+            if (p.azimuthDefined) {
+                p.azimuthSigma = sigmas[i].azimuth;
+                p.azimuthSigmaTool = sigmas[i].azimuthTool;
+            }
+            p.inclinationSigma = sigmas[i].inclination;
+            p.inclinationSigmaTool = sigmas[i].inclinationTool;
+        }
         out.positionCovariance = std::move(u).value().covariance;
         out.accuracy.reserve(out.positionCovariance.size());
         for (std::size_t i = 0; i < out.positionCovariance.size(); ++i) {

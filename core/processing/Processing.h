@@ -13,6 +13,7 @@
 #include "core/processing/RunComparison.h"
 #include "core/processing/RunQc.h"
 #include "core/processing/RunSurvey.h"
+#include "core/sensor/ToolModel.h"
 #include "core/trajectory/MinimumCurvature.h"
 #include "core/uncertainty/ErrorEllipse.h"
 
@@ -23,7 +24,13 @@ namespace apsida::core {
 enum class TieSource { User, Log, VerticalAbove };
 
 struct ProcessingSettings {
-    RunSettings run;             ///< estimator, formula, step, latitude, overrides (run.point)
+    // Not an aggregate: GCC 12 warns falsely (maybe-uninitialized, in std::map's header) where a
+    // `{}` temporary of the aggregate is passed on.
+    ProcessingSettings();
+
+    RunSettings run;  ///< estimator, formula, step, latitude, overrides (run.point)
+    /// The tool's data sheet (conventions §8), the input of the error budget and of apsida-1ax.
+    ToolModel tool;              ///< defaults: the data sheet
     std::optional<TieOn> tieOn;  ///< overrides the log's TIE* parameters
     ComparisonSettings comparison;
     RunQcSettings qc;

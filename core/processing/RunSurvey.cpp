@@ -68,6 +68,20 @@ std::optional<StationFix> stationFix(const RawSamples& s, const StationReport& s
     fix.driftSigma = std::sqrt(std::max(0.0, r.rates.driftVarianceAt(fix.time)));
     fix.accelBiasX = r.accelerometers.transverseBias.x();
     fix.accelBiasY = r.accelerometers.transverseBias.y();
+    fix.inclination = r.inclination.value;
+    if (s.temperature.size() == s.size()) {
+        double sum = 0.0;
+        std::size_t count = 0;
+        for (std::size_t i = st.segment.begin; i < st.segment.end && i < s.size(); ++i)
+            if (std::isfinite(s.temperature[i])) {
+                sum += s.temperature[i];
+                ++count;
+            }
+        if (count > 0) {
+            fix.temperature = sum / static_cast<double>(count);
+            fix.hasTemperature = true;
+        }
+    }
     // White gyro noise: the variance of a dwell mean times the dwell is the noise density².
     double sum = 0.0;
     std::size_t count = 0;

@@ -46,6 +46,9 @@ struct SurveyPoint {
     /// 1σ of the inclination [rad]: a station's own; a continuous point's the σ of its span's start
     /// station (the accelerometers' fit there, which the span carries: OneAxisUncertainty).
     double inclinationSigma = 0.0;
+    /// The parts of azimuthSigma and inclinationSigma that are the tool's own errors, common to the
+    /// run (processLog sets them from its apsida-1ax budget) [rad].
+    double azimuthSigmaTool = 0.0, inclinationSigmaTool = 0.0;
     bool azimuthDefined = true;  ///< false: a `vertical` station, azimuth taken from a neighbour
     bool bridged = false;        ///< a continuous point held across a singular stretch
     double time = 0.0;           ///< [s]

@@ -180,12 +180,13 @@ std::string depthText(double md) {
 
 /// Compiles the programme into timed phases and the station truth (attitude filled later).
 struct Compiler {
-    Compiler(const WellProfile& p, const Twist& tw, std::mt19937_64& r)
-        : profile(p), twist(tw), rng(r) {}
+    Compiler(const WellProfile& p, const Twist& tw, std::mt19937_64& r, const SensorErrors& e)
+        : profile(p), twist(tw), rng(r), errors(e) {}
 
     const WellProfile& profile;
     const Twist& twist;
     std::mt19937_64& rng;
+    const SensorErrors& errors;
     std::vector<Phase> phases;
     std::vector<StationTruthRow> stations;
     std::vector<std::pair<double, double>> holdSpans;  // (md0, md1) of continuous spans
@@ -216,6 +217,16 @@ struct Compiler {
                          " needs ≥ 1 position, a dwell > 0 and a turn time ≥ 0"};
         if (s.startFrameAngle)
             turn(units::wrapPi(*s.startFrameAngle - frame), s.turnTimePer90);
+        // Frame indexing (conventions §8): each position's true angle is its nominal one plus an
+        // error drawn per position; the nominal angles step from where the frame stands.
+        const double nominalStart = frame;
+        const auto indexing = [&] {
+            return errors.frameIndexingSigma > 0.0
+                       ? errors.frameIndexingSigma * SensorErrors::unitDraw(errors.heavyTails, rng)
+                       : 0.0;
+        };
+        if (errors.frameIndexingSigma > 0.0)
+            turn(indexing(), s.turnTimePer90);
         StationTruthRow row;
         row.measuredDepth = md;
         row.startTime = t;
@@ -238,8 +249,12 @@ struct Compiler {
             }
             phases.push_back(p);
             t = p.t1;
-            if (k + 1 < s.positions)
-                turn(s.positionStep, s.turnTimePer90);
+            if (k + 1 < s.positions) {
+                const double nominal = nominalStart + s.positionStep * (k + 1);
+                turn(
+                    errors.frameIndexingSigma > 0.0 ? nominal + indexing() - frame : s.positionStep,
+                    s.turnTimePer90);
+            }
         }
         row.endTime = t;
         stations.push_back(row);
@@ -339,7 +354,7 @@ Result<Simulation> ProbeSimulator::run() const {
     std::mt19937_64 rng(s.seed);
     const TwistWalk walk(totalTravel(s), s.twist.randomWalk, rng);
     const Twist twist{s.twist, walk};
-    Compiler c(profile_, twist, rng);
+    Compiler c(profile_, twist, rng, s.errors);
     c.md = s.startDepth;
     c.frame = s.startFrameAngle;
     c.housing = s.twist.initial;
@@ -361,8 +376,14 @@ Result<Simulation> ProbeSimulator::run() const {
 
     Simulation sim;
     sim.truth.errors = s.errors;
+    // The cable depth the log reads (conventions §8): logged = true (1 + s_d) + d0. The truth is
+    // given at the logged depth, with the attitude and position where the probe truly was.
+    const double depthScale = 1.0 + s.errors.depthScale;
+    const auto logged = [&](double md) { return md * depthScale + s.errors.depthOffset; };
     for (StationTruthRow& row : c.stations) {
+        row.trueMeasuredDepth = row.measuredDepth;
         const ProfileAttitude a = profile_.attitude(row.measuredDepth);
+        row.measuredDepth = logged(row.measuredDepth);
         row.inclination = a.inclination;
         row.azimuth = a.azimuth;
         row.housingHeading = units::degToRad(
@@ -381,7 +402,7 @@ Result<Simulation> ProbeSimulator::run() const {
             }
             const ProfileAttitude a = profile_.attitude(md);
             const Eigen::Vector3d r = profile_.position(md);
-            sim.truth.path.push_back({md, a.inclination, a.azimuth, r.z(), r.x(), r.y()});
+            sim.truth.path.push_back({logged(md), a.inclination, a.azimuth, r.z(), r.x(), r.y()});
         }
     }
 
@@ -422,11 +443,23 @@ Result<Simulation> ProbeSimulator::run() const {
         const Eigen::Matrix3d cbn =
             conventions::bodyToEnu(a.azimuth, a.inclination, m.frameToolface);
 
-        // Body rate along x relative to the Earth (conventions §6), then the Earth rate.
+        // The frame's rate relative to the Earth in frame axes (conventions §8): x = θ̇ cos ψ −
+        // Ȧ sin θ sin ψ, y = −θ̇ sin ψ − Ȧ sin θ cos ψ, z = ψ̇ − Ȧ cos θ; then the Earth rate.
+        // ψ̇ only matters through a misaligned input axis (m_z): taken by central difference of
+        // the motion (smooth by construction).
         const double thetaDot = a.inclinationRate * m.mdRate;
         const double azimuthDot = a.azimuthRate * m.mdRate;
-        const double relativeX = thetaDot * cP - azimuthDot * sT * sP;
-        const double trueRate = relativeX + cbn.col(0).dot(earthRateEnu);
+        double psiDot = 0.0;
+        if (s.errors.misalignmentZ != 0.0) {
+            constexpr double h = 1e-3;
+            psiDot = (motionAt(c.phases[phase], twist, t + h).frameToolface -
+                      motionAt(c.phases[phase], twist, t - h).frameToolface) /
+                     (2.0 * h);
+        }
+        const Eigen::Vector3d relative(thetaDot * cP - azimuthDot * sT * sP,
+                                       -thetaDot * sP - azimuthDot * sT * cP,
+                                       psiDot - azimuthDot * cT);
+        const Eigen::Vector3d trueRate = relative + cbn.transpose() * earthRateEnu;
 
         // Path acceleration: t'(md)·ṁd² + t·m̈d, the tangent t in NED turned to ENU.
         const double v2 = m.mdRate * m.mdRate;
@@ -438,14 +471,15 @@ Result<Simulation> ProbeSimulator::run() const {
         const Eigen::Vector3d force = cbn.transpose() * specificEnu / units::kStandardGravity;
 
         const Eigen::Vector3d accel = sensors.accel(force);
+        const double temperature = s.surfaceTemperature + s.temperatureGradient * m.md;
         out.time[k] = t;
-        out.depth[k] = m.md + (s.depthNoise > 0.0 ? s.depthNoise * gauss(rng) : 0.0);
-        out.gyroRate[k] = sensors.gyro(trueRate, force, t);
+        out.depth[k] = logged(m.md) + (s.depthNoise > 0.0 ? s.depthNoise * gauss(rng) : 0.0);
+        out.gyroRate[k] = sensors.gyro(trueRate, force, t, temperature);
         out.accelX[k] = accel.x();
         out.accelY[k] = accel.y();
         out.accelZ[k] = accel.z();
         out.frameAngle[k] = sensors.frameAngle(m.frameAngle);
-        out.temperature[k] = s.surfaceTemperature + s.temperatureGradient * m.md;
+        out.temperature[k] = temperature;
         if (s.recordTrace) {
             trace.measuredDepth[k] = m.md;
             trace.depthRate[k] = m.mdRate;

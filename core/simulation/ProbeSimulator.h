@@ -21,9 +21,14 @@
 //   phase (a coarse stabilisation error of a few degrees); F = ψ − ψ_h follows the twist. Before
 //   the span the frame turns (probe still) to the held angle; after it the frame stays locked.
 //
+// Sensors (SensorModel.h): the gyro sees the frame's whole rate through its (possibly misaligned)
+// input axis, with the bias instability, the temperature's, the residual g-sensitivity; a
+// station's frame positions carry indexing errors; the cable depth has a scale factor and an
+// offset (the truth is given at the logged depth, conventions §8).
+//
 // Not modelled: Earth's transport rate and Coriolis (the wellhead ENU frame turns with the Earth),
-// the lever arm of the sensors, gravity's change with depth, cable stretch and stick-slip (depth is
-// md, plus optional white noise), temperature effects on the sensors, gyro saturation.
+// the lever arm of the sensors, gravity's change with depth, cable stretch and stick-slip,
+// temperature effects on the accelerometers, gyro saturation.
 
 #include <Eigen/Core>
 #include <array>
@@ -105,15 +110,16 @@ struct SimulationSetup {
 
 /// Truth of one point station.
 struct StationTruthRow {
-    double measuredDepth = 0.0;    ///< [m]
-    double inclination = 0.0;      ///< [rad]
-    double azimuth = 0.0;          ///< true [rad], [0, 2π)
-    double housingToolface = 0.0;  ///< gravity toolface of the housing mark, trade's sense [rad]
-    double housingHeading = 0.0;   ///< A + TF [rad], [0, 2π)
-    double startTime = 0.0;        ///< start of the first dwell [s]
-    double endTime = 0.0;          ///< end of the last dwell [s]
-    double frameToolface = 0.0;    ///< ψ1, the true frame toolface at the first position [rad]
-    double frameAngle = 0.0;       ///< F1, the true (unquantised) frame angle there [rad]
+    double measuredDepth = 0.0;      ///< as the log reads it [m] (with the cable's depth error)
+    double trueMeasuredDepth = 0.0;  ///< where the probe truly stood [m]
+    double inclination = 0.0;        ///< [rad]
+    double azimuth = 0.0;            ///< true [rad], [0, 2π)
+    double housingToolface = 0.0;    ///< gravity toolface of the housing mark, trade's sense [rad]
+    double housingHeading = 0.0;     ///< A + TF [rad], [0, 2π)
+    double startTime = 0.0;          ///< start of the first dwell [s]
+    double endTime = 0.0;            ///< end of the last dwell [s]
+    double frameToolface = 0.0;      ///< ψ1, the true frame toolface at the first position [rad]
+    double frameAngle = 0.0;         ///< F1, the true (unquantised) frame angle there [rad]
 
     /// Column names and the values in their units, exactly the sample-logs README's columns.
     static constexpr std::array<std::string_view, 7> kColumns = {"md_m",
@@ -128,7 +134,7 @@ struct StationTruthRow {
 
 /// Truth along a continuous run, every 10 m.
 struct PathTruthRow {
-    double measuredDepth = 0.0;  ///< [m]
+    double measuredDepth = 0.0;  ///< as the log reads it [m]; the rest where the probe truly was
     double inclination = 0.0;    ///< [rad]
     double azimuth = 0.0;        ///< [rad]
     double verticalDepth = 0.0;  ///< TVD from MD 0 of the profile [m]

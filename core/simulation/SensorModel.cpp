@@ -4,6 +4,38 @@
 
 namespace apsida::core {
 
+SensorErrorMagnitudes SensorErrorMagnitudes::fromToolModel(const ToolModel& t,
+                                                           const GyroCalibration& calibration) {
+    SensorErrorMagnitudes m;
+    m.calibration = calibration;
+    m.gyroBiasSigma = t.gyro.biasSigma;
+    m.gyroTrendSigma = t.gyro.trendSigma;
+    m.gyroRandomWalk = t.gyro.angleRandomWalk;
+    m.gyroScaleSigma = t.gyro.scaleFactorSigma;
+    m.accelBiasSigma = t.accelerometers.biasSigma;
+    m.accelNoise = t.accelerometers.noise;
+    m.accelScaleSigma = t.accelerometers.scaleFactorSigma;
+    m.frameQuantum = t.frame.quantum;
+    m.gyroInstabilitySigma = t.gyro.instabilitySigma;
+    m.gyroInstabilityTime = t.gyro.instabilityTime;
+    m.gyroTemperatureCoefficient = t.gyro.temperatureCoefficient;
+    m.referenceTemperature = t.gyro.referenceTemperature;
+    m.gyroGSensitivitySigma = t.gyro.gSensitivitySigma;
+    m.misalignmentYSigma = t.gyro.misalignmentYSigma;
+    m.misalignmentZSigma = t.gyro.misalignmentZSigma;
+    m.frameIndexingSigma = t.frame.indexingSigma;
+    m.depthScaleSigma = t.depth.scaleFactorSigma;
+    m.depthOffsetSigma = t.depth.offsetSigma;
+    return m;
+}
+
+double SensorErrors::unitDraw(bool heavyTails, std::mt19937_64& rng) {
+    if (!heavyTails)
+        return std::normal_distribution<double>(0.0, 1.0)(rng);
+    // t(ν) has variance ν/(ν − 2): 5/3 for ν = 5.
+    return std::student_t_distribution<double>(5.0)(rng) * std::sqrt(3.0 / 5.0);
+}
+
 SensorErrors SensorErrors::draw(const SensorErrorMagnitudes& m, std::mt19937_64& rng) {
     std::normal_distribution<double> gauss(0.0, 1.0);
     SensorErrors e;
@@ -18,18 +50,63 @@ SensorErrors SensorErrors::draw(const SensorErrorMagnitudes& m, std::mt19937_64&
     e.gyroRandomWalk = m.gyroRandomWalk;
     e.accelNoise = m.accelNoise;
     e.frameQuantum = m.frameQuantum;
+    e.referenceTemperature = m.referenceTemperature;
+    e.gyroInstabilityTime = m.gyroInstabilityTime;
+    e.heavyTails = m.heavyTails;
+    // The real tool's sources, after the idealised ones so that those draw as before. Each has
+    // its σ spread by a factor of its own; a source of σ 0 takes nothing from rng.
+    const bool spread = m.spreadMax > m.spreadMin;
+    std::uniform_real_distribution<double> factor(m.spreadMin, m.spreadMax);
+    const auto sigmaOf = [&](double sigma) {
+        if (sigma == 0.0)
+            return 0.0;
+        return spread ? sigma * factor(rng) : sigma * m.spreadMin;
+    };
+    const auto value = [&](double sigma) {
+        const double s = sigmaOf(sigma);
+        return s == 0.0 ? 0.0 : s * unitDraw(m.heavyTails, rng);
+    };
+    e.gyroInstabilitySigma = sigmaOf(m.gyroInstabilitySigma);
+    e.gyroTemperatureCoefficient = value(m.gyroTemperatureCoefficient);
+    for (int i = 0; i < 3; ++i)
+        e.gSensitivityResidual(i) = value(m.gyroGSensitivitySigma);
+    e.misalignmentY = value(m.misalignmentYSigma);
+    e.misalignmentZ = value(m.misalignmentZSigma);
+    e.frameIndexingSigma = sigmaOf(m.frameIndexingSigma);
+    e.depthScale = value(m.depthScaleSigma);
+    e.depthOffset = value(m.depthOffsetSigma);
+    e.gyroScaleTemperature = value(m.gyroScaleTemperatureSigma);
     return e;
 }
 
 SensorModel::SensorModel(const SensorErrors& errors, double sampleInterval, std::uint64_t seed)
-    : errors_(errors), gyroSigma_(errors.gyroRandomWalk / std::sqrt(sampleInterval)), rng_(seed) {}
+    : errors_(errors), gyroSigma_(errors.gyroRandomWalk / std::sqrt(sampleInterval)), rng_(seed) {
+    if (errors_.gyroInstabilitySigma > 0.0 && errors_.gyroInstabilityTime > 0.0) {
+        instabilityDecay_ = std::exp(-sampleInterval / errors_.gyroInstabilityTime);
+        instabilityDrive_ =
+            errors_.gyroInstabilitySigma * std::sqrt(1.0 - instabilityDecay_ * instabilityDecay_);
+    }
+}
 
-double SensorModel::gyro(double trueRate, const Eigen::Vector3d& trueForce, double time) {
-    double w = (1.0 + errors_.gyroScale) * trueRate + errors_.gyroBias + errors_.gyroTrend * time +
-               errors_.calibration.gSensitivity.dot(trueForce);
+double SensorModel::gyro(const Eigen::Vector3d& rate, const Eigen::Vector3d& trueForce, double time,
+                         double temperature) {
+    const SensorErrors& e = errors_;
+    const double dT = temperature - e.referenceTemperature;
+    const double sensed = rate.x() + e.misalignmentY * rate.y() + e.misalignmentZ * rate.z();
+    double w = (1.0 + e.gyroScale + e.gyroScaleTemperature * dT) * sensed + e.gyroBias +
+               e.gyroTrend * time + e.gyroTemperatureCoefficient * dT +
+               (e.calibration.gSensitivity + e.gSensitivityResidual).dot(trueForce);
+    if (e.gyroInstabilitySigma > 0.0) {
+        // Stationary from the start: the first sample draws from the steady state.
+        instability_ = started_
+                           ? instabilityDecay_ * instability_ + instabilityDrive_ * gauss_(rng_)
+                           : e.gyroInstabilitySigma * gauss_(rng_);
+        started_ = true;
+        w += instability_;
+    }
     if (gyroSigma_ > 0.0)
         w += gyroSigma_ * gauss_(rng_);
-    return (1.0 + errors_.calibration.scaleFactor) * w;
+    return (1.0 + e.calibration.scaleFactor) * w;
 }
 
 Eigen::Vector3d SensorModel::accel(const Eigen::Vector3d& trueForce) {

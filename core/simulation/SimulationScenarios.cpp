@@ -15,10 +15,10 @@ struct PointDeg {
     double md, inclination, azimuth;
 };
 
-std::vector<ProfilePoint> toPoints(std::span<const PointDeg> deg) {
+std::vector<ProfilePoint> toPoints(std::span<const PointDeg> deg, double azimuthOffset = 0.0) {
     std::vector<ProfilePoint> out;
     for (const PointDeg& p : deg)
-        out.push_back({p.md, degToRad(p.inclination), degToRad(p.azimuth)});
+        out.push_back({p.md, degToRad(p.inclination), degToRad(p.azimuth) + azimuthOffset});
     return out;
 }
 
@@ -98,7 +98,7 @@ Result<bool> checkDepths(const ScenarioSettings& s, const WellProfile& profile, 
 Result<Scenario> pointSurvey(std::string_view name, std::string description,
                              std::span<const PointDeg> profilePoints, const ScenarioSettings& s,
                              bool turnHousingFourWays) {
-    const auto points = toPoints(profilePoints);
+    const auto points = toPoints(profilePoints, s.azimuthOffset);
     Result<WellProfile> profile = WellProfile::fromPoints(points);
     if (!profile)
         return Error{profile.error()};
@@ -133,7 +133,7 @@ Result<Scenario> pointSurvey(std::string_view name, std::string description,
 }
 
 Result<Scenario> continuousSurvey(const ScenarioSettings& s) {
-    const auto points = toPoints(kBystrinskoyeProfile);
+    const auto points = toPoints(kBystrinskoyeProfile, s.azimuthOffset);
     ProfileOptions options;
     options.smoothingWindow = 40.0;
     Result<WellProfile> profile = WellProfile::fromPoints(points, options);

@@ -43,7 +43,10 @@ struct ScenarioSettings {
     double wiggle = 0.1 * units::kDegree;  ///< settle wiggle of the frame after a turn [rad]
     bool sensorErrors = true;  ///< false: a perfect probe (no error, no noise, no quantisation)
     SensorErrorMagnitudes magnitudes;
-    double latitude = 0.0;          ///< [rad]
+    double latitude = 0.0;  ///< [rad]
+    /// Added to every azimuth of the scenario's profile [rad] (the same well turned, for Monte
+    /// Carlo runs over directions); 0 = the scenario's own.
+    double azimuthOffset = 0.0;
     double longitude = 0.0;         ///< [rad]
     double groundElevation = 45.0;  ///< [m]
 };

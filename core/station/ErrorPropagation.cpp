@@ -17,9 +17,13 @@ double stepFor(Eigen::Index i) {
         case kForceX:
         case kForceY:
         case kForceZ:
+        case kAccelBiasZ:
             return 1e-6;
+        case kGSensitivityX:
+        case kGSensitivityY:
+            return 1e-6 * EarthModel::earthRate();
         default:
-            return 1e-6;  // scale factor (1), latitude and frame angle (rad)
+            return 1e-6;  // scale factors (1), latitude, frame angle and misalignment (rad)
     }
 }
 }  // namespace

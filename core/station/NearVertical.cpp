@@ -10,7 +10,7 @@ namespace apsida::core {
 
 namespace {
 Eigen::Vector3d upVector(const StateVector& x) {
-    return x.segment<3>(kForceX).normalized();
+    return correctedForce(x).normalized();
 }
 }  // namespace
 
@@ -46,7 +46,7 @@ ExactAttitude exactAttitude(const StateVector& x) {
 }
 
 double housingToolface(const StateVector& x) {
-    const double psi = conventions::frameToolfaceFromAccel(x.segment<3>(kForceX));
+    const double psi = conventions::frameToolfaceFromAccel(correctedForce(x));
     return units::degToRad(
         conventions::tradeToolfaceDeg(conventions::housingToolface(psi, x(kFrameAngle))));
 }

@@ -9,6 +9,7 @@ namespace apsida::core {
 struct PositionMean {
     double frameAngle = 0.0;  ///< F_k, the frame angle from the angle sensor [rad]
     double time = 0.0;        ///< t_k, the middle of the dwell used [s]
+    double duration = 0.0;    ///< the dwell used, first to last sample [s]
     double rate = 0.0;        ///< mean gyro rate as logged [rad/s]
     /// Variance of that mean [(rad/s)²], from the scatter within the dwell over the effective
     /// number of independent samples; > 0.
@@ -23,6 +24,7 @@ struct PositionMean {
 struct RateObservation {
     double angleIncrement = 0.0;  ///< Δψ_k = F_k − F_1 [rad]
     double time = 0.0;            ///< t_k [s]
+    double duration = 0.0;        ///< the dwell averaged [s]; 0 = an instant
     double rate = 0.0;            ///< ω_k with g-dependent drift and scale factor removed [rad/s]
     double variance = 1.0;        ///< variance of ω_k [(rad/s)²], > 0
 };

@@ -40,7 +40,20 @@ void fillResiduals(std::span<const RateObservation> obs, RateSolution& s) {
     s.degreesOfFreedom = static_cast<int>(obs.size()) - static_cast<int>(kUnknowns);
 }
 
-Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paperAsPrinted) {
+/// The observations' whole covariance: their own variances on the diagonal plus `correlated`.
+Eigen::MatrixXd observationCovariance(std::span<const RateObservation> obs,
+                                      const Eigen::MatrixXd& correlated) {
+    const auto k = static_cast<Eigen::Index>(obs.size());
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(k, k);
+    for (Eigen::Index i = 0; i < k; ++i)
+        c(i, i) = obs[static_cast<std::size_t>(i)].variance;
+    if (correlated.rows() == k && correlated.cols() == k)
+        c += correlated;
+    return c;
+}
+
+Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paperAsPrinted,
+                                const Eigen::MatrixXd& correlated) {
     if (obs.size() != 5) {
         return Error{"the closed form needs exactly five positions, got " +
                      std::to_string(obs.size())};
@@ -73,15 +86,32 @@ Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paper
         s.omega2 += w2[k] * obs[k].rate;
         s.bias += wb[k] * obs[k].rate;
         s.biasTrend += wt[k] * obs[k].rate;
-        s.parameterCovariance += weights.col(c) * weights.col(c).transpose() * obs[k].variance;
     }
+    const Eigen::MatrixXd cov = observationCovariance(obs, correlated);
+    s.parameterCovariance = weights * cov * weights.transpose();
+    // The form takes the positions at their nominal angles; the readings follow the measured
+    // ones. On the model's own rates that costs W (H_measured − H_nominal) x, a known error
+    // (conventions §3) stated in the covariance rather than hidden.
+    const Eigen::Vector4d x(s.omega1, s.omega2, s.bias, s.biasTrend);
+    Eigen::Matrix<double, 5, 1> mismatch;
+    for (std::size_t k = 0; k < 5; ++k) {
+        const double nominal = static_cast<double>(k % 4) * units::kPi / 2.0;
+        const double measured = obs[k].angleIncrement;
+        s.maxAngleOffNominal =
+            std::max(s.maxAngleOffNominal, std::abs(units::wrapPi(measured - nominal)));
+        mismatch(static_cast<Eigen::Index>(k)) = (std::cos(measured) - std::cos(nominal)) * x(0) +
+                                                 (std::sin(measured) - std::sin(nominal)) * x(1);
+    }
+    const Eigen::Vector4d bias = weights * mismatch;
+    s.parameterCovariance += bias * bias.transpose();
     s.covariance = s.parameterCovariance.topLeftCorner<2, 2>();
     s.referenceTime = obs[0].time;
     fillResiduals(obs, s);
     return s;
 }
 
-Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
+Result<RateSolution> leastSquares(std::span<const RateObservation> obs,
+                                  const Eigen::MatrixXd& correlated) {
     if (obs.size() < static_cast<std::size_t>(kUnknowns)) {
         return Error{"least squares needs at least four positions, got " +
                      std::to_string(obs.size())};
@@ -98,7 +128,18 @@ Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
         sqrtWeight(k) = 1.0 / std::sqrt(o.variance);
         y(k) = o.rate * sqrtWeight(k);
     }
-    const Eigen::MatrixXd hw = sqrtWeight.asDiagonal() * h;
+    Eigen::MatrixXd hw = sqrtWeight.asDiagonal() * h;
+    if (correlated.rows() == h.rows() && correlated.cols() == h.rows() && correlated.any()) {
+        // Generalised: whitened by the Cholesky factor of the whole covariance.
+        const Eigen::LLT<Eigen::MatrixXd> llt(observationCovariance(obs, correlated));
+        if (llt.info() != Eigen::Success)
+            return Error{"the positions' covariance is not positive definite"};
+        Eigen::VectorXd raw(h.rows());
+        for (Eigen::Index k = 0; k < h.rows(); ++k)
+            raw(k) = obs[static_cast<std::size_t>(k)].rate;
+        hw = llt.matrixL().solve(Eigen::MatrixXd(h));
+        y = llt.matrixL().solve(raw);
+    }
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(hw);
     if (qr.rank() < kUnknowns) {
         return Error{"the positions' angles and times do not determine the rate model"};
@@ -148,14 +189,14 @@ Result<RateEstimator> rateEstimatorFromString(std::string_view name) {
 }
 
 Result<RateSolution> solveRates(std::span<const RateObservation> observations,
-                                RateEstimator estimator) {
+                                RateEstimator estimator, const Eigen::MatrixXd& correlated) {
     switch (estimator) {
         case RateEstimator::Paper:
-            return closedForm(observations, true);
+            return closedForm(observations, true, correlated);
         case RateEstimator::Corrected:
-            return closedForm(observations, false);
+            return closedForm(observations, false, correlated);
         case RateEstimator::LeastSquares:
-            return leastSquares(observations);
+            return leastSquares(observations, correlated);
     }
     return Error{"unknown estimator"};
 }

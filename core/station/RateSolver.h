@@ -34,13 +34,24 @@ struct RateSolution {
     [[nodiscard]] double driftVarianceAt(double time) const;
     Eigen::VectorXd residuals;  ///< observed minus modelled rate per position [rad/s]
     int degreesOfFreedom = 0;   ///< K − 4
+    /// The closed forms: the largest distance of a position's measured angle from its nominal
+    /// 0°, 90°, 180°, 270°, 0° [rad] (the closed form uses the nominal ones; the error that costs
+    /// is in the covariance). 0 for least squares, which takes the measured angles.
+    double maxAngleOffNominal = 0.0;
 };
 
 /// Solves the rate model for (ω1, ω2, b, ḃ).
 /// Paper and Corrected need five positions at 0°, 90°, 180°, 270° and back to 0° (±10°, the last
-/// taken modulo 360°); LeastSquares takes any K ≥ 4 positions whose angles and times make the
-/// model solvable.
+/// taken modulo 360°); they use the nominal angles, and the error the measured angles' distance
+/// from them causes (computed from the solution itself) is added to the covariance. LeastSquares
+/// takes any K ≥ 4 positions whose angles and times make the model solvable, at their measured
+/// angles.
+/// `correlated` (K × K, or empty) is added to the observations' own variances: the covariance of
+/// the position means that the data of one dwell cannot show (the bias instability,
+/// gaussMarkovMeanCovariance). Least squares is then generalised (weighted by the inverse of the
+/// whole covariance), the closed forms' covariance W Σ Wᵀ.
 Result<RateSolution> solveRates(std::span<const RateObservation> observations,
-                                RateEstimator estimator);
+                                RateEstimator estimator,
+                                const Eigen::MatrixXd& correlated = Eigen::MatrixXd());
 
 }  // namespace apsida::core

@@ -1,8 +1,25 @@
 #include "core/station/StationSettings.h"
 
+#include <cmath>
+
 #include <string>
 
 namespace apsida::core {
+
+ErrorBudget ErrorBudget::fromToolModel(const ToolModel& t) {
+    ErrorBudget b;
+    b.gyroScaleSigma = t.gyro.scaleFactorSigma;
+    b.accelBiasSigma = t.accelerometers.biasSigma;
+    b.accelScaleSigma = t.accelerometers.scaleFactorSigma;
+    b.latitudeSigma = t.latitudeSigma;
+    b.frameAngleSigma = t.frame.quantum / std::sqrt(12.0);
+    b.frameAngleCorrelation = std::nullopt;
+    b.misalignmentYSigma = t.gyro.misalignmentYSigma;
+    b.gSensitivitySigma = t.gyro.gSensitivitySigma;
+    b.instabilitySigma = t.gyro.instabilitySigma;
+    b.instabilityTime = t.gyro.instabilityTime;
+    return b;
+}
 
 std::string_view toString(FormulaPolicy policy) {
     switch (policy) {

@@ -11,6 +11,7 @@
 #include "core/station/AzimuthFormulas.h"
 #include "core/station/ErrorPropagation.h"
 #include "core/station/NearVertical.h"
+#include "core/station/PositionStatistics.h"
 
 namespace apsida::core {
 
@@ -31,6 +32,7 @@ std::vector<RateObservation> calibratedRates(std::span<const PositionMean> posit
         RateObservation o;
         o.angleIncrement = p.frameAngle - positions.front().frameAngle;
         o.time = p.time;
+        o.duration = p.duration;
         o.rate = p.rate / scale - gyro.gSensitivity.dot(p.specificForce);
         o.variance = p.rateVariance / (scale * scale);
         obs.push_back(o);
@@ -40,7 +42,7 @@ std::vector<RateObservation> calibratedRates(std::span<const PositionMean> posit
 
 /// Inverse covariance of (S, C) from the gyro noise of (ω1, ω2): S, C are (ω1, ω2) turned by ψ1.
 Eigen::Matrix2d mlWeight(const StateVector& x, const Eigen::Matrix2d& rateCovariance) {
-    const double psi = conventions::frameToolfaceFromAccel(x.segment<3>(kForceX));
+    const double psi = conventions::frameToolfaceFromAccel(correctedForce(x));
     Eigen::Matrix2d rot;
     rot << -std::cos(psi), std::sin(psi), std::sin(psi), std::cos(psi);
     const Eigen::Matrix2d cov = rot * rateCovariance * rot.transpose();
@@ -60,7 +62,7 @@ AngleEstimate estimate(const AngleOfState& f, const StateVector& x, const StateV
 /// azimuth A with the measured tilt and latitude. Each formula's σ is linearised there, not at its
 /// own noisy output, where the sin formula can sit on its clamp |S/R| = 1 with a zero slope.
 StateVector modelState(const StateVector& x, double azimuth) {
-    const Eigen::Vector3d force = x.segment<3>(kForceX);
+    const Eigen::Vector3d force = correctedForce(x);
     const Eigen::Matrix3d c =
         conventions::bodyToEnu(azimuth, conventions::inclinationFromAccel(force),
                                conventions::frameToolfaceFromAccel(force));
@@ -81,25 +83,43 @@ double checkSigma(double azimuth, const StateVector& x, const StateCovariance& p
 
 }  // namespace
 
+double frameReadingCorrelation(std::span<const PositionMean> positions, const ErrorBudget& budget) {
+    if (budget.frameAngleCorrelation)
+        return *budget.frameAngleCorrelation;
+    // Readings that step by exact multiples of 90° share their quantisation error (an ideal
+    // frame); any other step (a real frame's indexing, conventions §8) leaves each its own.
+    for (const PositionMean& p : positions) {
+        const double step = p.frameAngle - positions.front().frameAngle;
+        const double quarter = units::kPi / 2.0;
+        if (std::abs(step - quarter * std::round(step / quarter)) > 1e-6)
+            return 0.0;
+    }
+    return 1.0;
+}
+
 StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
-                                  const ErrorBudget& budget, std::size_t positions) {
+                                  const ErrorBudget& budget, std::size_t positions,
+                                  double frameCorrelation) {
     StateCovariance p = StateCovariance::Zero();
     p.block<2, 2>(kOmega1, kOmega1) = rates.covariance;
     p.block<3, 3>(kForceX, kForceX) = accel.covariance;
     const Eigen::Vector3d& f = accel.specificForceFirst;
-    const double s2 = budget.accelScaleSigma * budget.accelScaleSigma;
-    // The transverse biases are fitted; the z bias does not turn with the frame and stays.
-    p(kForceX, kForceX) += s2 * f.x() * f.x();
-    p(kForceY, kForceY) += s2 * f.y() * f.y();
-    p(kForceZ, kForceZ) += s2 * f.z() * f.z() + budget.accelBiasSigma * budget.accelBiasSigma;
+    // The tool's own errors, each on its own index (the transverse accelerometer biases are
+    // fitted; the z bias does not turn with the frame and stays).
     p(kGyroScale, kGyroScale) = budget.gyroScaleSigma * budget.gyroScaleSigma;
     p(kLatitude, kLatitude) = budget.latitudeSigma * budget.latitudeSigma;
+    p(kMisalignmentY, kMisalignmentY) = budget.misalignmentYSigma * budget.misalignmentYSigma;
+    p(kGSensitivityX, kGSensitivityX) = budget.gSensitivitySigma * budget.gSensitivitySigma;
+    p(kGSensitivityY, kGSensitivityY) = budget.gSensitivitySigma * budget.gSensitivitySigma;
+    p(kAccelBiasZ, kAccelBiasZ) = budget.accelBiasSigma * budget.accelBiasSigma;
+    for (StateIndex i : {kAccelScaleX, kAccelScaleY, kAccelScaleZ})
+        p(i, i) = budget.accelScaleSigma * budget.accelScaleSigma;
     // Frame-angle readings e_k: F_1 is off by e_1; the rate model and the accelerometer fit share
     // the increments F_k − F_1, so both refer to a frame turned by e_1 − ē, which turns (ω1, ω2)
     // and (n_x, n_y) together (leaving S, C and so A unchanged) and ψ_h = ψ1 − F_1 off by −ē.
     // With correlation ρ between the readings, var(e_1 − ē) = σ²(1 − ρ)(1 − 1/K).
     const double f2 = budget.frameAngleSigma * budget.frameAngleSigma;
-    const double shared = f2 * (1.0 - budget.frameAngleCorrelation) *
+    const double shared = f2 * (1.0 - frameCorrelation) *
                           (1.0 - 1.0 / static_cast<double>(std::max<std::size_t>(1, positions)));
     StateVector along = StateVector::Zero();
     along(kOmega1) = rates.omega2;
@@ -116,7 +136,11 @@ StateCovariance stationCovariance(const RateSolution& rates, const Accelerometer
 Result<StationResult> solveStation(std::span<const PositionMean> positions, const EarthModel& earth,
                                    const StationSettings& settings) {
     const std::vector<RateObservation> obs = calibratedRates(positions, settings.gyro);
-    Result<RateSolution> rates = solveRates(obs, settings.estimator);
+    // The bias instability correlates the position means beyond their own scatter: generalised
+    // least squares (the closed forms: their covariance) with it.
+    const Eigen::MatrixXd instability = gaussMarkovMeanCovariance(
+        obs, settings.budget.instabilitySigma, settings.budget.instabilityTime);
+    Result<RateSolution> rates = solveRates(obs, settings.estimator, instability);
     if (!rates)
         return Error{rates.error()};
     Result<AccelerometerFit> accel = fitAccelerometers(positions);
@@ -133,19 +157,18 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     x(kGyroScale) = 0.0;
     x(kLatitude) = earth.latitude();
     x(kFrameAngle) = positions.front().frameAngle;
-    r.covariance = stationCovariance(r.rates, r.accelerometers, settings.budget, positions.size());
+    r.covariance = stationCovariance(r.rates, r.accelerometers, settings.budget, positions.size(),
+                                     frameReadingCorrelation(positions, settings.budget));
     const StateCovariance& p = r.covariance;
 
     r.inclination = estimate(
-        [](const StateVector& s) {
-            return conventions::inclinationFromAccel(s.segment<3>(kForceX));
-        },
+        [](const StateVector& s) { return conventions::inclinationFromAccel(correctedForce(s)); },
         x, x, p);
 
     // H = A − ψ_h = A − ψ1 + F_1 (§5), through the formula that gave A.
     const auto headingFrom = [](const AngleOfState& azimuth) -> AngleOfState {
         return [azimuth](const StateVector& s) {
-            const double psi = conventions::frameToolfaceFromAccel(s.segment<3>(kForceX));
+            const double psi = conventions::frameToolfaceFromAccel(correctedForce(s));
             return units::wrapTwoPi(azimuth(s) - psi + s(kFrameAngle));
         };
     };
@@ -166,6 +189,7 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     }
 
     const Eigen::Matrix2d weight = mlWeight(x, r.rates.covariance);
+    r.mlWeight = weight;
     const AngleOfState sinA = [](const StateVector& s) { return azimuthSin(s); };
     const AngleOfState tgA = [](const StateVector& s) { return azimuthTg(s); };
     const AngleOfState mlA = [weight](const StateVector& s) { return azimuthMl(s, weight); };
@@ -227,6 +251,27 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     r.earthRateCheck = earthRateCheck(x, r.azimuth.value);
     r.earthRateCheckSigma = checkSigma(r.azimuth.value, xs, p);
     return r;
+}
+
+AngleOfState reportedAzimuth(const StationResult& r) {
+    switch (r.formula) {
+        case AzimuthFormula::Sin:
+            return [](const StateVector& s) { return azimuthSin(s); };
+        case AzimuthFormula::Tg:
+            return [](const StateVector& s) { return azimuthTg(s); };
+        case AzimuthFormula::Ml:
+        case AzimuthFormula::Vertical:
+            break;
+    }
+    const Eigen::Matrix2d w = r.mlWeight;
+    return [w](const StateVector& s) { return azimuthMl(s, w); };
+}
+
+StateVector linearisationState(const StationResult& r) {
+    // The ML azimuth of the formulas' own branch (a mirrored result holds its mirror).
+    const double ml =
+        r.quadrantMirrored ? units::wrapTwoPi(units::kPi - r.azimuthMl.value) : r.azimuthMl.value;
+    return modelState(r.state, ml);
 }
 
 void mirrorQuadrant(StationResult& r) {

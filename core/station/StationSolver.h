@@ -8,6 +8,7 @@
 #include "core/base/EarthModel.h"
 #include "core/base/Result.h"
 #include "core/station/AccelerometerFit.h"
+#include "core/station/ErrorPropagation.h"
 #include "core/station/PositionMean.h"
 #include "core/station/RateSolver.h"
 #include "core/station/StationSettings.h"
@@ -43,7 +44,18 @@ struct StationResult {
     /// The azimuths are the mirror 180° − A of the formulas' own (mirrorQuadrant): a derivative of
     /// the formula by the state changes its sign.
     bool quadrantMirrored = false;
+    /// The ML formula's weight (the inverse covariance of S, C from the rates'), for its slopes.
+    Eigen::Matrix2d mlWeight = Eigen::Matrix2d::Identity();
 };
+
+/// The azimuth the station reports (its chosen formula: sin, tg or ML with its weight) as a
+/// function of the state, in the formula's own branch: a mirrored station's slopes have the
+/// opposite sign (quadrantMirrored).
+AngleOfState reportedAzimuth(const StationResult& result);
+
+/// The noiseless state at which the station's σ are linearised (the model state of its ML
+/// azimuth, conventions §4).
+StateVector linearisationState(const StationResult& result);
 
 /// Calibrates the positions' rates (scale factor, g-dependent drift), solves the rate model with
 /// the chosen estimator, fits the accelerometers and derives every angle with its σ.
@@ -56,12 +68,19 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
 /// new azimuth, and quadrantMirrored toggles. The σ stay (the mirror's slopes have the same size).
 void mirrorQuadrant(StationResult& result);
 
-/// The state covariance of §4: the estimator's (ω1, ω2) block, the accelerometer fit with the
-/// unobservable z bias and the scale factors, the gyro scale factor, latitude and frame angle.
-/// The frame-angle noise enters twice: F_1 itself, and ψ1 through the increments F_k − F_1 of the
-/// fit, so that ψ_h = ψ1 − F_1 keeps only the mean of the K readings' errors: σ²/K for
-/// independent readings, σ² for one common error (budget.frameAngleCorrelation).
+/// The state covariance of §4 and §8: the estimator's (ω1, ω2) block (with the bias instability
+/// where the budget has one), the accelerometer fit, and the tool's own errors on their indices
+/// (gyro scale factor, latitude, input-axis misalignment towards y, residual g-sensitivity, the
+/// unobservable z accelerometer bias, the accelerometer scale factors). The frame-angle noise
+/// enters twice: F_1 itself, and ψ1 through the increments F_k − F_1 of the fit, so that
+/// ψ_h = ψ1 − F_1 keeps only the mean of the K readings' errors: σ²/K for independent readings
+/// (frameCorrelation 0), σ² for one common error (1).
 StateCovariance stationCovariance(const RateSolution& rates, const AccelerometerFit& accel,
-                                  const ErrorBudget& budget, std::size_t positions);
+                                  const ErrorBudget& budget, std::size_t positions,
+                                  double frameCorrelation);
+
+/// The correlation of a station's frame-angle readings: the budget's, or from the readings
+/// (ErrorBudget::frameAngleCorrelation).
+double frameReadingCorrelation(std::span<const PositionMean> positions, const ErrorBudget& budget);
 
 }  // namespace apsida::core

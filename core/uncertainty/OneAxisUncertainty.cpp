@@ -51,16 +51,23 @@ std::vector<int> spanGroups(std::span<const SurveySource> sources) {
 }
 
 Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const OneAxisSurveyPoint> survey,
-                                              bool correlatedSpans) {
+                                              bool correlatedSpans, double depthScale) {
     const std::size_t n = survey.size();
     if (n == 0)
         return Error{"no survey points"};
     OneAxisBudget b;
     std::vector<SurveySource> src;
-    for (const OneAxisSurveyPoint& p : survey) {
+    OneAxisErrorSource tool{"tool", std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0,
+                            true};
+    for (std::size_t i = 0; i < n; ++i) {
+        const OneAxisSurveyPoint& p = survey[i];
         b.survey.push_back(p.station);
-        b.randomAzimuth.push_back(p.sigmaAzimuth);
-        b.randomInclination.push_back(p.sigmaInclination);
+        const double ta = std::min(p.sigmaAzimuthTool, p.sigmaAzimuth);
+        const double ti = std::min(p.sigmaInclinationTool, p.sigmaInclination);
+        tool.azimuth[i] = ta;
+        tool.inclination[i] = ti;
+        b.randomAzimuth.push_back(std::sqrt(p.sigmaAzimuth * p.sigmaAzimuth - ta * ta));
+        b.randomInclination.push_back(std::sqrt(p.sigmaInclination * p.sigmaInclination - ti * ti));
         src.push_back(p.source);
     }
     const std::vector<int> group = correlatedSpans ? spanGroups(src) : std::vector<int>(n, -1);
@@ -89,6 +96,17 @@ Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const OneAxisSurveyPoint
             b.randomInclination[i];
         b.randomInclination[i] = 0.0;
     }
+    const bool anyTool =
+        std::any_of(tool.azimuth.begin(), tool.azimuth.end(), [](double v) { return v > 0.0; }) ||
+        std::any_of(tool.inclination.begin(), tool.inclination.end(),
+                    [](double v) { return v > 0.0; });
+    if (anyTool)
+        b.shared.push_back(std::move(tool));
+    // The cable's scale factor: a source of its own, independent of the tool's angle errors (in
+    // one source the two would cancel or add by the sign of their sensitivities).
+    if (depthScale > 0.0)
+        b.shared.push_back({"depth-scale", std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
+                            depthScale, true});
     return b;
 }
 
@@ -129,13 +147,17 @@ Result<OneAxisUncertainty> propagateOneAxis(const OneAxisBudget& budget) {
         closedCourses += gi * vi.asDiagonal() * gi.transpose();
         out.covariance[k] = closedCourses + byEnd[k] * var.asDiagonal() * byEnd[k].transpose();
     }
+    // The courses' displacements (for the depth's scale factor).
+    std::vector<Eigen::Vector3d> course(n, Eigen::Vector3d::Zero());
+    for (std::size_t j = 1; j < n; ++j)
+        course[j] = minimumCurvatureStep(budget.survey[j - 1], budget.survey[j]);
     // Shared errors: one displacement per source, accumulated down the survey.
     for (const OneAxisErrorSource& s : budget.shared) {
         Eigen::Vector3d e = Eigen::Vector3d::Zero();
         for (std::size_t k = 1; k < n; ++k) {
             const Eigen::Vector2d a(s.azimuth[k - 1], s.inclination[k - 1]);
             const Eigen::Vector2d b(s.azimuth[k], s.inclination[k]);
-            e += byStart[k] * a + byEnd[k] * b;
+            e += byStart[k] * a + byEnd[k] * b + s.depthScale * course[k];
             out.covariance[k] += e * e.transpose();
         }
     }

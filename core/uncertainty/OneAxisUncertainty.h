@@ -32,11 +32,20 @@
 
 namespace apsida::core {
 
-/// One error of the run shared by several points: its 1σ effect on each point's angles.
+/// One error of the run shared by several points: its 1σ effect on each point's angles, and on
+/// its measured depth.
 struct OneAxisErrorSource {
     std::string name;                 ///< "gyro-scale", "latitude", "span 1 azimuth", …
     std::vector<double> azimuth;      ///< δA per survey point for a 1σ of the source [rad]
     std::vector<double> inclination;  ///< δθ per survey point [rad]
+    /// A 1σ scale-factor error of the measured depth [1] (the cable's, conventions §8): every
+    /// course is stretched by it, so that a point moves by depthScale (r_k − r_1) relative to the
+    /// first (exact under minimum curvature: a course's displacement is linear in its length at
+    /// fixed end attitudes). An offset of the depth moves every point alike and so nothing
+    /// relative to the first.
+    double depthScale = 0.0;
+    /// One of the tool's own errors (the data sheet's), as against a station's or a span's.
+    bool tool = false;
 };
 
 /// The angle errors of a survey: independent per point, and the shared sources.
@@ -69,15 +78,21 @@ struct OneAxisSurveyPoint {
     double sigmaAzimuth = 0.0;      ///< 1σ [rad]
     double sigmaInclination = 0.0;  ///< 1σ [rad]; 0 when not known
     SurveySource source = SurveySource::Station;
+    /// The parts of those σ that are the tool's own errors, common to the run [rad]; 0 when not
+    /// known.
+    double sigmaAzimuthTool = 0.0;
+    double sigmaInclinationTool = 0.0;
 };
 
 /// The budget of a survey as a file has it (the trajectory CSV's sigma_azimuth_deg,
-/// sigma_inclination_deg and source columns). Without the stations' states the shared
-/// scale-factor part cannot be split off: stations are independent, a continuous span (with its
-/// bounding stations) one common azimuth error, and its continuous points one common inclination
-/// error. Errors: an empty survey.
+/// sigma_inclination_deg, their tool parts and source columns). Without the stations' states the
+/// tool's several errors are taken as one source common to the run (each point's tool part; more
+/// correlated than the run's own budget, which keeps them apart), the rest as before: stations
+/// independent, a continuous span (with its bounding stations) one common azimuth error, and its
+/// continuous points one common inclination error; `depthScale` the cable's scale factor [1].
+/// Errors: an empty survey.
 Result<OneAxisBudget> oneAxisBudgetFromSurvey(std::span<const OneAxisSurveyPoint> survey,
-                                              bool correlatedSpans = true);
+                                              bool correlatedSpans = true, double depthScale = 0.0);
 
 /// The spans of a survey: maximal runs of continuous points with the stations that bound them (a
 /// station between two spans goes with the first), numbered from 0; −1 for a point outside every

@@ -38,9 +38,11 @@ TEST(OneAxisUncertaintyCommand, FromTheTrajectoryCsvSigma) {
 }
 
 // process's own trajectory.csv read back by `uncertainty --model apsida-1ax`: with its
-// sigma_inclination_deg the file path gives the same vertical variance as the covariance process
-// computed (sigma_tvd_m), and nearly the same plan trace (the file cannot split off the run's
-// shared scale-factor part: 0.1 % on this well).
+// sigma_inclination_deg and the tool's part of each σ (sigma_*_tool_deg) the file path gives
+// nearly the vertical variance process computed (sigma_tvd_m) and nearly its plan trace. Not
+// exactly: the file holds the tool's part of a point's σ as one error common to the run, where
+// process keeps its twelve tool terms apart (each with its own sensitivity along the well); on
+// this well that is 2 % of σ_TVD, within the 3 % allowed.
 TEST(OneAxisUncertaintyCommand, ProcessTrajectoryReadBackAgrees) {
     const std::string dir = ::testing::TempDir() + "apsida-1ax-readback";
     std::filesystem::remove_all(dir);
@@ -58,7 +60,7 @@ TEST(OneAxisUncertaintyCommand, ProcessTrajectoryReadBackAgrees) {
     ASSERT_EQ(rows.size(), own.size());
     const double sigmaTvd = std::stod(own.back().at("sigma_tvd_m"));
     ASSERT_GT(sigmaTvd, 0.01);
-    EXPECT_NEAR(std::sqrt(std::stod(rows.back().at("vv_m2"))), sigmaTvd, 0.02 * sigmaTvd + 1e-4);
+    EXPECT_NEAR(std::sqrt(std::stod(rows.back().at("vv_m2"))), sigmaTvd, 0.03 * sigmaTvd + 1e-4);
     const double major = std::stod(own.back().at("ellipse95_major_m"));
     const double minor = std::stod(own.back().at("ellipse95_minor_m"));
     const double k2 = 2.4477468306808166 * 2.4477468306808166;

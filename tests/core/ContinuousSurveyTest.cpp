@@ -311,6 +311,71 @@ TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
     EXPECT_GE(bridged, 8u);
 }
 
+// The well turns while the azimuth is carried across a near-vertical stretch (5° of azimuth
+// between 170 m and 280 m where the inclination is under 2°): the carried azimuth misses the turn,
+// so the error after the stretch is real (over 1°), and the σ stated grows with what the well may
+// turn while bridged (bridgedTurnRateSigma per metre), enough to hold it. The points after the
+// stretch stay flagged up to the end (no fix follows); with the closing station the closure
+// takes the bridge's error as noise (it is not one of its three unknowns), and every point still
+// holds its error within its σ.
+TEST(ContinuousSurvey, TurnWhileBridgedIsHeldInTheSigma) {
+    std::vector<ProfilePoint> pts = {
+        {0, degToRad(5), degToRad(60)},     {100, degToRad(5), degToRad(60)},
+        {200, degToRad(0.8), degToRad(62)}, {260, degToRad(0.8), degToRad(66)},
+        {350, degToRad(6), degToRad(68)},   {500, degToRad(8), degToRad(68)}};
+    auto profile =
+        WellProfile::fromPoints(pts, ProfileOptions{ProfileInterpolation::Monotone, 0.0});
+    ASSERT_TRUE(profile.ok()) << profile.error();
+    SimulationSetup setup;
+    setup.site.latitude = degToRad(61.1);
+    setup.sampleRate = 20.0;
+    setup.startDepth = 50.0;
+    PointStation st;
+    st.measuredDepth = 50.0;
+    st.dwell = 15.0;
+    ContinuousSpan span;
+    span.toDepth = 450.0;
+    PointStation last = st;
+    last.measuredDepth = 450.0;
+    setup.programme = {st, span, last};
+    auto sim = ProbeSimulator(std::move(profile).value(), setup).run();
+    ASSERT_TRUE(sim.ok()) << sim.error();
+
+    const ContinuousResult open = solve(*sim, truthFix(*sim, 0, 0.0));
+    ASSERT_EQ(open.bridges.size(), 1u);
+    const BridgedStretch& b = open.bridges.front();
+    EXPECT_GT(b.toDepth - b.fromDepth, 60.0);
+    double worstAfter = 0.0, sigmaBefore = 0.0, sigmaAfter = 0.0;
+    for (const ContinuousPoint& p : open.points) {
+        const PathTruthRow* t = truthAt(*sim, p.measuredDepth);
+        ASSERT_NE(t, nullptr);
+        const double e = diffDeg(p.azimuth, t->azimuth);
+        const double sigma = units::radToDeg(p.azimuthSigma);
+        if (p.measuredDepth < b.fromDepth) {
+            sigmaBefore = std::max(sigmaBefore, sigma);
+            continue;
+        }
+        EXPECT_LE(std::abs(e), 2.0 * sigma) << p.measuredDepth << " m: " << e << " deg";
+        if (p.measuredDepth > b.toDepth + 5.0) {
+            EXPECT_TRUE(p.bridged) << p.measuredDepth;  // flagged until the next fix
+            worstAfter = std::max(worstAfter, std::abs(e));
+            sigmaAfter = sigma;
+        }
+    }
+    EXPECT_GT(worstAfter, 1.0);  // the profile turned while bridged: carrying it was not exact
+    EXPECT_GT(sigmaAfter, sigmaBefore + 0.8 * units::radToDeg(0.05 * units::kDegree) *
+                                            (b.toDepth - b.fromDepth));
+
+    const ContinuousResult closed = solve(*sim, truthFix(*sim, 0, 0.0), truthFix(*sim, 1, 0.0));
+    ASSERT_TRUE(closed.closure.closed);
+    for (const ContinuousPoint& p : closed.points) {
+        const PathTruthRow* t = truthAt(*sim, p.measuredDepth);
+        ASSERT_NE(t, nullptr);
+        const double e = diffDeg(p.azimuth, t->azimuth);
+        EXPECT_LE(std::abs(e), 2.0 * units::radToDeg(p.azimuthSigma) + 0.05) << p.measuredDepth;
+    }
+}
+
 TEST(ContinuousSurvey, HeldSpanTellsAContinuousRunFromATravel) {
     const Simulation run = simulateBystrinskoye(perfectBystrinskoye(10.0));
     EXPECT_TRUE(heldSpan(run.log.samples).has_value());

@@ -81,7 +81,11 @@ Draw draw(const std::string& scenario, std::uint64_t seed) {
     EXPECT_TRUE(sim.ok()) << sim.error();
     if (!sim)
         return d;
-    auto run = processLog(sim->log, ProcessingSettings{});
+    // The idealised scenarios' errors are the idealised tool's: the model is given that tool
+    // (tests/accuracy/CoverageStudy.cpp scores the real tool's, conventions §8).
+    ProcessingSettings settings;
+    settings.tool = idealisedToolModel();
+    auto run = processLog(sim->log, settings);
     EXPECT_TRUE(run.ok()) << run.error();
     if (!run)
         return d;
@@ -128,9 +132,9 @@ Draw draw(const std::string& scenario, std::uint64_t seed) {
                         units::radToDeg(p.station.inclination - tI));
         }
     }
-    auto model = oneAxisUncertainty(*run);
+    auto model = oneAxisUncertainty(*run, settings.tool);
     EXPECT_TRUE(model.ok()) << model.error();
-    auto independent = oneAxisUncertainty(*run, OneAxisSettings{false, false});
+    auto independent = oneAxisUncertainty(*run, settings.tool, OneAxisSettings{false, false});
     if (!model || !independent)
         return d;
     d.predicted = model->covariance.back().topLeftCorner<2, 2>().trace();

@@ -57,42 +57,37 @@ TEST(OneAxisUncertainty, RejectsMismatchedSizes) {
     EXPECT_FALSE(propagateOneAxis(OneAxisBudget{}).ok());
 }
 
-// A continuous span's azimuth error (the closure's) and its inclination error (the accelerometers'
-// residual bias) are two sources, not one: one source for both made them fully correlated and the
-// plan ellipse flat (its minor axis a few tenths of a millimetre on the paper's well). The minor
-// axis is then at least what the inclination source alone spreads along the hole.
-TEST(OneAxisUncertainty, SpanAzimuthAndInclinationAreIndependent) {
+// The inclinations move with the accelerometers' errors alone (the tool's z bias and scale factors,
+// shared by the run; each station's own fit), and the gyro's errors move none of them. The
+// inclination errors give the plan ellipse its minor axis along the hole (one source for a span's
+// azimuth and inclination made the ellipse flat, its minor axis a few tenths of a millimetre on
+// the paper's well): at least half what the inclinations alone spread.
+TEST(OneAxisUncertainty, AzimuthAndInclinationSourcesAreApart) {
     ScenarioSettings settings = scenarioSettings("bystrinskoye").value();
     settings.sampleRate = 10.0;
     const auto sim = makeScenario("bystrinskoye", settings).value().simulate();
     ASSERT_TRUE(sim.ok()) << sim.error();
-    const auto run = processLog(sim->log, ProcessingSettings{});
+    const ProcessingSettings processing;
+    const auto run = processLog(sim->log, processing);
     ASSERT_TRUE(run.ok()) << run.error();
-    const auto budget = oneAxisBudget(*run);
+    const auto budget = oneAxisBudget(*run, processing.tool);
     ASSERT_TRUE(budget.ok()) << budget.error();
     OneAxisBudget tiltsOnly = *budget;
     tiltsOnly.randomAzimuth.assign(tiltsOnly.survey.size(), 0.0);
-    tiltsOnly.randomInclination.assign(tiltsOnly.survey.size(), 0.0);
     tiltsOnly.shared.clear();
-    int azimuthSources = 0, inclinationSources = 0;
+    int tiltSources = 0;
     for (const OneAxisErrorSource& source : budget->shared) {
-        const bool tilt = source.name.find("inclination") != std::string::npos;
-        const bool turn = source.name.find("azimuth") != std::string::npos;
-        for (std::size_t i = 0; i < source.azimuth.size(); ++i) {
-            if (tilt) {
-                EXPECT_EQ(source.azimuth[i], 0.0) << source.name;
-            }
-            if (turn) {
-                EXPECT_EQ(source.inclination[i], 0.0) << source.name;
-            }
+        const bool tilt = source.name.rfind("accelerometer", 0) == 0;
+        for (std::size_t i = 0; i < source.azimuth.size() && !tilt; ++i)
+            EXPECT_EQ(source.inclination[i], 0.0) << source.name;
+        if (tilt) {
+            ++tiltSources;
+            OneAxisErrorSource inclinationOnly = source;
+            inclinationOnly.azimuth.assign(source.azimuth.size(), 0.0);
+            tiltsOnly.shared.push_back(inclinationOnly);
         }
-        azimuthSources += turn ? 1 : 0;
-        inclinationSources += tilt ? 1 : 0;
-        if (tilt)
-            tiltsOnly.shared.push_back(source);
     }
-    EXPECT_GE(azimuthSources, 1);
-    EXPECT_EQ(inclinationSources, azimuthSources);
+    EXPECT_EQ(tiltSources, 4);  // b_z, s_x, s_y, s_z
     const auto full = propagateOneAxis(*budget);
     const auto tilts = propagateOneAxis(tiltsOnly);
     ASSERT_TRUE(full.ok() && tilts.ok());

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
@@ -144,7 +145,7 @@ TEST(Processing, CarriesTheOneAxisPositionCovariance) {
     ASSERT_TRUE(r.ok()) << r.error();
     ASSERT_EQ(r->positionCovariance.size(), r->trajectory.size()) << r->uncertaintyNote;
     EXPECT_TRUE(r->uncertaintyNote.empty());
-    const auto direct = oneAxisUncertainty(*r);
+    const auto direct = oneAxisUncertainty(*r, ProcessingSettings{}.tool);
     ASSERT_TRUE(direct.ok()) << direct.error();
     for (std::size_t i = 0; i < r->trajectory.size(); ++i)
         EXPECT_LE((r->positionCovariance[i] - direct->covariance[i]).norm(),
@@ -170,6 +171,63 @@ TEST(Processing, NoSurveyNoCovarianceAndANote) {
     EXPECT_TRUE(r->trajectory.empty());
     EXPECT_TRUE(r->positionCovariance.empty());
     EXPECT_FALSE(r->uncertaintyNote.empty());
+}
+
+// The closed forms take the positions at their nominal 90° steps. A frame that indexes 2° off
+// (drawn per position by the simulator) costs several tenths of a degree of azimuth: every
+// station with a position more than 0.5° off is flagged, the user's estimator is kept, and the
+// error stays inside the σ stated (|error| ≤ 3σ, rms of error/σ well below the 4–5 it is when
+// the mismatch is left out of σ). Stations whose quadrant is weak (near horizontal) are left
+// to the quadrant tests.
+TEST(Processing, ClosedFormsOffNominalFlaggedAndInTheirSigma) {
+    ToolModel tool = idealisedToolModel();
+    tool.frame.indexingSigma = 2.0 * units::kDegree;
+    double z2 = 0.0;
+    int n = 0, flagged = 0, off = 0;
+    for (const std::uint64_t seed : {11U, 12U, 13U}) {
+        ScenarioSettings s = scenarioSettings("stations").value();
+        s.sampleRate = 10.0;
+        s.seed = seed;
+        s.magnitudes = SensorErrorMagnitudes::fromToolModel(tool, s.magnitudes.calibration);
+        const Simulation sim = makeScenario("stations", s).value().simulate().value();
+        for (const RateEstimator estimator : {RateEstimator::Paper, RateEstimator::Corrected}) {
+            ProcessingSettings cfg;
+            cfg.tool = tool;
+            cfg.run.point.station.estimator = estimator;
+            const auto r = processLog(sim.log, cfg);
+            ASSERT_TRUE(r.ok()) << r.error();
+            for (const StationReport& st : r->run.point.stations) {
+                if (!st.ok || !st.result || !st.result->azimuthDefined)
+                    continue;
+                const bool isOff = st.result->rates.maxAngleOffNominal > 0.5 * units::kDegree;
+                bool hasFlag = false;
+                for (const std::string& f : st.flags)
+                    hasFlag = hasFlag || f.starts_with("angles:");
+                EXPECT_EQ(hasFlag, isOff) << st.segment.depth;
+                off += isOff ? 1 : 0;
+                flagged += hasFlag ? 1 : 0;
+                // Near horizontal the quadrant may be the mirror (A or 180° − A), flagged as
+                // such: that is the quadrant rule's test (QuadrantTest), not this one's.
+                if (st.quadrantWeak)
+                    continue;
+                for (const StationTruthRow& t : sim.truth.stations) {
+                    if (std::abs(t.measuredDepth - st.segment.depth) > 0.5)
+                        continue;
+                    const double e =
+                        std::remainder(st.result->azimuth.value - t.azimuth, 2.0 * units::kPi);
+                    const double z = e / st.result->azimuth.sigma;
+                    EXPECT_LT(std::abs(z), 3.5)
+                        << st.segment.depth << " m: " << units::radToDeg(e) << " deg";
+                    z2 += z * z;
+                    ++n;
+                }
+            }
+        }
+    }
+    EXPECT_GT(off, 40);  // 2° per position: nearly every station has one beyond 0.5°
+    EXPECT_EQ(flagged, off);
+    ASSERT_GT(n, 60);
+    EXPECT_LT(std::sqrt(z2 / n), 1.3);
 }
 
 }  // namespace

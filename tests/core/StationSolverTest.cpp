@@ -117,7 +117,9 @@ TEST(StationSolver, FormulaPoliciesChooseAsSection4Says) {
     noise.accelSigma = 1e-12;
     auto pos = makeStation(t, idealIncrements(), equalTimes(5, 40.0), noise, rng);
     StationSettings s;
-    s.budget = ErrorBudget{0.0, 0.0, 0.0, 0.0, 0.0};  // gyro noise alone
+    s.budget = ErrorBudget{};  // gyro noise alone
+    s.budget.gyroScaleSigma = s.budget.accelBiasSigma = s.budget.accelScaleSigma = 0.0;
+    s.budget.latitudeSigma = s.budget.frameAngleSigma = 0.0;
     s.formula = FormulaPolicy::Auto;
     const auto autoR = solveStation(pos, EarthModel(t.latitude), s);
     ASSERT_TRUE(autoR.ok());

@@ -20,6 +20,7 @@ add_executable(apsida_io_tests
   Spe90408AppendixETest.cpp
   StaticRecordAnalysisTest.cpp
   TextTest.cpp
+  ToolModelFileTest.cpp
   TrajectoryTableTest.cpp
 )
 target_link_libraries(apsida_io_tests PRIVATE apsida_io GTest::gtest_main)

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "TestSupport.h"
+#include "core/base/Units.h"
 #include "io/InputError.h"
 #include "io/ProjectFile.h"
 
@@ -41,6 +42,9 @@ Project sampleProject(const fs::path& dir) {
     p.settings.grid = "gk-sk42:13";
     p.settings.openEnded = true;
     p.settings.tieOn = core::TieOn{100.0, 99.5, 1.5, -2.0, 0.1, 2.0};
+    p.settings.tool.name = "tool-b";
+    p.settings.tool.depth.scaleFactorSigma = 1e-3;
+    p.settings.tool.gyro.misalignmentZSigma = 0.1 * core::units::kDegree;
     p.overrides[0].change.excluded = true;
     p.overrides[0].startTime = 12.5;
     p.overrides[3].change.formula = core::FormulaPolicy::Ml;
@@ -60,6 +64,8 @@ TEST(ProjectFile, RoundTripKeepsEverything) {
     EXPECT_EQ(q.logSize, p.logSize);
     EXPECT_EQ(q.logChecksum, p.logChecksum);
     EXPECT_TRUE(q.settings == p.settings);
+    EXPECT_EQ(q.settings.tool.name, "tool-b");
+    EXPECT_DOUBLE_EQ(q.settings.tool.depth.scaleFactorSigma, 1e-3);
     ASSERT_EQ(q.overrides.size(), 3U);
     EXPECT_TRUE(q.overrides.at(0).change.excluded);
     EXPECT_DOUBLE_EQ(q.overrides.at(0).startTime, 12.5);

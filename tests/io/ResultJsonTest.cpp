@@ -50,8 +50,8 @@ TEST(ResultJson, ParsesBackWithEveryStation) {
         for (const char* key : {"azimuthSin", "azimuthTg", "azimuthMl", "housingToolface",
                                 "housingHeading", "housingHeadingPaper"})
             EXPECT_TRUE(r[key].contains("sigma_deg")) << key;
-        EXPECT_EQ(r["state_si"].size(), 8U);
-        EXPECT_EQ(r["stateCovariance_si"].size(), 8U);
+        EXPECT_EQ(r["state_si"].size(), static_cast<std::size_t>(core::kStateSize));
+        EXPECT_EQ(r["stateCovariance_si"].size(), static_cast<std::size_t>(core::kStateSize));
         EXPECT_EQ(r["formula"], std::string(core::toString(st.result->formula)));
     }
 

@@ -63,12 +63,12 @@ TEST(WellPlotView, PlanShowsTheEllipsesAndHidesThemOnRequest) {
     const QImage with = view.renderImage(QSize(700, 600));
     test::savePng(with, "plan-ellipses");
     const int orange = test::countPixels(with, ellipseOrange);
-    EXPECT_GT(orange, 100);
 
     view.setShowEllipses(false);
     EXPECT_EQ(view.scene().ellipseCount(), 0U);
     const QImage without = view.renderImage(QSize(700, 600));
-    EXPECT_LT(test::countPixels(without, ellipseOrange), orange / 4);
+    // The ellipses' own pixels (the flagged stations' markers and the legend are orange too).
+    EXPECT_GT(orange - test::countPixels(without, ellipseOrange), 100);
 }
 
 TEST(WellPlotView, SectionShowsTheEllipses) {
