@@ -38,6 +38,7 @@ core::ProcessingSettings processingSettings(const io::ProjectSettings& s,
     if (s.latitudeDeg)
         p.run.latitude = core::units::degToRad(*s.latitudeDeg);
     p.tieOn = s.tieOn;
+    p.tool = s.tool;
     return p;
 }
 
@@ -112,6 +113,7 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     const auto size = std::filesystem::file_size(log.path, ec);
     d.logSize = ec ? 0 : size;
     d.softwareVersion = kVersion;
+    d.tool = settings.tool;
     return d;
 }
 
