@@ -23,8 +23,9 @@ apsida_core_part(trajectory base)
 apsida_core_part(uncertainty base trajectory)
 apsida_core_part(processing base sensor segmentation station continuous trajectory uncertainty)
 apsida_core_part(simulation base sensor)
+apsida_core_part(planning base sensor segmentation station trajectory uncertainty processing simulation)
 
 # The whole of core, for its users (io, geodesy, the front ends, the tests).
 add_library(apsida_core INTERFACE)
-target_link_libraries(apsida_core INTERFACE apsida_core_base apsida_core_sensor apsida_core_segmentation apsida_core_station apsida_core_continuous apsida_core_trajectory apsida_core_uncertainty apsida_core_processing apsida_core_simulation)
+target_link_libraries(apsida_core INTERFACE apsida_core_base apsida_core_sensor apsida_core_segmentation apsida_core_station apsida_core_continuous apsida_core_trajectory apsida_core_uncertainty apsida_core_processing apsida_core_simulation apsida_core_planning)
 add_library(apsida::core ALIAS apsida_core)

@@ -30,9 +30,8 @@ std::string formatFlag(const char* format, double a, double b) {
     return buf;
 }
 
-/// How many σ the sign of cos A stands from zero: near horizontal it rests on C / cos θ = R cos A
-/// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
-/// apart). The same for either branch (|cos A| is).
+}  // namespace
+
 double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
     // σ of C over the whole state — the gyro noise, the misalignment, the residual g-sensitivity,
     // the accelerometers through ψ1 —, not the gyro noise alone: an optimistic σ would call a
@@ -44,6 +43,8 @@ double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
         earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
     return sigmaC > 0.0 ? std::abs(rc) / sigmaC : std::numeric_limits<double>::infinity();
 }
+
+namespace {
 
 /// The QC flags of a solved station (after the quadrant rule).
 std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& earth,

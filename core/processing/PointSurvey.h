@@ -82,6 +82,11 @@ struct PointSurvey {
     std::vector<StationReport> stations;
 };
 
+/// How many σ the sign of cos A stands from zero: near horizontal it rests on C / cos θ = R cos A
+/// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
+/// apart; the station is then quadrant-weak, below 3). The same for either branch (|cos A| is).
+double quadrantSignificance(const StationResult& r, const EarthModel& earth);
+
 /// The means and variances of one position's usable samples (NULLs skipped per curve).
 PositionMean positionMean(const RawSamples& samples, const PositionSegment& position);
 

@@ -1,0 +1,453 @@
+#include "core/planning/SurveyPlanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/planning/ProgrammeSimulation.h"
+#include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
+#include "core/simulation/WellProfile.h"
+#include "core/trajectory/MinimumCurvature.h"
+#include "core/uncertainty/OneAxisUncertainty.h"
+
+namespace apsida::core {
+
+namespace {
+
+Result<WellProfile> planProfile(const std::vector<SurveyStation>& plan) {
+    if (plan.size() < 2)
+        return Error{"a plan needs at least 2 rows"};
+    std::vector<ProfilePoint> points;
+    for (const SurveyStation& s : plan)
+        points.push_back({s.measuredDepth, s.inclination, s.azimuth});
+    return WellProfile::fromPoints(points);
+}
+
+/// Does one station of this programme at `at` have a firm quadrant with one more position?
+bool firmWithExtraPosition(const SurveyStation& at, const StationProgramme& programme,
+                           const ToolModel& tool, const PlanSettings& settings) {
+    StationProgramme more = programme;
+    ++more.positions;
+    const Result<StationPrediction> p =
+        predictStation(at, more, settings.latitude, tool, settings.prediction);
+    return p && !p->quadrantWeak;
+}
+
+/// Minimum curvature through the planned attitudes at `depths` against the planned path, from the
+/// first depth to the last (N, E, TVD) [m].
+Result<Eigen::Vector3d> methodError(const WellProfile& profile, const std::vector<double>& depths) {
+    std::vector<SurveyStation> planned;
+    for (double md : depths) {
+        const ProfileAttitude a = profile.attitude(md);
+        planned.push_back({md, a.inclination, a.azimuth});
+    }
+    Result<std::vector<TrajectoryPoint>> mc = minimumCurvature(planned);
+    if (!mc)
+        return Error{mc.error()};
+    const TrajectoryPoint& f = mc->front();
+    const TrajectoryPoint& l = mc->back();
+    const Eigen::Vector3d computed(l.north - f.north, l.east - f.east,
+                                   l.verticalDepth - f.verticalDepth);
+    return Eigen::Vector3d(computed -
+                           (profile.position(depths.back()) - profile.position(depths.front())));
+}
+
+/// The verdict of an evaluation whose accuracy and method error are set.
+void judge(ProgrammeEvaluation& out, const PlanSettings& settings) {
+    const PointAccuracy& td = out.accuracy.back().accuracy;
+    out.horizontal95 = td.horizontal.semiMajor + out.methodError.head<2>().norm();
+    out.vertical95 = td.vertical95 + std::abs(out.methodError.z());
+    double rh = 0.0, rv = 0.0;
+    if (settings.toleranceHorizontal)
+        rh = out.horizontal95 / *settings.toleranceHorizontal;
+    if (settings.toleranceVertical)
+        rv = out.vertical95 / *settings.toleranceVertical;
+    out.ratio = std::max(rh, rv);
+    out.meets = out.ratio <= 1.0;
+    out.binding = !settings.toleranceHorizontal && !settings.toleranceVertical ? Binding::None
+                  : rh >= rv                                                   ? Binding::Horizontal
+                                                                               : Binding::Vertical;
+}
+
+}  // namespace
+
+double gyroAllanDeviation(const GyroDataSheet& gyro, double tau) {
+    const double white = gyro.angleRandomWalk * gyro.angleRandomWalk / tau;
+    // First-order Gauss–Markov of steady-state σ and correlation time T: AVAR(τ) =
+    // (2σ²T/τ)·[1 − (T/2τ)(3 − 4e^(−τ/T) + e^(−2τ/T))]; its root peaks at 0.62σ near τ = 1.9 T.
+    const double s2 = gyro.instabilitySigma * gyro.instabilitySigma;
+    const double t = gyro.instabilityTime;
+    double gm = 0.0;
+    if (s2 > 0.0 && t > 0.0) {
+        const double x = tau / t;
+        gm = 2.0 * s2 / x * (1.0 - (3.0 - 4.0 * std::exp(-x) + std::exp(-2.0 * x)) / (2.0 * x));
+    }
+    return std::sqrt(white + std::max(0.0, gm));
+}
+
+double allanDwell(const GyroDataSheet& gyro, double lo, double hi) {
+    double best = lo, bestValue = gyroAllanDeviation(gyro, lo);
+    for (double tau = lo; tau <= hi + 1e-9; tau += 1.0) {
+        const double v = gyroAllanDeviation(gyro, tau);
+        if (v < bestValue) {
+            bestValue = v;
+            best = tau;
+        }
+    }
+    return best;
+}
+
+std::vector<double> stationDepths(double first, double last, double spacing) {
+    std::vector<double> out{first};
+    if (spacing > 0.0)
+        for (double md = first + spacing; md < last - 0.25 * spacing; md += spacing)
+            out.push_back(md);
+    if (last > first)
+        out.push_back(last);
+    return out;
+}
+
+Result<ProgrammeEvaluation> evaluatePointProgramme(const std::vector<SurveyStation>& plan,
+                                                   const std::vector<double>& depths,
+                                                   const StationProgramme& programme,
+                                                   const ToolModel& tool,
+                                                   const PlanSettings& settings) {
+    Result<WellProfile> profile = planProfile(plan);
+    if (!profile)
+        return Error{profile.error()};
+    if (depths.size() < 2)
+        return Error{"a point survey needs at least 2 stations"};
+    const OperationalLimits& lim = tool.limits;
+
+    ProgrammeEvaluation out;
+    ProcessedRun run;
+    std::vector<SurveyStation> planned;
+    double clock = 0.0;
+    for (std::size_t i = 0; i < depths.size(); ++i) {
+        const double md = depths[i];
+        if (i > 0) {
+            if (!(md > depths[i - 1]))
+                return Error{"station depths must increase"};
+            const double travel = (md - depths[i - 1]) / lim.maxSpeed;
+            clock += travel;
+            out.rigTime += travel;
+        }
+        const ProfileAttitude a = profile->attitude(md);
+        const SurveyStation at{md, a.inclination, a.azimuth};
+        planned.push_back(at);
+        Result<StationPrediction> p =
+            predictStation(at, programme, settings.latitude, tool, settings.prediction, clock);
+        if (!p)
+            return Error{"station at " + std::to_string(md) + " m: " + p.error()};
+        clock = p->endTime;
+        out.rigTime += p->endTime - p->startTime;
+
+        PlannedStop stop;
+        stop.measuredDepth = md;
+        stop.programme = programme;
+        stop.formula = p->result.formula;
+        stop.sigmaAzimuth = p->result.azimuthDefined ? p->result.azimuth.sigma : 0.0;
+        stop.sigmaInclination = p->result.inclination.sigma;
+        stop.quadrantWeak = p->quadrantWeak;
+        stop.quadrantSigmas = p->quadrantSigmas;
+        stop.note = i == 0                   ? StopNote::Initial
+                    : i + 1 == depths.size() ? StopNote::Closing
+                                             : StopNote::None;
+        if (p->quadrantWeak)
+            stop.note = firmWithExtraPosition(at, programme, tool, settings)
+                            ? StopNote::QuadrantExtra
+                            : StopNote::QuadrantNeighbour;
+        out.stops.push_back(stop);
+
+        StationReport report;
+        report.segment.depth = md;
+        report.segment.startTime = p->positions.front().time - 0.5 * p->positions.front().duration;
+        report.segment.endTime = p->positions.back().time + 0.5 * p->positions.back().duration;
+        report.ok = true;
+        report.quadrantWeak = p->quadrantWeak;
+        report.positions = p->positions;
+        report.result = p->result;
+        SurveyPoint sp;
+        sp.station = {md, p->result.inclination.value,
+                      p->result.azimuthDefined ? p->result.azimuth.value : a.azimuth};
+        sp.source = SurveySource::Station;
+        sp.azimuthSigma = stop.sigmaAzimuth;
+        sp.inclinationSigma = stop.sigmaInclination;
+        sp.azimuthDefined = p->result.azimuthDefined;
+        sp.time = 0.5 * (report.segment.startTime + report.segment.endTime);
+        run.run.point.stations.push_back(std::move(report));
+        run.run.survey.push_back(sp);
+    }
+
+    Result<OneAxisUncertainty> u = oneAxisUncertainty(run, tool);
+    if (!u)
+        return Error{u.error()};
+    for (std::size_t i = 0; i < depths.size(); ++i)
+        out.accuracy.push_back({depths[i], pointAccuracy(u->covariance[i], planned[i].inclination,
+                                                         planned[i].azimuth)});
+
+    Result<Eigen::Vector3d> method = methodError(*profile, depths);
+    if (!method)
+        return Error{method.error()};
+    out.methodError = *method;
+    judge(out, settings);
+    return out;
+}
+
+double continuousSpeedLimit(const ToolModel& tool) {
+    const OperationalLimits& l = tool.limits;
+    return std::max(l.minSpeed, std::min(l.maxSpeed, 0.01 * l.sampleRate));
+}
+
+std::vector<double> bridgeEnds(const std::vector<SurveyStation>& plan, double minimumInclination) {
+    std::vector<double> out;
+    Result<WellProfile> profile = planProfile(plan);
+    if (!profile)
+        return out;
+    bool below = false;
+    for (double md = profile->firstDepth(); md <= profile->lastDepth(); md += 1.0) {
+        const double theta = profile->attitude(md).inclination;
+        if (theta < minimumInclination)
+            below = true;
+        else if (below && theta >= 1.5 * minimumInclination) {
+            out.push_back(md);
+            below = false;
+        }
+    }
+    return out;
+}
+
+Result<ProgrammeEvaluation> evaluateContinuousProgramme(const std::vector<SurveyStation>& plan,
+                                                        const std::vector<double>& depths,
+                                                        const StationProgramme& programme,
+                                                        double speed, const ToolModel& tool,
+                                                        const PlanSettings& settings) {
+    Result<WellProfile> profile = planProfile(plan);
+    if (!profile)
+        return Error{profile.error()};
+    if (depths.size() < 2)
+        return Error{"a continuous survey needs an initial and a closing station"};
+    Result<Scenario> sc = continuousProgrammeScenario(plan, depths, programme, speed, tool,
+                                                      settings.latitude, settings.predictionSeed);
+    if (!sc)
+        return Error{sc.error()};
+    Result<Simulation> sim = sc->simulate();
+    if (!sim)
+        return Error{sim.error()};
+    ProcessingSettings ps;
+    ps.tool = tool;
+    ps.run.latitude = settings.latitude;
+    ps.run.point.station.estimator = settings.prediction.station.estimator;
+    ps.run.point.station.formula = settings.prediction.station.formula;
+    Result<ProcessedRun> run = processLog(sim->log, ps);
+    if (!run)
+        return Error{"the programme's simulated run: " + run.error()};
+    if (run->accuracy.size() != run->trajectory.size() || run->trajectory.size() < 2)
+        return Error{"the programme's simulated run states no accuracy: " + run->uncertaintyNote};
+
+    ProgrammeEvaluation out;
+    const std::vector<double> ends = bridgeEnds(plan, ContinuousSettings{}.minimumInclination);
+    for (std::size_t i = 0; i < depths.size(); ++i) {
+        const StationReport* found = nullptr;
+        for (const StationReport& st : run->run.point.stations)
+            if (st.ok && st.result && std::abs(st.segment.depth - depths[i]) < 5.0)
+                found = &st;
+        if (!found)
+            return Error{"the programme's simulated run lost its station at " +
+                         std::to_string(depths[i]) + " m"};
+        PlannedStop stop;
+        stop.measuredDepth = depths[i];
+        stop.programme = programme;
+        stop.formula = found->result->formula;
+        stop.sigmaAzimuth = found->result->azimuthDefined ? found->result->azimuth.sigma : 0.0;
+        stop.sigmaInclination = found->result->inclination.sigma;
+        stop.quadrantWeak = found->quadrantWeak;
+        const bool afterBridge = std::any_of(
+            ends.begin(), ends.end(), [&](double e) { return std::abs(e - depths[i]) < 1.0; });
+        stop.note = i == 0                   ? StopNote::Initial
+                    : i + 1 == depths.size() ? StopNote::Closing
+                    : afterBridge            ? StopNote::AfterBridge
+                                             : StopNote::Intermediate;
+        out.stops.push_back(stop);
+        if (i > 0)
+            out.spans.push_back({depths[i - 1], depths[i], speed});
+    }
+    const double first = run->trajectory.front().station.measuredDepth;
+    std::vector<double> mds;
+    for (std::size_t i = 0; i < run->trajectory.size(); ++i) {
+        const double md = run->trajectory[i].station.measuredDepth;
+        out.accuracy.push_back({md, run->accuracy[i]});
+        if (mds.empty() || md > mds.back())
+            mds.push_back(std::clamp(md, first, profile->lastDepth()));
+    }
+    Result<Eigen::Vector3d> method = methodError(*profile, mds);
+    if (!method)
+        return Error{method.error()};
+    out.methodError = *method;
+    const auto& t = sim->log.samples.time;
+    out.rigTime = t.empty() ? 0.0 : t.back() - t.front();
+    judge(out, settings);
+    return out;
+}
+
+namespace {
+
+/// The dwells tried: those of the list within the tool's shortest dwell and the Allan dwell, the
+/// shortest always, the Allan dwell last.
+std::vector<double> dwellsTried(const std::vector<double>& list, double lo, double allan) {
+    std::vector<double> dwells(1, lo);
+    for (double d : list)
+        if (d > lo && d <= allan)
+            dwells.push_back(d);
+    if (dwells.back() < allan)
+        dwells.push_back(allan);
+    return dwells;
+}
+
+/// The stations of a continuous programme with `intermediate` stations spread evenly between the
+/// initial and the closing one, and a station after each bridged stretch.
+std::vector<double> continuousDepths(const std::vector<SurveyStation>& plan, int intermediate) {
+    const double first = plan.front().measuredDepth, last = plan.back().measuredDepth;
+    std::vector<double> depths{first, last};
+    for (int k = 1; k <= intermediate; ++k)
+        depths.push_back(first + (last - first) * k / (intermediate + 1));
+    for (double e : bridgeEnds(plan, ContinuousSettings{}.minimumInclination))
+        if (e > first + 20.0 && e < last - 20.0)
+            depths.push_back(e);
+    std::sort(depths.begin(), depths.end());
+    std::vector<double> out;
+    for (double d : depths)
+        if (out.empty() || d - out.back() >= 20.0)
+            out.push_back(d);
+    if (out.back() != last)
+        out.back() = last;
+    return out;
+}
+
+Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const ToolModel& tool,
+                                  const PlanSettings& settings, SurveyPlan out) {
+    const OperationalLimits& lim = tool.limits;
+    const std::vector<double> dwells = dwellsTried(settings.continuousDwells, lim.minDwell,
+                                                   std::min(lim.maxDwell, out.allanDwell));
+    out.speed = continuousSpeedLimit(tool);
+    struct Tried {
+        int intermediate;
+        std::size_t dwell;
+        ProgrammeEvaluation eval;
+    };
+    std::vector<Tried> tried;
+    std::optional<std::size_t> best;
+    for (int m = 0; m <= settings.maxIntermediate && !(best && tried[*best].eval.meets); ++m) {
+        const std::vector<double> depths = continuousDepths(plan, m);
+        for (std::size_t di = 0; di < dwells.size(); ++di) {
+            Result<ProgrammeEvaluation> e = evaluateContinuousProgramme(
+                plan, depths, StationProgramme{settings.positions, dwells[di]}, out.speed, tool,
+                settings);
+            if (!e)
+                return Error{e.error()};
+            tried.push_back({m, di, std::move(e).value()});
+            const ProgrammeEvaluation& t = tried.back().eval;
+            if (!best || t.meets || t.ratio < tried[*best].eval.ratio)
+                best = tried.size() - 1;
+            if (t.meets)
+                break;
+        }
+    }
+    const Tried& chosen = tried[*best];
+    out.programme = chosen.eval;
+    out.meets = chosen.eval.meets;
+    if (!out.meets)
+        out.limit = Limit::Dwell;
+    for (const Tried& t : tried)
+        if (t.intermediate == chosen.intermediate && t.dwell + 1 == chosen.dwell) {
+            out.shorterDwell = t.eval;
+            out.shorterDwellValue = dwells[t.dwell];
+        }
+    for (const Tried& t : tried)
+        if (t.intermediate + 1 == chosen.intermediate && t.dwell == chosen.dwell)
+            out.fewerStations = t.eval;
+    if (!out.fewerStations && chosen.intermediate > 0) {
+        Result<ProgrammeEvaluation> e = evaluateContinuousProgramme(
+            plan, continuousDepths(plan, chosen.intermediate - 1),
+            chosen.eval.stops.front().programme, out.speed, tool, settings);
+        if (e)
+            out.fewerStations = std::move(e).value();
+    }
+    return out;
+}
+
+}  // namespace
+
+Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const ToolModel& tool,
+                              const PlanSettings& settings) {
+    if (plan.size() < 2)
+        return Error{"a plan needs at least 2 rows"};
+    const OperationalLimits& lim = tool.limits;
+    SurveyPlan out;
+    out.mode = settings.mode;
+    out.allanDwell = allanDwell(tool.gyro, lim.minDwell, lim.maxDwell);
+    if (settings.mode == SurveyMode::Continuous)
+        return planContinuous(plan, tool, settings, std::move(out));
+
+    const std::vector<double> dwells =
+        dwellsTried(settings.dwells, lim.minDwell, std::min(lim.maxDwell, out.allanDwell));
+    std::vector<double> spacings =
+        settings.spacing ? std::vector<double>{*settings.spacing} : settings.spacings;
+
+    const double first = plan.front().measuredDepth, last = plan.back().measuredDepth;
+    struct Tried {
+        std::size_t spacing, dwell;
+        ProgrammeEvaluation eval;
+    };
+    std::vector<Tried> tried;
+    // The fewest stations that meet (the widest spacing), at the shortest dwell that meets there;
+    // with none that meets, the least ratio.
+    std::optional<std::size_t> best;
+    for (std::size_t si = 0; si < spacings.size() && !(best && tried[*best].eval.meets); ++si) {
+        const std::vector<double> depths = stationDepths(first, last, spacings[si]);
+        for (std::size_t di = 0; di < dwells.size(); ++di) {
+            Result<ProgrammeEvaluation> e = evaluatePointProgramme(
+                plan, depths, StationProgramme{settings.positions, dwells[di]}, tool, settings);
+            if (!e)
+                return Error{e.error()};
+            tried.push_back({si, di, std::move(e).value()});
+            const ProgrammeEvaluation& t = tried.back().eval;
+            if (!best || t.meets || t.ratio < tried[*best].eval.ratio)
+                best = tried.size() - 1;
+            if (t.meets)
+                break;
+        }
+    }
+    const Tried& chosen = tried[*best];
+    out.programme = chosen.eval;
+    out.meets = chosen.eval.meets;
+    out.spacing = spacings[chosen.spacing];
+    if (!out.meets) {
+        // Which limit stops it: at the closest spacing the method's error alone, or the dwell.
+        const double methodH = chosen.eval.methodError.head<2>().norm();
+        const bool methodOver =
+            settings.toleranceHorizontal && methodH > 0.5 * *settings.toleranceHorizontal;
+        out.limit = methodOver ? Limit::Spacing : Limit::Dwell;
+    }
+    // One notch cheaper.
+    for (const Tried& t : tried) {
+        if (t.spacing == chosen.spacing && t.dwell + 1 == chosen.dwell) {
+            out.shorterDwell = t.eval;
+            out.shorterDwellValue = dwells[t.dwell];
+        }
+    }
+    if (chosen.spacing > 0) {
+        const std::vector<double> depths = stationDepths(first, last, spacings[chosen.spacing - 1]);
+        Result<ProgrammeEvaluation> e = evaluatePointProgramme(
+            plan, depths, chosen.eval.stops.front().programme, tool, settings);
+        if (e) {
+            out.fewerStations = std::move(e).value();
+            out.fewerStationsSpacing = spacings[chosen.spacing - 1];
+        }
+    }
+    return out;
+}
+
+}  // namespace apsida::core
