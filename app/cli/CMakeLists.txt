@@ -2,6 +2,7 @@ add_executable(apsida-cli
   main.cpp
   AllanCommand.cpp
   BenchCommand.cpp
+  PlanCommand.cpp
   ProcessCommand.cpp
   SimulateCommand.cpp
   TrajectoryCommand.cpp

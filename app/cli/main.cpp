@@ -11,6 +11,7 @@
 
 #include "AllanCommand.h"
 #include "BenchCommand.h"
+#include "PlanCommand.h"
 #include "ProcessCommand.h"
 #include "SimulateCommand.h"
 #include "TrajectoryCommand.h"
@@ -141,6 +142,37 @@ int main(int argc, char** argv) {
     allanCmd->add_option("--max-dwell", allan.maxDwell, "longest dwell to advise [s] (600)")
         ->check(CLI::PositiveNumber);
 
+    apsida::cli::PlanOptions plan;
+    std::string planTool;
+    CLI::App* planCmd = app.add_subcommand(
+        "plan",
+        "Survey programme for a planned well: stations, dwell, formula, predicted accuracy, rig "
+        "time; exit 3 when no programme within the tool's limits meets the tolerances");
+    planCmd
+        ->add_option("PLAN", plan.planPath, "planned path CSV: MD [m], inclination, azimuth [deg]")
+        ->required();
+    planCmd->add_option("--latitude", plan.latitudeDeg, "wellhead latitude [deg]")
+        ->required()
+        ->check(CLI::Range(-89.999, 89.999));
+    planCmd->add_option("--tool", planTool, "tool model JSON (data sheet and operational limits)");
+    planCmd
+        ->add_option("--tolerance-h", plan.toleranceHorizontal,
+                     "95 % horizontal semi-major axis at TD [m]")
+        ->check(CLI::PositiveNumber);
+    planCmd->add_option("--tolerance-tvd", plan.toleranceVertical, "95 % TVD half-width at TD [m]")
+        ->check(CLI::PositiveNumber);
+    planCmd->add_option("--mode", plan.mode, "point (default) or continuous")
+        ->check(CLI::IsMember({"point", "continuous"}));
+    planCmd
+        ->add_option("--spacing", plan.spacing,
+                     "point survey: stations every M metres (default: the fewest that meet)")
+        ->check(CLI::PositiveNumber);
+    planCmd->add_option("--out", plan.outDir,
+                        "folder for programme.csv and predicted-accuracy.csv");
+    planCmd->add_option("--report", plan.reportPath, "write the one-page programme (PDF)");
+    planCmd->add_option("--lang", plan.language, "language of the PDF: en or ru")
+        ->check(CLI::IsMember({"en", "ru"}));
+
     // CLI11 reports a mistyped command as "a subcommand is required": name the word instead.
     const auto known = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({})) {
@@ -201,6 +233,11 @@ int main(int argc, char** argv) {
             if (!uncertaintyTool.empty())
                 uncertainty.tool = apsida::io::readToolModel(uncertaintyTool);
             return apsida::cli::runUncertainty(uncertainty, std::cout, std::cerr);
+        }
+        if (planCmd->parsed()) {
+            if (!planTool.empty())
+                plan.tool = apsida::io::readToolModel(planTool);
+            return apsida::cli::runPlan(plan, std::cout, std::cerr);
         }
         if (trajectoryCmd->parsed()) {
             std::optional<apsida::core::TieOn> tie;

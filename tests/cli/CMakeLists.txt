@@ -13,6 +13,7 @@ add_executable(apsida_cli_tests
   TrajectoryCommandTest.cpp
   UncertaintyCommandTest.cpp
   OneAxisUncertaintyCommandTest.cpp
+  PlanCommandTest.cpp
   VersionTest.cpp
 )
 target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,215 @@
+#include "PlanCommand.h"
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/base/Units.h"
+#include "core/planning/SurveyPlanner.h"
+#include "io/AtomicFile.h"
+#include "io/CsvFormat.h"
+#include "io/InputError.h"
+#include "io/TrajectoryTable.h"
+
+namespace apsida::cli {
+
+namespace fs = std::filesystem;
+using io::formatDegrees;
+using io::formatFixed;
+
+namespace {
+
+std::string formulaName(const core::PlannedStop& s) {
+    return std::string(core::toString(s.formula));
+}
+
+/// The note of a stop in programme.csv (English words: the file is the contract's, not a page).
+std::string noteOf(const core::PlannedStop& s) {
+    switch (s.note) {
+        case core::StopNote::Initial:
+            return "initial station";
+        case core::StopNote::Closing:
+            return "closing station at TD";
+        case core::StopNote::QuadrantExtra:
+            return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
+                   " sigma): add a sixth position";
+        case core::StopNote::QuadrantNeighbour:
+            return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
+                   " sigma): survey a firm station nearer, the processing takes the branch from it";
+        case core::StopNote::Intermediate:
+            return "intermediate station: bounds the drift";
+        case core::StopNote::AfterBridge:
+            return "after the near-vertical stretch the run bridges";
+        case core::StopNote::None:
+            break;
+    }
+    return "";
+}
+
+std::string programmeCsv(const core::ProgrammeEvaluation& p) {
+    std::string csv = "kind,md_m,positions,dwell_s,formula,note\n";
+    for (std::size_t i = 0; i < p.stops.size(); ++i) {
+        const core::PlannedStop& s = p.stops[i];
+        csv += "station," + formatFixed(s.measuredDepth) + ',' +
+               std::to_string(s.programme.positions) + ',' + formatFixed(s.programme.dwell) + ',' +
+               formulaName(s) + ',' + io::csvField(noteOf(s)) + '\n';
+        if (i < p.spans.size()) {
+            const core::PlannedSpan& span = p.spans[i];
+            csv += "span," + formatFixed(span.fromDepth) + ",,,," +
+                   io::csvField("continuous to " + formatFixed(span.toDepth, 1) + " m at " +
+                                formatFixed(span.speed, 2) +
+                                " m/s at most, the frame held near the apsidal plane") +
+                   '\n';
+        }
+    }
+    return csv;
+}
+
+std::string accuracyCsv(const core::ProgrammeEvaluation& p) {
+    std::string csv =
+        "md_m,ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,tvd95_m\n";
+    for (const core::PredictedPoint& a : p.accuracy) {
+        const core::PointAccuracy& x = a.accuracy;
+        csv += formatFixed(a.measuredDepth) + ',' + formatFixed(x.horizontal.semiMajor) + ',' +
+               formatFixed(x.horizontal.semiMinor) + ',' +
+               (x.orientationDefined ? formatDegrees(x.horizontal.orientation) : std::string()) +
+               ',' + formatFixed(x.vertical95) + '\n';
+    }
+    return csv;
+}
+
+std::string duration(double seconds) {
+    const long s = std::lround(seconds);
+    return std::to_string(s / 3600) + " h " + std::to_string((s % 3600) / 60) + " min (" +
+           std::to_string(s) + " s)";
+}
+
+fs::path outputFolder(const PlanOptions& o) {
+    if (!o.outDir.empty())
+        return o.outDir;
+    const fs::path plan(o.planPath);
+    return plan.parent_path() / (plan.stem().string() + "-plan");
+}
+
+std::string limitText(core::Limit limit, const core::SurveyPlan& plan,
+                      const core::ToolModel& tool) {
+    switch (limit) {
+        case core::Limit::Dwell:
+            return "the longest useful dwell (" +
+                   formatFixed(std::min(plan.allanDwell, tool.limits.maxDwell), 0) +
+                   " s: the Allan dwell within the tool's " + formatFixed(tool.limits.maxDwell, 0) +
+                   " s) is not enough";
+        case core::Limit::Spacing:
+            return "minimum curvature's error at the closest station spacing tried (" +
+                   formatFixed(plan.spacing, 0) + " m)";
+        case core::Limit::None:
+            break;
+    }
+    return "";
+}
+
+}  // namespace
+
+int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
+    const io::SurveyTable table = io::readSurveyTable(options.planPath);
+    if (table.rows.size() < 2)
+        throw io::InputError(options.planPath, "a plan needs at least 2 rows (MD, inc, az)");
+    core::PlanSettings settings;
+    settings.latitude = core::units::degToRad(options.latitudeDeg);
+    settings.mode =
+        options.mode == "continuous" ? core::SurveyMode::Continuous : core::SurveyMode::Point;
+    settings.toleranceHorizontal = options.toleranceHorizontal;
+    settings.toleranceVertical = options.toleranceVertical;
+    settings.spacing = options.spacing;
+    const std::vector<core::SurveyStation> plan = table.stations();
+    const core::Result<core::SurveyPlan> result = core::planSurvey(plan, options.tool, settings);
+    if (!result) {
+        err << "apsida-cli: plan: " << result.error() << '\n';
+        return 1;
+    }
+    const core::SurveyPlan& p = *result;
+    const core::ProgrammeEvaluation& e = p.programme;
+
+    out << options.planPath << ": " << plan.size() << " rows, MD "
+        << formatFixed(plan.front().measuredDepth, 1) << " to "
+        << formatFixed(plan.back().measuredDepth, 1) << " m; latitude "
+        << formatFixed(options.latitudeDeg, 4) << " deg; tool " << options.tool.name << "; mode "
+        << options.mode << '\n';
+    const core::StationProgramme& sp = e.stops.front().programme;
+    out << "programme: " << e.stops.size() << " stations";
+    if (p.mode == core::SurveyMode::Continuous)
+        out << " (initial, closing, " << e.stops.size() - 2
+            << " between), continuous between them at " << formatFixed(p.speed, 2)
+            << " m/s at most";
+    else
+        out << (options.spacing ? " at the given spacing " : " every ") << formatFixed(p.spacing, 0)
+            << " m";
+    out << ", " << sp.positions << " positions x " << formatFixed(sp.dwell, 0)
+        << " s dwell (the gyro's Allan dwell " << formatFixed(p.allanDwell, 0) << " s); rig time "
+        << duration(e.rigTime) << '\n';
+    for (const core::PlannedStop& s : e.stops) {
+        out << "  station " << formatFixed(s.measuredDepth, 2) << " m  " << s.programme.positions
+            << " x " << formatFixed(s.programme.dwell, 0) << " s  " << formulaName(s)
+            << "  sigma A "
+            << (s.formula == core::AzimuthFormula::Vertical ? std::string("-")
+                                                            : formatDegrees(s.sigmaAzimuth, 3))
+            << " deg";
+        const std::string note = noteOf(s);
+        if (!note.empty())
+            out << "  " << note;
+        out << '\n';
+    }
+    const core::PointAccuracy& td = e.accuracy.back().accuracy;
+    out << "predicted at TD " << formatFixed(e.accuracy.back().measuredDepth, 2)
+        << " m (relative to the first station): 95 % ellipse "
+        << formatFixed(td.horizontal.semiMajor, 3) << " x "
+        << formatFixed(td.horizontal.semiMinor, 3) << " m, TVD +-" << formatFixed(td.vertical95, 3)
+        << " m; minimum curvature's error against the plan "
+        << formatFixed(e.methodError.head<2>().norm(), 3) << " m in plan, "
+        << formatFixed(std::abs(e.methodError.z()), 3) << " m in TVD\n";
+    out << "verdict: ";
+    if (!options.toleranceHorizontal && !options.toleranceVertical) {
+        out << "no tolerance given: the cheapest programme\n";
+    } else {
+        out << (p.meets ? "meets the tolerance"
+                        : "no programme within the tool's limits meets the tolerance");
+        if (options.toleranceHorizontal)
+            out << "; horizontal " << formatFixed(e.horizontal95, 3)
+                << (e.horizontal95 <= *options.toleranceHorizontal ? " <= " : " > ")
+                << formatFixed(*options.toleranceHorizontal, 3) << " m";
+        if (options.toleranceVertical)
+            out << "; TVD " << formatFixed(e.vertical95, 3)
+                << (e.vertical95 <= *options.toleranceVertical ? " <= " : " > ")
+                << formatFixed(*options.toleranceVertical, 3) << " m";
+        out << "; binding: "
+            << (e.binding == core::Binding::Vertical ? "the TVD tolerance"
+                                                     : "the horizontal tolerance");
+        if (!p.meets)
+            out << " (" << limitText(p.limit, p, options.tool) << ")";
+        out << '\n';
+        if (p.meets && p.shorterDwell)
+            out << "  one notch cheaper, " << formatFixed(p.shorterDwellValue, 0)
+                << " s dwell: horizontal " << formatFixed(p.shorterDwell->horizontal95, 3)
+                << " m, TVD " << formatFixed(p.shorterDwell->vertical95, 3) << " m\n";
+        if (p.meets && p.fewerStations)
+            out << "  one notch cheaper, one station fewer: horizontal "
+                << formatFixed(p.fewerStations->horizontal95, 3) << " m, TVD "
+                << formatFixed(p.fewerStations->vertical95, 3) << " m\n";
+    }
+
+    const fs::path dir = outputFolder(options);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        err << "apsida-cli: plan: cannot create " << dir.string() << ": " << ec.message() << '\n';
+        return 1;
+    }
+    io::writeFileAtomically((dir / "programme.csv").string(), programmeCsv(e));
+    io::writeFileAtomically((dir / "predicted-accuracy.csv").string(), accuracyCsv(e));
+    err << "plan: programme.csv and predicted-accuracy.csv written to " << dir.string() << '\n';
+    return p.meets ? 0 : kExitNoProgramme;
+}
+
+}  // namespace apsida::cli

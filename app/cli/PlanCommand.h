@@ -1,0 +1,35 @@
+#pragma once
+// `apsida-cli plan PLAN.csv --latitude DEG [--tool MODEL.json] [--tolerance-h M]
+// [--tolerance-tvd M] [--mode point|continuous] [--out DIR] [--report FILE.pdf] [--lang en|ru]`
+// (shared/spec/cli.md): the survey programme a planned well needs with a tool, its predicted
+// accuracy, the rig time and the verdict against the tolerances (core/planning).
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "core/sensor/ToolModel.h"
+
+namespace apsida::cli {
+
+/// The exit code of a plan no programme within the tool's limits meets (cli.md).
+inline constexpr int kExitNoProgramme = 3;
+
+struct PlanOptions {
+    std::string planPath;
+    double latitudeDeg = 0.0;
+    core::ToolModel tool;
+    std::optional<double> toleranceHorizontal, toleranceVertical;  ///< [m]
+    std::string mode = "point";
+    std::optional<double> spacing;  ///< [m]; none: the planner's choice
+    std::string outDir;             ///< empty: `<plan name>-plan/` beside the plan
+    std::string reportPath;         ///< empty: no PDF
+    std::string language = "en";
+};
+
+/// Writes programme.csv and predicted-accuracy.csv, prints the programme, the verdict and the rig
+/// time; returns 0 when the programme meets the tolerances, 3 when none does. A bad plan throws
+/// io::InputError (FILE:LINE).
+int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace apsida::cli

@@ -1,0 +1,161 @@
+// apsida-cli plan (shared/spec/cli.md): the programme of a planned well, its predicted accuracy,
+// the verdict; programme.csv and predicted-accuracy.csv with the contract's columns; exit 0 when
+// the programme meets the tolerance, 3 when none within the tool's limits does, 2 on bad input.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "CliRunner.h"
+
+namespace apsida::cli::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPlans = std::string(APSIDA_RESOURCES_DIR) + "/plans/";
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    return dir;
+}
+
+TEST(PlanCommand, PaperWellMeetsTheToleranceWithTheContractsColumns) {
+    const fs::path dir = freshDir("apsida-plan-paper");
+    const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                               "--tolerance-h", "1.1", "--out", dir.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    EXPECT_NE(run.out.find("verdict: meets the tolerance"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("rig time"), std::string::npos);
+    EXPECT_NE(run.out.find("binding: the horizontal tolerance"), std::string::npos);
+
+    const std::string programme = readText((dir / "programme.csv").string());
+    EXPECT_EQ(splitLines(programme).front(), "kind,md_m,positions,dwell_s,formula,note");
+    const auto rows = readCsvRows(programme);
+    ASSERT_GE(rows.size(), 2u);
+    EXPECT_EQ(rows.front().at("md_m"), "0.0000");
+    EXPECT_EQ(rows.back().at("md_m"), "690.0000");
+    for (const auto& r : rows) {
+        EXPECT_EQ(r.at("kind"), "station");
+        EXPECT_EQ(r.at("positions"), "5");
+        const double dwell = std::stod(r.at("dwell_s"));
+        EXPECT_GE(dwell, 20.0);
+        EXPECT_LE(dwell, 300.0);
+        EXPECT_TRUE(r.at("formula") == "sin" || r.at("formula") == "tg") << r.at("formula");
+    }
+
+    const std::string accuracy = readText((dir / "predicted-accuracy.csv").string());
+    EXPECT_EQ(splitLines(accuracy).front(),
+              "md_m,ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,tvd95_m");
+    const auto points = readCsvRows(accuracy);
+    ASSERT_EQ(points.size(), rows.size());
+    EXPECT_EQ(points.front().at("ellipse95_major_m"), "0.0000");
+    EXPECT_EQ(points.front().at("ellipse95_major_azimuth_deg"), "");  // the reference point
+    const double major = std::stod(points.back().at("ellipse95_major_m"));
+    EXPECT_GT(major, 0.1);
+    EXPECT_LE(major, 1.1);
+    EXPECT_LE(std::stod(points.back().at("ellipse95_minor_m")), major);
+    // The ellipse grows along the hole.
+    EXPECT_LT(std::stod(points[1].at("ellipse95_major_m")), major);
+}
+
+TEST(PlanCommand, TighterToleranceAsksForMore) {
+    const fs::path a = freshDir("apsida-plan-loose"), b = freshDir("apsida-plan-tight");
+    const CliRun loose = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                                 "--tolerance-h", "3", "--out", a.string()});
+    const CliRun tight = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                                 "--tolerance-h", "1.1", "--out", b.string()});
+    ASSERT_EQ(loose.exitCode, 0) << loose.err;
+    ASSERT_EQ(tight.exitCode, 0) << tight.err;
+    const auto l = readCsvRows(readText((a / "programme.csv").string()));
+    const auto t = readCsvRows(readText((b / "programme.csv").string()));
+    ASSERT_FALSE(l.empty() || t.empty());
+    const double costLoose = static_cast<double>(l.size()) * std::stod(l.front().at("dwell_s"));
+    const double costTight = static_cast<double>(t.size()) * std::stod(t.front().at("dwell_s"));
+    EXPECT_LT(costLoose, costTight);
+}
+
+TEST(PlanCommand, NoProgrammeMeetsExitsThreeAndNamesTheConstraint) {
+    const fs::path dir = freshDir("apsida-plan-impossible");
+    const CliRun run = runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "61",
+                               "--tolerance-h", "0.05", "--out", dir.string()});
+    EXPECT_EQ(run.exitCode, 3) << run.err << run.out;
+    EXPECT_NE(run.out.find("no programme within the tool's limits meets"), std::string::npos)
+        << run.out;
+    EXPECT_NE(run.out.find("binding: the horizontal tolerance ("), std::string::npos) << run.out;
+    // The best programme tried is still written.
+    EXPECT_TRUE(fs::exists(dir / "programme.csv"));
+}
+
+TEST(PlanCommand, TvdToleranceCanBind) {
+    const fs::path dir = freshDir("apsida-plan-tvd");
+    const CliRun run =
+        runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1", "--tolerance-h",
+                "50", "--tolerance-tvd", "0.9", "--out", dir.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    EXPECT_NE(run.out.find("binding: the TVD tolerance"), std::string::npos) << run.out;
+    const auto points = readCsvRows(readText((dir / "predicted-accuracy.csv").string()));
+    ASSERT_FALSE(points.empty());
+    EXPECT_LE(std::stod(points.back().at("tvd95_m")), 0.9);
+}
+
+TEST(PlanCommand, GivenSpacing) {
+    const fs::path dir = freshDir("apsida-plan-spacing");
+    const CliRun run = runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "61",
+                               "--spacing", "100", "--out", dir.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    const auto rows = readCsvRows(readText((dir / "programme.csv").string()));
+    ASSERT_EQ(rows.size(), 28u);  // 0, 100, …, 2600, 2700
+    EXPECT_EQ(rows[1].at("md_m"), "100.0000");
+}
+
+TEST(PlanCommand, ContinuousProgrammeHasSpansBetweenStations) {
+    const fs::path dir = freshDir("apsida-plan-continuous");
+    const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                               "--tolerance-h", "3", "--mode", "continuous", "--out", dir.string()},
+                              300);
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    const auto rows = readCsvRows(readText((dir / "programme.csv").string()));
+    ASSERT_GE(rows.size(), 3u);
+    EXPECT_EQ(rows.front().at("kind"), "station");
+    EXPECT_EQ(rows.back().at("kind"), "station");
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        EXPECT_EQ(rows[i].at("kind"), i % 2 == 0 ? "station" : "span");
+    EXPECT_EQ(rows[1].at("positions"), "");
+    EXPECT_NE(rows[1].at("note").find("m/s"), std::string::npos);
+    const auto points = readCsvRows(readText((dir / "predicted-accuracy.csv").string()));
+    EXPECT_GT(points.size(), 50u);  // every 10 m of the run
+}
+
+TEST(PlanCommand, BadInputExitsTwoWithTheLine) {
+    const std::string data = std::string(APSIDA_TEST_DATA_DIR) + "/survey/md-decreasing.csv";
+    const fs::path dir = freshDir("apsida-plan-bad");
+    const CliRun bad = runCli({"plan", data, "--latitude", "60", "--out", dir.string()});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find(data + ":5:"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "programme.csv"));
+
+    const fs::path one = fs::temp_directory_path() / "apsida-plan-one-row.csv";
+    {
+        std::ofstream f(one);
+        f << "md_m,inclination_deg,azimuth_deg\n0,1,2\n";
+    }
+    const CliRun short_ = runCli({"plan", one.string(), "--latitude", "60"});
+    EXPECT_EQ(short_.exitCode, 2);
+    EXPECT_EQ(short_.err.rfind(one.string() + ":", 0), 0u) << short_.err;
+
+    EXPECT_EQ(runCli({"plan", kPlans + "deviated-2700.csv"}).exitCode, 2);  // no --latitude
+    EXPECT_EQ(runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "60", "--mode", "both"})
+                  .exitCode,
+              2);
+    EXPECT_EQ(
+        runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "60", "--tolerance-h", "-1"})
+            .exitCode,
+        2);
+}
+
+}  // namespace
+}  // namespace apsida::cli::test
