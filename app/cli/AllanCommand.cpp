@@ -4,18 +4,30 @@
 #include <ostream>
 #include <string>
 
+#include "core/base/Units.h"
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
+#include "io/ToolModelFile.h"
 
 namespace apsida::cli {
 
 using io::formatFixed;
 
+core::ToolModel toolFromAllan(core::ToolModel base, double arwDegPerSqrtHour,
+                              double biasInstabilityDegph, double tauAtMinimum) {
+    base.gyro.angleRandomWalk = arwDegPerSqrtHour * core::units::kDegree / 60.0;
+    base.gyro.instabilitySigma = core::units::degphToRadps(biasInstabilityDegph / 0.62);
+    base.gyro.instabilityTime = tauAtMinimum / 1.9;
+    return base;
+}
+
 int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream& log) {
     const auto curveName = io::staticCurveFromString(options.curve);
     if (!curveName)
         throw io::InputError("--curve", "'" + options.curve + "' is not GYRO, ACCX, ACCY or ACCZ");
+    if (!options.saveToolPath.empty() && *curveName != io::StaticCurve::Gyro)
+        throw io::InputError("--save-tool", "a tool model is saved from the GYRO curve only");
     io::StaticRecordOptions recordOptions;
     recordOptions.curve = *curveName;
     recordOptions.minDwell = options.minDwell;
@@ -51,6 +63,15 @@ int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream
         log << "allan: the minimum lies at " << formatFixed(c.tauAtMinimum, 1)
             << " s; the dwell is held to " << formatFixed(options.minDwell, 0) << "..."
             << formatFixed(options.maxDwell, 0) << " s\n";
+    if (!options.saveToolPath.empty()) {
+        const core::ToolModel tool =
+            toolFromAllan(options.base, a.randomWalk(), c.biasInstability, c.tauAtMinimum);
+        io::writeToolModel(options.saveToolPath, tool);
+        log << "allan: tool model written to " << options.saveToolPath << ": ARW "
+            << formatFixed(a.randomWalk(), 6) << " deg/sqrt(h), Gauss-Markov sigma "
+            << formatFixed(c.biasInstability / 0.62, 6) << " deg/h (B / 0.62) at tau "
+            << formatFixed(c.tauAtMinimum / 1.9, 1) << " s (tau_A / 1.9)\n";
+    }
     log << "allan: " << curve.samples << " samples at " << formatFixed(1.0 / curve.samplePeriod, 3)
         << " Hz; a 5-position station at the advised dwell takes "
         << formatFixed(advice.stationTime, 0) << " s plus the turns\n";

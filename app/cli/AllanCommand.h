@@ -19,7 +19,10 @@
 // io::analyseStaticRecord, the same the desktop's Tools ▸ Allan deviation runs.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
+
+#include "core/sensor/ToolModel.h"
 
 namespace apsida::cli {
 
@@ -28,7 +31,18 @@ struct AllanCommandOptions {
     std::string curve = "GYRO";  ///< GYRO, ACCX, ACCY or ACCZ (any case)
     double minDwell = 10.0;      ///< [s]
     double maxDwell = 600.0;     ///< [s]
+    /// `--save-tool FILE.json` (GYRO only): the tool model `base` with the gyro's angle random walk
+    /// and bias instability of this record, as conventions §8 converts it (the Gauss–Markov
+    /// σ = B / 0.62 at τ = τ_A / 1.9, τ_A the τ of the minimum), written for `plan --tool`,
+    /// `process --tool` and `uncertainty --tool`.
+    std::string saveToolPath;
+    core::ToolModel base;  ///< `--tool FILE.json`, or the data sheet
 };
+
+/// The tool model `base` with the gyro's ARW N [°/√h], and the Gauss–Markov bias instability of
+/// an Allan bias instability B [°/h] read at τ_A [s] (conventions §8).
+core::ToolModel toolFromAllan(core::ToolModel base, double arwDegPerSqrtHour,
+                              double biasInstabilityDegph, double tauAtMinimum);
 
 /// Prints the curve and the coefficients to out, notes to log; returns the process exit code.
 int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream& log);

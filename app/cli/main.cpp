@@ -141,6 +141,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     allanCmd->add_option("--max-dwell", allan.maxDwell, "longest dwell to advise [s] (600)")
         ->check(CLI::PositiveNumber);
+    allanCmd->add_option("--save-tool", allan.saveToolPath,
+                         "write a tool model JSON with this record's ARW and bias instability "
+                         "(Gauss-Markov sigma = B/0.62, tau = tau_A/1.9; GYRO only)");
+    std::string allanTool;
+    allanCmd->add_option("--tool", allanTool, "the tool model --save-tool starts from");
 
     apsida::cli::PlanOptions plan;
     std::string planTool;
@@ -227,8 +232,11 @@ int main(int argc, char** argv) {
             simulate.sampleRate = simulateRate;
             return apsida::cli::runSimulate(simulate, std::cout, std::cerr);
         }
-        if (allanCmd->parsed())
+        if (allanCmd->parsed()) {
+            if (!allanTool.empty())
+                allan.base = apsida::io::readToolModel(allanTool);
             return apsida::cli::runAllan(allan, std::cout, std::cerr);
+        }
         if (uncertaintyCmd->parsed()) {
             if (!uncertaintyTool.empty())
                 uncertainty.tool = apsida::io::readToolModel(uncertaintyTool);

@@ -113,6 +113,46 @@ TEST(AllanCommand, WhiteGyroNoiseGivesItsAngleRandomWalk) {
     }
 }
 
+/// The number after `"key":` in a JSON text (NaN when absent).
+double jsonNumber(const std::string& text, const std::string& key) {
+    const auto at = text.find("\"" + key + "\"");
+    if (at == std::string::npos)
+        return std::nan("");
+    const auto colon = text.find(':', at);
+    return std::stod(text.substr(colon + 1));
+}
+
+// --save-tool: the record's ARW and bias instability become the tool model's (conventions §8:
+// the Gauss–Markov σ = B / 0.62), and the planner reads that model.
+TEST(AllanCommand, SaveToolWritesTheRecordsGyroIntoAToolModel) {
+    const std::string log = writeStaticLog("apsida-allan-save-tool.las", {});
+    const fs::path json = fs::temp_directory_path() / "apsida-allan-tool.json";
+    fs::remove(json);
+    const CliRun run = runCli({"allan", log, "--save-tool", json.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto t = trailer(run.out);
+    const std::string text = readText(json.string());
+    ASSERT_FALSE(text.empty());
+    EXPECT_NEAR(jsonNumber(text, "arw_deg_per_sqrt_h"),
+                std::stod(t.at("angle_random_walk_degpsqrth")), 1e-5);
+    EXPECT_NEAR(jsonNumber(text, "arw_deg_per_sqrt_h"), kArw, 0.1 * kArw);
+    EXPECT_NEAR(jsonNumber(text, "instability_deg_per_h"),
+                std::stod(t.at("bias_instability_degph")) / 0.62, 1e-5);
+    EXPECT_GT(jsonNumber(text, "instability_tau_s"), 0.0);
+    // The rest is the data sheet's.
+    EXPECT_NEAR(jsonNumber(text, "bias_deg_per_h"), 0.033, 1e-9);
+
+    const fs::path out = fs::temp_directory_path() / "apsida-allan-plan";
+    fs::remove_all(out);
+    const CliRun plan =
+        runCli({"plan", std::string(APSIDA_RESOURCES_DIR) + "/plans/bystrinskoye-690.csv",
+                "--latitude", "61.1", "--tool", json.string(), "--out", out.string()});
+    EXPECT_EQ(plan.exitCode, 0) << plan.err;
+
+    const CliRun accel = runCli({"allan", log, "--curve", "ACCX", "--save-tool", json.string()});
+    EXPECT_EQ(accel.exitCode, 2);
+}
+
 TEST(AllanCommand, AccelerometerInMilliG) {
     const std::string log = writeStaticLog("apsida-allan-accz.las", {4000, -1, 0});
     const CliRun run = runCli({"allan", log, "--curve", "accz", "--max-dwell", "30"});
