@@ -4,6 +4,7 @@
 
 #include "GuiEnvironment.h"
 #include "PassportReport.h"
+#include "PlanReport.h"
 
 extern "C" __attribute__((visibility("default"))) bool apsida_render_passport(
     const apsida::report::PassportInput* input, QByteArray* pdf, QString* error) {
@@ -19,4 +20,12 @@ extern "C" __attribute__((visibility("default"))) bool apsida_paint_passport(
         return false;
     apsida::report::ensureGuiApplication();
     return apsida::report::paintPassport(*input, device, error);
+}
+
+extern "C" __attribute__((visibility("default"))) bool apsida_render_plan(
+    const apsida::report::PlanReportInput* input, QByteArray* pdf, QString* error) {
+    if (input == nullptr || pdf == nullptr)
+        return false;
+    apsida::report::ensureGuiApplication();
+    return apsida::report::renderPlanReport(*input, pdf, error);
 }

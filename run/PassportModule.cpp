@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "report/PassportReport.h"
+#include "report/PlanReport.h"
+#include "run/Version.h"
 
 namespace apsida::run {
 
@@ -17,10 +19,12 @@ namespace {
 
 using Entry = bool (*)(const report::PassportInput*, QByteArray*, QString*);
 using PaintEntry = bool (*)(const report::PassportInput*, QPagedPaintDevice*, QString*);
+using PlanEntry = bool (*)(const report::PlanReportInput*, QByteArray*, QString*);
 
 struct Module {
     Entry entry = nullptr;
     PaintEntry paint = nullptr;
+    PlanEntry plan = nullptr;
     std::string error;
 };
 
@@ -56,6 +60,7 @@ Module& module() {
             }
             m.entry = reinterpret_cast<Entry>(symbol);
             m.paint = reinterpret_cast<PaintEntry>(::dlsym(handle, report::kPassportPaintEntry));
+            m.plan = reinterpret_cast<PlanEntry>(::dlsym(handle, report::kPlanEntry));
             loadedFlag() = true;
             return;
         }
@@ -130,6 +135,31 @@ void paintPassport(const Run& run, const std::string& language, std::int64_t pro
     QString error;
     if (!m.paint(&in, device, &error))
         throw std::runtime_error(error.toStdString());
+}
+
+std::string renderPlanReport(const core::SurveyPlan& plan, const std::string& planName,
+                             const std::string& toolName, double latitude,
+                             std::optional<double> toleranceHorizontal,
+                             std::optional<double> toleranceVertical, const std::string& language) {
+    const Module& m = module();
+    if (m.entry == nullptr)
+        throw std::runtime_error(m.error);
+    if (m.plan == nullptr)
+        throw std::runtime_error(std::string("the passport module has no ") + report::kPlanEntry);
+    report::PlanReportInput in;
+    in.plan = &plan;
+    in.planName = QString::fromStdString(planName);
+    in.toolName = QString::fromStdString(toolName);
+    in.latitude = latitude;
+    in.toleranceHorizontal = toleranceHorizontal;
+    in.toleranceVertical = toleranceVertical;
+    in.softwareVersion = QString::fromUtf8(apsida::kVersion);
+    in.language = QString::fromStdString(language);
+    QByteArray pdf;
+    QString error;
+    if (!m.plan(&in, &pdf, &error))
+        throw std::runtime_error(error.toStdString());
+    return pdf.toStdString();
 }
 
 }  // namespace apsida::run

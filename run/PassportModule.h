@@ -4,9 +4,11 @@
 // only when a passport is asked for: apsida-cli without --report never maps Qt Gui.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/planning/SurveyPlanner.h"
 #include "run/Run.h"
 
 class QPagedPaintDevice;  // Qt Gui's, only passed through to the module
@@ -22,6 +24,13 @@ std::string renderPassport(const Run& run, const std::string& language, std::int
 /// landscape. Throws std::runtime_error as renderPassport does.
 void paintPassport(const Run& run, const std::string& language, std::int64_t processedAt,
                    QPagedPaintDevice* device);
+
+/// The survey programme's one-page PDF (report/PlanReport.h) from the same module, in `language`.
+/// Throws std::runtime_error as renderPassport does.
+std::string renderPlanReport(const core::SurveyPlan& plan, const std::string& planName,
+                             const std::string& toolName, double latitude,
+                             std::optional<double> toleranceHorizontal,
+                             std::optional<double> toleranceVertical, const std::string& language);
 
 /// Where the module is looked for, in order: $APSIDA_PASSPORT_MODULE, beside the installed
 /// program (<bindir>/../lib/apsida/libapsida_passport.so), the build tree's.

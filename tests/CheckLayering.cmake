@@ -36,8 +36,8 @@ apsida_layer(report    io core)
 apsida_layer(views     geodesy io core)
 apsida_layer(run       report geodesy io core)
 apsida_layer(app       run views report geodesy io core)
-# Of report, run sees the passport's interface only: the passport is loaded on demand.
-set(layer.run.only.report report/PassportReport.h)
+# Of report, run sees the modules' interfaces only (the passport, the plan): loaded on demand.
+set(layer.run.only.report report/PassportReport.h report/PlanReport.h)
 
 # What a layer may include from outside the project. A scope is a layer or a glob of paths
 # (views/*.h, where * spans folders too); `NOT` names libraries it may not include, `ONLY` the only

@@ -12,6 +12,7 @@
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
+#include "run/PassportModule.h"
 
 namespace apsida::cli {
 
@@ -209,6 +210,14 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
     io::writeFileAtomically((dir / "programme.csv").string(), programmeCsv(e));
     io::writeFileAtomically((dir / "predicted-accuracy.csv").string(), accuracyCsv(e));
     err << "plan: programme.csv and predicted-accuracy.csv written to " << dir.string() << '\n';
+    if (!options.reportPath.empty()) {
+        const std::string pdf = run::renderPlanReport(
+            p, fs::path(options.planPath).filename().string(), options.tool.name, settings.latitude,
+            options.toleranceHorizontal, options.toleranceVertical, options.language);
+        io::writeFileAtomically(options.reportPath, pdf);
+        err << "plan: the programme (PDF, " << options.language << ") written to "
+            << options.reportPath << '\n';
+    }
     return p.meets ? 0 : kExitNoProgramme;
 }
 

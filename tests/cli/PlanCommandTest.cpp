@@ -130,6 +130,31 @@ TEST(PlanCommand, ContinuousProgrammeHasSpansBetweenStations) {
     EXPECT_GT(points.size(), 50u);  // every 10 m of the run
 }
 
+// --report: the one-page programme, English and Russian (its words are checked by eye with
+// pdftoppm; here: a one-page PDF, in each language's own words).
+TEST(PlanCommand, ReportIsAOnePagePdfInEitherLanguage) {
+    for (const std::string lang : {"en", "ru"}) {
+        const fs::path dir = freshDir("apsida-plan-report-" + lang);
+        const fs::path pdf = dir / "plan.pdf";
+        fs::create_directories(dir);
+        const CliRun run =
+            runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1", "--tolerance-h",
+                    "1.1", "--out", dir.string(), "--report", pdf.string(), "--lang", lang});
+        ASSERT_EQ(run.exitCode, 0) << run.err;
+        const std::string bytes = readText(pdf.string());
+        ASSERT_GT(bytes.size(), 1000u);
+        EXPECT_EQ(bytes.rfind("%PDF", 0), 0u);
+        std::size_t pages = 0;
+        for (std::size_t at = bytes.find("/Type /Page\n"); at != std::string::npos;
+             at = bytes.find("/Type /Page\n", at + 1))
+            ++pages;
+        for (std::size_t at = bytes.find("/Type /Page\r"); at != std::string::npos;
+             at = bytes.find("/Type /Page\r", at + 1))
+            ++pages;
+        EXPECT_EQ(pages, 1u) << lang;
+    }
+}
+
 TEST(PlanCommand, BadInputExitsTwoWithTheLine) {
     const std::string data = std::string(APSIDA_TEST_DATA_DIR) + "/survey/md-decreasing.csv";
     const fs::path dir = freshDir("apsida-plan-bad");
