@@ -168,7 +168,7 @@ clean()
 plant(run/PlantedRun.cpp "#include \"report/AccuracyStatement.h\"" "#include <QPainter>"
       "#include <QWidget>" "#include <vtkActor.h>" "#include \"views/RunView.h\"" "#include \"app/Version.h\"")
 expect("run includes more than it may"
-       "run/PlantedRun.cpp:1: #include \"report/AccuracyStatement.h\" ${dash} run may not include report (only report/PassportReport.h)"
+       "run/PlantedRun.cpp:1: #include \"report/AccuracyStatement.h\" ${dash} run may not include report (only report/PassportReport.h, report/PlanReport.h)"
        "run/PlantedRun.cpp:2: #include <QPainter> ${dash} run may not include QtGui (run: Qt Core only)"
        "run/PlantedRun.cpp:3: #include <QWidget> ${dash} run may not include QtWidgets (run: Qt Core only)"
        "run/PlantedRun.cpp:4: #include <vtkActor.h> ${dash} run may not include VTK"
