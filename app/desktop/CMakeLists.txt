@@ -10,6 +10,7 @@ add_library(apsida_desktop STATIC
   MainWindowActions.cpp
   MainWindowEdits.cpp
   MainWindowFiles.cpp
+  PlanDialog.cpp
   Processor.cpp
   RunDocument.cpp
   RunMessages.cpp

@@ -105,6 +105,8 @@ class MainWindow : public QMainWindow {
     QMenu* contextMenuFor(views::RunView* view);
     /// Opens the Allan deviation tool on the open log (Tools menu).
     void allanDialog();
+    /// Opens the survey planner (Tools ▸ Plan a survey), with the open project's tool model.
+    void planDialog();
 
   signals:
     /// A job ended (success or failure); the document holds the latest run.

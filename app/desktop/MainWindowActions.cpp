@@ -173,6 +173,8 @@ void MainWindow::buildMenus() {
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     QAction* allan = tools->addAction(tr("&Allan deviation…"), this, &MainWindow::allanDialog);
     allan->setObjectName(QStringLiteral("allanDeviation"));
+    QAction* planSurvey = tools->addAction(tr("&Plan a survey…"), this, &MainWindow::planDialog);
+    planSurvey->setObjectName(QStringLiteral("planSurvey"));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Apsida"), this, [this] {

@@ -13,6 +13,7 @@
 #include "Commands.h"
 #include "CompanyDefaults.h"
 #include "MainWindow.h"
+#include "PlanDialog.h"
 #include "SettingsDialog.h"
 #include "WellDataDialog.h"
 #include "core/base/Units.h"
@@ -223,6 +224,20 @@ void MainWindow::allanDialog() {
     dialog->show();
     if (document_.isOpen())
         dialog->setLog(document_.logPointer());
+}
+
+void MainWindow::planDialog() {
+    auto* dialog = new PlanDialog(this);
+    dialog->setObjectName(QStringLiteral("planDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setProperty("quiet", property("quiet"));
+    if (document_.isOpen()) {
+        dialog->setTool(document_.settings().tool);
+        if (document_.settings().latitudeDeg)
+            dialog->setInputs(QString(), *document_.settings().latitudeDeg, 0.0, 0.0,
+                              core::SurveyMode::Point);
+    }
+    dialog->show();
 }
 
 }  // namespace apsida::app

@@ -512,7 +512,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
@@ -538,7 +538,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="322"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="324"/>
         <source>&amp;Copy the selected rows</source>
         <translation type="unfinished"></translation>
     </message>
@@ -599,7 +599,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="339"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="341"/>
         <source>Reset the &amp;zoom</source>
         <translation type="unfinished"></translation>
     </message>
@@ -644,64 +644,69 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="177"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
+        <source>&amp;Plan a survey…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="179"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="180"/>
         <source>&amp;About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="183"/>
         <source>About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
         <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
 
 Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="190"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="192"/>
         <source>Main</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Open</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Save</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Reprocess</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Print</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="210"/>
         <source>Well data</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="313"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="315"/>
         <source>Copied %n row(s).</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -709,93 +714,93 @@ Qt %2, VTK %3.</source>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="326"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="328"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="357"/>
         <source>Station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="330"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="332"/>
         <source>Show in the raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="344"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
         <source>&amp;Copy the image</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
         <source>&amp;Save the image…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="350"/>
         <source>Save the image</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="349"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="351"/>
         <source>PNG (*.png)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="243"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="245"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="248"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="249"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="251"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="252"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="253"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="255"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="254"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="256"/>
         <source>&amp;Quadrant</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
         <source>As the run (the neighbouring stations decide)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="260"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
         <source>The formulas&apos; branch A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="263"/>
         <source>The mirror 180° − A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="271"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="280"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -822,48 +827,48 @@ Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="40"/>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="41"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="55"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
         <source>solved again</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
         <source>now rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="82"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="83"/>
         <source>azimuth %1 → %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="84"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
         <source>inclination %1 → %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="88"/>
         <source>formula changed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="93"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="94"/>
         <source>station %1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="99"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="100"/>
         <source>%1 also changed %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="101"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
         <source> and %n more station(s)</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -871,62 +876,62 @@ Qt %2, VTK %3.</source>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="110"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="119"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="121"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="131"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="132"/>
         <source>Quadrant of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="145"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="146"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="154"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="155"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="171"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="172"/>
         <source>Well and run data</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="180"/>
         <source>Company defaults saved: they apply to the next log opened.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
         <source>Latitude of the wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="189"/>
         <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="196"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="197"/>
         <source>%1 not opened: it needs a latitude.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="214"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="215"/>
         <source>Processing %1…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1001,6 +1006,181 @@ Qt %2, VTK %3.</source>
     <message>
         <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
         <source>Apsida projects (*.apsida)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::PlanDialog</name>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="33"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="141"/>
+        <source>Plan a survey</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="36"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="51"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="56"/>
+        <source>not bounded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
+        <source>Point survey</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="59"/>
+        <source>Continuous survey</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="62"/>
+        <source>Planned path (CSV):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="63"/>
+        <source>Latitude:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
+        <source>Tolerance, 95 % horizontal at TD:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
+        <source>Tolerance, 95 % TVD at TD:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
+        <source>Mode:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>MD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Positions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Dwell, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>Formula</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>σ azimuth, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
+        <source>Open a planned path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="107"/>
+        <source>Survey CSV (*.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="166"/>
+        <source>initial station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="169"/>
+        <source>closing station at TD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="172"/>
+        <source>quadrant-weak: add a sixth position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="175"/>
+        <source>quadrant-weak: survey a firm station nearer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="178"/>
+        <source>intermediate station: bounds the drift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="181"/>
+        <source>after the near-vertical stretch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="187"/>
+        <source>station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="195"/>
+        <source>span</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="197"/>
+        <source>continuous to %1 m at %2 m/s at most</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="203"/>
+        <source>Predicted at TD %1 m (relative to the first station): 95 % ellipse %2 × %3 m, TVD ± %4 m; minimum curvature&apos;s error %5 m. Rig time %6 h %7 min.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="211"/>
+        <source>The programme meets the tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="212"/>
+        <source>No programme within the tool&apos;s limits meets the tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="215"/>
+        <source>Binding: the TVD tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
+        <source>Binding: the horizontal tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1980,57 +2160,57 @@ TVD %4 m, N %5 m, E %6 m</source>
 <context>
     <name>apsida::views::WhipstockScene</name>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>E</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>S</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>W</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>HS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>90 R</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>LS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="97"/>
+        <location filename="../../views/WhipstockScene.cpp" line="98"/>
         <source>270 L</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="133"/>
+        <location filename="../../views/WhipstockScene.cpp" line="140"/>
         <source>target %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="138"/>
+        <location filename="../../views/WhipstockScene.cpp" line="145"/>
         <source>Gravity toolface: high side up, clockwise looking down-hole</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="139"/>
+        <location filename="../../views/WhipstockScene.cpp" line="146"/>
         <source>Housing-mark heading: north up, clockwise</source>
         <translation type="unfinished"></translation>
     </message>

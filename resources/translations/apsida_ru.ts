@@ -518,7 +518,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
@@ -544,7 +544,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="322"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="324"/>
         <source>&amp;Copy the selected rows</source>
         <translation>&amp;Копировать выбранные строки</translation>
     </message>
@@ -605,7 +605,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="339"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="341"/>
         <source>Reset the &amp;zoom</source>
         <translation>Сбросить &amp;масштаб</translation>
     </message>
@@ -650,22 +650,27 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation>&amp;Девиация Аллана…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="177"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
+        <source>&amp;Plan a survey…</source>
+        <translation>&amp;Программа инклинометрии…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="179"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="180"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="183"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
         <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
 
 Qt %2, VTK %3.</source>
@@ -674,42 +679,42 @@ Qt %2, VTK %3.</source>
 Qt %2, VTK %3.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="190"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="192"/>
         <source>Main</source>
         <translation>Основная</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Save</source>
         <translation>Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
         <source>Reprocess</source>
         <translation>Пересчитать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Passport</source>
         <translation>Паспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="207"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
         <source>Print</source>
         <translation>Печать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="210"/>
         <source>Well data</source>
         <translation>Данные скважины</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="313"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="315"/>
         <source>Copied %n row(s).</source>
         <translation>
             <numerusform>Скопирована %n строка.</numerusform>
@@ -718,33 +723,33 @@ Qt %2, VTK %3.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="326"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="328"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="357"/>
         <source>Station %1</source>
         <translation>Точка %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="330"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="332"/>
         <source>Show in the raw log</source>
         <translation>Показать в исходных данных</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="344"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
         <source>&amp;Copy the image</source>
         <translation>&amp;Копировать изображение</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
         <source>&amp;Save the image…</source>
         <translation>&amp;Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="350"/>
         <source>Save the image</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="349"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="351"/>
         <source>PNG (*.png)</source>
         <translation>PNG (*.png)</translation>
     </message>
@@ -753,62 +758,62 @@ Qt %2, VTK %3.</translation>
         <translation type="vanished">Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="243"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="245"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="248"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="249"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="251"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="252"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="253"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="255"/>
         <source>ml: maximum likelihood</source>
         <translation>ml: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="254"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="256"/>
         <source>&amp;Quadrant</source>
         <translation>&amp;Четверть азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
         <source>As the run (the neighbouring stations decide)</source>
         <translation>Как в обработке (решают соседние точки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="260"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
         <source>The formulas&apos; branch A</source>
         <translation>Ветвь формул A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="263"/>
         <source>The mirror 180° − A</source>
         <translation>Зеркальная 180° − A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="271"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="280"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
@@ -853,48 +858,48 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="vanished">Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="40"/>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="41"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="55"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
         <source>solved again</source>
         <translation>снова обработана</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="75"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
         <source>now rejected</source>
         <translation>теперь отбракована</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="82"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="83"/>
         <source>azimuth %1 → %2</source>
         <translation>азимут %1 → %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="84"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
         <source>inclination %1 → %2</source>
         <translation>зенитный угол %1 → %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="88"/>
         <source>formula changed</source>
         <translation>сменилась формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="93"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="94"/>
         <source>station %1 (%2)</source>
         <translation>точку %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="99"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="100"/>
         <source>%1 also changed %2</source>
         <translation>%1 изменила также %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="101"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
         <source> and %n more station(s)</source>
         <translation>
             <numerusform> и ещё %n точку</numerusform>
@@ -903,62 +908,62 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="109"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="110"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="119"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="121"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="131"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="132"/>
         <source>Quadrant of station %1</source>
         <translation>Четверть азимута точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="145"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="146"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="154"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="155"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="171"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="172"/>
         <source>Well and run data</source>
         <translation>Данные скважины и замера</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="180"/>
         <source>Company defaults saved: they apply to the next log opened.</source>
         <translation>Умолчания предприятия сохранены: они действуют для следующего открытого замера.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="187"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
         <source>Latitude of the wellhead</source>
         <translation>Широта устья</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="189"/>
         <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
         <translation>В %1 нет широты (~W LATI). Широта устья, нужная для угловой скорости Земли, в градусах (северная — положительная):</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="196"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="197"/>
         <source>%1 not opened: it needs a latitude.</source>
         <translation>%1 не открыт: нужна широта.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="214"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="215"/>
         <source>Processing %1…</source>
         <translation>Обработка %1…</translation>
     </message>
@@ -1046,6 +1051,181 @@ grid %4
         <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::PlanDialog</name>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="33"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="141"/>
+        <source>Plan a survey</source>
+        <translation>Программа инклинометрии</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="36"/>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="51"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="56"/>
+        <source>not bounded</source>
+        <translation>не задан</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
+        <source>Point survey</source>
+        <translation>Точечный замер</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="59"/>
+        <source>Continuous survey</source>
+        <translation>Непрерывный замер</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="62"/>
+        <source>Planned path (CSV):</source>
+        <translation>Проектный профиль (CSV):</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="63"/>
+        <source>Latitude:</source>
+        <translation>Широта:</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
+        <source>Tolerance, 95 % horizontal at TD:</source>
+        <translation>Допуск на забое, 95 %, по горизонтали:</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
+        <source>Tolerance, 95 % TVD at TD:</source>
+        <translation>Допуск на забое, 95 %, по вертикали:</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
+        <source>Mode:</source>
+        <translation>Режим:</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
+        <source>Plan</source>
+        <translation>Рассчитать программу</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Kind</source>
+        <translation>Вид</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>MD, m</source>
+        <translation>Глубина, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Positions</source>
+        <translation>Положений</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <source>Dwell, s</source>
+        <translation>Выдержка, с</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>Formula</source>
+        <translation>Формула</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>σ azimuth, °</source>
+        <translation>σ азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <source>Note</source>
+        <translation>Примечание</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
+        <source>Open a planned path</source>
+        <translation>Открыть проектный профиль</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="107"/>
+        <source>Survey CSV (*.csv);;All files (*)</source>
+        <translation>Таблица инклинометрии CSV (*.csv);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="166"/>
+        <source>initial station</source>
+        <translation>начальная точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="169"/>
+        <source>closing station at TD</source>
+        <translation>замыкающая точка на забое</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="172"/>
+        <source>quadrant-weak: add a sixth position</source>
+        <translation>слабый квадрант: добавить шестое положение</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="175"/>
+        <source>quadrant-weak: survey a firm station nearer</source>
+        <translation>слабый квадрант: ближе надёжная соседняя точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="178"/>
+        <source>intermediate station: bounds the drift</source>
+        <translation>промежуточная точка: ограничивает дрейф</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="181"/>
+        <source>after the near-vertical stretch</source>
+        <translation>после почти вертикального участка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="187"/>
+        <source>station</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="195"/>
+        <source>span</source>
+        <translation>интервал</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="197"/>
+        <source>continuous to %1 m at %2 m/s at most</source>
+        <translation>непрерывно до %1 м, не быстрее %2 м/с</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="203"/>
+        <source>Predicted at TD %1 m (relative to the first station): 95 % ellipse %2 × %3 m, TVD ± %4 m; minimum curvature&apos;s error %5 m. Rig time %6 h %7 min.</source>
+        <translation>Прогноз на забое %1 м (относительно первой точки): эллипс 95 % %2 × %3 м, по вертикали ± %4 м; погрешность метода минимальной кривизны %5 м. Время на скважине %6 ч %7 мин.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="211"/>
+        <source>The programme meets the tolerance.</source>
+        <translation>Программа обеспечивает допуск.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="212"/>
+        <source>No programme within the tool&apos;s limits meets the tolerance.</source>
+        <translation>Ни одна программа в пределах возможностей прибора не обеспечивает допуск.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="215"/>
+        <source>Binding: the TVD tolerance.</source>
+        <translation>Определяющее ограничение: допуск по вертикали.</translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
+        <source>Binding: the horizontal tolerance.</source>
+        <translation>Определяющее ограничение: допуск по горизонтали.</translation>
     </message>
 </context>
 <context>
@@ -2052,57 +2232,57 @@ H %4 м, С %5 м, В %6 м</translation>
 <context>
     <name>apsida::views::WhipstockScene</name>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>N</source>
         <translation>С</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>E</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>S</source>
         <translation>Ю</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>W</source>
         <translation>З</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>HS</source>
         <translation>Верх</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>90 R</source>
         <translation>90 П</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>LS</source>
         <translation>Низ</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="97"/>
+        <location filename="../../views/WhipstockScene.cpp" line="98"/>
         <source>270 L</source>
         <translation>270 Л</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="133"/>
+        <location filename="../../views/WhipstockScene.cpp" line="140"/>
         <source>target %1</source>
         <translation>цель %1°</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="138"/>
+        <location filename="../../views/WhipstockScene.cpp" line="145"/>
         <source>Gravity toolface: high side up, clockwise looking down-hole</source>
         <translation>Угол установки: верх ствола вверху, по часовой, взгляд к забою</translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="139"/>
+        <location filename="../../views/WhipstockScene.cpp" line="146"/>
         <source>Housing-mark heading: north up, clockwise</source>
         <translation>Азимут метки: север вверху, по часовой стрелке</translation>
     </message>

@@ -8,6 +8,7 @@ add_executable(apsida_app_tests
   HonestInteractionTest.cpp
   InteractionTest.cpp
   MainWindowTest.cpp
+  PlanDialogTest.cpp
   RunPanelsTest.cpp
   ScreenshotTest.cpp
   WellDataTest.cpp

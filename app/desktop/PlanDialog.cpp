@@ -1,0 +1,220 @@
+#include "PlanDialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "core/base/Units.h"
+#include "io/InputError.h"
+#include "io/TrajectoryTable.h"
+
+namespace apsida::app {
+
+namespace {
+
+QString number(double v, int decimals) {
+    return QString::number(v, 'f', decimals);
+}
+
+}  // namespace
+
+PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
+    setWindowTitle(tr("Plan a survey"));
+    path_ = new QLineEdit(this);
+    path_->setObjectName(QStringLiteral("planPath"));
+    auto* browseButton = new QPushButton(tr("Browse…"), this);
+    connect(browseButton, &QPushButton::clicked, this, &PlanDialog::browse);
+    auto* pathRow = new QHBoxLayout;
+    pathRow->addWidget(path_);
+    pathRow->addWidget(browseButton);
+
+    latitude_ = new QDoubleSpinBox(this);
+    latitude_->setRange(-89.999, 89.999);
+    latitude_->setDecimals(4);
+    latitude_->setValue(60.0);
+    latitude_->setSuffix(QStringLiteral(" °"));
+    toleranceH_ = new QDoubleSpinBox(this);
+    toleranceH_->setRange(0.0, 1000.0);
+    toleranceH_->setDecimals(2);
+    toleranceH_->setSuffix(QStringLiteral(" m"));
+    toleranceH_->setSpecialValueText(tr("not bounded"));
+    toleranceV_ = new QDoubleSpinBox(this);
+    toleranceV_->setRange(0.0, 1000.0);
+    toleranceV_->setDecimals(2);
+    toleranceV_->setSuffix(QStringLiteral(" m"));
+    toleranceV_->setSpecialValueText(tr("not bounded"));
+    mode_ = new QComboBox(this);
+    mode_->addItem(tr("Point survey"));
+    mode_->addItem(tr("Continuous survey"));
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Planned path (CSV):"), pathRow);
+    form->addRow(tr("Latitude:"), latitude_);
+    form->addRow(tr("Tolerance, 95 % horizontal at TD:"), toleranceH_);
+    form->addRow(tr("Tolerance, 95 % TVD at TD:"), toleranceV_);
+    form->addRow(tr("Mode:"), mode_);
+
+    auto* planButton = new QPushButton(tr("Plan"), this);
+    planButton->setObjectName(QStringLiteral("planButton"));
+    connect(planButton, &QPushButton::clicked, this, [this] { compute(); });
+
+    table_ = new QTableWidget(0, 7, this);
+    table_->setHorizontalHeaderLabels({tr("Kind"), tr("MD, m"), tr("Positions"), tr("Dwell, s"),
+                                       tr("Formula"), tr("σ azimuth, °"), tr("Note")});
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    summary_ = new QLabel(this);
+    summary_->setWordWrap(true);
+    verdict_ = new QLabel(this);
+    verdict_->setWordWrap(true);
+    verdict_->setObjectName(QStringLiteral("planVerdict"));
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(planButton);
+    layout->addWidget(table_, 1);
+    layout->addWidget(summary_);
+    layout->addWidget(verdict_);
+    layout->addWidget(buttons);
+    resize(760, 620);
+}
+
+void PlanDialog::setInputs(const QString& planPath, double latitudeDeg, double toleranceHorizontal,
+                           double toleranceVertical, core::SurveyMode mode) {
+    path_->setText(planPath);
+    latitude_->setValue(latitudeDeg);
+    toleranceH_->setValue(toleranceHorizontal);
+    toleranceV_->setValue(toleranceVertical);
+    mode_->setCurrentIndex(mode == core::SurveyMode::Point ? 0 : 1);
+}
+
+void PlanDialog::browse() {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open a planned path"), QString(),
+                                                      tr("Survey CSV (*.csv);;All files (*)"));
+    if (!file.isEmpty())
+        path_->setText(file);
+}
+
+bool PlanDialog::compute() {
+    plan_.reset();
+    error_.clear();
+    try {
+        const io::SurveyTable table = io::readSurveyTable(path_->text().toStdString());
+        if (table.rows.size() < 2)
+            throw io::InputError(path_->text().toStdString(),
+                                 "a plan needs at least 2 rows (MD, inc, az)");
+        core::PlanSettings s;
+        s.latitude = core::units::degToRad(latitude_->value());
+        s.mode =
+            mode_->currentIndex() == 0 ? core::SurveyMode::Point : core::SurveyMode::Continuous;
+        if (toleranceH_->value() > 0.0)
+            s.toleranceHorizontal = toleranceH_->value();
+        if (toleranceV_->value() > 0.0)
+            s.toleranceVertical = toleranceV_->value();
+        core::Result<core::SurveyPlan> result = core::planSurvey(table.stations(), tool_, s);
+        if (!result)
+            error_ = QString::fromStdString(result.error());
+        else
+            plan_ = std::move(result).value();
+    } catch (const std::exception& e) {
+        error_ = QString::fromStdString(e.what());
+    }
+    if (!plan_) {
+        table_->setRowCount(0);
+        summary_->clear();
+        verdict_->setText(error_);
+        if (!property("quiet").toBool())
+            QMessageBox::warning(this, tr("Plan a survey"), error_);
+        return false;
+    }
+    showResult();
+    return true;
+}
+
+QString PlanDialog::verdictText() const {
+    return verdict_->text();
+}
+
+void PlanDialog::showResult() {
+    const core::ProgrammeEvaluation& e = plan_->programme;
+    table_->setRowCount(0);
+    const auto add = [this](const QStringList& cells) {
+        const int row = table_->rowCount();
+        table_->insertRow(row);
+        for (int c = 0; c < cells.size(); ++c)
+            table_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    };
+    for (std::size_t i = 0; i < e.stops.size(); ++i) {
+        const core::PlannedStop& s = e.stops[i];
+        QString note;
+        switch (s.note) {
+            case core::StopNote::Initial:
+                note = tr("initial station");
+                break;
+            case core::StopNote::Closing:
+                note = tr("closing station at TD");
+                break;
+            case core::StopNote::QuadrantExtra:
+                note = tr("quadrant-weak: add a sixth position");
+                break;
+            case core::StopNote::QuadrantNeighbour:
+                note = tr("quadrant-weak: survey a firm station nearer");
+                break;
+            case core::StopNote::Intermediate:
+                note = tr("intermediate station: bounds the drift");
+                break;
+            case core::StopNote::AfterBridge:
+                note = tr("after the near-vertical stretch");
+                break;
+            case core::StopNote::None:
+                break;
+        }
+        const std::string_view formula = core::toString(s.formula);
+        add({tr("station"), number(s.measuredDepth, 1), QString::number(s.programme.positions),
+             number(s.programme.dwell, 0),
+             QString::fromUtf8(formula.data(), static_cast<qsizetype>(formula.size())),
+             s.formula == core::AzimuthFormula::Vertical
+                 ? QStringLiteral("—")
+                 : number(core::units::radToDeg(s.sigmaAzimuth), 3),
+             note});
+        if (i < e.spans.size())
+            add({tr("span"), number(e.spans[i].fromDepth, 1), QString(), QString(), QString(),
+                 QString(),
+                 tr("continuous to %1 m at %2 m/s at most")
+                     .arg(number(e.spans[i].toDepth, 1), number(e.spans[i].speed, 2))});
+    }
+    const core::PredictedPoint& td = e.accuracy.back();
+    const long seconds = std::lround(e.rigTime);
+    summary_->setText(
+        tr("Predicted at TD %1 m (relative to the first station): 95 % ellipse %2 × %3 m, TVD ± "
+           "%4 m; minimum curvature's error %5 m. Rig time %6 h %7 min.")
+            .arg(number(td.measuredDepth, 1), number(td.accuracy.horizontal.semiMajor, 3),
+                 number(td.accuracy.horizontal.semiMinor, 3), number(td.accuracy.vertical95, 3),
+                 number(e.methodError.head<2>().norm(), 3))
+            .arg(seconds / 3600)
+            .arg((seconds % 3600) / 60));
+    QString verdict = plan_->meets
+                          ? tr("The programme meets the tolerance.")
+                          : tr("No programme within the tool's limits meets the tolerance.");
+    if (toleranceH_->value() > 0.0 || toleranceV_->value() > 0.0)
+        verdict += QLatin1Char(' ') + (e.binding == core::Binding::Vertical
+                                           ? tr("Binding: the TVD tolerance.")
+                                           : tr("Binding: the horizontal tolerance."));
+    verdict_->setText(verdict);
+}
+
+}  // namespace apsida::app

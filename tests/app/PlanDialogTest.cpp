@@ -1,0 +1,84 @@
+// Tools ▸ Plan a survey under Xvfb: on a bundled plan the dialog shows the programme that
+// core::planSurvey (the CLI's code) recommends, row by row, with its verdict; a plan that no
+// programme meets says so; a bad plan gives the CLI's FILE:LINE text and no programme; the menu
+// opens the dialog.
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QTableWidget>
+#include <QTest>
+#include <string>
+
+#include "MainWindow.h"
+#include "PlanDialog.h"
+#include "core/base/Units.h"
+#include "io/TrajectoryTable.h"
+
+namespace apsida::app {
+namespace {
+
+const QString kPlans = QStringLiteral(APSIDA_RESOURCES_DIR "/plans/");
+
+TEST(PlanDialog, ShowsTheProgrammeTheCliComputes) {
+    PlanDialog dialog;
+    dialog.setProperty("quiet", true);
+    dialog.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&dialog));
+    const QString path = kPlans + QStringLiteral("bystrinskoye-690.csv");
+    dialog.setInputs(path, 61.1, 1.1, 0.0, core::SurveyMode::Point);
+    ASSERT_TRUE(dialog.compute()) << dialog.errorText().toStdString();
+
+    core::PlanSettings s;
+    s.latitude = core::units::degToRad(61.1);
+    s.toleranceHorizontal = 1.1;
+    const auto expected = core::planSurvey(io::readSurveyTable(path.toStdString()).stations(),
+                                           core::defaultToolModel(), s);
+    ASSERT_TRUE(expected);
+    const auto& stops = expected->programme.stops;
+    QTableWidget& t = dialog.table();
+    ASSERT_EQ(t.rowCount(), static_cast<int>(stops.size()));
+    for (int r = 0; r < t.rowCount(); ++r) {
+        const auto& s0 = stops[static_cast<std::size_t>(r)];
+        EXPECT_EQ(t.item(r, 1)->text(), QString::number(s0.measuredDepth, 'f', 1));
+        EXPECT_EQ(t.item(r, 3)->text(), QString::number(s0.programme.dwell, 'f', 0));
+    }
+    EXPECT_TRUE(dialog.plan()->meets);
+    EXPECT_TRUE(dialog.verdictText().contains(QStringLiteral("meets")))
+        << dialog.verdictText().toStdString();
+}
+
+TEST(PlanDialog, NoProgrammeMeetsAndABadPlan) {
+    PlanDialog dialog;
+    dialog.setProperty("quiet", true);
+    dialog.setInputs(kPlans + QStringLiteral("deviated-2700.csv"), 61.0, 0.05, 0.0,
+                     core::SurveyMode::Point);
+    ASSERT_TRUE(dialog.compute());
+    EXPECT_FALSE(dialog.plan()->meets);
+    EXPECT_TRUE(dialog.verdictText().contains(QStringLiteral("No programme")));
+
+    const std::string bad = APSIDA_TEST_DATA_DIR "/survey/md-decreasing.csv";
+    dialog.setInputs(QString::fromStdString(bad), 61.0, 1.0, 0.0, core::SurveyMode::Point);
+    EXPECT_FALSE(dialog.compute());
+    EXPECT_FALSE(dialog.plan());
+    EXPECT_TRUE(dialog.errorText().startsWith(QString::fromStdString(bad + ":5:")))
+        << dialog.errorText().toStdString();
+    EXPECT_EQ(dialog.table().rowCount(), 0);
+}
+
+TEST(PlanDialog, TheMenuOpensIt) {
+    MainWindow window;
+    window.setProperty("quiet", true);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    auto* action = window.findChild<QAction*>(QStringLiteral("planSurvey"));
+    ASSERT_NE(action, nullptr);
+    action->trigger();
+    auto* dialog = window.findChild<PlanDialog*>();
+    ASSERT_NE(dialog, nullptr);
+    EXPECT_TRUE(dialog->isVisible());
+    dialog->close();
+}
+
+}  // namespace
+}  // namespace apsida::app
