@@ -10,6 +10,7 @@ add_library(apsida_io STATIC
   StationTable.cpp
   FileBytes.cpp
   InputError.cpp
+  MessageText.cpp
   LasFile.cpp
   LasHeaderParser.cpp
   LasDataParser.cpp

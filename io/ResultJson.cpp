@@ -3,7 +3,9 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 
+#include "MessageText.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
 
@@ -31,6 +33,21 @@ json degph(double radps) {
 }
 json index(const std::optional<std::size_t>& i) {
     return i ? json(*i) : json(nullptr);
+}
+
+/// Each message's English text (the stable wording, io/MessageText.h).
+json texts(std::span<const core::Message> messages) {
+    json out = json::array();
+    for (const core::Message& m : messages)
+        out.push_back(englishText(m));
+    return out;
+}
+/// Each message's kind code, beside its text.
+json kinds(std::span<const core::Message> messages) {
+    json out = json::array();
+    for (const core::Message& m : messages)
+        out.push_back(std::string(core::kindCode(m.kind)));
+    return out;
 }
 
 json angle(const core::AngleEstimate& a) {
@@ -90,22 +107,26 @@ json station(std::size_t i, const core::StationReport& st) {
     }
     json out = {{"index", i},
                 {"ok", st.ok},
-                {"reason", st.reason},
+                {"reason", englishText(st.reason)},
+                {"reasonKinds", kinds(st.reason)},
                 {"depth_m", num(st.segment.depth)},
                 {"startTime_s", num(st.segment.startTime)},
                 {"endTime_s", num(st.segment.endTime)},
                 {"begin", st.segment.begin},
                 {"end", st.segment.end},
                 {"segmentRejected", st.segment.rejected},
-                {"segmentReason", st.segment.reason},
-                {"flags", st.flags},
+                {"segmentReason", englishText(st.segment.reason)},
+                {"segmentReasonKind", std::string(core::kindCode(st.segment.reason.kind))},
+                {"flags", texts(st.flags)},
+                {"flagKinds", kinds(st.flags)},
                 {"gravityError_g", num(st.gravityError)},
                 {"positions", std::move(positions)},
                 {"result", nullptr}};
     if (st.result) {
         const core::StationResult& r = *st.result;
         out["result"] = {{"formula", std::string(core::toString(r.formula))},
-                         {"formulaReason", r.reason},
+                         {"formulaReason", englishText(r.reason)},
+                         {"formulaReasonKind", std::string(core::kindCode(r.reason.kind))},
                          {"inclination", angle(r.inclination)},
                          {"azimuthDefined", r.azimuthDefined},
                          {"azimuth", angle(r.azimuth)},
@@ -140,7 +161,8 @@ json station(std::size_t i, const core::StationReport& st) {
 json continuous(const core::ContinuousSpanReport& c) {
     json out = {{"span", span(c.span)},
                 {"solved", c.solved},
-                {"reason", c.reason},
+                {"reason", englishText(c.reason)},
+                {"reasonKind", std::string(core::kindCode(c.reason.kind))},
                 {"startStation", index(c.startStation)},
                 {"endStation", index(c.endStation)},
                 {"result", nullptr}};
@@ -169,7 +191,8 @@ json continuous(const core::ContinuousSpanReport& c) {
                          {"endAzimuth", angle(r.endAzimuth)},
                          {"singular_s", num(r.singularSeconds)},
                          {"filledSamples", r.filledSamples},
-                         {"flags", r.flags},
+                         {"flags", texts(r.flags)},
+                         {"flagKinds", kinds(r.flags)},
                          {"points", std::move(points)}};
     }
     return out;
@@ -331,7 +354,8 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                            "1 sigma, north/east/vertical down, relative to the "
                            "first survey point"},
                           {"stated", !run.positionCovariance.empty()},
-                          {"note", run.uncertaintyNote}};
+                          {"note", englishText(run.uncertaintyNote)},
+                          {"noteKinds", kinds(run.uncertaintyNote)}};
     doc["tieOn"] = {{"source", std::string(tieSourceCode(run.tieSource))},
                     {"fromLog", run.tieSource == core::TieSource::Log}};
 
@@ -351,7 +375,8 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
     doc["comparison"] = std::move(comparison);
     doc["qc"] = {{"depthSpikes", run.qc.depthSpikes},
                  {"nullSamples", run.qc.nullSamples},
-                 {"flags", run.qc.flags}};
+                 {"flags", texts(run.qc.flags)},
+                 {"flagKinds", kinds(run.qc.flags)}};
 
     // Text from a log in an unknown encoding is UTF-8 by now (io/TextEncoding); replace rather
     // than throw on anything invalid that slipped through.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "CsvFormat.h"
+#include "MessageText.h"
 #include "core/base/Units.h"
 
 namespace apsida::io {
@@ -22,18 +23,17 @@ constexpr const char* kHeader =
     "sigma_inclination_deg,azimuth_sin_deg,sigma_azimuth_sin_deg,azimuth_tg_deg,"
     "sigma_azimuth_tg_deg,sigma_azimuth_ml_deg,whipstock_toolface_deg,housing_heading_paper_deg,"
     "sigma_heading_paper_deg,bias_trend_degph_per_h,sigma_earth_rate_check_degph,"
-    "lsq_residual_dof,gravity_error_mg,flags\n";
+    "lsq_residual_dof,gravity_error_mg,flags,reason_kind,flag_kinds\n";
 
 /// An angle [rad] as degree text where it is defined, an empty cell where not.
 std::string degreesWhere(bool defined, double rad) {
     return defined ? formatDegrees(rad) : std::string{};
 }
 
-std::string join(const std::vector<std::string>& flags) {
-    std::string out;
-    for (const std::string& f : flags)
-        out += (out.empty() ? "" : "; ") + f;
-    return out;
+/// The flags' English, then the kind codes of the reason and of the flags (the last columns).
+std::string flagsAndKinds(const core::StationReport& s) {
+    return csvField(englishText(s.flags)) + ',' + csvField(kindCodes(s.reason)) + ',' +
+           csvField(kindCodes(s.flags));
 }
 
 }  // namespace
@@ -44,11 +44,12 @@ std::string stationsCsv(std::span<const core::StationReport> stations, double wh
     int number = 0;
     for (const core::StationReport& s : stations) {
         const core::StationSegment& seg = s.segment;
-        csv << ++number << ',' << (s.ok ? "ok" : "rejected") << ',' << csvField(s.reason) << ','
-            << formatFixed(seg.depth, 3) << ',' << formatFixed(seg.startTime, 3) << ','
-            << formatFixed(seg.endTime, 3) << ',' << seg.positions.size() << ',';
+        csv << ++number << ',' << (s.ok ? "ok" : "rejected") << ','
+            << csvField(englishText(s.reason)) << ',' << formatFixed(seg.depth, 3) << ','
+            << formatFixed(seg.startTime, 3) << ',' << formatFixed(seg.endTime, 3) << ','
+            << seg.positions.size() << ',';
         if (!s.ok || !s.result) {
-            csv << std::string(13, ',') << std::string(13, ',') << csvField(join(s.flags)) << '\n';
+            csv << std::string(13, ',') << std::string(13, ',') << flagsAndKinds(s) << '\n';
             continue;
         }
         const core::StationResult& r = *s.result;
@@ -72,7 +73,7 @@ std::string stationsCsv(std::span<const core::StationReport> stations, double wh
             << formatDegrees(r.housingHeadingPaper.sigma) << ','
             << formatFixed(radpsToDegph(r.rates.biasTrend) * core::units::kHour) << ','
             << formatFixed(radpsToDegph(r.earthRateCheckSigma)) << ',' << r.rates.degreesOfFreedom
-            << ',' << formatFixed(s.gravityError * 1e3) << ',' << csvField(join(s.flags)) << '\n';
+            << ',' << formatFixed(s.gravityError * 1e3) << ',' << flagsAndKinds(s) << '\n';
     }
     return csv.str();
 }

@@ -66,9 +66,11 @@ AccuracyStatement accuracyStatement(const core::ProcessedRun& run, std::size_t m
     AccuracyStatement out;
     const std::size_t n = run.trajectory.size();
     if (n == 0 || run.accuracy.size() != n || run.run.survey.size() != n) {
-        out.note = !run.uncertaintyNote.empty() ? run.uncertaintyNote
-                   : n == 0                     ? std::string("no survey")
-                                                : std::string("no position covariance");
+        out.note =
+            !run.uncertaintyNote.empty()
+                ? run.uncertaintyNote
+                : core::Messages{core::Message(n == 0 ? core::MessageKind::NoSurvey
+                                                      : core::MessageKind::UncertaintyNotComputed)};
         return out;
     }
     out.stated = true;

@@ -26,7 +26,7 @@ struct AccuracyRow {
 struct AccuracyStatement {
     /// False when the run has no position covariance: `note` says why, and there are no rows.
     bool stated = false;
-    std::string note;
+    core::Messages note;
     double referenceDepth = 0.0;  ///< MD of the first survey point, what the covariance is from
     /// Every station, the continuous points one per `continuousInterval` of MD (the first point of
     /// each interval; 0: every continuous point), the deepest point always (last).

@@ -24,6 +24,7 @@
 #include "PlotMapping.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
+#include "io/MessageText.h"
 
 namespace apsida::report {
 
@@ -80,8 +81,9 @@ QString tableStart() {
 QString accuracyHtml(const AccuracyStatement& acc, const PassportWords& w) {
     QString h = QStringLiteral("<h3>%1</h3>").arg(esc(w.accuracy));
     if (!acc.stated || acc.rows.empty())
-        return h + QStringLiteral("<p>%1</p>")
-                       .arg(esc(w.accNotStated.arg(QString::fromStdString(acc.note))));
+        return h +
+               QStringLiteral("<p>%1</p>")
+                   .arg(esc(w.accNotStated.arg(QString::fromStdString(io::englishText(acc.note)))));
     h += QStringLiteral("<p>%1</p><p>%2</p>")
              .arg(esc(w.accModel.arg(QLatin1String(core::kOneAxisModelName))),
                   esc(w.accConfidence.arg(num(acc.referenceDepth, 2))));
@@ -231,15 +233,15 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
         ++n;
         const core::StationResult* r = st.ok && st.result ? &*st.result : nullptr;
         QString flags;
-        for (const std::string& fl : st.flags)
-            flags +=
-                (flags.isEmpty() ? QString() : QStringLiteral("; ")) + QString::fromStdString(fl);
+        for (const core::Message& fl : st.flags)
+            flags += (flags.isEmpty() ? QString() : QStringLiteral("; ")) +
+                     QString::fromStdString(io::englishText(fl));
         h += row({QString::number(n), num(st.segment.depth, 2), st.ok ? w.ok : w.rejected,
                   QString::number(st.segment.positions.size()),
                   r ? QString::fromUtf8(core::toString(r->formula).data()) : QString(),
                   r && r->azimuthDefined ? deg(r->azimuth.sigma) : QString(),
                   r ? num(core::units::radpsToDegph(r->earthRateCheck), 3) : QString(),
-                  QString::fromStdString(st.reason), flags});
+                  QString::fromStdString(io::englishText(st.reason)), flags});
         anyWhipstock = anyWhipstock || (r && r->inclination.value < 5.0 * kDegree);
     }
     h += QStringLiteral("</table>");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/base/Units.h"
+#include "io/MessageText.h"
 
 namespace apsida::views {
 
@@ -76,9 +77,9 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
                    ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                    : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && (index.column() == Reason || index.column() == Flags)) {
-        QStringList lines{QString::fromStdString(s.reason)};
-        for (const std::string& f : s.flags)
-            lines << QString::fromStdString(f);
+        QStringList lines{QString::fromStdString(io::englishText(s.reason))};
+        for (const core::Message& f : s.flags)
+            lines << QString::fromStdString(io::englishText(f));
         return lines.join('\n');
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -101,7 +102,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
             return r ? formulaName(r->formula) + (overridden ? QStringLiteral(" *") : QString())
                      : QString();
         case Reason:
-            return QString::fromStdString(s.reason);
+            return QString::fromStdString(io::englishText(s.reason));
         case Positions:
             return static_cast<int>(s.segment.positions.size());
         case Toolface:
@@ -113,8 +114,8 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
                      : QString();
         case Flags: {
             QStringList flags;
-            for (const std::string& f : s.flags)
-                flags << QString::fromStdString(f.substr(0, f.find(':')));
+            for (const core::Message& f : s.flags)
+                flags << QString::fromUtf8(core::kindCode(f.kind).data());
             return flags.join(QStringLiteral(", "));
         }
         default:

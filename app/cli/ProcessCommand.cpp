@@ -12,6 +12,7 @@
 #include "core/uncertainty/OneAxisUncertainty.h"
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
+#include "io/MessageText.h"
 #include "io/RunDescription.h"
 #include "run/Run.h"
 
@@ -77,7 +78,7 @@ void printSummary(const run::Run& run, std::ostream& out) {
         ++number;
         out << "  " << number << "  md " << formatFixed(r.segment.depth, 2) << " m  ";
         if (!r.ok) {
-            out << "REJECTED: " << r.reason << '\n';
+            out << "REJECTED: " << io::englishText(r.reason) << '\n';
             continue;
         }
         const core::StationResult& q = *r.result;
@@ -92,8 +93,8 @@ void printSummary(const run::Run& run, std::ostream& out) {
             << formatDegrees(q.housingHeading.sigma, 2) << '\n';
         if (!r.flags.empty())
             ++flagged;
-        for (const std::string& flag : r.flags)
-            out << "     QC " << flag << '\n';
+        for (const core::Message& flag : r.flags)
+            out << "     QC " << io::englishText(flag) << '\n';
     }
     out << "QC: "
         << (flagged == 0 ? std::string("no flags")
@@ -106,11 +107,11 @@ void printContinuous(const core::RunSurvey& run, std::ostream& out) {
         out << "continuous " << formatFixed(c.span.startDepth, 1) << " to "
             << formatFixed(c.span.endDepth, 1) << " m: ";
         if (!c.solved) {
-            out << "NOT SOLVED: " << c.reason << '\n';
+            out << "NOT SOLVED: " << io::englishText(c.reason) << '\n';
             continue;
         }
         const core::ContinuousResult& r = *c.result;
-        out << r.points.size() << " points, " << c.reason;
+        out << r.points.size() << " points, " << io::englishText(c.reason);
         if (r.closure.closed)
             out << "; misfit " << formatDegrees(r.closure.misfit, 3) << " +- "
                 << formatDegrees(r.closure.misfitSigma, 3) << " deg, initial azimuth "
@@ -120,8 +121,8 @@ void printContinuous(const core::RunSurvey& run, std::ostream& out) {
             out << "; sigma A at the end " << formatDegrees(r.points.back().azimuthSigma, 3)
                 << " deg";
         out << '\n';
-        for (const std::string& flag : r.flags)
-            out << "     QC " << flag << '\n';
+        for (const core::Message& flag : r.flags)
+            out << "     QC " << io::englishText(flag) << '\n';
     }
 }
 
@@ -145,7 +146,7 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
 void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
     if (r.accuracy.empty()) {
         if (!r.uncertaintyNote.empty())
-            out << "uncertainty: " << r.uncertaintyNote << '\n';
+            out << "uncertainty: " << io::englishText(r.uncertaintyNote) << '\n';
         return;
     }
     const core::TrajectoryPoint& p = r.trajectory.back();
@@ -176,8 +177,8 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
     printSummary(processed, out);
     printContinuous(result.run, out);
     printComparison(result.comparison, out);
-    for (const std::string& flag : result.qc.flags)
-        out << "QC run: " << flag << '\n';
+    for (const core::Message& flag : result.qc.flags)
+        out << "QC run: " << io::englishText(flag) << '\n';
     if (!result.trajectory.empty())
         out << "trajectory: " << result.trajectory.size() << " points; "
             << io::tieSourceSentence(result.tieSource) << '\n';

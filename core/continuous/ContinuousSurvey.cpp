@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/base/SignalFilter.h"
 
@@ -73,12 +72,6 @@ struct Integrals {
     double v = 0.0;  ///< ∫ Φ(t, s)² / (sin θ sin ψ)² ds: the random walk's, per unit density²
 };
 
-std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, f, a, b, c);
-    return buf;
-}
-
 double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t end) {
     std::vector<double> steps;
     for (std::size_t i = begin + 1; i < end; i += std::max<std::size_t>(1, (end - begin) / 1000))
@@ -140,12 +133,12 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                                          const EarthModel& earth, const GyroCalibration& gyro,
                                          const ContinuousSettings& cfg) {
     if (!(cfg.filterWindow >= 0.0) || !(cfg.rateSpan > 0.0) || !(cfg.outputStep > 0.0))
-        return Error{"continuous settings out of range"};
+        return Error{"continuous settings out of range", {MessageKind::SpanSettingsOutOfRange}};
     if (span.end > s.size() || span.end < span.begin + 3)
-        return Error{"the span in motion is too short to integrate"};
+        return Error{"the span in motion is too short to integrate", {MessageKind::SpanTooShort}};
     const double dt = medianStep(s.time, span.begin, span.end);
     if (!(dt > 0.0))
-        return Error{"no time step in the span"};
+        return Error{"no time step in the span", {MessageKind::SpanNoTimeStep}};
 
     // Work on the span with a margin on each side, so that the filters have no edge inside it.
     const auto margin = static_cast<std::size_t>(std::ceil((cfg.filterWindow + cfg.rateSpan) / dt));
@@ -164,7 +157,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         out.filledSamples += fillGaps(*v);
     fillGaps(depth);
     if (!std::isfinite(rate.front()) || !std::isfinite(nx.front()) || !std::isfinite(depth.front()))
-        return Error{"no usable gyro, accelerometer or depth sample in the span"};
+        return Error{"no usable gyro, accelerometer or depth sample in the span",
+                     {MessageKind::SpanNoUsableSamples}};
     for (std::size_t k = 0; k < n; ++k) {  // the start station's fitted transverse biases
         nx[k] -= start.accelBiasX;
         ny[k] -= start.accelBiasY;
@@ -326,10 +320,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         }
         if (hold != inSingular) {
             if (!hold)
-                out.flags.push_back(
-                    format("singular (inclination or frame toolface) from %.1f m "
-                           "to %.1f m: azimuth held, not integrated",
-                           singularFrom, depth[k]));
+                out.flags.push_back({MessageKind::SpanSingular, {singularFrom, depth[k]}});
             inSingular = hold;
         }
         // Output points where the depth crosses a multiple of the step.
@@ -356,9 +347,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     }
     if (inSingular)
         out.flags.push_back(
-            format("singular from %.1f m to the end of the span at %.1f m: azimuth "
-                   "held, not integrated",
-                   singularFrom, depth[span.end - 1 - lo]));
+            {MessageKind::SpanSingularToEnd, {singularFrom, depth[span.end - 1 - lo]}});
 
     // Closure: the errors x = (initial azimuth, drift at the start, drift at the end) from the
     // misfit at the closing station, by the least-squares update of their prior covariance.
@@ -378,9 +367,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         p -= gain * hT.transpose() * p;
         out.closure = {true, misfit, std::sqrt(sInnov), xhat(0), xhat(1), xhat(2)};
         if (std::abs(misfit) > 3.0 * std::sqrt(sInnov))
-            out.flags.push_back(format("closure misfit %.3f deg is beyond 3 sigma (%.3f deg)",
-                                       units::radToDeg(misfit),
-                                       units::radToDeg(std::sqrt(sInnov))));
+            out.flags.push_back({MessageKind::ClosureMisfit,
+                                 {units::radToDeg(misfit), units::radToDeg(std::sqrt(sInnov))}});
     }
     out.startAzimuth = {units::wrapTwoPi(start.azimuth - xhat(0)),
                         std::sqrt(std::max(0.0, p(0, 0)))};

@@ -92,7 +92,7 @@ struct ContinuousResult {
     AzimuthEstimate startAzimuth, endAzimuth;
     double singularSeconds = 0.0;   ///< time held instead of integrated
     std::size_t filledSamples = 0;  ///< NULL samples interpolated
-    std::vector<std::string> flags;
+    Messages flags;                 ///< SpanSingular, SpanSingularToEnd, ClosureMisfit
 };
 
 /// Whether a span in motion holds the frame near the apsidal plane (the settings' criteria).

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -23,12 +22,6 @@ MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, 
     return meanWithVariance(scratch);
 }
 
-std::string formatFlag(const char* format, double a, double b) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, format, a, b);
-    return buf;
-}
-
 /// How many σ the sign of cos A stands from zero: near horizontal it rests on C / cos θ = R cos A
 /// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
 /// apart). The same for either branch (|cos A| is).
@@ -42,33 +35,30 @@ double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
 }
 
 /// The QC flags of a solved station (after the quadrant rule).
-std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& earth,
-                                 const PointSurveySettings& cfg) {
+Messages qcFlags(const StationReport& report, const EarthModel& earth,
+                 const PointSurveySettings& cfg) {
     const StationResult& r = *report.result;
     const std::vector<PositionMean>& means = report.positions;
-    std::vector<std::string> flags;
+    Messages flags;
     if (report.quadrantWeak) {
-        flags.push_back(formatFlag(
-            r.quadrantMirrored ? "quadrant: R cos A cos inc is %.1f sigma from zero; the "
-                                 "formulas gave %.2f deg (180 - A)"
-                               : "quadrant: R cos A cos inc is %.1f sigma from zero; the "
-                                 "azimuth may be %.2f deg (180 - A)",
-            quadrantSignificance(r, earth),
-            units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+        flags.push_back(
+            {r.quadrantMirrored ? MessageKind::QuadrantWeakMirrored : MessageKind::QuadrantWeak,
+             {quadrantSignificance(r, earth),
+              units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))}});
     }
     if (!report.quadrantNote.empty())
         flags.push_back(report.quadrantNote);
     if (r.earthRateCheckSigma > 0.0 &&
         std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
-        flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
-                                   units::radpsToDegph(r.earthRateCheck),
-                                   std::abs(r.earthRateCheck) / r.earthRateCheckSigma));
+        flags.push_back({MessageKind::EarthRateCheck,
+                         {units::radpsToDegph(r.earthRateCheck),
+                          std::abs(r.earthRateCheck) / r.earthRateCheckSigma}});
     const auto& res = r.rates.residuals;
     for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
         const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
         if (sigma > 0.0 && std::abs(res(k)) > cfg.residualSigmas * sigma) {
-            flags.push_back(formatFlag("residual: position %.0f off by %.4f deg/h",
-                                       static_cast<double>(k + 1), units::radpsToDegph(res(k))));
+            flags.push_back({MessageKind::RateResidual,
+                             {static_cast<double>(k + 1), units::radpsToDegph(res(k))}});
             break;
         }
     }
@@ -161,21 +151,16 @@ void resolveQuadrants(std::vector<StationReport>& reports) {
         // farther from them than the mirror by 3σ of both (the station's and the neighbours') plus
         // the bound on the well's turn.
         const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->sigma) + expected->turn;
-        char note[200];
         if (offA - offB > margin) {
             mirrorQuadrant(s);
-            std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
-                          "stations' %.2f deg",
-                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value));
+            r.quadrantNote = {
+                MessageKind::QuadrantTaken,
+                {units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value)}};
         } else {
-            std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg kept, the neighbouring stations give %.2f deg (the "
-                          "mirror %.2f deg would have to lie %.1f deg nearer)",
-                          units::radToDeg(a), units::radToDeg(expected->value), units::radToDeg(b),
-                          units::radToDeg(margin));
+            r.quadrantNote = {MessageKind::QuadrantKept,
+                              {units::radToDeg(a), units::radToDeg(expected->value),
+                               units::radToDeg(b), units::radToDeg(margin)}};
         }
-        r.quadrantNote = note;
     }
 }
 
@@ -214,20 +199,21 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         StationReport report;
         report.segment = seg;
         if (seg.rejected || user.excluded) {
-            report.reason = user.excluded ? "excluded by the user" : seg.reason;
+            report.reason = {user.excluded ? Message(MessageKind::ExcludedByUser) : seg.reason};
             reports.push_back(std::move(report));
             continue;
         }
-        std::string userNote;
+        Messages userNote;
+        std::vector<double> excludedPositions;
         for (std::size_t k = 0; k < seg.positions.size(); ++k) {
             if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) !=
                 user.excludedPositions.end()) {
-                userNote += (userNote.empty() ? "position " : ", ") + std::to_string(k + 1);
+                excludedPositions.push_back(static_cast<double>(k + 1));
                 continue;
             }
             report.positions.push_back(positionMean(log.samples, seg.positions[k]));
         }
-        if (!userNote.empty()) {
+        if (!excludedPositions.empty()) {
             // The kept positions are the station's now: its segment lists only those.
             StationSegment kept = seg;
             kept.positions.clear();
@@ -236,25 +222,26 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
                     user.excludedPositions.end())
                     kept.positions.push_back(seg.positions[k]);
             report.segment = kept;
-            userNote += " excluded by the user; ";
+            userNote.emplace_back(MessageKind::PositionsExcludedByUser, excludedPositions);
         }
         StationSettings own = stationSettings;
         if (user.formula) {
             own.formula = *user.formula;
-            userNote += "formula set by the user; ";
+            userNote.emplace_back(MessageKind::FormulaSetByUser);
         }
         if (user.quadrant)
-            userNote += "quadrant set by the user; ";
+            userNote.emplace_back(MessageKind::QuadrantSetByUser);
         double magnitude = 0.0;
         for (const PositionMean& m : report.positions)
             magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
         report.gravityError = magnitude - earth.gravityRatio();
         Result<StationResult> solved = solveStation(report.positions, earth, own);
+        report.reason = std::move(userNote);
         if (!solved) {
-            report.reason = userNote + solved.error();
+            report.reason.push_back(solved.errorMessage());
         } else {
             report.ok = true;
-            report.reason = userNote + solved->reason;
+            report.reason.push_back(solved->reason);
             report.quadrantWeak =
                 solved->azimuthDefined && quadrantSignificance(*solved, earth) < 3.0;
             report.result = std::move(solved).value();
@@ -263,15 +250,13 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
                 const double formulas = report.result->azimuth.value;
                 if (*user.quadrant == QuadrantChoice::Mirror)
                     mirrorQuadrant(*report.result);
-                report.quadrantNote = formatFlag(
-                    *user.quadrant == QuadrantChoice::Mirror
-                        ? "quadrant: %.2f deg set by the user (180 - A of the formulas' %.2f deg)"
-                        : "quadrant: %.2f deg, the formulas' branch, set by the user (not %.2f "
-                          "deg)",
-                    units::radToDeg(report.result->azimuth.value),
-                    units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
-                                        ? formulas
-                                        : units::wrapTwoPi(units::kPi - formulas)));
+                report.quadrantNote = {
+                    *user.quadrant == QuadrantChoice::Mirror ? MessageKind::QuadrantUserMirror
+                                                             : MessageKind::QuadrantUserFormula,
+                    {units::radToDeg(report.result->azimuth.value),
+                     units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
+                                         ? formulas
+                                         : units::wrapTwoPi(units::kPi - formulas))}};
             }
         }
         reports.push_back(std::move(report));
@@ -284,9 +269,8 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
             continue;
         report.flags = qcFlags(report, earth, cfg);
         if (std::abs(report.gravityError) > cfg.gravityTolerance)
-            report.flags.push_back(
-                formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
-                           report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
+            report.flags.push_back({MessageKind::GravityCheck,
+                                    {report.gravityError * 1e3, cfg.gravityTolerance * 1e3}});
     }
     return reports;
 }

@@ -58,16 +58,19 @@ struct PointSurveySettings {
 
 struct StationReport {
     StationSegment segment;
-    bool ok = false;     ///< solved; false: rejected (segment.reason or the solver's message)
-    std::string reason;  ///< why rejected, or why the formula was chosen
+    bool ok = false;  ///< solved; false: rejected (segment.reason or the solver's message)
+    /// Why rejected, or why the formula was chosen: what the user changed at the station first
+    /// (PositionsExcludedByUser, FormulaSetByUser, QuadrantSetByUser), then the rejection (the
+    /// segmenter's, ExcludedByUser, a solver's error) or the formula's reason.
+    Messages reason;
     std::optional<StationResult> result;
     std::vector<PositionMean> positions;
-    std::vector<std::string> flags;  ///< QC flags, e.g. "earth-rate"
+    Messages flags;  ///< QC flags: EarthRateCheck, RateResidual, GravityCheck, Quadrant…
     /// The sign of cos A was within 3σ of zero (the `quadrant` flag); what the neighbouring
     /// stations made of it (quadrantFromNeighbours: kept, or taken as 180° − A — then
     /// result->quadrantMirrored), empty without a firm neighbour.
     bool quadrantWeak = false;
-    std::string quadrantNote;
+    Message quadrantNote;
     bool quadrantByUser = false;  ///< the branch was set by the user (StationOverride::quadrant)
     /// |specific force| averaged over the positions minus the normal gravity [g0] (NaN: rejected).
     double gravityError = std::numeric_limits<double>::quiet_NaN();

@@ -7,7 +7,7 @@ namespace apsida::core {
 Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings) {
     Result<RunSurvey> run = processRun(log, settings.run);
     if (!run)
-        return Error{run.error()};
+        return run.failure();
     ProcessedRun out;
     out.run = std::move(run).value();
     const std::vector<SurveyStation> stations = surveyStations(out.run.survey);
@@ -28,13 +28,13 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
         }
         Result<std::vector<TrajectoryPoint>> path = minimumCurvature(stations, tie);
         if (!path)
-            return Error{path.error()};
+            return path.failure();
         out.trajectory = std::move(path).value();
     }
     out.comparison = compareInRunOutRun(out.run, settings.comparison);
     out.qc = checkRun(log.samples, out.run.point.segmentation, settings.qc);
     if (out.trajectory.empty()) {
-        out.uncertaintyNote = "no survey: no position uncertainty";
+        out.uncertaintyNote = {Message(MessageKind::NoSurvey)};
     } else if (Result<OneAxisUncertainty> u = oneAxisUncertainty(out); u) {
         out.positionCovariance = std::move(u).value().covariance;
         out.accuracy.reserve(out.positionCovariance.size());
@@ -44,7 +44,7 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
                 pointAccuracy(out.positionCovariance[i], s.inclination, s.azimuth));
         }
     } else {
-        out.uncertaintyNote = "position uncertainty not computed: " + u.error();
+        out.uncertaintyNote = {Message(MessageKind::UncertaintyNotComputed), u.errorMessage()};
     }
     return out;
 }

@@ -44,7 +44,9 @@ struct ProcessedRun {
     /// The accuracy of each trajectory point as every output states it (core::pointAccuracy of its
     /// covariance, computed once here); empty with positionCovariance.
     std::vector<PointAccuracy> accuracy;
-    std::string uncertaintyNote;
+    /// Why there is no covariance: NoSurvey, or UncertaintyNotComputed and its cause; empty when
+    /// the accuracy is stated.
+    Messages uncertaintyNote;
 };
 
 /// Processes the run, then its trajectory, comparison, QC and position uncertainty. A run whose

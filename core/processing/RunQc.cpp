@@ -1,19 +1,8 @@
 #include "core/processing/RunQc.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace apsida::core {
-
-namespace {
-
-std::string format(const char* f, double a, double b, double c) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, f, a, b, c);
-    return buf;
-}
-
-}  // namespace
 
 RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings& cfg) {
     RunQc qc;
@@ -61,11 +50,10 @@ RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings
             }
         }
         if (worstJump > 0.0)
-            qc.flags.push_back(format("depth: jumps by %.2f m at %.1f m (pass from %.1f m)",
-                                      worstJump, jumpAt, span.startDepth));
+            qc.flags.push_back({MessageKind::DepthJump, {worstJump, jumpAt, span.startDepth}});
         if (worstReversal > cfg.depthReversal)
-            qc.flags.push_back(format("depth: the pass from %.1f m goes back by %.2f m at %.1f m",
-                                      span.startDepth, worstReversal, atDepth));
+            qc.flags.push_back(
+                {MessageKind::DepthReversal, {span.startDepth, worstReversal, atDepth}});
         if (!s.temperature.empty() && std::abs(span.endDepth - span.startDepth) > 10.0) {
             // Smoothed over 10 s: the probe warms going in and cools coming out.
             const std::size_t window = std::max<std::size_t>(
@@ -93,14 +81,11 @@ RunQc checkRun(const RawSamples& s, const Segmentation& seg, const RunQcSettings
             }
             if (worst > cfg.temperatureReversal)
                 qc.flags.push_back(
-                    format("temperature: not monotonic on the pass %.1f to %.1f m "
-                           "(back by %.2f degC)",
-                           span.startDepth, span.endDepth, worst));
+                    {MessageKind::TemperatureReversal, {span.startDepth, span.endDepth, worst}});
         }
     }
     if (qc.depthSpikes > 0)
-        qc.flags.push_back("depth: " + std::to_string(qc.depthSpikes) +
-                           " spike(s) (single samples off their neighbours) skipped");
+        qc.flags.push_back({MessageKind::DepthSpikes, {static_cast<double>(qc.depthSpikes)}});
     return qc;
 }
 

@@ -2,9 +2,9 @@
 // QC values of a run beyond the stations' own (those are in StationReport: Earth-rate check,
 // residuals, gravity): the temperature along each pass and the consistency of the cable depth.
 
-#include <string>
 #include <vector>
 
+#include "core/base/Message.h"
 #include "core/base/RawLog.h"
 #include "core/segmentation/Segmentation.h"
 
@@ -22,7 +22,7 @@ struct RunQcSettings {
 struct RunQc {
     std::size_t depthSpikes = 0;
     std::size_t nullSamples = 0;  ///< samples with any required curve NULL
-    std::vector<std::string> flags;
+    Messages flags;               ///< DepthJump, DepthReversal, TemperatureReversal, DepthSpikes
 };
 
 /// Checks each moving span of the segmentation and the log as a whole.

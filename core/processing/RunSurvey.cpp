@@ -92,7 +92,7 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
     const EarthModel earth(latitude, log.site.groundElevation.value_or(0.0));
     Result<Segmentation> seg = segmentRawLog(log.samples, cfg.point.segmentation);
     if (!seg)
-        return Error{seg.error()};
+        return seg.failure();
     RunSurvey run;
     run.point.segmentation = std::move(seg).value();
     if (!report(0.2))
@@ -120,20 +120,19 @@ Result<RunSurvey> processRun(const RawLog& log, const RunSettings& cfg) {
                 ? stationFix(log.samples, run.point.stations[*rep.endStation])
                 : std::nullopt;
         if (!start) {
-            rep.reason = "no solved, inclined station before the span: not integrated";
+            rep.reason = {MessageKind::SpanNoStationBefore};
             run.continuous.push_back(std::move(rep));
             continue;
         }
         Result<ContinuousResult> solved =
             solveContinuous(log.samples, span, *start, end, earth, log.probe.gyro, cfg.continuous);
         if (!solved) {
-            rep.reason = solved.error();
+            rep.reason = solved.errorMessage();
         } else {
             rep.solved = true;
-            rep.reason = end ? "closed on the station after the span"
-                         : !cfg.continuous.closeOnStations
-                             ? "open-ended (closure switched off)"
-                             : "open-ended: no solved station after the span";
+            rep.reason = {end                               ? MessageKind::SpanClosed
+                          : !cfg.continuous.closeOnStations ? MessageKind::SpanOpenClosureOff
+                                                            : MessageKind::SpanOpenNoStationAfter};
             rep.result = std::move(solved).value();
         }
         run.continuous.push_back(std::move(rep));

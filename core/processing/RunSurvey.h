@@ -33,7 +33,7 @@ inline constexpr const char* kCancelled = "cancelled";
 struct ContinuousSpanReport {
     SampleSpan span;
     bool solved = false;
-    std::string reason;  ///< why not solved, or how it was closed
+    Message reason;  ///< why not solved, or how it was closed (SpanClosed, SpanOpen…)
     std::optional<ContinuousResult> result;
     std::optional<std::size_t> startStation, endStation;  ///< indices into the point survey
 };

@@ -44,7 +44,7 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
     const std::vector<SurveyPoint>& survey = run.run.survey;
     const std::size_t n = survey.size();
     if (n == 0)
-        return Error{"the run has no survey points"};
+        return Error{"the run has no survey points", {MessageKind::RunNoSurveyPoints}};
     OneAxisBudget b;
     b.survey = surveyStations(survey);
     b.randomAzimuth.assign(n, 0.0);
@@ -84,7 +84,8 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const OneAxisSettin
             const StationReport* st = stationOf(run.run.point, p);
             if (!st)
                 return Error{"survey point at " + std::to_string(p.station.measuredDepth) +
-                             " m: no solved station"};
+                                 " m: no solved station",
+                             {MessageKind::SurveyPointWithoutStation, {p.station.measuredDepth}}};
             const StationResult& r = *st->result;
             sigmaTheta = r.inclination.sigma;
             if (settings.sharedScaleFactor && r.azimuthDefined) {
@@ -125,7 +126,7 @@ Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run,
                                               const OneAxisSettings& settings) {
     auto budget = oneAxisBudget(run, settings);
     if (!budget)
-        return Error{budget.error()};
+        return budget.failure();
     return propagateOneAxis(*budget);
 }
 

@@ -3,9 +3,9 @@
 // turns, and the spans where the probe moves (shared/spec/raw-log.md "What counts as a station").
 
 #include <cstddef>
-#include <string>
 #include <vector>
 
+#include "core/base/Message.h"
 #include "core/base/Units.h"
 
 namespace apsida::core {
@@ -51,7 +51,7 @@ struct StationSegment {
     double startTime = 0.0, endTime = 0.0;  ///< [s]
     std::vector<PositionSegment> positions;
     bool rejected = false;
-    std::string reason;  ///< why rejected; empty when accepted
+    Message reason;  ///< why rejected (its kind and numbers); empty when accepted
 };
 
 /// A still period without a frame turn, or a span of motion, as sample ranges [begin, end).

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -18,13 +17,6 @@ struct Range {
 
 bool finite(double v) {
     return std::isfinite(v);
-}
-
-template <class... Args>
-std::string fmt(const char* format, Args... args) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, format, args...);
-    return buf;
 }
 
 double median(std::vector<double> values) {
@@ -168,33 +160,37 @@ PositionSegment makePosition(const RawSamples& s, const SteadyRun& run, Range st
     return p;
 }
 
-/// The first rule the station breaks, or an empty string.
-std::string checkStation(const RawSamples& s, const StationSegment& st,
-                         const SegmentationSettings& cfg) {
+double count(std::size_t n) {
+    return static_cast<double>(n);
+}
+
+/// The first rule the station breaks, or an empty message.
+Message checkStation(const RawSamples& s, const StationSegment& st,
+                     const SegmentationSettings& cfg) {
     const double deg = units::kDegree;
     for (std::size_t k = 0; k < st.positions.size(); ++k) {
         const PositionSegment& p = st.positions[k];
         if (p.duration < cfg.minimumPositionDuration)
-            return fmt("position %zu steady for only %.1f s (at least %.1f s)", k + 1, p.duration,
-                       cfg.minimumPositionDuration);
+            return {MessageKind::PositionTooShort,
+                    {count(k + 1), p.duration, cfg.minimumPositionDuration}};
     }
     if (static_cast<int>(st.positions.size()) < cfg.minimumPositions)
-        return fmt("only %zu frame positions (at least %d)", st.positions.size(),
-                   cfg.minimumPositions);
+        return {MessageKind::TooFewPositions,
+                {count(st.positions.size()), static_cast<double>(cfg.minimumPositions)}};
     for (std::size_t k = 1; k < st.positions.size(); ++k) {
         const double apart =
             std::abs(units::wrapPi(st.positions[k].frameAngle - st.positions[k - 1].frameAngle));
         if (apart < cfg.minimumSeparation)
-            return fmt("positions %zu and %zu only %.1f deg apart (at least %.1f deg)", k, k + 1,
-                       apart / deg, cfg.minimumSeparation / deg);
+            return {MessageKind::PositionsTooClose,
+                    {count(k), count(k + 1), apart / deg, cfg.minimumSeparation / deg}};
     }
     for (std::size_t k = 0; k < st.positions.size(); ++k) {
         const PositionSegment& p = st.positions[k];
         const auto total = static_cast<double>(p.end - p.begin);
         if (p.end <= p.begin ||
             static_cast<double>(p.usableSamples) < cfg.minimumUsableShare * total)
-            return fmt("position %zu: only %zu of %zu samples usable", k + 1, p.usableSamples,
-                       p.end - p.begin);
+            return {MessageKind::TooFewUsableSamples,
+                    {count(k + 1), count(p.usableSamples), count(p.end - p.begin)}};
     }
     // The transverse gravity in housing axes stays put unless the housing turns (§1: ψ_h = ψ − F).
     std::vector<std::array<double, 2>> housing;
@@ -210,7 +206,7 @@ std::string checkStation(const RawSamples& s, const StationSegment& st,
             }
         }
         if (count == 0)
-            return "no usable accelerometer samples";
+            return {MessageKind::NoUsableAccelerometer};
         nx /= static_cast<double>(count);
         ny /= static_cast<double>(count);
         const double c = std::cos(p.frameAngle), sn = std::sin(p.frameAngle);
@@ -231,10 +227,7 @@ std::string checkStation(const RawSamples& s, const StationSegment& st,
             turn =
                 std::max(turn, std::abs(units::wrapPi(std::atan2(h[0], h[1]) -
                                                       std::atan2(housing[0][0], housing[0][1]))));
-        return fmt(
-            "the housing turned during the station: transverse gravity moved %.5f g "
-            "(limit %.5f g); up to %.1f deg",
-            spread, limit, turn / deg);
+        return {MessageKind::HousingTurned, {spread, limit, turn / deg}};
     }
     return {};
 }

@@ -12,8 +12,10 @@ enum Unknown : Eigen::Index { kA = 0, kC = 1, kBiasX = 2, kBiasY = 3, kUnknowns 
 
 Result<AccelerometerFit> fitAccelerometers(std::span<const PositionMean> positions) {
     if (positions.size() < 3) {
-        return Error{"the accelerometer fit needs at least three positions, got " +
-                     std::to_string(positions.size())};
+        return Error{
+            "the accelerometer fit needs at least three positions, got " +
+                std::to_string(positions.size()),
+            {MessageKind::AccelerometerPositionCount, {static_cast<double>(positions.size())}}};
     }
     const auto rows = static_cast<Eigen::Index>(2 * positions.size());
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(rows, kUnknowns);
@@ -23,8 +25,10 @@ Result<AccelerometerFit> fitAccelerometers(std::span<const PositionMean> positio
         const PositionMean& p = positions[k];
         const Eigen::Vector3d& var = p.specificForceVariance;
         if (!(var.minCoeff() > 0.0) || !var.allFinite() || !p.specificForce.allFinite()) {
-            return Error{"position " + std::to_string(k + 1) +
-                         " has no usable accelerometer means or no positive variance"};
+            return Error{
+                "position " + std::to_string(k + 1) +
+                    " has no usable accelerometer means or no positive variance",
+                {MessageKind::PositionAccelerometerUnusable, {static_cast<double>(k + 1)}}};
         }
         const double d = p.frameAngle - positions.front().frameAngle;
         const double cd = std::cos(d), sd = std::sin(d);
@@ -43,8 +47,8 @@ Result<AccelerometerFit> fitAccelerometers(std::span<const PositionMean> positio
     }
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(h);
     if (qr.rank() < kUnknowns) {
-        return Error{
-            "the frame positions are not spread enough in angle to fit the accelerometers"};
+        return Error{"the frame positions are not spread enough in angle to fit the accelerometers",
+                     {MessageKind::AccelerometerSpreadTooSmall}};
     }
     const Eigen::Vector4d x = qr.solve(y);
     const Eigen::Matrix4d cov = (h.transpose() * h).ldlt().solve(Eigen::Matrix4d::Identity());

@@ -42,15 +42,18 @@ void fillResiduals(std::span<const RateObservation> obs, RateSolution& s) {
 
 Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paperAsPrinted) {
     if (obs.size() != 5) {
-        return Error{"the closed form needs exactly five positions, got " +
-                     std::to_string(obs.size())};
+        return Error{
+            "the closed form needs exactly five positions, got " + std::to_string(obs.size()),
+            {MessageKind::ClosedFormPositionCount, {static_cast<double>(obs.size())}}};
     }
     for (std::size_t k = 0; k < 5; ++k) {
         const double nominal = static_cast<double>(k % 4) * units::kPi / 2.0;
         if (std::abs(units::wrapPi(obs[k].angleIncrement - nominal)) > kNominalTolerance) {
             return Error{"the closed form needs positions 90 degrees apart; position " +
-                         std::to_string(k + 1) + " is at " +
-                         std::to_string(units::radToDeg(obs[k].angleIncrement)) + " degrees"};
+                             std::to_string(k + 1) + " is at " +
+                             std::to_string(units::radToDeg(obs[k].angleIncrement)) + " degrees",
+                         {MessageKind::ClosedFormNot90Apart,
+                          {static_cast<double>(k + 1), units::radToDeg(obs[k].angleIncrement)}}};
         }
     }
     // Weights of ω1 and ω2 on (ω0₁, ω90, ω180, ω270, ω0₂).
@@ -83,8 +86,9 @@ Result<RateSolution> closedForm(std::span<const RateObservation> obs, bool paper
 
 Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
     if (obs.size() < static_cast<std::size_t>(kUnknowns)) {
-        return Error{"least squares needs at least four positions, got " +
-                     std::to_string(obs.size())};
+        return Error{
+            "least squares needs at least four positions, got " + std::to_string(obs.size()),
+            {MessageKind::LeastSquaresPositionCount, {static_cast<double>(obs.size())}}};
     }
     const auto h = designMatrix(obs);
     Eigen::VectorXd sqrtWeight(h.rows());
@@ -92,8 +96,9 @@ Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
     for (Eigen::Index k = 0; k < h.rows(); ++k) {
         const auto& o = obs[static_cast<std::size_t>(k)];
         if (!(o.variance > 0.0) || !std::isfinite(o.variance) || !std::isfinite(o.rate)) {
-            return Error{"position " + std::to_string(k + 1) +
-                         " has no usable rate or no positive variance"};
+            return Error{
+                "position " + std::to_string(k + 1) + " has no usable rate or no positive variance",
+                {MessageKind::PositionRateUnusable, {static_cast<double>(k + 1)}}};
         }
         sqrtWeight(k) = 1.0 / std::sqrt(o.variance);
         y(k) = o.rate * sqrtWeight(k);
@@ -101,7 +106,8 @@ Result<RateSolution> leastSquares(std::span<const RateObservation> obs) {
     const Eigen::MatrixXd hw = sqrtWeight.asDiagonal() * h;
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(hw);
     if (qr.rank() < kUnknowns) {
-        return Error{"the positions' angles and times do not determine the rate model"};
+        return Error{"the positions' angles and times do not determine the rate model",
+                     {MessageKind::RateModelUndetermined}};
     }
     const Eigen::Vector4d x = qr.solve(y);
     const Eigen::Matrix4d normal = hw.transpose() * hw;

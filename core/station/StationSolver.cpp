@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "core/base/Conventions.h"
@@ -15,12 +14,6 @@
 namespace apsida::core {
 
 namespace {
-
-std::string formatDeg(double rad) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4f", units::radToDeg(rad));
-    return buf;
-}
 
 std::vector<RateObservation> calibratedRates(std::span<const PositionMean> positions,
                                              const GyroCalibration& gyro) {
@@ -118,10 +111,10 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
     const std::vector<RateObservation> obs = calibratedRates(positions, settings.gyro);
     Result<RateSolution> rates = solveRates(obs, settings.estimator);
     if (!rates)
-        return Error{rates.error()};
+        return rates.failure();
     Result<AccelerometerFit> accel = fitAccelerometers(positions);
     if (!accel)
-        return Error{accel.error()};
+        return accel.failure();
 
     StationResult r;
     r.rates = std::move(rates).value();
@@ -154,8 +147,9 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
 
     if (r.inclination.value < settings.verticalInclination) {
         r.formula = AzimuthFormula::Vertical;
-        r.reason = "inclination " + formatDeg(r.inclination.value) + " deg below " +
-                   formatDeg(settings.verticalInclination) + " deg: housing-mark heading only";
+        r.reason = {
+            MessageKind::FormulaVertical,
+            {units::radToDeg(r.inclination.value), units::radToDeg(settings.verticalInclination)}};
         r.housingHeading =
             estimate([](const StateVector& s) { return exactAttitude(s).housingHeading; }, x, x, p);
         // Near vertical A is not defined, but atan2(S, C / cos θ) still points the horizontal
@@ -178,40 +172,36 @@ Result<StationResult> solveStation(std::span<const PositionMean> positions, cons
         case FormulaPolicy::Auto:
             if (r.azimuthSin.sigma < r.azimuthTg.sigma) {
                 r.formula = AzimuthFormula::Sin;
-                r.reason = "auto: sigma sin " + formatDeg(r.azimuthSin.sigma) + " < tg " +
-                           formatDeg(r.azimuthTg.sigma) + " deg";
+                r.reason = {
+                    MessageKind::FormulaAutoSin,
+                    {units::radToDeg(r.azimuthSin.sigma), units::radToDeg(r.azimuthTg.sigma)}};
             } else {
                 r.formula = AzimuthFormula::Tg;
-                r.reason = "auto: sigma tg " + formatDeg(r.azimuthTg.sigma) + " <= sin " +
-                           formatDeg(r.azimuthSin.sigma) + " deg";
+                r.reason = {
+                    MessageKind::FormulaAutoTg,
+                    {units::radToDeg(r.azimuthTg.sigma), units::radToDeg(r.azimuthSin.sigma)}};
             }
             break;
         case FormulaPolicy::Rule: {
             // The rule is evaluated at the best azimuth available, the ML one.
             const double tanA = std::abs(std::tan(r.azimuthMl.value));
             const double secT = 1.0 / std::abs(std::cos(r.inclination.value));
-            char buf[96];
-            if (tanA < secT) {
-                r.formula = AzimuthFormula::Sin;
-                std::snprintf(buf, sizeof buf, "rule: |tan A| %.4f < sec inc %.4f", tanA, secT);
-            } else {
-                r.formula = AzimuthFormula::Tg;
-                std::snprintf(buf, sizeof buf, "rule: |tan A| %.4f >= sec inc %.4f", tanA, secT);
-            }
-            r.reason = buf;
+            r.formula = tanA < secT ? AzimuthFormula::Sin : AzimuthFormula::Tg;
+            r.reason = {tanA < secT ? MessageKind::FormulaRuleSin : MessageKind::FormulaRuleTg,
+                        {tanA, secT}};
             break;
         }
         case FormulaPolicy::Sin:
             r.formula = AzimuthFormula::Sin;
-            r.reason = "forced: sin";
+            r.reason = {MessageKind::FormulaForcedSin};
             break;
         case FormulaPolicy::Tg:
             r.formula = AzimuthFormula::Tg;
-            r.reason = "forced: tg";
+            r.reason = {MessageKind::FormulaForcedTg};
             break;
         case FormulaPolicy::Ml:
             r.formula = AzimuthFormula::Ml;
-            r.reason = "forced: ml";
+            r.reason = {MessageKind::FormulaForcedMl};
             break;
     }
     const AngleOfState& chosen = r.formula == AzimuthFormula::Sin  ? sinA

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/base/EarthModel.h"
+#include "core/base/Message.h"
 #include "core/base/Result.h"
 #include "core/station/AccelerometerFit.h"
 #include "core/station/PositionMean.h"
@@ -31,7 +32,7 @@ struct StationResult {
     bool azimuthDefined = false;  ///< false for a `vertical` station
     AngleEstimate azimuth;        ///< by the chosen formula, true north, [0, 2π)
     AzimuthFormula formula = AzimuthFormula::Vertical;
-    std::string reason;                              ///< why that formula
+    Message reason;                                  ///< why that formula (its kind, numbers)
     AngleEstimate azimuthSin, azimuthTg, azimuthMl;  ///< every formula, shown beside
 
     bool toolfaceDefined = false;       ///< false for a `vertical` station

@@ -9,6 +9,7 @@ add_executable(apsida_core_tests
   DecimationTest.cpp
   ConventionsTest.cpp
   EarthModelTest.cpp
+  MessageTest.cpp
   MonteCarloTest.cpp
   MinimumCurvatureTest.cpp
   NearVerticalTest.cpp

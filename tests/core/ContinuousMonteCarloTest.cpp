@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "ContinuousSupport.h"
+#include "MessagePrint.h"
 #include "Parallel.h"
 #include "core/base/EarthModel.h"
 #include "core/base/Units.h"

@@ -17,6 +17,7 @@
 // The draws run on all cores (Parallel.h); APSIDA_STABILITY_RUNS overrides kRuns.
 
 #include <gtest/gtest.h>
+#include <sstream>
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "ContinuousSupport.h"
+#include "MessagePrint.h"
 #include "Parallel.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
@@ -126,12 +128,15 @@ Outcome processOne(const ScenarioSettings& s, double hold1 = degToRad(2.0),
     const ContinuousSpanReport& rep = run.continuous.front();
     out.held = rep.solved && rep.result.has_value();
     if (!out.held) {
-        out.reason = rep.reason;
+        std::ostringstream why;
+        why << rep.reason;
+        out.reason = why.str();
         return out;
     }
     out.singular = rep.result->singularSeconds > 0.0;
-    for (const std::string& f : rep.result->flags)
-        out.singular = out.singular || f.rfind("singular", 0) == 0;
+    for (const Message& f : rep.result->flags)
+        out.singular = out.singular || f.kind == MessageKind::SpanSingular ||
+                       f.kind == MessageKind::SpanSingularToEnd;
     const PathTruthRow* tie = truthAt(*sim, kTie);
     const PathTruthRow* end = truthAt(*sim, kEnd);
     double n0 = 0.0, e0 = 0.0, n1 = 0.0, e1 = 0.0;

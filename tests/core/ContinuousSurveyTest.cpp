@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ContinuousSupport.h"
+#include "MessagePrint.h"
 #include "core/base/EarthModel.h"
 #include "core/base/SignalFilter.h"
 #include "core/base/Units.h"
@@ -261,7 +262,8 @@ TEST(ContinuousSurvey, ClosureMovesTheRunOntoTheClosingStationByTheSigmas) {
     start.driftSigma = end.driftSigma = 0.0;
     const ContinuousResult beyond = solve(sim, start, end);
     ASSERT_EQ(beyond.flags.size(), 1u);
-    EXPECT_NE(beyond.flags[0].find("beyond 3 sigma"), std::string::npos);
+    EXPECT_EQ(beyond.flags[0].kind, MessageKind::ClosureMisfit) << beyond.flags[0];
+    EXPECT_GT(std::abs(beyond.flags[0].value(0)), 3.0 * beyond.flags[0].value(1));
 }
 
 TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
@@ -289,8 +291,10 @@ TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
     ASSERT_TRUE(sim.ok()) << sim.error();
     const ContinuousResult r = solve(*sim, truthFix(*sim, 0, 0.0));
     ASSERT_EQ(r.flags.size(), 1u);
-    EXPECT_NE(r.flags[0].find("singular"), std::string::npos) << r.flags[0];
-    std::printf("%s; %.0f s held\n", r.flags[0].c_str(), r.singularSeconds);
+    EXPECT_EQ(r.flags[0].kind, MessageKind::SpanSingular) << r.flags[0];
+    EXPECT_LT(r.flags[0].value(0), r.flags[0].value(1));  // from … to … m
+    std::printf("singular from %.1f m to %.1f m; %.0f s held\n", r.flags[0].value(0),
+                r.flags[0].value(1), r.singularSeconds);
     EXPECT_GT(r.singularSeconds, 60.0);
     std::size_t bridged = 0;
     for (const ContinuousPoint& p : r.points) {

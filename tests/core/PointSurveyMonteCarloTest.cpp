@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "MessagePrint.h"
 #include "Parallel.h"
 #include "SyntheticStation.h"
 #include "core/base/Units.h"
@@ -180,8 +181,8 @@ void survey(const Scenario& scenario, Tally& t) {
         }
         ++t.found;
         const StationResult& r = *rep.result;
-        for (const std::string& f : rep.flags)
-            t.earthRateFlags += f.rfind("earth-rate", 0) == 0;
+        for (const Message& f : rep.flags)
+            t.earthRateFlags += f.kind == MessageKind::EarthRateCheck;
         const double incError = std::abs(r.inclination.value - row.inclination);
         t.maxInclinationError = std::max(t.maxInclinationError, incError);
         EXPECT_LT(incError, degToRad(0.05)) << where;

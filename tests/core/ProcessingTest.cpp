@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "MessagePrint.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
 #include "core/processing/RunUncertainty.h"
@@ -47,17 +48,18 @@ TEST(Processing, OverridesChangeOnlyTheirStation) {
     const auto& st = r->run.point.stations;
     ASSERT_EQ(st.size(), 14U);
     EXPECT_FALSE(st[2].ok);
-    EXPECT_EQ(st[2].reason, "excluded by the user");
+    EXPECT_EQ(st[2].reason, Messages{Message(MessageKind::ExcludedByUser)});
     EXPECT_EQ(r->trajectory.size(), 13U);
 
     ASSERT_TRUE(st[4].ok);
     EXPECT_EQ(st[4].result->formula, AzimuthFormula::Ml);
-    EXPECT_NE(st[4].reason.find("formula set by the user"), std::string::npos);
+    EXPECT_TRUE(hasKind(st[4].reason, MessageKind::FormulaSetByUser)) << st[4].reason;
     EXPECT_DOUBLE_EQ(st[4].result->azimuth.value, st[4].result->azimuthMl.value);
 
     ASSERT_TRUE(st[6].ok) << st[6].reason;
     EXPECT_EQ(st[6].segment.positions.size(), 4U);
-    EXPECT_NE(st[6].reason.find("position 5 excluded by the user"), std::string::npos);
+    ASSERT_FALSE(st[6].reason.empty());
+    EXPECT_EQ(st[6].reason.front(), Message(MessageKind::PositionsExcludedByUser, {5.0}));
     EXPECT_NE(st[6].result->azimuth.value, base->run.point.stations[6].result->azimuth.value);
     EXPECT_GT(st[6].result->azimuth.sigma, base->run.point.stations[6].result->azimuth.sigma);
 
@@ -121,11 +123,8 @@ TEST(Processing, QuadrantSetByTheUser) {
                                2.0 * units::kPi),
                 0.0, 1e-12);
     EXPECT_DOUBLE_EQ(st.result->housingToolface.value, b.housingToolface.value);
-    EXPECT_NE(st.reason.find("quadrant set by the user"), std::string::npos) << st.reason;
-    bool flagged = false;
-    for (const std::string& f : st.flags)
-        flagged = flagged || f.find("set by the user") != std::string::npos;
-    EXPECT_TRUE(flagged);
+    EXPECT_TRUE(hasKind(st.reason, MessageKind::QuadrantSetByUser)) << st.reason;
+    EXPECT_TRUE(hasKind(st.flags, MessageKind::QuadrantUserMirror)) << st.flags;
     // The trajectory's last point follows the station.
     EXPECT_NEAR(r->trajectory.back().station.azimuth, st.result->azimuth.value, 1e-12);
 
@@ -169,7 +168,7 @@ TEST(Processing, NoSurveyNoCovarianceAndANote) {
     ASSERT_TRUE(r.ok()) << r.error();
     EXPECT_TRUE(r->trajectory.empty());
     EXPECT_TRUE(r->positionCovariance.empty());
-    EXPECT_FALSE(r->uncertaintyNote.empty());
+    EXPECT_EQ(r->uncertaintyNote, Messages{Message(MessageKind::NoSurvey)});
 }
 
 }  // namespace

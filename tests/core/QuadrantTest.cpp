@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "MessagePrint.h"
 #include "core/base/Units.h"
 #include "core/processing/PointSurvey.h"
 #include "core/station/StationSolver.h"
@@ -33,8 +34,8 @@ StationReport station(double md, double azimuthDeg, bool weak) {
     return r;
 }
 
-bool flagged(const StationReport& r, const char* text) {
-    return r.quadrantNote.find(text) != std::string::npos;
+bool flagged(const StationReport& r, MessageKind kind) {
+    return r.quadrantNote.kind == kind;
 }
 
 bool mirrored(const StationReport& r) {
@@ -53,7 +54,10 @@ TEST(Quadrant, MirroredTowardTheNeighbours) {
     EXPECT_NEAR(radToDeg(s.azimuthMl.value), 45.0, 1e-9);
     EXPECT_NEAR(radToDeg(s.housingHeading.value), 75.0, 1e-9);
     EXPECT_NEAR(radToDeg(s.housingToolface.value), 30.0, 1e-9);
-    EXPECT_TRUE(flagged(r[1], "45.00 deg taken for 135.00 deg"));
+    ASSERT_TRUE(flagged(r[1], MessageKind::QuadrantTaken)) << r[1].quadrantNote;
+    EXPECT_NEAR(r[1].quadrantNote.value(0), 45.0, 1e-9);   // taken
+    EXPECT_NEAR(r[1].quadrantNote.value(1), 135.0, 1e-9);  // for the formulas'
+    EXPECT_NEAR(r[1].quadrantNote.value(2), 45.0, 1e-9);   // the neighbours' at its MD
     // The firm ones are not touched.
     EXPECT_NEAR(radToDeg(r[0].result->azimuth.value), 40.0, 1e-9);
     EXPECT_FALSE(mirrored(r[0]));
@@ -65,7 +69,7 @@ TEST(Quadrant, KeptWhenAlreadyNearerAndAcrossNorth) {
                                     station(250, 178, true), station(300, 10, false)};
     resolveQuadrants(r);
     EXPECT_FALSE(mirrored(r[1]));
-    EXPECT_TRUE(flagged(r[1], "kept"));
+    EXPECT_TRUE(flagged(r[1], MessageKind::QuadrantKept));
     EXPECT_TRUE(mirrored(r[2]));
     EXPECT_NEAR(radToDeg(r[2].result->azimuth.value), 2.0, 1e-9);
 }
@@ -79,7 +83,7 @@ TEST(Quadrant, CloseBranchesAreKept) {
     resolveQuadrants(r);
     EXPECT_FALSE(mirrored(r[1]));
     EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 97.0, 1e-9);
-    EXPECT_TRUE(flagged(r[1], "kept"));
+    EXPECT_TRUE(flagged(r[1], MessageKind::QuadrantKept));
 }
 
 TEST(Quadrant, OneSidedNeighbourAndNone) {
@@ -102,7 +106,7 @@ TEST(Quadrant, AFarNeighbourDoesNotOverrule) {
     resolveQuadrants(r);
     EXPECT_FALSE(mirrored(r[1]));
     EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 120.0, 1e-9);
-    EXPECT_TRUE(flagged(r[1], "kept"));
+    EXPECT_TRUE(flagged(r[1], MessageKind::QuadrantKept));
 }
 
 // On an out-run MD decreases in time order: the expected azimuth is still interpolated in MD
@@ -113,7 +117,8 @@ TEST(Quadrant, OutRunInterpolatesInMd) {
     resolveQuadrants(r);
     EXPECT_TRUE(mirrored(r[1]));
     EXPECT_NEAR(radToDeg(r[1].result->azimuth.value), 12.0, 1e-9);
-    EXPECT_TRUE(flagged(r[1], "neighbouring stations' 12.00 deg"));
+    ASSERT_TRUE(flagged(r[1], MessageKind::QuadrantTaken)) << r[1].quadrantNote;
+    EXPECT_NEAR(r[1].quadrantNote.value(2), 12.0, 1e-9);  // the neighbours' at 290 m
 }
 
 // mirrorQuadrant: every azimuth mirrored, both headings turned with the chosen one, the toolface

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "MessagePrint.h"
 #include "core/processing/RunComparison.h"
 #include "core/processing/RunQc.h"
 #include "core/processing/RunSurvey.h"
@@ -143,9 +144,10 @@ TEST(RunQc, DepthSpikeReversalAndTemperature) {
     const RunQc qc = checkRun(s, oneSpan(s));
     EXPECT_EQ(qc.depthSpikes, 1U);
     ASSERT_EQ(qc.flags.size(), 3U);
-    EXPECT_NE(qc.flags[0].find("goes back by 0.5"), std::string::npos) << qc.flags[0];
-    EXPECT_NE(qc.flags[1].find("temperature"), std::string::npos) << qc.flags[1];
-    EXPECT_NE(qc.flags[2].find("1 spike"), std::string::npos) << qc.flags[2];
+    ASSERT_EQ(qc.flags[0].kind, MessageKind::DepthReversal) << qc.flags[0];
+    EXPECT_NEAR(qc.flags[0].value(1), 0.5, 0.005);  // goes back by 0.5 m
+    EXPECT_EQ(qc.flags[1].kind, MessageKind::TemperatureReversal) << qc.flags[1];
+    EXPECT_EQ(qc.flags[2], Message(MessageKind::DepthSpikes, {1.0}));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "MessagePrint.h"
 #include "core/base/Conventions.h"
 #include "core/segmentation/Segmenter.h"
 
@@ -155,8 +156,7 @@ TEST(Segmenter, TooFewPositionsAreRejectedWithReason) {
     const Segmentation seg = segment(b.samples());
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_TRUE(seg.stations[0].rejected);
-    EXPECT_NE(seg.stations[0].reason.find("only 3 frame positions"), std::string::npos)
-        << seg.stations[0].reason;
+    EXPECT_EQ(seg.stations[0].reason, Message(MessageKind::TooFewPositions, {3.0, 4.0}));
 }
 
 TEST(Segmenter, ShortPositionIsRejectedWithReason) {
@@ -166,8 +166,10 @@ TEST(Segmenter, ShortPositionIsRejectedWithReason) {
     const Segmentation seg = segment(b.samples());
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_TRUE(seg.stations[0].rejected);
-    EXPECT_NE(seg.stations[0].reason.find("position 3 steady for only"), std::string::npos)
-        << seg.stations[0].reason;
+    EXPECT_EQ(seg.stations[0].reason.kind, MessageKind::PositionTooShort) << seg.stations[0].reason;
+    EXPECT_EQ(seg.stations[0].reason.value(0), 3.0);  // the third position
+    EXPECT_LT(seg.stations[0].reason.value(1), 10.0);
+    EXPECT_EQ(seg.stations[0].reason.value(2), 10.0);
 }
 
 TEST(Segmenter, PositionsTooCloseAreRejected) {
@@ -178,9 +180,12 @@ TEST(Segmenter, PositionsTooCloseAreRejected) {
     const Segmentation seg = segment(b.samples());
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_TRUE(seg.stations[0].rejected);
-    EXPECT_NE(seg.stations[0].reason.find("positions 1 and 2 only 20.0 deg apart"),
-              std::string::npos)
-        << seg.stations[0].reason;
+    const Message& why = seg.stations[0].reason;
+    ASSERT_EQ(why.kind, MessageKind::PositionsTooClose) << why;
+    EXPECT_EQ(why.value(0), 1.0);
+    EXPECT_EQ(why.value(1), 2.0);
+    EXPECT_NEAR(why.value(2), 20.0, 0.05);
+    EXPECT_NEAR(why.value(3), 30.0, 1e-9);
 }
 
 TEST(Segmenter, HousingTurningDuringTheStationIsRejected) {
@@ -191,8 +196,7 @@ TEST(Segmenter, HousingTurningDuringTheStationIsRejected) {
     const Segmentation seg = segment(b.samples());
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_TRUE(seg.stations[0].rejected);
-    EXPECT_NE(seg.stations[0].reason.find("housing turned"), std::string::npos)
-        << seg.stations[0].reason;
+    EXPECT_EQ(seg.stations[0].reason.kind, MessageKind::HousingTurned) << seg.stations[0].reason;
 }
 
 TEST(Segmenter, HousingTurnIsSeenNearVerticalToo) {
@@ -217,8 +221,11 @@ TEST(Segmenter, NullGyroInAPositionRejectsTheStation) {
     const Segmentation seg = segment(s);
     ASSERT_EQ(seg.stations.size(), 1U);
     EXPECT_TRUE(seg.stations[0].rejected);
-    EXPECT_NE(seg.stations[0].reason.find("position 3: only 0 of"), std::string::npos)
-        << seg.stations[0].reason;
+    const Message& why = seg.stations[0].reason;
+    ASSERT_EQ(why.kind, MessageKind::TooFewUsableSamples) << why;
+    EXPECT_EQ(why.value(0), 3.0);
+    EXPECT_EQ(why.value(1), 0.0);
+    EXPECT_GT(why.value(2), 0.0);
 }
 
 TEST(Segmenter, StandingWithoutTurningIsAStopNotAStation) {

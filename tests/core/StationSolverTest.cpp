@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "MessagePrint.h"
 #include "SyntheticStation.h"
 #include "core/base/Units.h"
 #include "core/station/AzimuthFormulas.h"
@@ -18,6 +19,7 @@ namespace {
 
 using namespace apsida::core;
 using units::degToRad;
+using units::radToDeg;
 
 StationTruth randomTruth(std::mt19937_64& rng, double minInc, double maxInc) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -97,7 +99,8 @@ TEST(StationSolver, VerticalStationsGiveTheHeadingOnly) {
     EXPECT_EQ(r->formula, AzimuthFormula::Vertical);
     EXPECT_FALSE(r->azimuthDefined);
     EXPECT_FALSE(r->toolfaceDefined);
-    EXPECT_NE(r->reason.find("below"), std::string::npos);
+    EXPECT_EQ(r->reason.kind, MessageKind::FormulaVertical) << r->reason;
+    EXPECT_NEAR(r->reason.value(0), radToDeg(r->inclination.value), 1e-12);
     EXPECT_NEAR(angleDiff(r->housingHeading.value, trueHousingHeading(t)), 0.0, 1e-9);
     EXPECT_GT(r->housingHeading.sigma, 0.0);
     EXPECT_NEAR(r->earthRateCheck, 0.0, 1e-15);
@@ -123,18 +126,23 @@ TEST(StationSolver, FormulaPoliciesChooseAsSection4Says) {
     ASSERT_TRUE(autoR.ok());
     EXPECT_EQ(autoR->formula, AzimuthFormula::Tg);
     EXPECT_NEAR(autoR->azimuthSin.sigma / autoR->azimuthTg.sigma, 1.30, 0.01);
-    EXPECT_NE(autoR->reason.find("auto"), std::string::npos);
+    EXPECT_EQ(autoR->reason.kind, MessageKind::FormulaAutoTg) << autoR->reason;
+    EXPECT_NEAR(autoR->reason.value(0), radToDeg(autoR->azimuthTg.sigma), 1e-12);
+    EXPECT_NEAR(autoR->reason.value(1), radToDeg(autoR->azimuthSin.sigma), 1e-12);
     s.formula = FormulaPolicy::Rule;
     const auto ruleR = solveStation(pos, EarthModel(t.latitude), s);
     EXPECT_EQ(ruleR->formula, AzimuthFormula::Sin);
-    EXPECT_NE(ruleR->reason.find("rule"), std::string::npos);
+    EXPECT_EQ(ruleR->reason.kind, MessageKind::FormulaRuleSin) << ruleR->reason;
+    EXPECT_LT(ruleR->reason.value(0), ruleR->reason.value(1));  // |tan A| < sec θ
     for (auto [policy, formula] : {std::pair{FormulaPolicy::Sin, AzimuthFormula::Sin},
                                    std::pair{FormulaPolicy::Tg, AzimuthFormula::Tg},
                                    std::pair{FormulaPolicy::Ml, AzimuthFormula::Ml}}) {
         s.formula = policy;
         const auto r = solveStation(pos, EarthModel(t.latitude), s);
         EXPECT_EQ(r->formula, formula);
-        EXPECT_NE(r->reason.find("forced"), std::string::npos);
+        EXPECT_EQ(r->reason.kind, formula == AzimuthFormula::Sin  ? MessageKind::FormulaForcedSin
+                                  : formula == AzimuthFormula::Tg ? MessageKind::FormulaForcedTg
+                                                                  : MessageKind::FormulaForcedMl);
     }
     // ML is computed beside whatever is chosen and is never predicted worse than either.
     EXPECT_LE(autoR->azimuthMl.sigma, autoR->azimuthTg.sigma * (1 + 1e-9));

@@ -12,6 +12,7 @@ add_executable(apsida_io_tests
   WitsmlTrajectoryWriterTest.cpp
   LasReaderTest.cpp
   LasStreamingTest.cpp
+  MessageTextTest.cpp
   NumberParsingTest.cpp
   ProjectFileTest.cpp
   RawLogBadInputTest.cpp

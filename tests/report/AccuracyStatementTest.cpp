@@ -105,13 +105,15 @@ TEST(AccuracyStatement, WithoutACovarianceStatesTheReasonAndNoNumbers) {
     core::ProcessedRun run = makeRun(25.0);
     run.positionCovariance.clear();
     run.accuracy.clear();
-    run.uncertaintyNote = "position uncertainty not computed: MD not increasing";
+    run.uncertaintyNote = {core::Message(core::MessageKind::UncertaintyNotComputed),
+                           core::unworded("MD not increasing")};
     const AccuracyStatement st = accuracyStatement(run);
     EXPECT_FALSE(st.stated);
     EXPECT_TRUE(st.rows.empty());
     EXPECT_EQ(st.note, run.uncertaintyNote);
     run.uncertaintyNote.clear();
-    EXPECT_EQ(accuracyStatement(run).note, "no position covariance");
+    EXPECT_EQ(accuracyStatement(run).note,
+              core::Messages{core::Message(core::MessageKind::UncertaintyNotComputed)});
 }
 
 }  // namespace

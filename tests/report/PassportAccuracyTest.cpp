@@ -51,7 +51,8 @@ TEST(PassportAccuracy, WithoutACovarianceTheAccuracyIsNotStated) {
     ASSERT_FALSE(run.positionCovariance.empty());
     run.positionCovariance.clear();
     run.accuracy.clear();
-    run.uncertaintyNote = "position uncertainty not computed: a made-up reason";
+    run.uncertaintyNote = {core::Message(core::MessageKind::UncertaintyNotComputed),
+                           core::Message(core::MessageKind::SurveyPointWithoutStation, {1234.5})};
 
     const fs::path dir =
         fs::temp_directory_path() / ("apsida-passport-accuracy-" + std::to_string(::getpid()));
@@ -69,8 +70,8 @@ TEST(PassportAccuracy, WithoutACovarianceTheAccuracyIsNotStated) {
     }
     const std::string text = pdfText(dir / "p.pdf");
     EXPECT_NE(text.find("Accuracy statement"), std::string::npos);
-    EXPECT_NE(text.find("Accuracy not stated: position uncertainty not computed: a made-up "
-                        "reason."),
+    EXPECT_NE(text.find("Accuracy not stated: position uncertainty not computed: survey point at "
+                        "1234.500000 m: no solved station."),
               std::string::npos)
         << text;
     EXPECT_EQ(text.find("bottom-hole position"), std::string::npos);
