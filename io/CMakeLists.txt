@@ -11,6 +11,7 @@ add_library(apsida_io STATIC
   FileBytes.cpp
   InputError.cpp
   MessageText.cpp
+  Warning.cpp
   LasFile.cpp
   LasHeaderParser.cpp
   LasDataParser.cpp

@@ -27,6 +27,8 @@ struct ExportContext {
     /// The processing parameters as run::describe states them (latitude of the log and used, the
     /// tie-on's source, the grid's name, ...).
     RunDescription description;
+    /// The run's warnings (run::Run::warnings): result.json lists them all.
+    std::vector<Warning> warnings;
 
     /// The grid values of trajectory point i, if the grid is given for it.
     [[nodiscard]] const GridValues* gridAt(std::size_t i) const {

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <system_error>
 
 #include "LasParser.h"
@@ -124,7 +123,7 @@ void LasParser::detectDecimalMark(const std::vector<TextLine>& dataLines) {
         commaDecimal_ = decimalComma && !otherComma;
         if (otherComma && delimiter_ == ' ') {
             delimiter_ = ',';
-            warn(file_.dataSection.line, "the data are comma-delimited");
+            warn(file_.dataSection.line, WarningKind::CommaDelimited);
         }
     }
     if (commaDecimal_)
@@ -166,15 +165,13 @@ bool LasParser::mendRunOn(std::vector<std::string>& row, std::size_t lineNo) {
             changed = true;
             ++runOnSplit_;
             if (runOnSplit_ == 1)
-                warn(lineNo, "run-on numbers '" + token + "' split at the minus sign");
+                warn(lineNo, WarningKind::RunOnSplit, {token});
         } else if (isRunOnPoints(token)) {
             out.insert(out.end(), {"NaN", "NaN"});
             changed = true;
             ++runOnLost_;
             if (runOnLost_ == 1)
-                warn(lineNo, "run-on numbers '" + token +
-                                 "' cannot be split; read as two "
-                                 "missing values");
+                warn(lineNo, WarningKind::RunOnLost, {token});
         } else {
             out.push_back(token);
         }
@@ -184,7 +181,18 @@ bool LasParser::mendRunOn(std::vector<std::string>& row, std::size_t lineNo) {
     return changed;
 }
 
-double LasParser::value(const std::string& token, std::size_t curve, std::size_t lineNo) const {
+void LasParser::noteOverflow(std::size_t curve, std::string_view token, std::size_t lineNo) {
+    if (++overflows_ <= kOverflowsReported)
+        warn(lineNo, WarningKind::NumberOverflow,
+             {file_.curves[curve].info.mnemonic, std::string(token)});
+}
+
+void LasParser::failShortRow() const {
+    fail(shortRowLine_, "expected " + std::to_string(file_.curves.size()) +
+                            " values (one per curve), found " + std::to_string(shortRowFound_));
+}
+
+double LasParser::value(const std::string& token, std::size_t curve, std::size_t lineNo) {
     if (isNullWord(token))
         return kNaN;
     std::optional<double> v = parseDouble(token);
@@ -197,8 +205,12 @@ double LasParser::value(const std::string& token, std::size_t curve, std::size_t
         fail(lineNo,
              "curve '" + file_.curves[curve].info.mnemonic + "': '" + token + "' is not a number");
     }
-    if (std::isinf(*v))
-        return kNaN;  // INF is one of the NULL variants
+    if (std::isinf(*v)) {
+        // The words INF, INFINITY are NULL variants (isNullWord above): this is a well-formed
+        // number beyond the range of a double, such as 1e400. Read as missing, with a warning.
+        noteOverflow(curve, token, lineNo);
+        return kNaN;
+    }
     if (hasNull_ && *v == nullValue_)
         return kNaN;  // compared as numbers: -999.2500 is -999.25
     return *v;
@@ -224,9 +236,9 @@ void LasParser::beginData() {
         hasNull_ = !std::isnan(file_.nullValue);
         nullValue_ = file_.nullValue;
         if (!hasNull_ && !trim(null->value).empty())
-            warn(null->line, "NULL '" + null->value + "' is not a number; ignored");
+            warn(null->line, WarningKind::NullNotNumber, {null->value});
     } else {
-        warn(file_.wellSection.line, "no NULL item: no value stands for missing data");
+        warn(file_.wellSection.line, WarningKind::NoNull);
     }
     fastRows_ = !file_.wrapped && delimiter_ == ' ' &&
                 std::find(isText_.begin(), isText_.end(), true) == isText_.end();
@@ -267,17 +279,26 @@ bool LasParser::fastRow(std::string_view text, std::size_t lineNo) {
 }
 
 void LasParser::dataLine(std::string_view text, std::size_t lineNo) {
-    if (fastRows_ && fastRow(text, lineNo))
+    if (fastRows_ && !shortRow_ && fastRow(text, lineNo))
         return;
     const std::string_view t = trim(text);
     if (t.empty() || t.starts_with("#"))
         return;
+    if (shortRow_)
+        failShortRow();  // a row follows the short one: it is not the last, cut by the file's end
     const std::size_t n = file_.curves.size();
     std::vector<std::string> row = tokens(text);
     if (!file_.wrapped) {
         if (row.size() != n && !(mendRunOn(row, lineNo) && row.size() == n)) {
-            fail(lineNo, "expected " + std::to_string(n) + " values (one per curve), found " +
-                             std::to_string(row.size()));
+            if (row.size() > n) {
+                fail(lineNo, "expected " + std::to_string(n) + " values (one per curve), found " +
+                                 std::to_string(row.size()));
+            }
+            // Too few: the last row of a recorder that stopped inside it, if no row follows.
+            shortRow_ = true;
+            shortRowLine_ = lineNo;
+            shortRowFound_ = row.size();
+            return;
         }
         addRow(row, lineNo);
         return;
@@ -297,16 +318,23 @@ void LasParser::dataLine(std::string_view text, std::size_t lineNo) {
 }
 
 void LasParser::finishData() {
+    // The last row (or wrapped record) cut short because the file ends inside it: dropped.
+    if (shortRow_) {
+        warn(shortRowLine_, WarningKind::LastRowCut,
+             {std::to_string(shortRowFound_), std::to_string(file_.curves.size())});
+        shortRow_ = false;
+    }
     if (!record_.empty()) {
-        fail(recordLine_, "wrapped record incomplete at the end of the data: expected " +
-                              std::to_string(file_.curves.size()) + " values, found " +
-                              std::to_string(record_.size()));
+        warn(recordLine_, WarningKind::LastRowCut,
+             {std::to_string(record_.size()), std::to_string(file_.curves.size())});
+        record_.clear();
     }
-    if (runOnSplit_ > 1 || runOnLost_ > 1) {
-        warn(0, "run-on numbers on " + std::to_string(runOnSplit_ + runOnLost_) + " values in all");
-    }
+    if (runOnSplit_ > 1 || runOnLost_ > 1)
+        warn(0, WarningKind::RunOnTotal, {std::to_string(runOnSplit_ + runOnLost_)});
+    if (overflows_ > kOverflowsReported)
+        warn(0, WarningKind::NumberOverflowTotal, {std::to_string(overflows_)});
     if (file_.rowCount() == 0)
-        warn(file_.dataSection.line, "the ~A section holds no data");
+        warn(file_.dataSection.line, WarningKind::NoData);
     checkIndexRange();
 }
 
@@ -315,22 +343,18 @@ void LasParser::checkIndexRange() {
         return;
     const std::vector<double>& index = file_.curves.front().values;
     const double step = std::fabs(file_.wellNumber("STEP").value_or(0.0));
-    const auto check = [&](const char* mnemonic, double actual, const char* which) {
+    const auto check = [&](const char* mnemonic, double actual, WarningKind kind) {
         const LasHeaderItem* item = file_.wellSection.find(mnemonic);
         const auto declared = file_.wellNumber(mnemonic);
         if (item == nullptr || !declared || std::isnan(actual))
             return;
         const double tolerance = std::max(1e-9 * std::max(1.0, std::fabs(*declared)),
                                           std::isfinite(step) ? 1e-3 * step : 0.0);
-        if (std::fabs(actual - *declared) > tolerance) {
-            std::ostringstream msg;
-            msg << mnemonic << " " << item->value << " differs from the " << which
-                << " index value " << actual;
-            warn(item->line, msg.str());
-        }
+        if (std::fabs(actual - *declared) > tolerance)
+            warn(item->line, kind, {item->value, warningNumber(actual)});
     };
-    check("STRT", index.front(), "first");
-    check("STOP", index.back(), "last");
+    check("STRT", index.front(), WarningKind::StartMismatch);
+    check("STOP", index.back(), WarningKind::StopMismatch);
 }
 
 /// Streaming, the first data lines: they decide the decimal mark, then are read.

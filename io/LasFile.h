@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "Warning.h"
+
 namespace apsida::io {
 
 /// One header line "MNEM.UNIT VALUE : DESCRIPTION".
@@ -65,11 +67,6 @@ class LasRowLines {
     std::vector<Run> runs_;
 };
 
-struct LasWarning {
-    std::size_t line = 0;  ///< 0 where no line applies
-    std::string message;
-};
-
 struct LasFile {
     std::string path;
     std::string
@@ -87,9 +84,9 @@ struct LasFile {
     LasSection dataSection;                 ///< ~A (title and line only)
     std::vector<LasSection> extraSections;  ///< any other section, kept as text
 
-    std::vector<LasCurve> curves;  ///< in file order; the first is the index
-    LasRowLines rowLines;          ///< the line of each data row (of its first line when wrapped)
-    std::vector<LasWarning> warnings;
+    std::vector<LasCurve> curves;   ///< in file order; the first is the index
+    LasRowLines rowLines;           ///< the line of each data row (of its first line when wrapped)
+    std::vector<Warning> warnings;  ///< what was mended or read on despite (io/Warning.h)
 
     [[nodiscard]] std::size_t rowCount() const {
         return curves.empty() ? 0 : curves[0].values.size();

@@ -96,18 +96,17 @@ void LasParser::sectionLine(const TextLine& line) {
         kind_ = kindOf(title);
         if (dataDone_ && kind_ != Kind::Extra) {
             if (!isLas3())
-                warn(line.number, "a section after ~A, kept as text");
+                warn(line.number, WarningKind::SectionAfterData);
             kind_ = Kind::Extra;
         }
         section_ = sectionOf(kind_);
         if (section_ != nullptr && section_->present()) {
             if (kind_ == Kind::Data) {
-                warn(line.number, "a second ~A section, kept as text");
+                warn(line.number, WarningKind::SecondDataSection);
                 kind_ = Kind::Extra;
                 section_ = nullptr;
             } else {
-                warn(line.number, "a second ~" + std::string(title.substr(0, 1)) +
-                                      " section, its lines added to the first");
+                warn(line.number, WarningKind::SecondSection, {std::string(title.substr(0, 1))});
             }
         } else if (section_ != nullptr) {
             section_->title = std::string(title);
@@ -216,8 +215,7 @@ void LasParser::addItem(Kind kind, LasSection& section, const TextLine& line) {
         if (kind == Kind::Curve)
             fail(line.number,
                  "curve line without '.' or ':': '" + std::string(trim(line.text)) + "'");
-        warn(line.number,
-             "header line without '.' or ':', ignored: '" + std::string(trim(line.text)) + "'");
+        warn(line.number, WarningKind::StrayHeaderLine, {std::string(trim(line.text))});
         return;
     }
     if (item->originalMnemonic.empty())
@@ -227,8 +225,7 @@ void LasParser::addItem(Kind kind, LasSection& section, const TextLine& line) {
     item->mnemonic =
         n == 1 ? item->originalMnemonic : item->originalMnemonic + ":" + std::to_string(n);
     if (n == 2)
-        warn(line.number, "mnemonic '" + item->originalMnemonic + "' repeated; read as '" +
-                              item->mnemonic + "'");
+        warn(line.number, WarningKind::RepeatedMnemonic, {item->originalMnemonic, item->mnemonic});
     if (kind == Kind::Version && file_.version.empty() &&
         toLowerAscii(item->originalMnemonic) == "vers")
         file_.version = item->value;  // decides how later section names are read
@@ -238,22 +235,22 @@ void LasParser::addItem(Kind kind, LasSection& section, const TextLine& line) {
 void LasParser::interpretHeader() {
     const LasSection& v = file_.versionSection;
     if (!v.present())
-        warn(0, "no ~V section; read as LAS 2.0");
+        warn(0, WarningKind::NoVersionSection);
     if (const LasHeaderItem* vers = v.find("VERS")) {
         const auto number = parseDouble(vers->value);
         if (!number || (*number != 1.2 && *number != 2.0 && *number != 2.1 && *number != 3.0))
-            warn(vers->line, "VERS '" + vers->value + "' is not 1.2, 2.0 or 3.0");
+            warn(vers->line, WarningKind::UnknownVersion, {vers->value});
     } else if (v.present()) {
-        warn(v.line, "no VERS item; read as LAS 2.0");
+        warn(v.line, WarningKind::NoVersItem);
     }
     if (const LasHeaderItem* wrap = v.find("WRAP")) {
         const std::string w = toLowerAscii(wrap->value);
         if (w == "yes")
             file_.wrapped = true;
         else if (w != "no")
-            warn(wrap->line, "WRAP '" + wrap->value + "' is neither YES nor NO; read as NO");
+            warn(wrap->line, WarningKind::UnknownWrap, {wrap->value});
     } else if (v.present()) {
-        warn(v.line, "no WRAP item; read as WRAP NO");
+        warn(v.line, WarningKind::NoWrapItem);
     }
     if (isLas3()) {
         if (const LasHeaderItem* dlm = v.find("DLM")) {
@@ -263,7 +260,7 @@ void LasParser::interpretHeader() {
             else if (d == "tab")
                 delimiter_ = '\t';
             else if (d != "space" && !d.empty())
-                warn(dlm->line, "DLM '" + dlm->value + "' unknown; read as SPACE");
+                warn(dlm->line, WarningKind::UnknownDelimiter, {dlm->value});
         }
     }
     if (!file_.curveSection.present())

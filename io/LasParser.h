@@ -21,6 +21,8 @@
 namespace apsida::io::detail {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Numbers beyond the range of a double warned of each with its line; beyond, only their count.
+inline constexpr std::size_t kOverflowsReported = 100;
 
 inline bool isBlank(char c) {
     return c == ' ' || c == '\t';
@@ -58,9 +60,13 @@ class LasParser {
     [[noreturn]] void fail(std::size_t line, const std::string& what) const {
         throw InputError(path_, line, what);
     }
-    void warn(std::size_t line, std::string message) {
-        file_.warnings.push_back({line, std::move(message)});
+    void warn(std::size_t line, WarningKind kind, std::vector<std::string> values = {}) {
+        file_.warnings.push_back(Warning::make(path_, line, kind, std::move(values)));
     }
+    /// A number beyond the range of a double, read as missing (each with its line, up to a cap).
+    void noteOverflow(std::size_t curve, std::string_view token, std::size_t lineNo);
+    /// A row with too few values: refused unless it is the file's last (finishData drops it).
+    [[noreturn]] void failShortRow() const;
     bool isLas3() const { return file_.version.starts_with("3"); }
 
     // The header (LasHeaderParser.cpp).
@@ -81,7 +87,7 @@ class LasParser {
     static void forEachBlankToken(std::string_view text, F&& f);
     std::vector<std::string> tokens(std::string_view text) const;
     bool mendRunOn(std::vector<std::string>& row, std::size_t lineNo);
-    double value(const std::string& token, std::size_t curve, std::size_t lineNo) const;
+    double value(const std::string& token, std::size_t curve, std::size_t lineNo);
     void addRow(std::vector<std::string>& row, std::size_t lineNo);
     void beginData();
     bool fastRow(std::string_view text, std::size_t lineNo);
@@ -114,6 +120,12 @@ class LasParser {
     double nullValue_ = 0.0;
     std::size_t runOnSplit_ = 0;
     std::size_t runOnLost_ = 0;
+    std::size_t overflows_ = 0;
+    /// A row with too few values waiting to be the last one (then dropped with a warning) or
+    /// to be followed by another (then refused).
+    bool shortRow_ = false;
+    std::size_t shortRowLine_ = 0;
+    std::size_t shortRowFound_ = 0;
 };
 
 }  // namespace apsida::io::detail

@@ -14,9 +14,11 @@
 //   any encoding of io/TextEncoding.h; all text ends up UTF-8;
 // * run-on numbers: "7.330-19508.961" is split in two; "7.020101130.188" (two points) cannot be
 //   and reads as two missing values. Both leave a warning.
-// * a wrong STOP (or STRT) is a warning. A row with the wrong number of values, a number that does
-//   not parse, no ~C or no ~A, or a file that is not LAS at all throws InputError "FILE:LINE:
-//   what".
+// * a wrong STOP (or STRT) is a warning; a well-formed number beyond the range of a double
+//   (1e400) reads as missing with a warning naming its line; the last row (or wrapped record)
+//   cut short because the file ends inside it is dropped with a warning. A row with too many
+//   values, too few where another row follows, a number that does not parse, no ~C or no ~A,
+//   or a file that is not LAS at all throws InputError "FILE:LINE: what". Warnings: io/Warning.h.
 
 #include <cstddef>
 #include <string>

@@ -57,8 +57,10 @@ struct RawLogFile {
     RawLogHeader header;
     std::vector<LasHeaderItem> parameters;  ///< every ~P item as read, known ones too
     std::vector<RawLogTimeGap> timeGaps;
-    std::vector<LasWarning> warnings;  ///< the LAS reader's and the profile's (gaps among them)
-    std::string encoding;              ///< of the source, e.g. "UTF-8"
+    /// The LAS reader's and the profile's (gaps, repeated times among them), in the order they
+    /// were found: io/Warning.h.
+    std::vector<Warning> warnings;
+    std::string encoding;  ///< of the source, e.g. "UTF-8"
     char decimalMark = '.';
     LasRowLines rowLines;
 

@@ -129,8 +129,9 @@ class Profile {
     [[noreturn]] void fail(std::size_t line, const std::string& what) const {
         throw InputError(las_.path, line, what);
     }
-    void warn(std::size_t line, std::string message) {
-        out_.warnings.push_back({line, std::move(message)});
+    void warn(std::size_t line, WarningKind kind, std::vector<std::string> values = {},
+              std::optional<double> time = std::nullopt) {
+        out_.warnings.push_back(Warning::make(las_.path, line, kind, std::move(values), time));
     }
 
     /// The number of item, in the SI unit of q; nothing when absent or its value is empty.
@@ -310,7 +311,7 @@ class Profile {
                 &curveUnit(las_.curves[index[k]], kRequired[k].mnemonic, *kRequired[k].quantity);
         }
         if (index[0] != 0)
-            warn(las_.curves[index[0]].info.line, "TIME is not the first curve (the index)");
+            warn(las_.curves[index[0]].info.line, WarningKind::TimeNotFirst);
         std::optional<std::size_t> temp;
         for (std::size_t i = 0; i < las_.curves.size(); ++i) {
             if (equalsIgnoreCaseAscii(las_.curves[i].info.mnemonic, "TEMP"))
@@ -343,7 +344,7 @@ class Profile {
             s.temperature = take(*temp, *tempRule);
             if (std::all_of(s.temperature.begin(), s.temperature.end(),
                             [](double x) { return std::isnan(x); }))
-                warn(las_.curves[*temp].info.line, "curve TEMP has no usable sample");
+                warn(las_.curves[*temp].info.line, WarningKind::TemperatureUnusable);
         }
         for (std::size_t i = 0; i < las_.curves.size(); ++i) {
             const bool used = std::find(index.begin(), index.end(), i) != index.end() || temp == i;
@@ -355,19 +356,67 @@ class Profile {
         }
     }
 
+    /// TIME present on every row and increasing: a row repeating the previous row's time is
+    /// dropped with a warning (a logger that wrote one stamp twice), time going back is refused.
     void checkTime() {
         const std::vector<double>& t = out_.log.samples.time;
+        constexpr std::size_t kReported = 100;
+        std::vector<std::size_t> repeats;
+        std::size_t kept = 0;  // the last row kept
         for (std::size_t i = 0; i < t.size(); ++i) {
             if (std::isnan(t[i]))
                 fail(las_.rowLines.lineOf(i), "TIME is missing (NULL): every row needs a time");
-            if (i > 0 && !(t[i] > t[i - 1])) {
+            if (i == 0)
+                continue;
+            if (t[i] == t[kept]) {
+                repeats.push_back(i);
+                if (repeats.size() <= kReported)
+                    warn(las_.rowLines.lineOf(i), WarningKind::TimeRepeated,
+                         {warningNumber(t[i], 12), std::to_string(las_.rowLines.lineOf(kept))},
+                         t[i]);
+                continue;
+            }
+            if (!(t[i] > t[kept])) {
                 std::ostringstream msg;
                 msg.precision(12);
-                msg << "TIME " << t[i] << " s does not increase (" << t[i - 1] << " s on line "
-                    << las_.rowLines.lineOf(i - 1) << ")";
+                msg << "TIME " << t[i] << " s does not increase (" << t[kept] << " s on line "
+                    << las_.rowLines.lineOf(kept) << ")";
                 fail(las_.rowLines.lineOf(i), msg.str());
             }
+            kept = i;
         }
+        if (repeats.size() > kReported)
+            warn(0, WarningKind::TimeRepeatedTotal,
+                 {std::to_string(repeats.size()), std::to_string(kReported)});
+        if (!repeats.empty())
+            dropRows(repeats);
+    }
+
+    /// Removes the rows (ascending) from every sample vector and from the row lines.
+    void dropRows(const std::vector<std::size_t>& rows) {
+        core::RawSamples& s = out_.log.samples;
+        std::vector<std::vector<double>*> vectors{&s.time,   &s.depth,  &s.gyroRate,  &s.accelX,
+                                                  &s.accelY, &s.accelZ, &s.frameAngle};
+        if (!s.temperature.empty())
+            vectors.push_back(&s.temperature);
+        for (RawLogExtraCurve& c : out_.header.extraCurves)
+            vectors.push_back(&c.values);
+        const std::size_t n = s.time.size();
+        const auto keep = [&](auto&& each) {
+            std::size_t next = 0, out = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (next < rows.size() && rows[next] == i)
+                    ++next;
+                else
+                    each(out++, i);
+            }
+            return out;
+        };
+        for (std::vector<double>* v : vectors)
+            v->resize(keep([&](std::size_t to, std::size_t from) { (*v)[to] = (*v)[from]; }));
+        LasRowLines lines;
+        keep([&](std::size_t to, std::size_t from) { lines.add(to, las_.rowLines.lineOf(from)); });
+        las_.rowLines = std::move(lines);
     }
 
     void findGaps() {
@@ -392,17 +441,13 @@ class Profile {
                 continue;
             const std::size_t line = las_.rowLines.lineOf(i);
             out_.timeGaps.push_back({i, line, step});
-            if (out_.timeGaps.size() <= kMaxWarnings) {
-                std::ostringstream msg;
-                msg << "a gap in time of " << step << " s before this row (median step " << median
-                    << " s)";
-                warn(line, msg.str());
-            }
+            if (out_.timeGaps.size() <= kMaxWarnings)
+                warn(line, WarningKind::TimeGap, {warningNumber(step), warningNumber(median)},
+                     t[i]);
         }
-        if (out_.timeGaps.size() > kMaxWarnings) {
-            warn(0, std::to_string(out_.timeGaps.size()) + " gaps in time in all (the first " +
-                        std::to_string(kMaxWarnings) + " reported)");
-        }
+        if (out_.timeGaps.size() > kMaxWarnings)
+            warn(0, WarningKind::TimeGapsTotal,
+                 {std::to_string(out_.timeGaps.size()), std::to_string(kMaxWarnings)});
     }
 
     LasFile las_;

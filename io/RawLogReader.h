@@ -10,8 +10,11 @@
 //   with a known unit (synonyms and conversions in RawLogReader.cpp); others kept as read;
 // * ~P GKX GKY GKZ GSF FOFS TIE* numeric with known units; the tie-on TIEMD TIETVD TIEN TIEE all
 //   four or none; unknown parameters kept;
-// * TIME in every row and strictly increasing; a required curve with no usable sample is an
-//   error; NULL samples are NaN; frame angles wrapped to [0, 2π); gaps in time are warnings.
+// * TIME in every row and increasing: time going back is an error, a row repeating the previous
+//   row's time is dropped with a warning (TimeRepeated, its line and time); a required curve
+//   with no usable sample is an error; NULL samples are NaN; frame angles wrapped to [0, 2π);
+//   gaps in time are warnings. Every warning (the LAS reader's first) lands in
+//   RawLogFile::warnings with its file, line, kind and values (io/Warning.h).
 
 #include <optional>
 #include <string>

@@ -373,6 +373,29 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
              {"azimuthTolerance_deg", deg(r.azimuthTolerance)},
              {"accepted", r.accepted}});
     doc["comparison"] = std::move(comparison);
+    // The accuracy at the deepest point, as the CLI's summary and the passport state it; null when
+    // the run states none (`apsida-cli summary` reads it).
+    if (!run.accuracy.empty() && !run.trajectory.empty()) {
+        const core::PointAccuracy& a = run.accuracy.back();
+        doc["uncertainty"]["atTd"] = {
+            {"md_m", num(run.trajectory.back().station.measuredDepth)},
+            {"ellipse95Major_m", num(a.horizontal.semiMajor)},
+            {"ellipse95Minor_m", num(a.horizontal.semiMinor)},
+            {"ellipse95MajorAzimuth_deg",
+             a.orientationDefined ? deg(a.horizontal.orientation) : json(nullptr)},
+            {"tvd95_m", num(a.vertical95)}};
+    } else {
+        doc["uncertainty"]["atTd"] = nullptr;
+    }
+    json warnings = json::array();
+    for (const Warning& w : context.warnings)
+        warnings.push_back({{"file", w.file},
+                            {"line", w.line},
+                            {"kind", std::string(warningCode(w.kind))},
+                            {"text", w.text},
+                            {"values", w.values},
+                            {"time_s", w.time ? num(*w.time) : json(nullptr)}});
+    doc["warnings"] = std::move(warnings);
     doc["qc"] = {{"depthSpikes", run.qc.depthSpikes},
                  {"nullSamples", run.qc.nullSamples},
                  {"flags", texts(run.qc.flags)},

@@ -65,6 +65,7 @@ io::ExportContext exportContext(const Run& run) {
     context.softwareVersion = kVersion;
     context.sourceFile = run.description.logName;
     context.description = run.description;
+    context.warnings = run.warnings;
     return context;
 }
 

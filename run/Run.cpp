@@ -87,6 +87,17 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     return d;
 }
 
+std::vector<io::Warning> runWarnings(const io::RawLogFile& log, const core::ProcessedRun& result,
+                                     const Overrides& overrides) {
+    std::vector<io::Warning> out;
+    const std::size_t stations = result.run.point.stations.size();
+    for (const auto& [index, change] : overrides)
+        if (index >= stations && !change.empty())
+            out.push_back(io::Warning::make(log.path, 0, io::WarningKind::OverrideUnknownStation,
+                                            {std::to_string(index + 1), std::to_string(stations)}));
+    return out;
+}
+
 Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings& settings,
             const Overrides& overrides, const core::ProgressCallback& progress) {
     Run run;
@@ -113,6 +124,9 @@ Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings
     run.result = std::move(r).value();
     run.grid = gridTrajectory(run.result.trajectory, run.site, settings.grid);
     run.description = describe(*run.log, settings, run.result, run.grid, run.site);
+    run.warnings = run.log->warnings;
+    for (io::Warning& w : runWarnings(*run.log, run.result, overrides))
+        run.warnings.push_back(std::move(w));
     return run;
 }
 

@@ -41,7 +41,17 @@ struct Run {
     std::optional<GridTrajectory> grid;  ///< none when the settings' grid is "none"
     core::WellSite site;                 ///< the log's, with the settings' latitude
     io::RunDescription description;
+    /// Everything the user must hear of, in order: the log's (the LAS reader's and the raw-log
+    /// profile's, each with its file, line, kind, values and, where one applies, the sample's
+    /// time), then the run's own (an override for a station the log does not have). The CLI
+    /// prints them, result.json lists them, the passport's QC section and the desktop word them
+    /// (text/Wording.h).
+    std::vector<io::Warning> warnings;
 };
+
+/// The run's own warnings: each override for a station the processed log does not have.
+std::vector<io::Warning> runWarnings(const io::RawLogFile& log, const core::ProcessedRun& result,
+                                     const Overrides& overrides);
 
 /// Reads a raw log for a run with these settings: a log without LATI is read when the settings
 /// give a latitude (the log's values are never replaced: the settings override them in the

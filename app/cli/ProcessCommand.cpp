@@ -14,6 +14,7 @@
 #include "io/InputError.h"
 #include "io/MessageText.h"
 #include "io/RunDescription.h"
+#include "io/Warning.h"
 #include "run/Run.h"
 
 namespace apsida::cli {
@@ -162,6 +163,21 @@ void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
         << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m\n";
 }
 
+/// After the summary, on standard error (cli.md "Warnings"): "FILE:LINE: warning: what", at most
+/// kShownWarnings, then "FILE: warning: and N more"; result.json lists them all.
+void printWarnings(const run::Run& run, std::ostream& err) {
+    const std::vector<io::Warning>& warnings = run.warnings;
+    for (std::size_t i = 0; i < warnings.size() && i < kShownWarnings; ++i)
+        err << io::warningLine(warnings[i], warnings[i].text) << '\n';
+    if (warnings.size() > kShownWarnings) {
+        io::Warning more;
+        more.file = run.log->path;
+        err << io::warningLine(more,
+                               "and " + std::to_string(warnings.size() - kShownWarnings) + " more")
+            << '\n';
+    }
+}
+
 }  // namespace
 
 int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& err) {
@@ -192,6 +208,8 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
     }
     for (const std::string& path : written)
         out << "wrote " << path << '\n';
+    out.flush();
+    printWarnings(processed, err);
     return 0;
 }
 

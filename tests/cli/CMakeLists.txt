@@ -8,6 +8,7 @@ add_executable(apsida_cli_tests
   BadInputTest.cpp
   ProcessBadInputTest.cpp
   ProcessCommandTest.cpp
+  ProcessWarningsTest.cpp
   ReportTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
@@ -16,7 +17,7 @@ add_executable(apsida_cli_tests
   VersionTest.cpp
 )
 target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(apsida_cli_tests PRIVATE GTest::gtest_main)
+target_link_libraries(apsida_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(apsida_cli_tests PRIVATE
   APSIDA_CLI="$<TARGET_FILE:apsida-cli>"
   APSIDA_TEST_DATA_DIR="${APSIDA_TEST_DATA_DIR}"

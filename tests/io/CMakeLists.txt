@@ -18,6 +18,7 @@ add_executable(apsida_io_tests
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp
   RawLogWriterTest.cpp
+  RawLogWarningsTest.cpp
   Spe90408AppendixETest.cpp
   StaticRecordAnalysisTest.cpp
   TextTest.cpp

@@ -31,6 +31,13 @@ namespace {
 using test::inputErrorLineOf;
 using test::inputErrorOf;
 
+const Warning* warningOf(const LasFile& f, WarningKind kind) {
+    for (const Warning& w : f.warnings)
+        if (w.kind == kind)
+            return &w;
+    return nullptr;
+}
+
 // --- Small texts ----------------------------------------------------------------------------
 
 /// A LAS 2.0 file: ~V (wrap), ~W with STRT/STOP/NULL, the curve lines and the data lines.
@@ -158,12 +165,17 @@ TEST(LasData, WrappedRecordsSpanLines) {
     EXPECT_EQ(f.curves[4].values, (std::vector<double>{0.4, 1.4}));
 }
 
+// A wrapped record too long is refused; one cut short by the end of the file is its last record,
+// dropped with a warning naming the line it starts on.
 TEST(LasData, WrappedRecordTooLongOrIncompleteNamesItsLine) {
     const std::string curves = " TIME.S :\n A.G :\n B.G :\n";  // ~A on line 13, data from 14
     EXPECT_EQ(inputErrorLineOf([&] { parse(las(curves, "1.0\n 0.1 0.2 0.3\n", "YES")); }), 15);
-    const std::string msg =
-        inputErrorOf([&] { parse(las(curves, "1.0\n 0.1 0.2\n2.0\n", "YES")); });
-    EXPECT_EQ(msg.rfind("t.las:16: wrapped record incomplete", 0), 0u) << msg;
+    const LasFile f = parse(las(curves, "1.0\n 0.1 0.2\n2.0\n", "YES"));
+    EXPECT_EQ(f.rowCount(), 1u);
+    const Warning* cut = warningOf(f, WarningKind::LastRowCut);
+    ASSERT_NE(cut, nullptr);
+    EXPECT_EQ(cut->line, 16u);
+    EXPECT_EQ(cut->text, "the last row has 1 of 3 values (the file ends inside it); dropped");
 }
 
 TEST(LasData, NullComparedNumerically) {
@@ -374,14 +386,41 @@ TEST(LasWarnings, WrongStopIsAWarning) {
     const LasFile f = parse(las(kTwoCurves, "1 10\n2 20\n", "NO", "9.0"));
     ASSERT_EQ(f.warnings.size(), 1u);
     EXPECT_EQ(f.warnings[0].line, 6u);
-    EXPECT_NE(f.warnings[0].message.find("STOP"), std::string::npos);
+    EXPECT_NE(f.warnings[0].text.find("STOP"), std::string::npos);
 }
 
+// Too many values anywhere, too few in a row another row follows: refused. Too few in the last
+// row (the file ends inside it, with or without a line end; comment lines after it change
+// nothing): dropped with a warning.
 TEST(LasErrors, RowWithWrongCountNamesFileAndLine) {
     EXPECT_EQ(inputErrorOf([&] { parse(las(kTwoCurves, "1 10\n2 20 30\n")); }),
               "t.las:14: expected 2 values (one per curve), found 3");
-    EXPECT_EQ(inputErrorOf([&] { parse(las(kTwoCurves, "1 10\n\n3\n")); }),
+    EXPECT_EQ(inputErrorOf([&] { parse(las(kTwoCurves, "1 10\n\n3\n4 40\n")); }),
               "t.las:15: expected 2 values (one per curve), found 1");
+    for (const char* tail : {"3\n", "3", "3\n# the end\n\n"}) {
+        const LasFile f = parse(las(kTwoCurves, std::string("1 10\n\n") + tail));
+        EXPECT_EQ(f.rowCount(), 1u) << tail;
+        const Warning* cut = warningOf(f, WarningKind::LastRowCut);
+        ASSERT_NE(cut, nullptr) << tail;
+        EXPECT_EQ(cut->line, 15u);
+        EXPECT_EQ(cut->file, "t.las");
+    }
+}
+
+// A well-formed number beyond a double (1e400) is read as missing with a warning naming its line,
+// on the fast path's rows and the general path's alike; the words INF and -INFINITY are NULLs.
+TEST(LasWarnings, ANumberBeyondADoubleIsMissingWithItsLine) {
+    const LasFile f = parse(las(kTwoCurves, "1 10\n2 1e400\n3 -1E+999\n4 inf\n5 -INFINITY\n"));
+    ASSERT_EQ(f.rowCount(), 5u);
+    for (std::size_t i = 1; i < 5; ++i)
+        EXPECT_TRUE(std::isnan(f.curves[1].values[i])) << i;
+    std::vector<std::size_t> lines;
+    for (const Warning& w : f.warnings)
+        if (w.kind == WarningKind::NumberOverflow)
+            lines.push_back(w.line);
+    EXPECT_EQ(lines, (std::vector<std::size_t>{14, 15}));
+    EXPECT_EQ(f.warnings.front().text,
+              "curve 'GYRO': '1e400' is beyond the range of a double; read as missing");
 }
 
 TEST(LasErrors, NumberThatDoesNotParse) {

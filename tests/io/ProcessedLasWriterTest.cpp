@@ -73,7 +73,7 @@ TEST(ProcessedLasWriter, ReadsBackAsTheSameSurvey) {
     const std::string text = processedLas(test::exportRun(), test::exportContext());
     const LasFile las = parseLas(text, "processed.las");
     EXPECT_EQ(las.version, "2.0");
-    EXPECT_TRUE(las.warnings.empty()) << las.warnings.front().message;
+    EXPECT_TRUE(las.warnings.empty()) << las.warnings.front().text;
     expectSameSurvey(las);
 
     EXPECT_EQ(las.wellSection.find("WELL")->value, "1234Б");

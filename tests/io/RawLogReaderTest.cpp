@@ -137,18 +137,51 @@ TEST(RawLogReader, GapsInTimeAreReportedWithTheirLine) {
     EXPECT_EQ(f.timeGaps[0].line, 21u + 2 * 10);
     EXPECT_EQ(f.lineOf(10), 41u);
     bool warned = false;
-    for (const LasWarning& w : f.warnings)
-        warned = warned || (w.line == 41 && w.message.find("gap in time") != std::string::npos);
+    for (const Warning& w : f.warnings)
+        warned = warned || (w.line == 41 && w.kind == WarningKind::TimeGap &&
+                            w.text.find("gap in time") != std::string::npos && w.time == 40.0);
     EXPECT_TRUE(warned);
 }
 
+// Time going back is refused; a row repeating the previous row's time is dropped with a warning
+// naming its line, the time and the line of the row kept, every curve losing that row.
 TEST(RawLogReader, TimeMustIncreaseEverywhere) {
     EXPECT_EQ(test::inputErrorOf([] {
                   (void)parseRawLog(rawLog(kWell, "", kCurves,
-                                           "0 10 15 0 0 1 0\n1 10 15 0 0 1 0\n\n1 10 15 0 0 1 0\n"),
+                                           "0 10 15 0 0 1 0\n2 10 15 0 0 1 0\n\n1 10 15 0 0 1 0\n"),
                                     "t.las");
               }),
-              "t.las:24: TIME 1 s does not increase (1 s on line 22)");
+              "t.las:24: TIME 1 s does not increase (2 s on line 22)");
+    // Going back after a repeat is measured against the row kept.
+    EXPECT_EQ(test::inputErrorOf([] {
+                  (void)parseRawLog(rawLog(kWell, "", kCurves,
+                                           "0 10 15 0 0 1 0\n2 10 15 0 0 1 0\n2 10 15 0 0 1 0\n"
+                                           "1.5 10 15 0 0 1 0\n"),
+                                    "t.las");
+              }),
+              "t.las:24: TIME 1.5 s does not increase (2 s on line 22)");
+}
+
+TEST(RawLogReader, ARepeatedTimeDropsTheRowWithAWarning) {
+    const RawLogFile f =
+        parseRawLog(rawLog(kWell, "", kCurves,
+                           "0 10 15 0 0 1 0\n1 11 15 0 0 1 0\n\n1 12 16 0 0 1 0\n1 13 17 0 0 1 0\n"
+                           "2 14 18 0 0 1 0\n"),
+                    "t.las");
+    ASSERT_EQ(f.log.samples.size(), 3u);
+    EXPECT_EQ(f.log.samples.time, (std::vector<double>{0, 1, 2}));
+    EXPECT_EQ(f.log.samples.depth, (std::vector<double>{10, 11, 14}));
+    EXPECT_EQ(f.lineOf(2), 26u);  // the rows' lines follow the drop
+    std::vector<std::size_t> lines;
+    for (const Warning& w : f.warnings) {
+        if (w.kind != WarningKind::TimeRepeated)
+            continue;
+        lines.push_back(w.line);
+        EXPECT_EQ(w.file, "t.las");
+        EXPECT_EQ(w.time, 1.0);
+        EXPECT_EQ(w.text, "TIME 1 s repeats the previous row (line 22); this row is dropped");
+    }
+    EXPECT_EQ(lines, (std::vector<std::size_t>{24, 25}));
 }
 
 TEST(RawLogReader, AParameterWithoutAValueIsAbsent) {

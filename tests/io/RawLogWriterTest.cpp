@@ -112,7 +112,7 @@ TEST(RawLogWriter, RoundTripWithinThePrintedPrecision) {
     ASSERT_EQ(f.header.otherParameters.size(), 1u);
     EXPECT_EQ(f.header.otherParameters[0].value, "J. DOE");
     EXPECT_EQ(f.header.otherText, "simulated");
-    EXPECT_TRUE(f.warnings.empty()) << f.warnings.front().message;
+    EXPECT_TRUE(f.warnings.empty()) << f.warnings.front().text;
 
     // ... and written again from what was read, the same text.
     const std::string again = (tempDir() / "round-trip-2.las").string();

@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""Writes good-small.las and derives the broken raw logs of bad/ from it, with bad/EXPECTED.csv.
+"""Writes good-small.las and derives from it the broken raw logs of bad/ (refused, with
+bad/EXPECTED.csv) and the odd ones of warn/ (read on with a warning, with warn/EXPECTED.csv).
 
-Run from this directory: python3 make_bad_files.py. Each broken file differs from good-small.las
-by one fault; EXPECTED.csv gives the line the reader must name (0: no line applies) and a
-fragment of its message. The directory case is made by the test itself (git keeps no empty
+Run from this directory: python3 make_bad_files.py. Each file differs from good-small.las by one
+fault. bad/EXPECTED.csv gives the line the reader must name (0: no line applies) and a fragment of
+its message. warn/EXPECTED.csv gives, per file, each warning the reader must give beside any other:
+the line (0: none applies), the stable kind code (io/Warning.h) and a fragment of its English,
+and the samples the log keeps. The directory case is made by the test itself (git keeps no empty
 directories): reading a directory must fail with "is a directory" and line 0.
 """
 import math
@@ -119,16 +122,31 @@ def with_rows(change):
 
 
 bad = []  # (file, bytes or text, line, message fragment)
+warn = []  # (file, text, [(line, kind, fragment)], samples kept)
 
 
 def add(name, content, line, fragment):
     bad.append((name, content, line, fragment))
 
 
+def add_warning(name, content, warnings, samples=20):
+    warn.append((name, content, warnings, samples))
+
+
 # Structure
+# A recorder that stops inside its last row: the file ends after a few of that row's values. The
+# row is dropped with a warning; the same cut row in the middle of the data is refused.
 cut = GOOD.rstrip("\n")
-cut = cut[: cut.rfind(" ", 0, len(cut) - 20)]  # the last row ends after a few of its values
-add("truncated-mid-row.las", cut, FIRST_DATA + 19, "values (one per curve)")
+cut = cut[: cut.rfind(" ", 0, len(cut) - 20)]
+add_warning("truncated-mid-row.las", cut,
+            [(FIRST_DATA + 19, "last-row-cut", "the last row has 5 of 8 values")], 19)
+cut_rows = rows()
+cut_line = fmt(cut_rows[9])
+cut_line = cut_line[: cut_line.rfind(" ", 0, len(cut_line) - 20)]
+add("cut-row-mid-file.las",
+    HEADER + "".join(fmt(r) + "\n" for r in cut_rows[:9]) + cut_line + "\n" +
+    "".join(fmt(r) + "\n" for r in cut_rows[10:]),
+    FIRST_DATA + 9, "expected 8 values (one per curve), found 5")
 add("no-ascii-section.las", GOOD[: GOOD.index("~A")], 0, "missing ~A")
 c0, c1 = GOOD.index("~CURVE"), GOOD.index("~OTHER")
 add("no-curve-section.las", GOOD[:c0] + GOOD[c1:], 0, "missing ~C")
@@ -174,8 +192,9 @@ def set_cell(i, k, v):
 
 add("time-decreasing.las", with_rows(set_cell(10, 0, "0.150")), FIRST_DATA + 10,
     "does not increase")
-add("time-repeated.las", with_rows(set_cell(10, 0, "0.180")), FIRST_DATA + 10,
-    "does not increase")
+add_warning("time-repeated.las", with_rows(set_cell(10, 0, "0.180")),
+            [(FIRST_DATA + 10, "time-repeated", "TIME 0.18 s repeats the previous row (line %d)"
+              % (FIRST_DATA + 9))], 19)
 add("time-null.las", with_rows(set_cell(4, 0, "-999.25")), FIRST_DATA + 4, "TIME is missing")
 add("time-nan.las", with_rows(set_cell(4, 0, "NaN")), FIRST_DATA + 4, "TIME is missing")
 add("text-in-number.las", with_rows(set_cell(6, 4, "abc")), FIRST_DATA + 6,
@@ -213,6 +232,43 @@ add("gsf-not-a-number.las", replace_line(GOOD, "GSF.", " GSF.PPM   12O.0 : GYRO 
 add("gkx-unknown-unit.las", replace_line(GOOD, "GKX.", " GKX.MV/G   0.02 : GYRO G X"),
     line_of("GKX."), "unit 'MV/G' is not known")
 
+# Oddities read on with a warning (raw-log.md "Bad files", cli.md "Warnings").
+v0, v1 = GOOD.index("~VERSION"), GOOD.index("~WELL")
+add_warning("no-version-section.las", GOOD[:v0] + GOOD[v1:],
+            [(0, "no-version-section", "no ~VERSION (~V) section; read as LAS 2.0")])
+add_warning("no-null-item.las", drop_lines(GOOD, "NULL."),
+            [(line_of("~WELL"), "no-null", "no NULL item")])
+add_warning("stop-against-data.las", replace_line(GOOD, "STOP.", " STOP.S              9.000 : STOP"),
+            [(line_of("STOP."), "stop-mismatch", "STOP 9.000 differs from the last index value 0.38")])
+add_warning("number-overflow.las", with_rows(set_cell(5, 2, "1e400")),
+            [(FIRST_DATA + 5, "number-overflow", "curve 'GYRO': '1e400' is beyond the range")])
+
+
+def run_on(data):
+    # ACCX and ACCY written with no blank between them: "-0.0196289-0.0040013".
+    data[5][4] = "-" + data[5][4]
+    data[5][3] = data[5][3] + data[5][4]
+    del data[5][4]
+
+
+add_warning("run-on-numbers.las", with_rows(run_on),
+            [(FIRST_DATA + 5, "run-on-split", "split at the minus sign")])
+
+
+def gap(data):
+    for r in data[12:]:
+        r[0] = f"{float(r[0]) + 1.0:.3f}"
+
+
+add_warning("time-gap.las", with_rows(gap),
+            [(FIRST_DATA + 12, "time-gap", "a gap in time of 1.02 s before this row")])
+add_warning("temperature-all-null.las", with_rows(null_column(7)),
+            [(line_of("TEMP."), "temperature-unusable", "curve TEMP has no usable sample")])
+add_warning("repeated-mnemonic.las",
+            replace_line(GOOD, "OPER.", " OPER.              J. DOE : LOGGING ENGINEER\n"
+                         " OPER.              A. ROE : SECOND ENGINEER"),
+            [(line_of("OPER.") + 1, "repeated-mnemonic", "mnemonic 'OPER' repeated")])
+
 if __name__ == "__main__":
     with open("good-small.las", "w") as f:
         f.write(GOOD)
@@ -223,4 +279,13 @@ if __name__ == "__main__":
             f.write(data)
         expected.append(f"{name},{line},{fragment}")
     with open("bad/EXPECTED.csv", "w") as f:
+        f.write("\n".join(expected) + "\n")
+    os.makedirs("warn", exist_ok=True)
+    expected = ["file,line,kind,message_contains,samples"]
+    for name, content, warnings, samples in warn:
+        with open(os.path.join("warn", name), "wb") as f:
+            f.write(content.encode())
+        for line, kind, fragment in warnings:
+            expected.append(f"{name},{line},{kind},{fragment},{samples}")
+    with open("warn/EXPECTED.csv", "w") as f:
         f.write("\n".join(expected) + "\n")
