@@ -16,6 +16,7 @@
 //   gaps in time are warnings. Every warning (the LAS reader's first) lands in
 //   RawLogFile::warnings with its file, line, kind and values (io/Warning.h).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,9 @@ struct RawLogReadOptions {
     bool requireLatitude = true;
     /// A step in time more than gapFactor times the median step is reported as a gap.
     double gapFactor = 5.0;
+    /// The share of the file read (LasReadOptions::progress); false stops the read with
+    /// ReadCancelled. Optional; readRawLog only.
+    std::function<bool(double done)> progress;
 };
 
 /// Reads and checks the raw log at path; throws InputError on any breach of the profile.
