@@ -40,7 +40,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_STRIP_FILES ON)
 # fonts-dejavu-core: the views draw their text (Cyrillic, σ, τ) in DejaVu Sans (views/TextStyle).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, fonts-dejavu-core")
+# qt6-translations-l10n: Qt's own words (the dialogs' buttons) in Russian (qtbase_ru.qm).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, fonts-dejavu-core, qt6-translations-l10n")
 # The library packages from the binaries (dpkg-shlibdeps, in dpkg-dev); without it, the runtime
 # packages of what the build links on Debian 12.
 find_program(APSIDA_DPKG_SHLIBDEPS dpkg-shlibdeps)

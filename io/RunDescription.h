@@ -42,6 +42,7 @@ struct RunDescription {
     std::optional<double> sectionAzimuth;
     std::string logName;         ///< the raw log's file name, never its path
     std::uintmax_t logSize = 0;  ///< [bytes]
+    std::string logSha256;       ///< the raw log's SHA-256, 64 hex digits; empty if unreadable
     std::string softwareVersion;
 };
 

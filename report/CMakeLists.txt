@@ -11,7 +11,7 @@ add_library(apsida_report STATIC
   PlotMapping.cpp
 )
 target_include_directories(apsida_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(apsida_report PUBLIC apsida_io apsida_core Qt6::Gui)
+target_link_libraries(apsida_report PUBLIC apsida_text apsida_io apsida_core Qt6::Gui)
 apsida_target_options(apsida_report)
 
 # The module: one exported symbol (apsida_render_passport); its own copies of core and io stay

@@ -123,19 +123,20 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
                Qt::AlignLeft | Qt::AlignVCenter, caption);
 }
 
-void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, double u) {
+void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, const PassportWords& w,
+              double u) {
     const QPointF c = r.center();
     const double radius = std::min(r.width(), r.height()) / 2.0 - 14.0 * u;
     p.setPen(QPen(QColor(120, 120, 120), 0));
     p.drawEllipse(c, radius, radius);
     p.setFont(QFont(QStringLiteral("DejaVu Sans"), 8, QFont::Bold));
-    const char* names[] = {"N", "E", "S", "W"};
+    const QString names[] = {w.roseN, w.roseE, w.roseS, w.roseW};
     for (int k = 0; k < 4; ++k) {
         const double a = k * 90.0 * kDegree;  // clockwise from north, up
         const QPointF at(c.x() + (radius + 8 * u) * std::sin(a),
                          c.y() - (radius + 8 * u) * std::cos(a));
         p.drawText(QRectF(at.x() - 8 * u, at.y() - 7 * u, 16 * u, 14 * u), Qt::AlignCenter,
-                   QString::fromLatin1(names[k]));
+                   names[k]);
     }
     int n = 0;
     for (const core::StationReport& st : run.run.point.stations) {
@@ -192,7 +193,7 @@ void drawPassportPlots(QPainter& p, const QRectF& page, const PassportInput& in,
     drawPlan(p, frame(p, cells[0], w.plan, u), plan, acc, w, u);
     polyline(p, frame(p, cells[1], w.section, u), section, true, true, QColor(20, 60, 160), u);
     polyline(p, frame(p, cells[2], w.azError, u), sigma, false, false, QColor(200, 90, 20), u);
-    drawRose(p, frame(p, cells[3], w.rose, u), run, u);
+    drawRose(p, frame(p, cells[3], w.rose, u), run, w, u);
 }
 
 }  // namespace apsida::report

@@ -24,7 +24,7 @@
 #include "PlotMapping.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
-#include "io/MessageText.h"
+#include "text/Wording.h"
 
 namespace apsida::report {
 
@@ -78,12 +78,11 @@ QString tableStart() {
 
 /// The accuracy statement: the model, the confidence, what it is relative to, the table and the
 /// bottom-hole sentence; without a covariance only the reason (never zeros).
-QString accuracyHtml(const AccuracyStatement& acc, const PassportWords& w) {
+QString accuracyHtml(const AccuracyStatement& acc, const PassportWords& w,
+                     const text::Wording& say) {
     QString h = QStringLiteral("<h3>%1</h3>").arg(esc(w.accuracy));
     if (!acc.stated || acc.rows.empty())
-        return h +
-               QStringLiteral("<p>%1</p>")
-                   .arg(esc(w.accNotStated.arg(QString::fromStdString(io::englishText(acc.note)))));
+        return h + QStringLiteral("<p>%1</p>").arg(esc(w.accNotStated.arg(say.messages(acc.note))));
     h += QStringLiteral("<p>%1</p><p>%2</p>")
              .arg(esc(w.accModel.arg(QLatin1String(core::kOneAxisModelName))),
                   esc(w.accConfidence.arg(num(acc.referenceDepth, 2))));
@@ -142,6 +141,8 @@ std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
     rows.emplace_back(
         w.log,
         w.logValue.arg(QString::fromStdString(d.logName)).arg(static_cast<qulonglong>(d.logSize)));
+    if (!d.logSha256.empty())
+        rows.emplace_back(w.logChecksum, QString::fromStdString(d.logSha256));
     rows.emplace_back(w.software,
                       QStringLiteral("Apsida ") + QString::fromStdString(d.softwareVersion));
     rows.emplace_back(w.processedAt, QDateTime::fromSecsSinceEpoch(in.processedAt, Qt::UTC)
@@ -150,8 +151,25 @@ std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
     return rows;
 }
 
+/// Every warning of the reader and the run, worded in the passport's language: where (the line of
+/// the log, when one applies) and what; "none" when the log was read without one.
+QString warningsHtml(const std::vector<io::Warning>& warnings, const PassportWords& w,
+                     const text::Wording& say) {
+    QString h = QStringLiteral("<h3>%1</h3>").arg(esc(w.warnings));
+    if (warnings.empty())
+        return h + QStringLiteral("<p>%1</p>").arg(esc(w.noWarnings));
+    h += tableStart() + headerRow({w.warnWhere, w.warnText});
+    for (const io::Warning& warning : warnings) {
+        const QString where = warning.line > 0 ? w.warnLine.arg(warning.line) : QString();
+        h += QStringLiteral("<tr><td>%1</td><td>%2</td></tr>")
+                 .arg(esc(where), esc(say.warning(warning)));
+    }
+    return h + QStringLiteral("</table>");
+}
+
 QString html(const PassportInput& in, const PassportWords& w, const AccuracyStatement& acc) {
     const core::ProcessedRun& run = *in.run;
+    const text::Wording say(in.language);
     const io::RawLogFile& f = *in.log;
     const auto& s = f.header.strings;
     // As processed: the project's rotary-table elevation wins over the log's EKB (run::process).
@@ -192,7 +210,7 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
     h += item(w.convergence,
               in.convergence ? deg(*in.convergence, 4) + QStringLiteral(" °") : QString());
     h += item(w.ekb, site.rotaryTableElevation
-                         ? num(*site.rotaryTableElevation, 2) + QStringLiteral(" m")
+                         ? num(*site.rotaryTableElevation, 2) + QStringLiteral(" ") + w.metre
                          : QString());
     h += item(w.ground, site.groundElevation
                             ? num(*site.groundElevation, 2) + QStringLiteral(" ") + w.metre
@@ -216,7 +234,7 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
                   deg(p.doglegPer(10.0), 2)});
     }
     h += QStringLiteral("</table>");
-    h += accuracyHtml(acc, w);
+    h += accuracyHtml(acc, w, say);
 
     h += QStringLiteral("<h3>%1</h3>").arg(esc(w.qcTitle)) + tableStart();
     h += headerRow({w.station, w.md, w.status, w.positions, w.formula, w.sigmaAz, w.earthRate,
@@ -228,17 +246,17 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
         const core::StationResult* r = st.ok && st.result ? &*st.result : nullptr;
         QString flags;
         for (const core::Message& fl : st.flags)
-            flags += (flags.isEmpty() ? QString() : QStringLiteral("; ")) +
-                     QString::fromStdString(io::englishText(fl));
+            flags += (flags.isEmpty() ? QString() : QStringLiteral("; ")) + say.message(fl);
         h += row({QString::number(n), num(st.segment.depth, 2), st.ok ? w.ok : w.rejected,
                   QString::number(st.segment.positions.size()),
                   r ? QString::fromUtf8(core::toString(r->formula).data()) : QString(),
                   r && r->azimuthDefined ? deg(r->azimuth.sigma) : QString(),
                   r ? num(core::units::radpsToDegph(r->earthRateCheck), 3) : QString(),
-                  QString::fromStdString(io::englishText(st.reason)), flags});
+                  say.messages(st.reason), flags});
         anyWhipstock = anyWhipstock || (r && r->inclination.value < 5.0 * kDegree);
     }
     h += QStringLiteral("</table>");
+    h += warningsHtml(in.warnings, w, say);
 
     if (!run.comparison.empty()) {
         h += QStringLiteral("<h3>%1</h3>").arg(esc(w.inOut)) + tableStart();

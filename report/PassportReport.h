@@ -18,6 +18,7 @@
 #include "io/RawLogFile.h"
 #include "io/RunDescription.h"
 #include "io/TrajectoryTable.h"
+#include "io/Warning.h"
 
 class QPagedPaintDevice;
 
@@ -35,7 +36,9 @@ struct PassportInput {
     std::optional<io::GridValues> wellheadGrid;
     std::optional<double> convergence;  ///< γ [rad]
     io::RunDescription description;     ///< the processing parameters (run::describe)
-    std::int64_t processedAt = 0;       ///< when the run was processed [s since 1970, UTC]
+    /// The run's warnings (run::Run::warnings): the QC section lists them.
+    std::vector<io::Warning> warnings;
+    std::int64_t processedAt = 0;  ///< when the run was processed [s since 1970, UTC]
 };
 
 /// The PDF (A4) as bytes; false with the reason in `error`.

@@ -4,110 +4,120 @@ namespace apsida::report {
 
 PassportWords passportWords(const QString& lang) {
     if (lang == QStringLiteral("ru"))
-        return {QString::fromUtf8("Паспорт скважины: инклинометрия"),
-                QString::fromUtf8("Данные скважины"),
-                QString::fromUtf8("Месторождение"),
-                QString::fromUtf8("Куст / площадь"),
-                QString::fromUtf8("Скважина"),
-                QString::fromUtf8("Недропользователь"),
-                QString::fromUtf8("Сервисная компания"),
-                QString::fromUtf8("Прибор"),
-                QString::fromUtf8("Заводской номер"),
-                QString::fromUtf8("Дата поверки"),
-                QString::fromUtf8("Дата замера"),
-                QString::fromUtf8("Интервал замера"),
-                QString::fromUtf8("Исполнители"),
-                QString::fromUtf8("Широта устья"),
-                QString::fromUtf8("Долгота устья"),
-                QString::fromUtf8("Широта, принятая в расчёте"),
-                QString::fromUtf8("Картографическая проекция"),
-                QString::fromUtf8("Устье в проекции (X, Y)"),
-                QString::fromUtf8("Сближение меридианов"),
-                QString::fromUtf8("Альтитуда стола ротора"),
-                QString::fromUtf8("Альтитуда устья"),
-                QString::fromUtf8("Инклинометрия"),
-                QString::fromUtf8("Глубина по стволу, м"),
-                QString::fromUtf8("Зенитный угол, °"),
-                QString::fromUtf8("Азимут истинный, °"),
-                QString::fromUtf8("Дирекционный угол, °"),
-                QString::fromUtf8("Вертикальная глубина, м"),
-                QString::fromUtf8("Удлинение, м"),
-                QString::fromUtf8("Абс. отметка, м"),
-                QString::fromUtf8("X (север), м"),
-                QString::fromUtf8("Y (восток), м"),
-                QString::fromUtf8("Смещение, м"),
-                QString::fromUtf8("Азимут смещения, °"),
-                QString::fromUtf8("Интенсивность, °/10 м"),
-                QString::fromUtf8("Контроль качества по точкам"),
-                QString::fromUtf8("Точка"),
-                QString::fromUtf8("Состояние"),
-                QString::fromUtf8("Положений"),
-                QString::fromUtf8("Формула"),
-                QString::fromUtf8("Причина"),
-                QString::fromUtf8("σ азимута, °"),
-                QString::fromUtf8("Контроль Ω гор., °/ч"),
-                QString::fromUtf8("Замечания"),
-                QString::fromUtf8("Сравнение спуска и подъёма"),
-                QString::fromUtf8("Ориентирование отклонителя"),
-                QString::fromUtf8("Азимут метки, °"),
-                QString::fromUtf8("Угол установки, °"),
-                QString::fromUtf8("σ, °"),
-                QString::fromUtf8("Графики"),
-                QString::fromUtf8("План"),
-                QString::fromUtf8("Вертикальный профиль"),
-                QString::fromUtf8("Погрешность азимута по глубине"),
-                QString::fromUtf8("Ориентирование отклонителя (по часовой, взгляд вниз)"),
-                QString::fromUtf8("Параметры обработки"),
-                QString::fromUtf8("Программа"),
-                QString::fromUtf8("принята"),
-                QString::fromUtf8("отбракована"),
-                QString::fromUtf8("—"),
-                QString::fromUtf8("стр."),
-                QString::fromUtf8("ΔЗУ, °"),
-                QString::fromUtf8("ΔАз, °"),
-                QString::fromUtf8("Допуск"),
-                QString::fromUtf8("да"),
-                QString::fromUtf8("нет"),
-                QString::fromUtf8("м"),
-                QString::fromUtf8("Оценка точности"),
-                QString::fromUtf8("Вид съёмки"),
-                QString::fromUtf8("точечная"),
-                QString::fromUtf8("непрерывная"),
-                QString::fromUtf8("Эллипс в плане 95 %: большая полуось, м"),
-                QString::fromUtf8("Малая полуось, м"),
-                QString::fromUtf8("Азимут большой оси, °"),
-                QString::fromUtf8("В апсидальной плоскости ±, м"),
-                QString::fromUtf8("Поперёк апсидальной плоскости ±, м"),
-                QString::fromUtf8("σ вертикальной глубины, м"),
-                QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
-                QString::fromUtf8(
-                    "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
-                    "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
-                    "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
-                    "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
-                    "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
-                    "интервала и двух его точек; распространены по интервалам метода минимальной "
-                    "кривизны."),
-                QString::fromUtf8(
-                    "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси "
-                    "k = 2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
-                    "Относительно первой точки замера (глубина по стволу %1 м): участок выше неё "
-                    "(от точки привязки или устья) не учтён."),
-                QString::fromUtf8(
-                    "«В апсидальной плоскости» и «поперёк апсидальной плоскости»: полуширина "
-                    "эллипса 95 % в плоскости, нормальной к оси скважины, вдоль апсидальной "
-                    "плоскости и поперёк неё."),
-                QString::fromUtf8("Приведены все точки точечной съёмки; из точек непрерывной "
-                                  "съёмки — первая на каждые %1 м (все точки — в таблице "
-                                  "инклинометрии) и самая глубокая."),
-                QString::fromUtf8(
-                    "На глубине по стволу %1 м положение забоя находится внутри эллипса с "
-                    "полуосями %2 м × %3 м (95 %), азимут большой оси %4°; вертикальная глубина "
-                    "± %5 м (95 %)."),
-                QString::fromUtf8("Точность не оценена: %1."),
-                QString::fromUtf8("Эллипсы погрешностей 95 % (%1)"),
-                QString::fromUtf8("увеличены ×%1"),
-                QString::fromUtf8("в масштабе плана")};
+        return {
+            QString::fromUtf8("Паспорт скважины: инклинометрия"),
+            QString::fromUtf8("Данные скважины"),
+            QString::fromUtf8("Месторождение"),
+            QString::fromUtf8("Куст / площадь"),
+            QString::fromUtf8("Скважина"),
+            QString::fromUtf8("Недропользователь"),
+            QString::fromUtf8("Сервисная компания"),
+            QString::fromUtf8("Прибор"),
+            QString::fromUtf8("Заводской номер"),
+            QString::fromUtf8("Дата поверки"),
+            QString::fromUtf8("Дата замера"),
+            QString::fromUtf8("Интервал замера"),
+            QString::fromUtf8("Исполнители"),
+            QString::fromUtf8("Широта устья"),
+            QString::fromUtf8("Долгота устья"),
+            QString::fromUtf8("Широта, принятая в расчёте"),
+            QString::fromUtf8("Картографическая проекция"),
+            QString::fromUtf8("Устье в проекции (X, Y)"),
+            QString::fromUtf8("Сближение меридианов"),
+            QString::fromUtf8("Альтитуда стола ротора"),
+            QString::fromUtf8("Альтитуда устья"),
+            QString::fromUtf8("Инклинометрия"),
+            QString::fromUtf8("Глубина по стволу, м"),
+            QString::fromUtf8("Зенитный угол, °"),
+            QString::fromUtf8("Азимут истинный, °"),
+            QString::fromUtf8("Дирекционный угол, °"),
+            QString::fromUtf8("Вертикальная глубина, м"),
+            QString::fromUtf8("Удлинение, м"),
+            QString::fromUtf8("Абс. отметка, м"),
+            QString::fromUtf8("X (север), м"),
+            QString::fromUtf8("Y (восток), м"),
+            QString::fromUtf8("Смещение, м"),
+            QString::fromUtf8("Азимут смещения, °"),
+            QString::fromUtf8("Интенсивность, °/10 м"),
+            QString::fromUtf8("Контроль качества по точкам"),
+            QString::fromUtf8("Точка"),
+            QString::fromUtf8("Состояние"),
+            QString::fromUtf8("Положений"),
+            QString::fromUtf8("Формула"),
+            QString::fromUtf8("Причина"),
+            QString::fromUtf8("σ азимута, °"),
+            QString::fromUtf8("Контроль Ω гор., °/ч"),
+            QString::fromUtf8("Замечания"),
+            QString::fromUtf8("Сравнение спуска и подъёма"),
+            QString::fromUtf8("Ориентирование отклонителя"),
+            QString::fromUtf8("Азимут метки, °"),
+            QString::fromUtf8("Угол установки, °"),
+            QString::fromUtf8("σ, °"),
+            QString::fromUtf8("Графики"),
+            QString::fromUtf8("План"),
+            QString::fromUtf8("Вертикальный профиль"),
+            QString::fromUtf8("Погрешность азимута по глубине"),
+            QString::fromUtf8("Ориентирование отклонителя (по часовой, взгляд вниз)"),
+            QString::fromUtf8("Параметры обработки"),
+            QString::fromUtf8("Программа"),
+            QString::fromUtf8("принята"),
+            QString::fromUtf8("отбракована"),
+            QString::fromUtf8("—"),
+            QString::fromUtf8("стр."),
+            QString::fromUtf8("ΔЗУ, °"),
+            QString::fromUtf8("ΔАз, °"),
+            QString::fromUtf8("Допуск"),
+            QString::fromUtf8("да"),
+            QString::fromUtf8("нет"),
+            QString::fromUtf8("м"),
+            QString::fromUtf8("Оценка точности"),
+            QString::fromUtf8("Вид съёмки"),
+            QString::fromUtf8("точечная"),
+            QString::fromUtf8("непрерывная"),
+            QString::fromUtf8("Эллипс в плане 95 %: большая полуось, м"),
+            QString::fromUtf8("Малая полуось, м"),
+            QString::fromUtf8("Азимут большой оси, °"),
+            QString::fromUtf8("В апсидальной плоскости ±, м"),
+            QString::fromUtf8("Поперёк апсидальной плоскости ±, м"),
+            QString::fromUtf8("σ вертикальной глубины, м"),
+            QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
+            QString::fromUtf8(
+                "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
+                "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
+                "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
+                "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
+                "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
+                "интервала и двух его точек; распространены по интервалам метода минимальной "
+                "кривизны."),
+            QString::fromUtf8(
+                "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси — "
+                "2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
+                "Относительно первой точки замера (глубина по стволу %1 м): участок выше неё "
+                "(от точки привязки или устья) не учтён."),
+            QString::fromUtf8(
+                "«В апсидальной плоскости» и «поперёк апсидальной плоскости»: полуширина "
+                "эллипса 95 % в плоскости, нормальной к оси скважины, вдоль апсидальной "
+                "плоскости и поперёк неё."),
+            QString::fromUtf8("Приведены все точки точечной съёмки; из точек непрерывной "
+                              "съёмки — первая на каждые %1 м (все точки — в таблице "
+                              "инклинометрии) и самая глубокая."),
+            QString::fromUtf8(
+                "На глубине по стволу %1 м положение забоя находится внутри эллипса с "
+                "полуосями %2 м × %3 м (95 %), азимут большой оси %4°; вертикальная глубина "
+                "± %5 м (95 %)."),
+            QString::fromUtf8("Точность не оценена: %1."),
+            QString::fromUtf8("Эллипсы погрешностей 95 % (%1)"),
+            QString::fromUtf8("увеличены ×%1"),
+            QString::fromUtf8("в масштабе плана"),
+            QString::fromUtf8("Предупреждения при чтении и обработке"),
+            QString::fromUtf8("Где"),
+            QString::fromUtf8("Предупреждение"),
+            QString::fromUtf8("нет"),
+            QString::fromUtf8("строка %1"),
+            QString::fromUtf8("С"),
+            QString::fromUtf8("В"),
+            QString::fromUtf8("Ю"),
+            QString::fromUtf8("З")};
     return {QStringLiteral("Well passport: directional survey"),
             QStringLiteral("Well data"),
             QStringLiteral("Field"),
@@ -204,7 +214,16 @@ PassportWords passportWords(const QString& lang) {
             QStringLiteral("Accuracy not stated: %1."),
             QStringLiteral("95 % ellipses (%1)"),
             QStringLiteral("drawn %1× enlarged"),
-            QStringLiteral("to the plan's scale")};
+            QStringLiteral("to the plan's scale"),
+            QStringLiteral("Warnings of the reading and the processing"),
+            QStringLiteral("Where"),
+            QStringLiteral("Warning"),
+            QStringLiteral("none"),
+            QStringLiteral("line %1"),
+            QStringLiteral("N"),
+            QStringLiteral("E"),
+            QStringLiteral("S"),
+            QStringLiteral("W")};
 }
 
 ParameterWords parameterWords(const QString& lang) {
@@ -237,7 +256,8 @@ ParameterWords parameterWords(const QString& lang) {
             QString::fromUtf8("Файл замера"),
             QString::fromUtf8("%1 (%2 байт)"),
             QString::fromUtf8("Программа"),
-            QString::fromUtf8("Дата обработки")};
+            QString::fromUtf8("Дата обработки"),
+            QString::fromUtf8("Контрольная сумма файла замера (SHA-256)")};
     return {QStringLiteral("Rate estimator"),
             {QStringLiteral("least squares (LSQ)"), QStringLiteral("closed form, corrected"),
              QStringLiteral("the paper's closed form")},
@@ -263,7 +283,8 @@ ParameterWords parameterWords(const QString& lang) {
             QStringLiteral("Raw log"),
             QStringLiteral("%1 (%2 bytes)"),
             QStringLiteral("Software"),
-            QStringLiteral("Processed on")};
+            QStringLiteral("Processed on"),
+            QStringLiteral("Raw log checksum (SHA-256)")};
 }
 
 /// The processing parameters of run::describe, worded: one (name, value) per row.

@@ -18,13 +18,17 @@ struct PassportWords {
     QString accuracy, accSource, accStation, accContinuous, accMajor, accMinor, accMajorAz,
         accHighSide, accLateral, accSigmaTvd, accTvd95, accModel, accConfidence, accAxes, accRows,
         accBottom, accNotStated, ellipses, ellipsesScaled, ellipsesToScale;
+    // The warnings of the reader and the run (the QC section): title, columns, none.
+    QString warnings, warnWhere, warnText, noWarnings, warnLine;
+    // The rose's compass letters.
+    QString roseN, roseE, roseS, roseW;
 };
 
 /// The words of the processing parameters' table.
 struct ParameterWords {
     QString estimator, estimatorName[3], formula, formulaName[5], step, spans, spansClosed,
         spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieSource[3], tieValues,
-        doglegPer, log, logValue, software, processedAt;
+        doglegPer, log, logValue, software, processedAt, logChecksum;
 };
 
 /// "en" or "ru" (anything else: English).

@@ -95,6 +95,7 @@ report::PassportInput passportInput(const Run& run, const std::string& language,
     in.language = QString::fromStdString(language);
     in.description = run.description;
     in.processedAt = processedAt;
+    in.warnings = run.warnings;
     if (run.grid) {
         in.grid = run.grid->values;
         in.gridName = QString::fromStdString(run.grid->crsName);

@@ -1,5 +1,8 @@
 #include "run/Run.h"
 
+#include <QCryptographicHash>
+#include <QFile>
+#include <QString>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -68,6 +71,22 @@ std::optional<GridTrajectory> gridTrajectory(const std::vector<core::TrajectoryP
     return out;
 }
 
+namespace {
+
+/// The file's SHA-256 as 64 hex digits (the passport names the log by its name and this); empty
+/// when it cannot be read.
+std::string sha256OfFile(const std::string& path) {
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file))
+        return {};
+    return hash.result().toHex().toStdString();
+}
+
+}  // namespace
+
 io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings& settings,
                             const core::ProcessedRun& result,
                             const std::optional<GridTrajectory>& grid, const core::WellSite& site) {
@@ -111,6 +130,7 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     std::error_code ec;
     const auto size = std::filesystem::file_size(log.path, ec);
     d.logSize = ec ? 0 : size;
+    d.logSha256 = sha256OfFile(log.path);
     d.softwareVersion = kVersion;
     return d;
 }

@@ -32,10 +32,11 @@ endfunction()
 apsida_layer(core)
 apsida_layer(geodesy   core)
 apsida_layer(io        core)
-apsida_layer(report    io core)
-apsida_layer(views     geodesy io core)
-apsida_layer(run       report geodesy io core)
-apsida_layer(app       run views report geodesy io core)
+apsida_layer(text      io core)
+apsida_layer(report    text io core)
+apsida_layer(views     text geodesy io core)
+apsida_layer(run       report text geodesy io core)
+apsida_layer(app       run views report text geodesy io core)
 # Of report, run sees the passport's interface only: the passport is loaded on demand.
 set(layer.run.only.report report/PassportReport.h)
 
@@ -68,6 +69,8 @@ apsida_rule(geodesy NOT <fstream> <filesystem> WHY "geodesy opens no files; PROJ
 apsida_rule(geodesy NOT PROJ EXCEPT geodesy/ProjContext.h
             WHY "proj.h only in geodesy/ProjContext.h, so that no header hands PROJ's C API on")
 apsida_rule(io NOT Qt* VTK)
+apsida_rule(text QT QtCore WHY "text: Qt Core only (the CLI words its messages without Qt Gui)")
+apsida_rule(text NOT VTK)
 apsida_rule(report NOT VTK)
 apsida_rule(report QT QtCore QtGui WHY "report: Qt Core and Gui only, no widgets")
 apsida_rule(views/*.h NOT VTK WHY "VTK only in views/*.cpp: headers forward-declare")
@@ -86,7 +89,7 @@ set(core_stdio_regex "(^|[^A-Za-z0-9_])((${stdio_functions})[ \t]*\\(|FILE[ \t]*
 
 # No source file longer than this (the anchors' 3,000-line files are what to avoid).
 set(max_lines 800)
-set(length_layers core geodesy io report views run app tests)
+set(length_layers core geodesy io text report views run app tests)
 # Allowed for now, each as path:the length it may not exceed. An entry must go as soon as its file
 # is back under max_lines or gone (the check fails until it is).
 set(long_files_allowed "")

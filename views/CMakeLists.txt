@@ -35,7 +35,7 @@ set_target_properties(apsida_views PROPERTIES AUTOMOC ON)
 add_library(apsida::views ALIAS apsida_views)
 target_include_directories(apsida_views PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida_views
-  PUBLIC apsida_io apsida_geodesy apsida_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
+  PUBLIC apsida_text apsida_io apsida_geodesy apsida_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
   PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views MODULES ${VTK_LIBRARIES})
 apsida_target_options(apsida_views)

@@ -7,7 +7,7 @@
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
-#include "io/MessageText.h"
+#include "text/Wording.h"
 
 namespace apsida::views {
 
@@ -73,9 +73,9 @@ QVariant ContinuousTableModel::data(const QModelIndex& index, int role) const {
         return index.column() == Flags ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                        : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && index.column() == Flags) {
-        QStringList lines{QString::fromStdString(io::englishText(span.reason))};
+        QStringList lines{text::Wording().say(span.reason)};
         for (const core::Message& f : span.result->flags)
-            lines << QString::fromStdString(io::englishText(f));
+            lines << text::Wording().say(f);
         return lines.join('\n');
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -98,8 +98,8 @@ QVariant ContinuousTableModel::data(const QModelIndex& index, int role) const {
         case Flags: {
             QStringList flags;
             for (const core::Message& m : span.result->flags) {
-                const std::string f = io::englishText(m);
-                flags << QString::fromStdString(f.substr(0, f.find(':')));
+                const QString f = text::Wording().say(m);
+                flags << f.left(f.indexOf(QLatin1Char(':')));
             }
             return flags.join(QStringLiteral(", "));
         }

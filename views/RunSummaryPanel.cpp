@@ -7,7 +7,7 @@
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
-#include "io/MessageText.h"
+#include "text/Wording.h"
 
 namespace apsida::views {
 
@@ -70,8 +70,7 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
                            .arg(c.span.startDepth, 0, 'f', 1)
                            .arg(c.span.endDepth, 0, 'f', 1);
         if (!c.solved || !c.result) {
-            spans << line + tr(", not solved: %1")
-                                .arg(QString::fromStdString(io::englishText(c.reason)));
+            spans << line + tr(", not solved: %1").arg(text::Wording().say(c.reason));
             continue;
         }
         const core::ContinuousResult& r = *c.result;
@@ -125,8 +124,7 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
         const QString why =
             run.uncertaintyNote.empty()
                 ? tr("not stated")
-                : tr("not stated: %1")
-                      .arg(QString::fromStdString(io::englishText(run.uncertaintyNote)));
+                : tr("not stated: %1").arg(text::Wording().say(run.uncertaintyNote));
         value("ellipse")->setText(why);
         value("tvd")->setText(why);
         return;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/base/Units.h"
-#include "io/MessageText.h"
+#include "text/Wording.h"
 
 namespace apsida::views {
 
@@ -109,9 +109,9 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
                    ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                    : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && (index.column() == Reason || index.column() == Flags)) {
-        QStringList lines{QString::fromStdString(io::englishText(s.reason))};
+        QStringList lines{text::Wording().say(s.reason)};
         for (const core::Message& f : s.flags)
-            lines << QString::fromStdString(io::englishText(f));
+            lines << text::Wording().say(f);
         return lines.join('\n');
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -134,7 +134,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
             return r ? formulaName(r->formula) + (o.formula ? QStringLiteral(" *") : QString())
                      : QString();
         case Reason:
-            return QString::fromStdString(io::englishText(s.reason));
+            return text::Wording().say(s.reason);
         case Positions:
             return static_cast<int>(s.segment.positions.size());
         case Toolface:

@@ -12,10 +12,10 @@
 #include "core/uncertainty/OneAxisUncertainty.h"
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
-#include "io/MessageText.h"
 #include "io/RunDescription.h"
 #include "io/Warning.h"
 #include "run/Run.h"
+#include "text/Wording.h"
 
 namespace apsida::cli {
 
@@ -24,6 +24,10 @@ using io::formatDegrees;
 using io::formatFixed;
 
 namespace {
+
+std::string say(const QString& text) {
+    return text.toStdString();
+}
 
 /// The folder the results go to: the option, else `<stem>-apsida/` beside the log, else the same
 /// name in the current folder when the log's folder is not writable. Nothing is created here:
@@ -43,7 +47,7 @@ fs::path outputFolder(const ProcessRequest& request, std::ostream& err) {
     return name;
 }
 
-void printSummary(const run::Run& run, std::ostream& out) {
+void printSummary(const run::Run& run, const text::Wording& w, std::ostream& out) {
     const io::RawLogFile& file = *run.log;
     const core::PointSurvey& survey = run.result.run.point;
     const io::RunDescription& d = run.description;
@@ -79,7 +83,7 @@ void printSummary(const run::Run& run, std::ostream& out) {
         ++number;
         out << "  " << number << "  md " << formatFixed(r.segment.depth, 2) << " m  ";
         if (!r.ok) {
-            out << "REJECTED: " << io::englishText(r.reason) << '\n';
+            out << "REJECTED: " << say(w.messages(r.reason)) << '\n';
             continue;
         }
         const core::StationResult& q = *r.result;
@@ -95,7 +99,7 @@ void printSummary(const run::Run& run, std::ostream& out) {
         if (!r.flags.empty())
             ++flagged;
         for (const core::Message& flag : r.flags)
-            out << "     QC " << io::englishText(flag) << '\n';
+            out << "     QC " << say(w.message(flag)) << '\n';
     }
     out << "QC: "
         << (flagged == 0 ? std::string("no flags")
@@ -103,16 +107,16 @@ void printSummary(const run::Run& run, std::ostream& out) {
         << '\n';
 }
 
-void printContinuous(const core::RunSurvey& run, std::ostream& out) {
+void printContinuous(const core::RunSurvey& run, const text::Wording& w, std::ostream& out) {
     for (const core::ContinuousSpanReport& c : run.continuous) {
         out << "continuous " << formatFixed(c.span.startDepth, 1) << " to "
             << formatFixed(c.span.endDepth, 1) << " m: ";
         if (!c.solved) {
-            out << "NOT SOLVED: " << io::englishText(c.reason) << '\n';
+            out << "NOT SOLVED: " << say(w.message(c.reason)) << '\n';
             continue;
         }
         const core::ContinuousResult& r = *c.result;
-        out << r.points.size() << " points, " << io::englishText(c.reason);
+        out << r.points.size() << " points, " << say(w.message(c.reason));
         if (r.closure.closed)
             out << "; misfit " << formatDegrees(r.closure.misfit, 3) << " +- "
                 << formatDegrees(r.closure.misfitSigma, 3) << " deg, initial azimuth "
@@ -123,7 +127,7 @@ void printContinuous(const core::RunSurvey& run, std::ostream& out) {
                 << " deg";
         out << '\n';
         for (const core::Message& flag : r.flags)
-            out << "     QC " << io::englishText(flag) << '\n';
+            out << "     QC " << say(w.message(flag)) << '\n';
     }
 }
 
@@ -144,10 +148,10 @@ void printComparison(const std::vector<core::ComparisonRow>& rows, std::ostream&
 }
 
 /// The accuracy at the deepest point by the tool's own model (the passport states the same).
-void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
+void printUncertainty(const core::ProcessedRun& r, const text::Wording& w, std::ostream& out) {
     if (r.accuracy.empty()) {
         if (!r.uncertaintyNote.empty())
-            out << "uncertainty: " << io::englishText(r.uncertaintyNote) << '\n';
+            out << "uncertainty: " << say(w.messages(r.uncertaintyNote)) << '\n';
         return;
     }
     const core::TrajectoryPoint& p = r.trajectory.back();
@@ -163,18 +167,19 @@ void printUncertainty(const core::ProcessedRun& r, std::ostream& out) {
         << formatFixed(r.trajectory.front().station.measuredDepth, 1) << " m\n";
 }
 
-/// After the summary, on standard error (cli.md "Warnings"): "FILE:LINE: warning: what", at most
+/// After the summary, on standard error (cli.md "Warnings"): "FILE:LINE: warning: KIND: what",
+/// the kind's stable code untranslated and its text in the wording's language, at most
 /// kShownWarnings, then "FILE: warning: and N more"; result.json lists them all.
-void printWarnings(const run::Run& run, std::ostream& err) {
+void printWarnings(const run::Run& run, const text::Wording& w, std::ostream& err) {
     const std::vector<io::Warning>& warnings = run.warnings;
     for (std::size_t i = 0; i < warnings.size() && i < kShownWarnings; ++i)
-        err << io::warningLine(warnings[i], warnings[i].text) << '\n';
+        err << io::warningLine(warnings[i], std::string(io::warningCode(warnings[i].kind)) + ": " +
+                                                say(w.warning(warnings[i])))
+            << '\n';
     if (warnings.size() > kShownWarnings) {
         io::Warning more;
         more.file = run.log->path;
-        err << io::warningLine(more,
-                               "and " + std::to_string(warnings.size() - kShownWarnings) + " more")
-            << '\n';
+        err << io::warningLine(more, say(w.andMore(warnings.size() - kShownWarnings))) << '\n';
     }
 }
 
@@ -190,15 +195,18 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
     outputs.folder = outputFolder(request, err).string();
     const std::vector<std::string> written = run::writeOutputs(processed, outputs);
 
-    printSummary(processed, out);
-    printContinuous(result.run, out);
+    // The summary is English; the warnings' text after the untranslated "warning: KIND:" is in
+    // the language of --lang (cli.md "Warnings").
+    const text::Wording english(QStringLiteral("en"));
+    printSummary(processed, english, out);
+    printContinuous(result.run, english, out);
     printComparison(result.comparison, out);
     for (const core::Message& flag : result.qc.flags)
-        out << "QC run: " << io::englishText(flag) << '\n';
+        out << "QC run: " << say(english.message(flag)) << '\n';
     if (!result.trajectory.empty())
         out << "trajectory: " << result.trajectory.size() << " points; "
             << io::tieSourceSentence(result.tieSource) << '\n';
-    printUncertainty(result, out);
+    printUncertainty(result, english, out);
     if (processed.grid) {
         const run::GridTrajectory& g = *processed.grid;
         out << "grid " << g.crsName << ": wellhead E " << formatFixed(g.wellhead.easting, 2)
@@ -209,7 +217,7 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
     for (const std::string& path : written)
         out << "wrote " << path << '\n';
     out.flush();
-    printWarnings(processed, err);
+    printWarnings(processed, text::Wording(QString::fromStdString(outputs.language)), err);
     return 0;
 }
 

@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
                            "EPSG:n or none (default utm)");
     processCmd->add_option("--report", process.outputs.passportPath,
                            "write the well passport (PDF) here");
-    processCmd->add_option("--lang", process.outputs.language, "language of the passport: en or ru")
+    processCmd
+        ->add_option("--lang", process.outputs.language,
+                     "language of the passport and of the warnings' text: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
     processCmd
         ->add_option("--export", processExports,

@@ -26,6 +26,7 @@
 #include "io/AtomicFile.h"
 #include "run/Outputs.h"
 #include "run/PassportModule.h"
+#include "text/Wording.h"
 
 namespace apsida::app {
 
@@ -65,7 +66,7 @@ void MainWindow::reprocessFromDisk() {
 }
 
 QString MainWindow::uiLanguage() const {
-    return QLocale().language() == QLocale::Russian ? QStringLiteral("ru") : QStringLiteral("en");
+    return text::uiLanguage();
 }
 
 bool MainWindow::writeFiles(const std::function<std::vector<std::string>()>& write,

@@ -2,7 +2,7 @@
 
 #include <QCoreApplication>
 
-#include "io/MessageText.h"
+#include "text/Wording.h"
 
 namespace apsida::app {
 
@@ -40,37 +40,35 @@ std::vector<views::RunMessage> runMessages(const run::Run& run) {
             m.time = w.time;
         else if (const auto sample = sampleAtLine(log, w.line); sample && *sample < time.size())
             m.time = time[*sample];
-        m.text = QString::fromStdString(w.text);
+        m.text = text::Wording().warning(w);
         out.push_back(std::move(m));
     }
     const core::ProcessedRun& r = run.result;
     for (const core::Message& f : r.qc.flags)
-        out.push_back({Words::tr("run"), std::nullopt, QString::fromStdString(io::englishText(f))});
+        out.push_back({Words::tr("run"), std::nullopt, text::Wording().say(f)});
     const auto& stations = r.run.point.stations;
     for (std::size_t i = 0; i < stations.size(); ++i) {
         for (const core::Message& f : stations[i].flags)
             out.push_back({Words::tr("station %1").arg(i + 1), stations[i].segment.startTime,
-                           QString::fromStdString(io::englishText(f))});
+                           text::Wording().say(f)});
         if (!stations[i].ok)
             out.push_back({Words::tr("station %1").arg(i + 1), stations[i].segment.startTime,
-                           Words::tr("rejected: %1")
-                               .arg(QString::fromStdString(io::englishText(stations[i].reason)))});
+                           Words::tr("rejected: %1").arg(text::Wording().say(stations[i].reason))});
     }
     for (std::size_t k = 0; k < r.run.continuous.size(); ++k) {
         const core::ContinuousSpanReport& c = r.run.continuous[k];
         if (!c.solved)
             out.push_back({Words::tr("span %1").arg(k + 1), c.span.startTime,
-                           Words::tr("not solved: %1")
-                               .arg(QString::fromStdString(io::englishText(c.reason)))});
+                           Words::tr("not solved: %1").arg(text::Wording().say(c.reason))});
         if (c.result)
             for (const core::Message& f : c.result->flags)
-                out.push_back({Words::tr("span %1").arg(k + 1), c.span.startTime,
-                               QString::fromStdString(io::englishText(f))});
+                out.push_back(
+                    {Words::tr("span %1").arg(k + 1), c.span.startTime, text::Wording().say(f)});
     }
     if (!r.uncertaintyNote.empty())
-        out.push_back({Words::tr("run"), std::nullopt,
-                       Words::tr("accuracy not stated: %1")
-                           .arg(QString::fromStdString(io::englishText(r.uncertaintyNote)))});
+        out.push_back(
+            {Words::tr("run"), std::nullopt,
+             Words::tr("accuracy not stated: %1").arg(text::Wording().say(r.uncertaintyNote))});
     return out;
 }
 

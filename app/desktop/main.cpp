@@ -18,6 +18,7 @@
 #include "Screenshot.h"
 #include "report/GuiEnvironment.h"
 #include "run/Version.h"
+#include "text/Wording.h"
 #include "views/VtkWidget.h"
 
 namespace {
@@ -33,9 +34,13 @@ QString bundledSample() {
     return QStringLiteral(APSIDA_SOURCE_RESOURCES "/samples/sample-stations.las");
 }
 
+/// The program's words and Qt's own (qtbase: the dialogs' buttons, from qt6-translations-l10n) in
+/// `lang`, the system's when empty; the views, the messages and the passport follow it
+/// (text::uiLanguage).
 void installTranslators(QApplication& app, const QString& lang) {
     static QTranslator ours, qt;
-    const QLocale locale = lang.isEmpty() ? QLocale() : QLocale(lang);
+    apsida::text::setUiLanguage(lang);
+    const QLocale locale(apsida::text::uiLanguage());
     if (ours.load(locale, QStringLiteral("apsida"), QStringLiteral("_"), QStringLiteral(":/i18n")))
         app.installTranslator(&ours);
     if (qt.load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),

@@ -775,7 +775,7 @@ Qt %2, VTK %3.</translation>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="253"/>
         <source>ml: maximum likelihood</source>
-        <translation>ml: максимальное правдоподобие</translation>
+        <translation>ML: максимальное правдоподобие</translation>
     </message>
     <message>
         <location filename="../../app/desktop/MainWindowActions.cpp" line="254"/>
@@ -1112,7 +1112,7 @@ grid %4
     <message>
         <location filename="../../app/desktop/SettingsDialog.cpp" line="16"/>
         <source>least squares (lsq)</source>
-        <translation>наименьшие квадраты (lsq)</translation>
+        <translation>наименьшие квадраты (LSQ)</translation>
     </message>
     <message>
         <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
@@ -1142,7 +1142,7 @@ grid %4
     <message>
         <location filename="../../app/desktop/SettingsDialog.cpp" line="28"/>
         <source>ml: maximum likelihood</source>
-        <translation>ml: максимальное правдоподобие</translation>
+        <translation>ML: максимальное правдоподобие</translation>
     </message>
     <message>
         <location filename="../../app/desktop/SettingsDialog.cpp" line="31"/>
@@ -1424,7 +1424,7 @@ grid %4
     <message>
         <location filename="../../views/AzimuthErrorScene.cpp" line="133"/>
         <source>ml</source>
-        <translation>ml</translation>
+        <translation>ML</translation>
     </message>
     <message>
         <location filename="../../views/AzimuthErrorScene.cpp" line="135"/>

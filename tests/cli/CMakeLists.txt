@@ -9,6 +9,7 @@ add_executable(apsida_cli_tests
   ProcessBadInputTest.cpp
   ProcessCommandTest.cpp
   ProcessWarningsTest.cpp
+  LanguageTest.cpp
   ReportTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
@@ -16,7 +17,7 @@ add_executable(apsida_cli_tests
   OneAxisUncertaintyCommandTest.cpp
   VersionTest.cpp
 )
-target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(apsida_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(apsida_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(apsida_cli_tests PRIVATE
   APSIDA_CLI="$<TARGET_FILE:apsida-cli>"

@@ -71,7 +71,7 @@ TEST(PassportAccuracy, WithoutACovarianceTheAccuracyIsNotStated) {
     const std::string text = pdfText(dir / "p.pdf");
     EXPECT_NE(text.find("Accuracy statement"), std::string::npos);
     EXPECT_NE(text.find("Accuracy not stated: position uncertainty not computed: survey point at "
-                        "1234.500000 m: no solved station."),
+                        "1234.50 m: no solved station."),
               std::string::npos)
         << text;
     EXPECT_EQ(text.find("bottom-hole position"), std::string::npos);
