@@ -145,9 +145,16 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
             return r ? QString::number(core::units::radpsToDegph(r->earthRateCheck), 'f', 3)
                      : QString();
         case Flags: {
+            // Each flag by its first words ("quadrant", "Earth rate"), the whole in the tooltip;
+            // one mention of each.
             QStringList flags;
-            for (const core::Message& f : s.flags)
-                flags << QString::fromUtf8(core::kindCode(f.kind).data());
+            const text::Wording say;
+            for (const core::Message& f : s.flags) {
+                const QString text = say.message(f);
+                const QString head = text.left(text.indexOf(QLatin1Char(':')));
+                if (!flags.contains(head))
+                    flags << head;
+            }
             return flags.join(QStringLiteral(", "));
         }
         default:

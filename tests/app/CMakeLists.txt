@@ -9,9 +9,11 @@ add_executable(apsida_app_tests
   InteractionTest.cpp
   MainWindowTest.cpp
   RunPanelsTest.cpp
+  RussianStringsTest.cpp
   ScreenshotTest.cpp
   WellDataTest.cpp
 )
+target_include_directories(apsida_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(apsida_app_tests PRIVATE apsida_desktop GTest::gtest Qt6::Test Qt6::PrintSupport)
 target_compile_definitions(apsida_app_tests PRIVATE
   APSIDA_APP="$<TARGET_FILE:apsida>"
