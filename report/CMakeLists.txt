@@ -8,6 +8,7 @@ add_library(apsida_report STATIC
   PassportPlots.cpp
   PassportReport.cpp
   PassportWords.cpp
+  PlotAxes.cpp
   PlotMapping.cpp
 )
 target_include_directories(apsida_report PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "PlotAxes.h"
 #include "PlotMapping.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
@@ -16,21 +17,28 @@ namespace {
 
 using core::units::kDegree;
 
-/// A framed plot area with a title; returns the inner rectangle.
+/// A framed plot area with a title; returns the inner rectangle (room left for the tick labels
+/// and the axis titles).
 QRectF frame(QPainter& p, const QRectF& r, const QString& title, double u) {
     p.setPen(QPen(Qt::black, 0));
-    p.setFont(QFont(QStringLiteral("DejaVu Sans"), 9, QFont::Bold));
+    // A long title (the section's names its azimuth) in a smaller size rather than cut.
+    QFont font(QStringLiteral("DejaVu Sans"), 9, QFont::Bold);
+    for (int size = 9; size > 6; --size) {
+        font.setPointSize(size);
+        if (QFontMetricsF(font, p.device()).horizontalAdvance(title) <= r.width())
+            break;
+    }
+    p.setFont(font);
     p.drawText(r.adjusted(0, 0, 0, -r.height() + 16 * u), Qt::AlignLeft, title);
-    const QRectF inner = r.adjusted(40 * u, 22 * u, -10 * u, -24 * u);
+    const QRectF inner = r.adjusted(58 * u, 22 * u, -10 * u, -26 * u);
     p.setPen(QPen(QColor(120, 120, 120), 0));
     p.drawRect(inner);
     return inner;
 }
 
-/// A polyline of (x, y) in data units on a plot's mapping, with the bounds at the frame's corners
-/// (u: device pixels per point).
-void polyline(QPainter& p, const QRectF& r, const PlotMapping& m, const std::vector<QPointF>& pts,
-              const QColor& colour, bool markers, double u) {
+/// A polyline of (x, y) in data units on a plot's mapping, with markers at its points.
+void polyline(QPainter& p, const PlotMapping& m, const std::vector<QPointF>& pts,
+              const QColor& colour, bool markers) {
     if (pts.empty())
         return;
     const std::vector<QPointF> page = m.map(pts);
@@ -45,23 +53,35 @@ void polyline(QPainter& p, const QRectF& r, const PlotMapping& m, const std::vec
             p.drawEllipse(q, 2.0, 2.0);
         p.setBrush(Qt::NoBrush);
     }
-    p.setPen(QPen(Qt::black, 0));
-    p.setFont(QFont(QStringLiteral("DejaVu Sans"), 7));
-    // The label boxes in points (they were device pixels: 12 px at 300 dpi cut the digits).
-    p.drawText(QRectF(r.left() - 40 * u, r.top(), 38 * u, 12 * u), Qt::AlignRight | Qt::AlignTop,
-               QString::number(m.yDown() ? m.yMin() : m.yMax(), 'f', 0));
-    p.drawText(QRectF(r.left() - 40 * u, r.bottom() - 12 * u, 38 * u, 12 * u),
-               Qt::AlignRight | Qt::AlignBottom,
-               QString::number(m.yDown() ? m.yMax() : m.yMin(), 'f', 0));
-    p.drawText(QRectF(r.left(), r.bottom() + 2 * u, 60 * u, 12 * u), Qt::AlignLeft,
-               QString::number(m.xMin(), 'f', 0));
-    p.drawText(QRectF(r.right() - 60 * u, r.bottom() + 2 * u, 60 * u, 12 * u), Qt::AlignRight,
-               QString::number(m.xMax(), 'f', 0));
 }
 
-void polyline(QPainter& p, const QRectF& r, const std::vector<QPointF>& pts, bool equal, bool yDown,
-              const QColor& colour, double u) {
-    polyline(p, r, PlotMapping(r, pts, equal, yDown), pts, colour, true, u);
+/// The plan's north arrow (top right inside the frame) and scale bar (bottom left).
+void northArrowAndScaleBar(QPainter& p, const QRectF& r, const Axes& a, const PassportWords& w,
+                           double u) {
+    p.save();
+    p.setPen(QPen(Qt::black, 1.2 * u));
+    p.setBrush(Qt::black);
+    const QPointF tip(r.right() - 14 * u, r.top() + 16 * u);
+    p.drawLine(tip, tip + QPointF(0, 18 * u));
+    const QPointF head[3] = {tip, tip + QPointF(-3.5 * u, 7 * u), tip + QPointF(3.5 * u, 7 * u)};
+    p.drawPolygon(head, 3);
+    p.setFont(QFont(QStringLiteral("DejaVu Sans"), 8, QFont::Bold));
+    p.drawText(QRectF(tip.x() - 8 * u, tip.y() - 13 * u, 16 * u, 12 * u), Qt::AlignCenter, w.roseN);
+    // The bar: a round length, its end ticks and its length in metres.
+    const double extent = a.mapping.xVisibleMax() - a.mapping.xMin();
+    const double length = scaleBarLength(extent);
+    const double x0 = a.mapping.map(QPointF(a.mapping.xMin(), 0)).x();
+    const double px = a.mapping.map(QPointF(a.mapping.xMin() + length, 0)).x() - x0;
+    const QPointF left(r.left() + 10 * u, r.bottom() - 10 * u);
+    p.setBrush(Qt::NoBrush);
+    p.drawLine(left, left + QPointF(px, 0));
+    p.drawLine(left + QPointF(0, -3 * u), left + QPointF(0, 3 * u));
+    p.drawLine(left + QPointF(px, -3 * u), left + QPointF(px, 3 * u));
+    p.setFont(QFont(QStringLiteral("DejaVu Sans"), 7));
+    p.drawText(QRectF(left.x(), left.y() - 13 * u, std::max(px, 60 * u), 10 * u),
+               Qt::AlignLeft | Qt::AlignBottom,
+               tickLabel(length, length < 1.0 ? 2 : 0) + QStringLiteral(" ") + w.metre);
+    p.restore();
 }
 
 const QColor kEllipseLine(235, 140, 60);
@@ -89,8 +109,9 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
     std::vector<QPointF> fit = plan;
     for (const auto& o : outlines)
         fit.insert(fit.end(), o.begin(), o.end());
-    const PlotMapping m(outlines.empty() ? r : r.adjusted(4 * u, 4 * u, -4 * u, -4 * u), fit, true,
-                        false);
+    const Axes axes = fitAxes(r, fit, true, false);
+    const PlotMapping& m = axes.mapping;
+    drawAxes(p, r, axes, w.axisEast, w.axisNorth, u);
     p.save();
     p.setClipRect(r);
     p.setPen(QPen(kEllipseLine, 1.5));
@@ -100,7 +121,8 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
         p.drawPolygon(page.data(), static_cast<int>(page.size()));
     }
     p.restore();
-    polyline(p, r, m, plan, QColor(20, 60, 160), true, u);
+    polyline(p, m, plan, QColor(20, 60, 160), true);
+    northArrowAndScaleBar(p, r, axes, w, u);
     if (outlines.empty())
         return;
     // The caption: a swatch and "95 % ellipses (apsida-1ax), drawn N× enlarged".
@@ -108,11 +130,11 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
         w.ellipses.arg(QLatin1String(core::kOneAxisModelName)) + QStringLiteral(", ") +
         (magnification > 1.0 ? w.ellipsesScaled.arg(QString::number(magnification, 'g', 6))
                              : w.ellipsesToScale);
-    // Centred under the frame, between the axis labels, where it covers no data.
+    // On the title's line, right-aligned above the frame, where it covers no data or label.
     const QFont font(QStringLiteral("DejaVu Sans"), 7);
     p.setFont(font);
     const double width = QFontMetricsF(font, p.device()).horizontalAdvance(caption);
-    const double left = r.center().x() - (width + 18 * u) / 2.0, top = r.bottom() + 2 * u;
+    const double left = r.right() - width - 20 * u, top = r.top() - 14 * u;
     const QRectF swatch(left, top + 2.5 * u, 14 * u, 7 * u);
     p.setPen(QPen(kEllipseLine, 1.5));
     p.setBrush(kEllipseFill);
@@ -123,29 +145,63 @@ void drawPlan(QPainter& p, const QRectF& r, const std::vector<QPointF>& plan,
                Qt::AlignLeft | Qt::AlignVCenter, caption);
 }
 
+/// Whether the rose is drawn high side up (gravity toolface), as the GUI's does by default: when
+/// the stations' median inclination is above 5° (views::WhipstockScene::resolve); else north up
+/// (housing-mark heading).
+bool roseHighSideUp(const core::ProcessedRun& run) {
+    std::vector<double> inclinations;
+    for (const core::StationReport& st : run.run.point.stations)
+        if (st.ok && st.result)
+            inclinations.push_back(st.result->inclination.value);
+    if (inclinations.empty())
+        return false;
+    std::nth_element(inclinations.begin(), inclinations.begin() + inclinations.size() / 2,
+                     inclinations.end());
+    return inclinations[inclinations.size() / 2] > 5.0 * kDegree;
+}
+
 void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, const PassportWords& w,
               double u) {
+    const bool highSide = roseHighSideUp(run);
     const QPointF c = r.center();
-    const double radius = std::min(r.width(), r.height()) / 2.0 - 14.0 * u;
+    const double radius = std::min(r.width(), r.height()) / 2.0 - 24.0 * u;
     p.setPen(QPen(QColor(120, 120, 120), 0));
     p.drawEllipse(c, radius, radius);
+    // Degree ticks every 30°, the four labels outside the ring.
+    for (int k = 0; k < 12; ++k) {
+        const double a = k * 30.0 * kDegree;
+        const QPointF d(std::sin(a), -std::cos(a));
+        p.drawLine(c + d * radius, c + d * (radius - 5 * u));
+    }
+    p.setPen(QPen(Qt::black, 0));
     p.setFont(QFont(QStringLiteral("DejaVu Sans"), 8, QFont::Bold));
-    const QString names[] = {w.roseN, w.roseE, w.roseS, w.roseW};
+    const QString names[] = {highSide ? w.roseHS : w.roseN, highSide ? w.roseR : w.roseE,
+                             highSide ? w.roseLS : w.roseS, highSide ? w.roseL : w.roseW};
     for (int k = 0; k < 4; ++k) {
-        const double a = k * 90.0 * kDegree;  // clockwise from north, up
-        const QPointF at(c.x() + (radius + 8 * u) * std::sin(a),
-                         c.y() - (radius + 8 * u) * std::cos(a));
-        p.drawText(QRectF(at.x() - 8 * u, at.y() - 7 * u, 16 * u, 14 * u), Qt::AlignCenter,
+        const double a = k * 90.0 * kDegree;  // clockwise from up
+        const QPointF at(c.x() + (radius + 14 * u) * std::sin(a),
+                         c.y() - (radius + 11 * u) * std::cos(a));
+        p.drawText(QRectF(at.x() - 20 * u, at.y() - 7 * u, 40 * u, 14 * u), Qt::AlignCenter,
                    names[k]);
     }
-    int n = 0;
-    for (const core::StationReport& st : run.run.point.stations) {
-        ++n;
+    p.setFont(QFont(QStringLiteral("DejaVu Sans"), 7));
+    // The convention, under the frame (the GUI's rose: the same two).
+    p.drawText(QRectF(r.left(), r.bottom() + 3 * u, r.width(), 10 * u),
+               Qt::AlignHCenter | Qt::AlignTop, highSide ? w.roseToolface : w.roseHeading);
+    const auto& stations = run.run.point.stations;
+    const int count = static_cast<int>(stations.size());
+    for (int i = 0; i < count; ++i) {
+        const core::StationReport& st = stations[static_cast<std::size_t>(i)];
         if (!st.ok || !st.result)
             continue;
-        const double a = st.result->housingHeading.value;
-        const double s = st.result->housingHeading.sigma;
-        const double ring = radius * (0.35 + 0.6 * (n % 5) / 5.0);
+        if (highSide && !st.result->toolfaceDefined)
+            continue;  // a vertical station has no high side
+        const core::AngleEstimate& angle =
+            highSide ? st.result->housingToolface : st.result->housingHeading;
+        const double a = angle.value, s = angle.sigma;
+        // Station i on its own ring, the shallowest inside (views/RoseGeometry.h ringOf).
+        const double ring =
+            radius * (count <= 1 ? 0.7 : 0.35 + 0.55 * static_cast<double>(i) / (count - 1));
         QPainterPath wedge(c);
         wedge.arcTo(QRectF(c.x() - ring, c.y() - ring, 2 * ring, 2 * ring),
                     90.0 - (a + s) / kDegree, 2 * s / kDegree);
@@ -158,7 +214,7 @@ void drawRose(QPainter& p, const QRectF& r, const core::ProcessedRun& run, const
         p.drawEllipse(at, 2.5 * u, 2.5 * u);
         p.setPen(QPen(Qt::black, 0));
         p.setFont(QFont(QStringLiteral("DejaVu Sans"), 6));
-        p.drawText(at + QPointF(4 * u, -3 * u), QString::number(n));
+        p.drawText(at + QPointF(4 * u, -3 * u), QString::number(i + 1));
         p.setBrush(Qt::NoBrush);
     }
 }
@@ -191,8 +247,24 @@ void drawPassportPlots(QPainter& p, const QRectF& page, const PassportInput& in,
         if (s.azimuthDefined)
             sigma.emplace_back(s.station.measuredDepth, s.azimuthSigma / kDegree);
     drawPlan(p, frame(p, cells[0], w.plan, u), plan, acc, w, u);
-    polyline(p, frame(p, cells[1], w.section, u), section, true, true, QColor(20, 60, 160), u);
-    polyline(p, frame(p, cells[2], w.azError, u), sigma, false, false, QColor(200, 90, 20), u);
+    // The section along the displacement's azimuth at TD, or the project's, named in its title.
+    const QString az = QString::number(sectionAz / kDegree, 'f', 1);
+    const QRectF sr = frame(
+        p, cells[1],
+        w.sectionAt.arg(az, in.description.sectionAzimuth ? w.sectionFromProject : w.sectionFromTd),
+        u);
+    const Axes sectionAxes = fitAxes(sr, section, true, true);
+    drawAxes(p, sr, sectionAxes, w.axisAlong.arg(az), w.axisTvd, u);
+    polyline(p, sectionAxes.mapping, section, QColor(20, 60, 160), true);
+    // σ of azimuth against depth: its own decimals (0.40, 0.45, …), from 0 when the values lie
+    // near it.
+    const QRectF er = frame(p, cells[2], w.azError, u);
+    std::vector<QPointF> sigmaFit = sigma;
+    if (!sigma.empty())
+        sigmaFit.emplace_back(sigma.front().x(), 0.0);
+    const Axes sigmaAxes = fitAxes(er, sigmaFit, false, false);
+    drawAxes(p, er, sigmaAxes, w.axisMd, w.axisSigma, u);
+    polyline(p, sigmaAxes.mapping, sigma, QColor(200, 90, 20), true);
     drawRose(p, frame(p, cells[3], w.rose, u), run, w, u);
 }
 

@@ -340,6 +340,20 @@ bool paintPassport(const PassportInput& in, QPagedPaintDevice* device, QString* 
         // positions and are not painted (Qt 6.4).
         doc.markContentsDirty(0, doc.characterCount());
         const double pageHeight = doc.pageSize().height();
+        // No heading alone at a page's foot: one with less room below it than a few rows of what
+        // it heads starts the next page (in order, each move shifting those after it).
+        const double keep = 48.0 * scale;
+        for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
+            if (b.blockFormat().headingLevel() == 0)
+                continue;
+            const QRectF rect = doc.documentLayout()->blockBoundingRect(b);
+            const double pageBottom = (std::floor(rect.top() / pageHeight) + 1.0) * pageHeight;
+            if (pageBottom - rect.bottom() >= keep)
+                continue;
+            QTextBlockFormat f = b.blockFormat();
+            f.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
+            QTextCursor(b).setBlockFormat(f);
+        }
         // The laid-out height, not pageCount(): the header rows set above re-layout the tables.
         const int pages = std::max(
             doc.pageCount(), static_cast<int>(std::ceil(doc.size().height() / pageHeight - 1e-9)));

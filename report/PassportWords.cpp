@@ -117,7 +117,23 @@ PassportWords passportWords(const QString& lang) {
             QString::fromUtf8("С"),
             QString::fromUtf8("В"),
             QString::fromUtf8("Ю"),
-            QString::fromUtf8("З")};
+            QString::fromUtf8("З"),
+            QString::fromUtf8("Восток, м"),
+            QString::fromUtf8("Север, м"),
+            QString::fromUtf8("Смещение по азимуту %1°, м"),
+            QString::fromUtf8("Вертикальная глубина, м"),
+            QString::fromUtf8("Глубина по стволу, м"),
+            QString::fromUtf8("σ азимута, °"),
+            QString::fromUtf8("Вертикальный профиль по азимуту %1° (%2)"),
+            QString::fromUtf8("смещения забоя"),
+            QString::fromUtf8("задан в проекте"),
+            QString::fromUtf8("Азимут метки корпуса: север вверху, по часовой стрелке"),
+            QString::fromUtf8("Угол установки отклонителя: верх ствола вверху, по часовой, "
+                              "взгляд к забою"),
+            QString::fromUtf8("Верх"),
+            QString::fromUtf8("90 П"),
+            QString::fromUtf8("Низ"),
+            QString::fromUtf8("270 Л")};
     return {QStringLiteral("Well passport: directional survey"),
             QStringLiteral("Well data"),
             QStringLiteral("Field"),
@@ -223,7 +239,22 @@ PassportWords passportWords(const QString& lang) {
             QStringLiteral("N"),
             QStringLiteral("E"),
             QStringLiteral("S"),
-            QStringLiteral("W")};
+            QStringLiteral("W"),
+            QStringLiteral("East, m"),
+            QStringLiteral("North, m"),
+            QStringLiteral("Displacement along %1°, m"),
+            QStringLiteral("TVD, m"),
+            QStringLiteral("MD, m"),
+            QStringLiteral("σ azimuth, °"),
+            QStringLiteral("Vertical section along azimuth %1° (%2)"),
+            QStringLiteral("of the displacement at TD"),
+            QStringLiteral("set in the project"),
+            QStringLiteral("Housing-mark heading: north up, clockwise"),
+            QStringLiteral("Gravity toolface: high side up, clockwise looking down-hole"),
+            QStringLiteral("HS"),
+            QStringLiteral("90 R"),
+            QStringLiteral("LS"),
+            QStringLiteral("270 L")};
 }
 
 ParameterWords parameterWords(const QString& lang) {

@@ -22,6 +22,9 @@ struct PassportWords {
     QString warnings, warnWhere, warnText, noWarnings, warnLine;
     // The rose's compass letters.
     QString roseN, roseE, roseS, roseW;
+    // The plots' axes, the section's title, the rose in the GUI's two conventions.
+    QString axisEast, axisNorth, axisAlong, axisTvd, axisMd, axisSigma, sectionAt, sectionFromTd,
+        sectionFromProject, roseHeading, roseToolface, roseHS, roseR, roseLS, roseL;
 };
 
 /// The words of the processing parameters' table.

@@ -27,6 +27,10 @@ class PlotMapping {
     [[nodiscard]] double yMin() const { return y0_; }
     [[nodiscard]] double yMax() const { return y1_; }
     [[nodiscard]] bool yDown() const { return yDown_; }
+    /// The largest values the rectangle shows (beyond the data's on the axis equal scales
+    /// stretch).
+    [[nodiscard]] double xVisibleMax() const { return x0_ + rect_.width() / sx_; }
+    [[nodiscard]] double yVisibleMax() const { return y0_ + rect_.height() / sy_; }
 
   private:
     QRectF rect_;

@@ -10,6 +10,7 @@ add_executable(apsida_cli_tests
   ProcessCommandTest.cpp
   ProcessWarningsTest.cpp
   LanguageTest.cpp
+  PassportLayoutTest.cpp
   ReportTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp

@@ -4,6 +4,7 @@
 add_executable(apsida_report_tests
   AccuracyStatementTest.cpp
   PassportAccuracyTest.cpp
+  PlotAxesTest.cpp
   PlotMappingTest.cpp
 )
 target_link_libraries(apsida_report_tests PRIVATE apsida_report GTest::gtest_main)
