@@ -4,6 +4,7 @@
 // run.
 
 #include <string>
+#include <vector>
 
 #include "core/simulation/ProbeSimulator.h"
 
@@ -11,5 +12,18 @@ namespace apsida::io {
 
 /// The point stations' truth, or — for a run with a continuous span — the path every 10 m.
 std::string truthCsv(const core::SimulationTruth& truth);
+
+/// One row of a truth file as the azimuth-error view compares it: MD [m], inclination and
+/// azimuth [rad].
+struct TruthPoint {
+    double measuredDepth = 0.0, inclination = 0.0, azimuth = 0.0;
+};
+
+/// Reads a truth file (columns md_m, inclination_deg, azimuth_deg among others, MD ascending).
+/// Throws InputError (FILE:LINE: what) on a file that is not one.
+std::vector<TruthPoint> readTruthTable(const std::string& path);
+
+/// The truth file the simulator writes beside a log: <folder>/<stem>.truth.csv.
+std::string truthPathBeside(const std::string& logPath);
 
 }  // namespace apsida::io

@@ -13,7 +13,7 @@ struct KindText {
     std::string_view english;  ///< "{i}" is value i
 };
 
-constexpr std::array<KindText, 30> kKinds{{
+constexpr std::array<KindText, 31> kKinds{{
     {WarningKind::NoVersionSection, "no-version-section",
      "no ~VERSION (~V) section; read as LAS 2.0"},
     {WarningKind::NoVersItem, "no-vers-item", "no VERS item; read as LAS 2.0"},
@@ -57,10 +57,12 @@ constexpr std::array<KindText, 30> kKinds{{
      "{0} rows repeating the previous time dropped in all (the first {1} reported)"},
     {WarningKind::OverrideUnknownStation, "override-unknown-station",
      "an override for station {0}, which the log does not have ({1} stations); ignored"},
+    {WarningKind::TruthUnreadable, "truth-unreadable",
+     "the truth file beside the log is not read: {0}"},
 }};
 
-constexpr std::array<WarningKind, 30> kAll = [] {
-    std::array<WarningKind, 30> out{};
+constexpr std::array<WarningKind, 31> kAll = [] {
+    std::array<WarningKind, 31> out{};
     for (std::size_t i = 0; i < kKinds.size(); ++i)
         out[i] = kKinds[i].kind;
     return out;

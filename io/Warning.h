@@ -51,6 +51,7 @@ enum class WarningKind : std::uint8_t {
     TimeRepeatedTotal,    ///< {count, reported}
     // A run.
     OverrideUnknownStation,  ///< {the station (1-based), the stations the log has}
+    TruthUnreadable,         ///< {the truth file's error}: the file beside the log is ignored
 };
 
 /// The stable code of a kind ("time-repeated"): result.json, scripts, the CLI's lines.

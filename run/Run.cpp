@@ -13,6 +13,7 @@
 #include "geodesy/GridSystem.h"
 #include "io/InputError.h"
 #include "io/RawLogReader.h"
+#include "io/TruthTable.h"
 #include "run/Version.h"
 
 namespace apsida::run {
@@ -177,6 +178,18 @@ Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings
     run.warnings = run.log->warnings;
     for (io::Warning& w : runWarnings(*run.log, run.result, overrides))
         run.warnings.push_back(std::move(w));
+    // The simulator's truth beside the log (<stem>.truth.csv): the azimuth-error view plots the
+    // actual error against it. One that cannot be read is a warning, never a refusal.
+    const std::string truthPath = io::truthPathBeside(run.log->path);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(truthPath, ec)) {
+        try {
+            run.truth = io::readTruthTable(truthPath);
+        } catch (const io::InputError& e) {
+            run.warnings.push_back(
+                io::Warning::make(truthPath, 0, io::WarningKind::TruthUnreadable, {e.what()}));
+        }
+    }
     return run;
 }
 

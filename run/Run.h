@@ -16,6 +16,7 @@
 #include "io/RawLogFile.h"
 #include "io/RunDescription.h"
 #include "io/TrajectoryTable.h"
+#include "io/TruthTable.h"
 
 namespace apsida::run {
 
@@ -47,6 +48,8 @@ struct Run {
     /// prints them, result.json lists them, the passport's QC section and the desktop word them
     /// (text/Wording.h).
     std::vector<io::Warning> warnings;
+    /// The simulator's truth file beside the log (<stem>.truth.csv), empty when there is none.
+    std::vector<io::TruthPoint> truth;
 };
 
 /// The run's own warnings: each override for a station the processed log does not have.

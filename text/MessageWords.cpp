@@ -109,7 +109,7 @@ constexpr std::array<MessagePattern, 62> kMessages{{
     {MessageKind::None, W("warnings"), ""},
 }};
 
-constexpr std::array<WarningPattern, 30> kWarnings{{
+constexpr std::array<WarningPattern, 31> kWarnings{{
     {WarningKind::NoVersionSection, W("no ~VERSION (~V) section; read as LAS 2.0")},
     {WarningKind::NoVersItem, W("no VERS item; read as LAS 2.0")},
     {WarningKind::UnknownVersion, W("VERS '%1' is not 1.2, 2.0 or 3.0")},
@@ -146,6 +146,7 @@ constexpr std::array<WarningPattern, 30> kWarnings{{
      W("%1 rows repeating the previous time dropped in all (the first %2 reported)")},
     {WarningKind::OverrideUnknownStation,
      W("an override for station %1, which the log does not have (%2 stations); ignored")},
+    {WarningKind::TruthUnreadable, W("the truth file beside the log is not read: %1")},
 }};
 
 #undef W

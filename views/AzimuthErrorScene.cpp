@@ -14,14 +14,17 @@
 #include <QCoreApplication>
 #include <QString>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "ChartSupport.h"
 #include "TextStyle.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
+#include "io/TruthTable.h"
 
 namespace apsida::views {
 
@@ -85,8 +88,31 @@ void style(vtkChartXY* chart, const QString& yTitle) {
 
 }  // namespace
 
+namespace {
+
+/// The truth's azimuth at `md`, linearly between its rows (the shorter way round); none outside
+/// them (beyond 0.5 m) or where the truth has no azimuth to speak of (inclination below 0.5°).
+std::optional<double> truthAzimuthAt(std::span<const io::TruthPoint> truth, double md) {
+    if (truth.empty() || md < truth.front().measuredDepth - 0.5 ||
+        md > truth.back().measuredDepth + 0.5)
+        return std::nullopt;
+    std::size_t k = 0;
+    while (k + 1 < truth.size() && truth[k + 1].measuredDepth < md)
+        ++k;
+    const io::TruthPoint& a = truth[k];
+    const io::TruthPoint& b = k + 1 < truth.size() ? truth[k + 1] : a;
+    const double span = b.measuredDepth - a.measuredDepth;
+    const double t = span > 1e-9 ? std::clamp((md - a.measuredDepth) / span, 0.0, 1.0) : 0.0;
+    if (std::min(a.inclination, b.inclination) < 0.5 * core::units::kDegree)
+        return std::nullopt;
+    return a.azimuth + t * core::units::wrapPi(b.azimuth - a.azimuth);
+}
+
+}  // namespace
+
 void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart,
-                              const core::ProcessedRun& run) {
+                              const core::ProcessedRun& run,
+                              std::span<const io::TruthPoint> truth) {
     counts_ = {};
     sigmaChart->ClearPlots();
     differenceChart->ClearPlots();
@@ -155,13 +181,37 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         ++counts_.comparisonRows;
     }
     addBand(differenceChart, Words::tr("tolerance"), bx, blo, bhi, bvalid, {60, 180, 90}, 80);
+    // Against the truth: every survey point's actual error in its ±σ band.
+    std::vector<double> tx, tlo, thi, ex, ey;
+    std::vector<char> tvalid;
+    for (const core::SurveyPoint& p : run.run.survey) {
+        if (!p.azimuthDefined || !std::isfinite(p.azimuthSigma))
+            continue;
+        const auto t = truthAzimuthAt(truth, p.station.measuredDepth);
+        if (!t)
+            continue;
+        const double sigma = radToDeg(p.azimuthSigma);
+        tx.push_back(p.station.measuredDepth);
+        tlo.push_back(-sigma);
+        thi.push_back(sigma);
+        tvalid.push_back(1);
+        ex.push_back(p.station.measuredDepth);
+        ey.push_back(radToDeg(core::units::wrapPi(p.station.azimuth - *t)));
+        ++counts_.truthRows;
+    }
+    addBand(differenceChart, Words::tr("±σ predicted"), tx, tlo, thi, tvalid, {80, 140, 220}, 70);
+    addPoints(differenceChart, Words::tr("error against the truth file"), ex, ey, {30, 60, 160},
+              vtkPlotPoints::DIAMOND);
     addPoints(differenceChart, Words::tr("out − in, accepted"), ax, ay, {20, 140, 60},
               vtkPlotPoints::CIRCLE);
     addPoints(differenceChart, Words::tr("out − in, outside"), rx, ry, {220, 30, 30},
               vtkPlotPoints::CIRCLE);
-    style(differenceChart, Words::tr("Azimuth out − in, deg"));
-    differenceChart->SetTitle(
-        run.comparison.empty() ? Words::tr("No second pass to compare").toStdString() : "");
+    style(differenceChart, counts_.truthRows == 0   ? Words::tr("Azimuth out − in, deg")
+                           : run.comparison.empty() ? Words::tr("Azimuth error, deg")
+                                                    : Words::tr("Azimuth error, out − in, deg"));
+    differenceChart->SetTitle(run.comparison.empty() && counts_.truthRows == 0
+                                  ? Words::tr("No second pass to compare").toStdString()
+                                  : "");
 }
 
 }  // namespace apsida::views

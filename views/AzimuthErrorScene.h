@@ -6,12 +6,20 @@
 //           station has no azimuth, so it shows its housing-mark heading σ), and the continuous
 //           spans' σ envelope (0…σ per output point, one band per span);
 //   bottom  the in-run/out-run azimuth differences (accepted / outside) inside their acceptance
-//           band (±1° above 10° of inclination, ±5° below: the row's own tolerance).
+//           band (±1° above 10° of inclination, ±5° below: the row's own tolerance), and, when a
+//           truth file lies beside the log (the simulator's <stem>.truth.csv), the actual error
+//           of every survey point (azimuth − truth, wrapped) inside its own ±σ band; the legend
+//           says which is which.
+
+#include <span>
 
 class vtkChartXY;
 
 namespace apsida::core {
 struct ProcessedRun;
+}
+namespace apsida::io {
+struct TruthPoint;
 }
 
 namespace apsida::views {
@@ -23,9 +31,11 @@ class AzimuthErrorScene {
         int sin = 0, tg = 0, ml = 0, vertical = 0;
         int continuousPoints = 0;
         int comparisonRows = 0;
+        int truthRows = 0;  ///< survey points compared with the truth
     };
 
-    void build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart, const core::ProcessedRun& run);
+    void build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart, const core::ProcessedRun& run,
+               std::span<const io::TruthPoint> truth = {});
     [[nodiscard]] const Counts& counts() const { return counts_; }
 
   private:

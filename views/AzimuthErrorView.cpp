@@ -21,6 +21,7 @@ struct AzimuthErrorView::Impl {
     vtkChartXY* sigma = nullptr;       // owned by the matrix
     vtkChartXY* difference = nullptr;  // owned by the matrix, or the spare
     vtkNew<vtkChartXY> spare;          // takes the differences while they are not shown
+    std::vector<io::TruthPoint> truth;
 };
 
 AzimuthErrorView::AzimuthErrorView(QWidget* parent)
@@ -46,8 +47,8 @@ void AzimuthErrorView::layOut(bool withComparison) {
 AzimuthErrorView::~AzimuthErrorView() = default;
 
 void AzimuthErrorView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
-    layOut(!run.comparison.empty());
-    impl_->scene.build(impl_->sigma, impl_->difference, run);
+    layOut(!run.comparison.empty() || !impl_->truth.empty());
+    impl_->scene.build(impl_->sigma, impl_->difference, run, impl_->truth);
     vtkWidget()->requestRender();
 }
 
@@ -55,6 +56,10 @@ void AzimuthErrorView::clear() {
     impl_->sigma->ClearPlots();
     impl_->difference->ClearPlots();
     vtkWidget()->requestRender();
+}
+
+void AzimuthErrorView::setTruth(std::vector<io::TruthPoint> truth) {
+    impl_->truth = std::move(truth);
 }
 
 const AzimuthErrorScene::Counts& AzimuthErrorView::counts() const {

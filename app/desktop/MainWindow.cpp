@@ -370,6 +370,8 @@ void MainWindow::refresh() {
             trajectory->setDoglegPer(s.doglegPer);
         if (auto* section = qobject_cast<views::SectionView*>(view))
             section->presetSectionAzimuth(s.well.sectionAzimuthDeg);
+        if (auto* azimuth = qobject_cast<views::AzimuthErrorView*>(view))
+            azimuth->setTruth(document_.processed().truth);
         view->setRun(document_.run(), document_.log().log);
     }
     for (QTableView* t : {table_, continuousTable_})

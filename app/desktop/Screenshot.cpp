@@ -218,6 +218,8 @@ int takeScreenshot(const ScreenshotRequest& r) {
         }
         image = tableView.grab().toImage();
     } else {
+        if (auto* azimuth = qobject_cast<views::AzimuthErrorView*>(view.get()))
+            azimuth->setTruth(outcome.run->truth);
         view->setRun(outcome.run->result, outcome.run->log->log);
         image = view->renderImage(size);
     }

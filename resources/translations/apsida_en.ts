@@ -1401,6 +1401,26 @@ Qt %2, VTK %3.</source>
         <source>No second pass to compare</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>±σ predicted</source>
+        <translation>±σ predicted</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>error against the truth file</source>
+        <translation>error against the truth file</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>Azimuth error, deg</source>
+        <translation>Azimuth error, deg</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>Azimuth error, out − in, deg</source>
+        <translation>Azimuth error, out − in, deg</translation>
+    </message>
 </context>
 <context>
     <name>apsida::views::ContinuousTableModel</name>

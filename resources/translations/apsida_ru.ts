@@ -1461,6 +1461,26 @@ grid %4
         <source>No second pass to compare</source>
         <translation>Нет второго прохода для сравнения</translation>
     </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>±σ predicted</source>
+        <translation>±σ расчётная</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>error against the truth file</source>
+        <translation>погрешность по файлу истинных значений</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>Azimuth error, deg</source>
+        <translation>Погрешность азимута, °</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <source>Azimuth error, out − in, deg</source>
+        <translation>Погрешность азимута, подъём − спуск, °</translation>
+    </message>
 </context>
 <context>
     <name>apsida::views::ContinuousTableModel</name>

@@ -371,5 +371,9 @@
         <source>an override for station %1, which the log does not have (%2 stations); ignored</source>
         <translation>an override for station %1, which the log does not have (%2 stations); ignored</translation>
     </message>
+    <message>
+        <source>the truth file beside the log is not read: %1</source>
+        <translation>the truth file beside the log is not read: %1</translation>
+    </message>
 </context>
 </TS>

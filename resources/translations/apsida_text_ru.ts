@@ -371,5 +371,9 @@
         <source>an override for station %1, which the log does not have (%2 stations); ignored</source>
         <translation>правка для точки %1, которой нет в записи (точек: %2); не применена</translation>
     </message>
+    <message>
+        <source>the truth file beside the log is not read: %1</source>
+        <translation>файл истинных значений рядом с записью не прочитан: %1</translation>
+    </message>
 </context>
 </TS>

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "io/Warning.h"
@@ -46,6 +48,30 @@ TEST(RunWarnings, TheLogsWarningsComeFirst) {
     EXPECT_EQ(run.warnings.front().kind, io::WarningKind::TimeRepeated);
     EXPECT_EQ(run.warnings.front().time, 0.18);
     EXPECT_EQ(run.warnings.back().kind, io::WarningKind::OverrideUnknownStation);
+}
+
+// The simulator's truth beside the log is read for the azimuth-error view; one that cannot be read
+// is a warning naming it, and the run goes on.
+TEST(RunTruth, TheTruthBesideTheLogIsReadAndABadOneIsAWarning) {
+    const io::ProjectSettings settings;
+    const run::Run run = process(readLog(kSample, settings), settings, {});
+    ASSERT_EQ(run.truth.size(), 14u);
+    EXPECT_DOUBLE_EQ(run.truth.front().measuredDepth, 50.0);
+    EXPECT_TRUE(run.warnings.empty());
+
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "apsida-run-truth";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(kSample, dir / "odd.las");
+    std::ofstream(dir / "odd.truth.csv") << "md_m,inclination_deg,azimuth_deg\n50,1,x\n";
+    const run::Run odd = process(readLog((dir / "odd.las").string(), settings), settings, {});
+    EXPECT_TRUE(odd.truth.empty());
+    ASSERT_EQ(odd.warnings.size(), 1u);
+    EXPECT_EQ(odd.warnings[0].kind, io::WarningKind::TruthUnreadable);
+    EXPECT_EQ(odd.warnings[0].file, (dir / "odd.truth.csv").string());
+    EXPECT_NE(odd.warnings[0].text.find("odd.truth.csv:2: a value is not a finite number"),
+              std::string::npos)
+        << odd.warnings[0].text;
 }
 
 }  // namespace

@@ -7,7 +7,12 @@
 
 #include "ViewTestSupport.h"
 #include "core/base/Units.h"
+#include "io/TruthTable.h"
 #include "views/AzimuthErrorView.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 
 namespace apsida::views {
 namespace {
@@ -60,6 +65,55 @@ TEST(AzimuthErrorView, DifferencesWithTheirAcceptanceBand) {
     };
     EXPECT_GT(test::countPixels(image, bandGreen), 5000) << "no acceptance band";
     EXPECT_GT(test::countPixels(image, markerBlueOrPurpleOrGreen), 30);
+}
+
+// With the simulator's truth (written as `simulate` writes it beside its log, read back as the
+// desktop reads it): every survey point with an azimuth has its actual error, inside a few σ of
+// zero, drawn as blue diamonds in the blue ±σ band; without it the bottom chart is not shown.
+TEST(AzimuthErrorView, ErrorsAgainstTheTruthInTheirSigmaBand) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / "apsida-view-truth.truth.csv";
+    std::ofstream(path) << io::truthCsv(sample.simulation.truth);
+    const std::vector<io::TruthPoint> truth = io::readTruthTable(path.string());
+    ASSERT_GE(truth.size(), 10U);
+    int expected = 0;
+    for (const core::SurveyPoint& p : sample.processed.run.survey) {
+        if (!p.azimuthDefined || p.station.measuredDepth < truth.front().measuredDepth - 0.5 ||
+            p.station.measuredDepth > truth.back().measuredDepth + 0.5)
+            continue;
+        // The nearest truth row (the stations' truth is at the stations' depths).
+        const io::TruthPoint* t = &truth.front();
+        for (const io::TruthPoint& q : truth)
+            if (std::abs(q.measuredDepth - p.station.measuredDepth) <
+                std::abs(t->measuredDepth - p.station.measuredDepth))
+                t = &q;
+        if (t->inclination < core::units::degToRad(0.5))
+            continue;
+        ++expected;
+        const double error = core::units::wrapPi(p.station.azimuth - t->azimuth);
+        EXPECT_LT(std::abs(error), 4.0 * p.azimuthSigma + 1e-9) << p.station.measuredDepth;
+    }
+    ASSERT_GT(expected, 5);
+    AzimuthErrorView view;
+    view.setTruth(truth);
+    view.setRun(sample.processed, sample.simulation.log);
+    EXPECT_EQ(view.counts().truthRows, expected);
+    const QImage image = view.renderImage(QSize(900, 650));
+    test::savePng(image, "azimuth-error-truth");
+    const auto diamondBlue = [](QRgb c) {
+        return qBlue(c) > 130 && qRed(c) < 60 && qGreen(c) < 90;
+    };
+    EXPECT_GT(test::countPixels(image, diamondBlue), 30) << "no error markers";
+    const auto bandBlue = [](QRgb c) {
+        return qBlue(c) > 220 && qRed(c) > 150 && qRed(c) < 225 && qGreen(c) > 180 &&
+               qGreen(c) < 235;
+    };
+    EXPECT_GT(test::countPixels(image, bandBlue), 500) << "no sigma band";
+
+    AzimuthErrorView without;
+    without.setRun(sample.processed, sample.simulation.log);
+    EXPECT_EQ(without.counts().truthRows, 0);
 }
 
 }  // namespace
