@@ -13,6 +13,7 @@
 #include "BenchCommand.h"
 #include "ProcessCommand.h"
 #include "SimulateCommand.h"
+#include "SummaryCommand.h"
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
 #include "core/station/RateSolver.h"
@@ -136,6 +137,14 @@ int main(int argc, char** argv) {
     allanCmd->add_option("--max-dwell", allan.maxDwell, "longest dwell to advise [s] (600)")
         ->check(CLI::PositiveNumber);
 
+    std::string summaryDir, summaryOut;
+    CLI::App* summaryCmd = app.add_subcommand(
+        "summary",
+        "every result.json below DIR as one CSV row per run (well, stations, QC and "
+        "warning counts, accuracy at TD)");
+    summaryCmd->add_option("DIR", summaryDir, "folder of the runs' output folders")->required();
+    summaryCmd->add_option("--out", summaryOut, "write the CSV here (default: standard output)");
+
     // CLI11 reports a mistyped command as "a subcommand is required": name the word instead.
     const auto known = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({})) {
@@ -190,6 +199,8 @@ int main(int argc, char** argv) {
         }
         if (allanCmd->parsed())
             return apsida::cli::runAllan(allan, std::cout, std::cerr);
+        if (summaryCmd->parsed())
+            return apsida::cli::runSummary(summaryDir, summaryOut, std::cout, std::cerr);
         if (uncertaintyCmd->parsed())
             return apsida::cli::runUncertainty(uncertainty, std::cout, std::cerr);
         if (trajectoryCmd->parsed()) {

@@ -11,6 +11,7 @@ add_executable(apsida_cli_tests
   ProcessWarningsTest.cpp
   LanguageTest.cpp
   PassportLayoutTest.cpp
+  SummaryCommandTest.cpp
   ReportTest.cpp
   SampleLogsTest.cpp
   TrajectoryCommandTest.cpp
