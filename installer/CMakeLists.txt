@@ -9,6 +9,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.las
               ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.truth.csv
               ${PROJECT_SOURCE_DIR}/resources/samples/paper-bench-table.csv
         DESTINATION share/apsida/samples)
+# The tool model of the data sheet, every key listed: a start for a tool class's own file.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/tools/datasheet-1ax.json
+        DESTINATION share/apsida/tools)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/apsida)
 
 if(APSIDA_BUILD_VIEWS)

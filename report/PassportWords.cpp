@@ -81,13 +81,17 @@ PassportWords passportWords(const QString& lang) {
                 QString::fromUtf8("σ вертикальной глубины, м"),
                 QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
                 QString::fromUtf8(
-                    "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
-                    "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
-                    "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
-                    "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
-                    "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
-                    "интервала и двух его точек; распространены по интервалам метода минимальной "
-                    "кривизны."),
+                    "Модель: %1, собственная модель прибора (соглашения §3–§8), с погрешностями "
+                    "модели прибора, указанной в параметрах обработки: у каждой точки точечной "
+                    "съёмки — предсказанная σ азимута по выбранной для неё формуле и σ зенитного "
+                    "угла, у каждой точки непрерывной съёмки — σ азимута после увязки интервала "
+                    "по точкам; погрешности прибора (дрейф, нестабильность, термо- и "
+                    "g-чувствительность, масштаб, перекос оси, установка рамки) и масштаб глубины "
+                    "кабеля общие для всего замера, погрешность азимута интервала непрерывной "
+                    "съёмки общая для интервала и двух его точек; распространены по интервалам "
+                    "метода минимальной кривизны. Погрешность точки — отклонение вычисленного "
+                    "положения на глубине по кабелю от того места, где прибор действительно был, "
+                    "когда кабель показывал эту глубину."),
                 QString::fromUtf8(
                     "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси "
                     "k = 2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
@@ -184,13 +188,18 @@ PassportWords passportWords(const QString& lang) {
             QStringLiteral("Lateral ±, m"),
             QStringLiteral("σ TVD, m"),
             QStringLiteral("TVD ± 95 %, m"),
-            QStringLiteral("Model: %1, the tool's own (conventions §3–§7): each station carries "
+            QStringLiteral("Model: %1, the tool's own (conventions §3–§8), with the errors of the "
+                           "tool model named in the processing settings: each station carries "
                            "the predicted σ of the azimuth formula selected for it and its σ of "
                            "inclination, each continuous point its σ of azimuth after the span's "
-                           "closure on its stations; the gyro scale factor and the latitude are "
-                           "errors common to the run, a continuous span's azimuth error is common "
-                           "to the span and its two stations; propagated through the "
-                           "minimum-curvature courses."),
+                           "closure on its stations; the tool's errors (drift, instability, "
+                           "temperature and g-sensitivity, scale factor, input axis "
+                           "misalignment, frame indexing) and the cable depth's scale factor are "
+                           "common to the run, a continuous span's azimuth error is common to the "
+                           "span and its two stations; propagated through the minimum-curvature "
+                           "courses. A point's error is that of its computed position at the "
+                           "depth the cable read against where the probe truly was when the cable "
+                           "read that depth."),
             QStringLiteral("Confidence: the error ellipses 95 % in 2D (semi-axes k = 2.45 σ); TVD "
                            "± 95 % in 1D (1.96 σ). Relative to the first survey point (MD %1 m): "
                            "the course above it (from the tie-on or the wellhead) is not "

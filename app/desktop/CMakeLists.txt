@@ -15,6 +15,7 @@ add_library(apsida_desktop STATIC
   RunMessages.cpp
   Screenshot.cpp
   SettingsDialog.cpp
+  ToolModelEditor.cpp
   StaticStretch.cpp
   WellDataDialog.cpp
 )

@@ -5,6 +5,9 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QVBoxLayout>
+
+#include "ToolModelEditor.h"
 
 namespace apsida::app {
 
@@ -46,11 +49,16 @@ SettingsDialog::SettingsDialog(const io::ProjectSettings& s, QWidget* parent)
     openEnded_->setChecked(s.openEnded);
     form->addRow(tr("Continuous spans"), openEnded_);
 
+    tool_ = new ToolModelEditor(s.tool);
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    form->addRow(buttons);
-    setLayout(form);
+    auto* layout = new QVBoxLayout;
+    layout->addLayout(form);
+    layout->addWidget(tool_);
+    layout->addWidget(buttons);
+    setLayout(layout);
 }
 
 io::ProjectSettings SettingsDialog::settings() const {
@@ -61,6 +69,7 @@ io::ProjectSettings SettingsDialog::settings() const {
     s.doglegPer = dogleg_->currentData().toInt();
     s.step = step_->value();
     s.openEnded = openEnded_->isChecked();
+    s.tool = tool_->tool();
     return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The processing settings of a run: estimator, formula policy, dogleg per 10 or 30 m, output step,
-// open-ended spans. The latitude and the map grid are the well's (WellDataDialog).
+// open-ended spans, the tool model (ToolModelEditor). The latitude and the map grid are the well's
+// (WellDataDialog).
 
 #include <QDialog>
 
@@ -9,6 +10,10 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+
+namespace apsida::app {
+class ToolModelEditor;
+}
 
 namespace apsida::app {
 
@@ -25,6 +30,7 @@ class SettingsDialog : public QDialog {
     QComboBox* dogleg_;
     QDoubleSpinBox* step_;
     QCheckBox* openEnded_;
+    ToolModelEditor* tool_;
 };
 
 }  // namespace apsida::app

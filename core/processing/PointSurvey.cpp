@@ -290,6 +290,40 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
     }
     if (cfg.quadrantFromNeighbours)
         resolveQuadrants(reports);
+    // A mirrored quadrant is an error of its full size (180° − 2A): its chance goes into σ, so the
+    // stated accuracy holds where the sign of cos A is uncertain (not after the user set it). The
+    // chance: the sign of C alone gives the formulas' branch Φ(−z) of being wrong (z: how many σ
+    // of C it stands from zero); the firm neighbouring stations, where there are any, weigh the
+    // two branches by how far each lies from them (their σ, the station's and half the turn bound
+    // as one σ: the bound is taken as 2σ of what the well may turn).
+    std::vector<double> wrong(reports.size(), 0.0);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        const StationReport& report = reports[i];
+        if (!report.ok || !report.result || !report.result->azimuthDefined || report.quadrantByUser)
+            continue;
+        const StationResult& r = *report.result;
+        const double formulasWrong =
+            0.5 * std::erfc(quadrantSignificance(r, earth) / std::sqrt(2.0));
+        const double prior = r.quadrantMirrored ? 1.0 - formulasWrong : formulasWrong;
+        wrong[i] = prior;
+        if (const std::optional<NeighbourAzimuth> n = neighbourAzimuth(reports, i)) {
+            const double a = r.azimuth.value, b = units::wrapTwoPi(units::kPi - a);
+            const double offA = std::remainder(a - n->value, 2.0 * units::kPi);
+            const double offB = std::remainder(b - n->value, 2.0 * units::kPi);
+            const double s2 =
+                r.azimuth.sigma * r.azimuth.sigma + n->sigma * n->sigma + 0.25 * n->turn * n->turn;
+            const double ratio = std::exp(-(offB * offB - offA * offA) / (2.0 * s2));
+            wrong[i] = prior * ratio / (prior * ratio + (1.0 - prior));
+        }
+    }
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        if (!(wrong[i] > 0.0))
+            continue;
+        StationResult& r = *reports[i].result;
+        const double mirror = std::remainder(units::kPi - 2.0 * r.azimuth.value, 2.0 * units::kPi);
+        r.quadrantVariance = wrong[i] * mirror * mirror;
+        r.azimuth.sigma = std::sqrt(r.azimuth.sigma * r.azimuth.sigma + r.quadrantVariance);
+    }
     // The flags last: the quadrant rule can move an azimuth and with it the Earth-rate check.
     for (StationReport& report : reports) {
         if (!report.ok)

@@ -76,7 +76,8 @@ StationInfo stationInfo(const StationReport& st) {
         if (r.quadrantMirrored)
             info.azimuthSlope = -info.azimuthSlope;  // A' = π − A
         info.azimuthOwn = std::sqrt(
-            std::max(0.0, (info.azimuthSlope * own * info.azimuthSlope.transpose())(0, 0)));
+            std::max(0.0, (info.azimuthSlope * own * info.azimuthSlope.transpose())(0, 0)) +
+            r.quadrantVariance);
     } else {
         info.azimuthSlope.setZero();
     }

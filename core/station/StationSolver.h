@@ -44,6 +44,12 @@ struct StationResult {
     /// The azimuths are the mirror 180° − A of the formulas' own (mirrorQuadrant): a derivative of
     /// the formula by the state changes its sign.
     bool quadrantMirrored = false;
+    /// Near horizontal the sign of cos A may be wrong (the quadrant, A or 180° − A): the variance
+    /// that adds, P(wrong sign) · (180° − 2A)², P from how many σ of C the sign stands from zero
+    /// [rad²] (P weighed by the firm neighbouring stations too). In azimuth.sigma already (and in
+    /// the budget's own part of the station); 0 where the quadrant is firm or set by the user.
+    /// processLog's point survey sets it.
+    double quadrantVariance = 0.0;
     /// The ML formula's weight (the inverse covariance of S, C from the rates'), for its slopes.
     Eigen::Matrix2d mlWeight = Eigen::Matrix2d::Identity();
 };

@@ -4,3 +4,36 @@
 add_executable(apsida_coverage CoverageStudy.cpp)
 target_link_libraries(apsida_coverage PRIVATE apsida_core)
 apsida_target_options(apsida_coverage)
+
+# CI: short runs with fixed seeds, a new tool per run. A few dozen runs scatter more than the 200
+# of the long ones, so their bands are wider (--bands: inside 95 % within 85–100 %, rms of the
+# normalised error within 0.75–1.3); an optimistic σ of the kind issue 13 found (rms 1.5–38)
+# fails them as an inflated one (rms < 0.75) does.
+foreach(kind point continuous)
+  add_test(NAME coverage.${kind}_short
+    COMMAND apsida_coverage ${kind} --runs 40 --seed 7 --spread 0.7,1.3 --check
+            --bands 0.85,1.0,0.75,1.3)
+  set_tests_properties(coverage.${kind}_short PROPERTIES LABELS core TIMEOUT 600)
+endforeach()
+
+# `ctest -L accuracy`: 200 runs per kind and variant, the issue's bands (90–98 %, 0.85–1.2):
+# the data sheet's magnitudes, spread 0.7–1.3× per run, Student-t(5) draws, both at once; the
+# idealised tool. docs/ACCURACY.md gives their tables.
+foreach(kind point continuous stations)
+  foreach(name plain spread heavy spread_heavy idealised)
+    set(args "")
+    if(name STREQUAL "spread")
+      set(args --spread 0.7,1.3)
+    elseif(name STREQUAL "heavy")
+      set(args --heavy)
+    elseif(name STREQUAL "spread_heavy")
+      set(args --spread 0.7,1.3 --heavy)
+    elseif(name STREQUAL "idealised")
+      set(args --idealised)
+    endif()
+    add_test(NAME accuracy.coverage_${kind}_${name}
+      COMMAND apsida_coverage ${kind} --runs 200 --seed 1000 ${args} --check)
+    set_tests_properties(accuracy.coverage_${kind}_${name} PROPERTIES
+      LABELS accuracy TIMEOUT 3600)
+  endforeach()
+endforeach()

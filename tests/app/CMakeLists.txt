@@ -10,6 +10,7 @@ add_executable(apsida_app_tests
   MainWindowTest.cpp
   RunPanelsTest.cpp
   ScreenshotTest.cpp
+  ToolModelSettingsTest.cpp
   WellDataTest.cpp
 )
 target_link_libraries(apsida_app_tests PRIVATE apsida_desktop GTest::gtest Qt6::Test Qt6::PrintSupport)

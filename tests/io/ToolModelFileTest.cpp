@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -52,6 +53,25 @@ TEST(ToolModelFile, TradeUnitsOnTheFile) {
     EXPECT_NEAR(j["frame"]["indexing_deg"].get<double>(), 0.15, 1e-12);
     EXPECT_NEAR(j["depth"]["scale_factor_ppm"].get<double>(), 500.0, 1e-9);
     EXPECT_NEAR(j["depth"]["offset_m"].get<double>(), 0.2, 1e-12);
+}
+
+// The shipped file that lists every key (the README points to it) is the data sheet, key by key.
+TEST(ToolModelFile, TheShippedDataSheetIsTheDefault) {
+    const core::ToolModel shipped =
+        readToolModel(std::string(APSIDA_RESOURCES_DIR) + "/tools/datasheet-1ax.json");
+    const auto a = toolModelEntries(shipped);
+    const auto b = toolModelEntries(core::defaultToolModel());
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_NEAR(a[i].value, b[i].value, 1e-12 * std::max(1.0, std::abs(b[i].value)))
+            << a[i].section << "/" << a[i].key;
+    EXPECT_EQ(shipped.name, core::defaultToolModel().name);
+    // ... and it names every key the reader knows.
+    const nlohmann::json j = nlohmann::json::parse(
+        std::ifstream(std::string(APSIDA_RESOURCES_DIR) + "/tools/datasheet-1ax.json"));
+    for (const ToolModelEntry& e : b)
+        EXPECT_TRUE(e.section.empty() ? j.contains(e.key) : j[e.section].contains(e.key))
+            << e.section << "/" << e.key;
 }
 
 TEST(ToolModelFile, KeysLeftOutTakeTheDataSheet) {
