@@ -19,6 +19,7 @@ add_library(apsida_io STATIC
   LasWriter.cpp
   NumberParsing.cpp
   ProjectFile.cpp
+  ToolModelFile.cpp
   ProcessedLasWriter.cpp
   ResultJson.cpp
   RunDescription.cpp

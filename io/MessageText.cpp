@@ -87,6 +87,9 @@ std::string_view pattern(MessageKind kind) {
             return "quadrant: {0.2} deg, the formulas' branch, set by the user (not {1.2} deg)";
         case MessageKind::EarthRateCheck:
             return "earth-rate: {0.4} deg/h off ({1.1} sigma)";
+        case MessageKind::AnglesOffNominal:
+            return "angles: a position {0.2} deg off the nominal 90 deg steps (limit {1.2}); the "
+                   "closed form takes the nominal ones, the error that costs is in the sigma";
         case MessageKind::RateResidual:
             return "residual: position {0} off by {1.4} deg/h";
         case MessageKind::GravityCheck:

@@ -9,6 +9,7 @@
 #include "AtomicFile.h"
 #include "FileBytes.h"
 #include "InputError.h"
+#include "ToolModelFile.h"
 
 namespace apsida::io {
 
@@ -16,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-constexpr int kVersion = 2;  // 2: "well" (WellData); 1 still read
+constexpr int kVersion = 2;  // 2: "well" (WellData), settings "tool" (the tool model); 1 still read
 
 std::size_t lineAt(const std::string& text, std::size_t byte) {
     std::size_t line = 1;
@@ -45,7 +46,8 @@ bool ProjectSettings::operator==(const ProjectSettings& o) const {
     };
     return latitudeDeg == o.latitudeDeg && estimator == o.estimator && formula == o.formula &&
            step == o.step && doglegPer == o.doglegPer && grid == o.grid &&
-           openEnded == o.openEnded && sameTie(tieOn, o.tieOn) && well == o.well;
+           openEnded == o.openEnded && sameTie(tieOn, o.tieOn) && well == o.well &&
+           toolModelJson(tool) == toolModelJson(o.tool);
 }
 
 std::string fileChecksum(const std::string& path) {
@@ -100,6 +102,7 @@ std::string formatProject(const std::string& path, const Project& p) {
     } else {
         settings["tie_on"] = nullptr;
     }
+    settings["tool"] = toolModelJson(s.tool);
     j["settings"] = settings;
     const WellData& w = s.well;
     j["well"] = {
@@ -220,6 +223,8 @@ Project readProject(const std::string& path) {
             p.settings.well.crew = w.value("crew", "");
             p.settings.well.calibrationDate = w.value("calibration_date", "");
         }
+        if (s.contains("tool") && !s["tool"].is_null())
+            p.settings.tool = toolModelFromJson(s["tool"], path, text);
         for (const json& e : j.value("overrides", json::array())) {
             const auto station = e.at("station").get<std::size_t>();
             if (station == 0)

@@ -10,6 +10,7 @@
 
 #include "core/base/RawLog.h"
 #include "core/processing/PointSurvey.h"
+#include "core/sensor/ToolModel.h"
 #include "core/station/RateSolver.h"
 #include "core/station/StationSettings.h"
 
@@ -38,6 +39,9 @@ struct ProjectSettings {
     bool openEnded = false;    ///< continuous spans not closed on stations
     std::optional<core::TieOn> tieOn;
     WellData well;
+    /// The tool model the budget propagates (`--tool FILE.json`, the project's "tool"): the
+    /// data sheet's defaults unless the user gives one.
+    core::ToolModel tool = core::defaultToolModel();
 
     bool operator==(const ProjectSettings&) const;
 };

@@ -10,6 +10,7 @@
 
 #include "core/base/RawLog.h"
 #include "core/processing/Processing.h"
+#include "core/sensor/ToolModel.h"
 #include "core/station/RateSolver.h"
 #include "core/station/StationSettings.h"
 
@@ -44,6 +45,7 @@ struct RunDescription {
     std::uintmax_t logSize = 0;  ///< [bytes]
     std::string logSha256;       ///< the raw log's SHA-256, 64 hex digits; empty if unreadable
     std::string softwareVersion;
+    core::ToolModel tool;  ///< the tool model the budget propagated (named with its magnitudes)
 };
 
 /// A stable code of where the trajectory starts: "user", "log", "vertical-above" (result.json).

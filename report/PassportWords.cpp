@@ -82,13 +82,17 @@ PassportWords passportWords(const QString& lang) {
             QString::fromUtf8("σ вертикальной глубины, м"),
             QString::fromUtf8("Вертикальная глубина ± 95 %, м"),
             QString::fromUtf8(
-                "Модель: %1, собственная модель прибора (соглашения §3–§7): у каждой точки "
-                "точечной съёмки — предсказанная σ азимута по выбранной для неё формуле и σ "
-                "зенитного угла, у каждой точки непрерывной съёмки — σ азимута после увязки "
-                "интервала по точкам; погрешности масштабного коэффициента ДУС и широты общие "
-                "для всего замера, погрешность азимута интервала непрерывной съёмки общая для "
-                "интервала и двух его точек; распространены по интервалам метода минимальной "
-                "кривизны."),
+                "Модель: %1, собственная модель прибора (соглашения §3–§8), с погрешностями "
+                "модели прибора, указанной в параметрах обработки: у каждой точки точечной "
+                "съёмки — предсказанная σ азимута по выбранной для неё формуле и σ зенитного "
+                "угла, у каждой точки непрерывной съёмки — σ азимута после увязки интервала "
+                "по точкам; погрешности прибора (дрейф, нестабильность, термо- и "
+                "g-чувствительность, масштаб, перекос оси, установка рамки) и масштаб глубины "
+                "кабеля общие для всего замера, погрешность азимута интервала непрерывной "
+                "съёмки общая для интервала и двух его точек; распространены по интервалам "
+                "метода минимальной кривизны. Погрешность точки — отклонение вычисленного "
+                "положения на глубине по кабелю от того места, где прибор действительно был, "
+                "когда кабель показывал эту глубину."),
             QString::fromUtf8(
                 "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси — "
                 "2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
@@ -210,13 +214,18 @@ PassportWords passportWords(const QString& lang) {
             QStringLiteral("Lateral ±, m"),
             QStringLiteral("σ TVD, m"),
             QStringLiteral("TVD ± 95 %, m"),
-            QStringLiteral("Model: %1, the tool's own (conventions §3–§7): each station carries "
+            QStringLiteral("Model: %1, the tool's own (conventions §3–§8), with the errors of the "
+                           "tool model named in the processing settings: each station carries "
                            "the predicted σ of the azimuth formula selected for it and its σ of "
                            "inclination, each continuous point its σ of azimuth after the span's "
-                           "closure on its stations; the gyro scale factor and the latitude are "
-                           "errors common to the run, a continuous span's azimuth error is common "
-                           "to the span and its two stations; propagated through the "
-                           "minimum-curvature courses."),
+                           "closure on its stations; the tool's errors (drift, instability, "
+                           "temperature and g-sensitivity, scale factor, input axis "
+                           "misalignment, frame indexing) and the cable depth's scale factor are "
+                           "common to the run, a continuous span's azimuth error is common to the "
+                           "span and its two stations; propagated through the minimum-curvature "
+                           "courses. A point's error is that of its computed position at the "
+                           "depth the cable read against where the probe truly was when the cable "
+                           "read that depth."),
             QStringLiteral("Confidence: the error ellipses 95 % in 2D (semi-axes k = 2.45 σ); TVD "
                            "± 95 % in 1D (1.96 σ). Relative to the first survey point (MD %1 m): "
                            "the course above it (from the tie-on or the wellhead) is not "
@@ -288,7 +297,14 @@ ParameterWords parameterWords(const QString& lang) {
             QString::fromUtf8("%1 (%2 байт)"),
             QString::fromUtf8("Программа"),
             QString::fromUtf8("Дата обработки"),
-            QString::fromUtf8("Контрольная сумма файла замера (SHA-256)")};
+            QString::fromUtf8("Контрольная сумма файла замера (SHA-256)"),
+            QString::fromUtf8("Модель прибора (1σ)"),
+            QString::fromUtf8("%1; гироскоп: случайное блуждание %2 °/√ч, смещение %3 °/ч, "
+                              "дрейф %4 °/ч за час, нестабильность %5 °/ч (τ %6 с), "
+                              "термокоэффициент %7 °/ч на °C, чувствительность к ускорению "
+                              "%8 °/ч/g, масштаб %9 млн⁻¹, перекос оси %10° и %11°"),
+            QString::fromUtf8("акселерометры: смещение %1 g, масштаб %2 млн⁻¹; погрешность "
+                              "установки рамки %3°; глубина: масштаб %4 млн⁻¹, смещение %5 м")};
     return {QStringLiteral("Rate estimator"),
             {QStringLiteral("least squares (LSQ)"), QStringLiteral("closed form, corrected"),
              QStringLiteral("the paper's closed form")},
@@ -315,7 +331,14 @@ ParameterWords parameterWords(const QString& lang) {
             QStringLiteral("%1 (%2 bytes)"),
             QStringLiteral("Software"),
             QStringLiteral("Processed on"),
-            QStringLiteral("Raw log checksum (SHA-256)")};
+            QStringLiteral("Raw log checksum (SHA-256)"),
+            QStringLiteral("Tool model (1σ)"),
+            QStringLiteral("%1; gyro: random walk %2 °/√h, bias %3 °/h, trend %4 °/h per hour, "
+                           "instability %5 °/h (τ %6 s), temperature %7 °/h per °C, "
+                           "g-sensitivity %8 °/h/g, scale %9 ppm, input axis misalignment %10° "
+                           "and %11°"),
+            QStringLiteral("accelerometers: bias %1 g, scale %2 ppm; frame indexing %3°; depth: "
+                           "scale %4 ppm, offset %5 m")};
 }
 
 /// The processing parameters of run::describe, worded: one (name, value) per row.

@@ -31,7 +31,8 @@ struct PassportWords {
 struct ParameterWords {
     QString estimator, estimatorName[3], formula, formulaName[5], step, spans, spansClosed,
         spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieSource[3], tieValues,
-        doglegPer, log, logValue, software, processedAt, logChecksum;
+        doglegPer, log, logValue, software, processedAt, logChecksum, toolModel, toolGyro,
+        toolOther;
 };
 
 /// "en" or "ru" (anything else: English).

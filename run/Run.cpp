@@ -42,6 +42,7 @@ core::ProcessingSettings processingSettings(const io::ProjectSettings& s,
     if (s.latitudeDeg)
         p.run.latitude = core::units::degToRad(*s.latitudeDeg);
     p.tieOn = s.tieOn;
+    p.tool = s.tool;
     return p;
 }
 
@@ -133,6 +134,7 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     d.logSize = ec ? 0 : size;
     d.logSha256 = sha256OfFile(log.path);
     d.softwareVersion = kVersion;
+    d.tool = settings.tool;
     return d;
 }
 

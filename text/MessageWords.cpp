@@ -16,7 +16,7 @@ using io::WarningKind;
 
 #define W(s) QT_TRANSLATE_NOOP("apsida::text", s)
 
-constexpr std::array<MessagePattern, 62> kMessages{{
+constexpr std::array<MessagePattern, 63> kMessages{{
     {MessageKind::FormulaVertical, W("inclination %1° below %2°: housing-mark heading only"), "44"},
     {MessageKind::FormulaAutoSin, W("auto: σ sin %1° < σ tg %2°"), "44"},
     {MessageKind::FormulaAutoTg, W("auto: σ tg %1° ≤ σ sin %2°"), "44"},
@@ -72,6 +72,10 @@ constexpr std::array<MessagePattern, 62> kMessages{{
     {MessageKind::EarthRateCheck, W("Earth rate: %1 °/h off (%2 σ)"), "41"},
     {MessageKind::RateResidual, W("residual: position %1 off by %2 °/h"), "04"},
     {MessageKind::GravityCheck, W("gravity: %1 mg off the normal gravity (limit %2 mg)"), "22"},
+    {MessageKind::AnglesOffNominal,
+     W("angles: a position %1° off the nominal 90° steps (limit %2°); the closed form takes the "
+       "nominal ones, the error that costs is in σ"),
+     "22"},
     {MessageKind::SpanNoStationBefore,
      W("no solved, inclined station before the span: not integrated"), ""},
     {MessageKind::SpanClosed, W("closed on the station after the span"), ""},

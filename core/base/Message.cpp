@@ -8,7 +8,7 @@ namespace apsida::core {
 namespace {
 
 // The codes are part of result.json: never rename one, add new kinds at the end of their group.
-constexpr std::array<std::pair<MessageKind, std::string_view>, 56> kCodes{{
+constexpr std::array<std::pair<MessageKind, std::string_view>, 57> kCodes{{
     {MessageKind::None, "none"},
     {MessageKind::FormulaVertical, "formula-vertical"},
     {MessageKind::FormulaAutoSin, "formula-auto-sin"},
@@ -43,6 +43,7 @@ constexpr std::array<std::pair<MessageKind, std::string_view>, 56> kCodes{{
     {MessageKind::QuadrantUserMirror, "quadrant-user-mirror"},
     {MessageKind::QuadrantUserFormula, "quadrant-user-formula"},
     {MessageKind::EarthRateCheck, "earth-rate-check"},
+    {MessageKind::AnglesOffNominal, "angles-off-nominal"},
     {MessageKind::RateResidual, "rate-residual"},
     {MessageKind::GravityCheck, "gravity-check"},
     {MessageKind::SpanNoStationBefore, "span-no-station-before"},
@@ -67,8 +68,8 @@ constexpr std::array<std::pair<MessageKind, std::string_view>, 56> kCodes{{
     {MessageKind::Unworded, "unworded"},
 }};
 
-constexpr std::array<MessageKind, 55> kKinds = [] {
-    std::array<MessageKind, 55> out{};
+constexpr std::array<MessageKind, 56> kKinds = [] {
+    std::array<MessageKind, 56> out{};
     for (std::size_t i = 1; i < kCodes.size(); ++i)
         out[i - 1] = kCodes[i].first;
     return out;

@@ -62,6 +62,7 @@ enum class MessageKind : std::uint8_t {
     EarthRateCheck,        ///< {off deg/h, in σ}
     RateResidual,          ///< {position, off deg/h}
     GravityCheck,          ///< {off mg, limit mg}
+    AnglesOffNominal,      ///< {off °, limit °}: a closed form's position off its 90° step
 
     // A continuous span: how it was closed or why not solved (ContinuousSpanReport::reason),
     // its flags (ContinuousResult::flags).

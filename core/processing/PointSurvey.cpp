@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/base/Conventions.h"
+#include "core/station/ErrorPropagation.h"
 #include "core/station/PositionStatistics.h"
 
 namespace apsida::core {
@@ -26,9 +27,12 @@ MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, 
 /// alone, and below 3σ A and 180° − A are both possible (a transverse gyro cannot tell them
 /// apart). The same for either branch (|cos A| is).
 double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
-    const double psi1 = conventions::frameToolfaceFromAccel(r.state.segment<3>(kForceX));
-    const Eigen::Vector2d j(std::sin(psi1), std::cos(psi1));
-    const double sigmaC = std::sqrt(std::max(0.0, j.dot(r.rates.covariance * j)));
+    // σ of C over the whole state — the gyro noise, the misalignment, the residual g-sensitivity,
+    // the accelerometers through ψ1 —, not the gyro noise alone: an optimistic σ would call a
+    // weak station firm.
+    const auto c = [](const StateVector& s) { return stationGeometry(s).c; };
+    const auto j = angleJacobian(c, r.state);
+    const double sigmaC = std::sqrt(std::max(0.0, (j * r.covariance * j.transpose())(0, 0)));
     const double rc =
         earth.horizontalRate() * std::cos(r.azimuth.value) * std::cos(r.inclination.value);
     return sigmaC > 0.0 ? std::abs(rc) / sigmaC : std::numeric_limits<double>::infinity();
@@ -53,6 +57,10 @@ Messages qcFlags(const StationReport& report, const EarthModel& earth,
         flags.push_back({MessageKind::EarthRateCheck,
                          {units::radpsToDegph(r.earthRateCheck),
                           std::abs(r.earthRateCheck) / r.earthRateCheckSigma}});
+    if (r.rates.maxAngleOffNominal > cfg.angleOffNominalLimit)
+        flags.push_back({MessageKind::AnglesOffNominal,
+                         {units::radToDeg(r.rates.maxAngleOffNominal),
+                          units::radToDeg(cfg.angleOffNominalLimit)}});
     const auto& res = r.rates.residuals;
     for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
         const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
@@ -171,6 +179,7 @@ PositionMean positionMean(const RawSamples& s, const PositionSegment& p) {
     m.frameAngle = p.frameAngle;
     const MeanWithVariance time = curveMean(s.time, p.begin, p.end, scratch);
     m.time = time.mean;
+    m.duration = p.end > p.begin ? s.time[p.end - 1] - s.time[p.begin] : 0.0;
     const MeanWithVariance rate = curveMean(s.gyroRate, p.begin, p.end, scratch);
     m.rate = rate.mean;
     m.rateVariance = rate.varianceOfMean;
@@ -263,6 +272,40 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
     }
     if (cfg.quadrantFromNeighbours)
         resolveQuadrants(reports);
+    // A mirrored quadrant is an error of its full size (180° − 2A): its chance goes into σ, so the
+    // stated accuracy holds where the sign of cos A is uncertain (not after the user set it). The
+    // chance: the sign of C alone gives the formulas' branch Φ(−z) of being wrong (z: how many σ
+    // of C it stands from zero); the firm neighbouring stations, where there are any, weigh the
+    // two branches by how far each lies from them (their σ, the station's and half the turn bound
+    // as one σ: the bound is taken as 2σ of what the well may turn).
+    std::vector<double> wrong(reports.size(), 0.0);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        const StationReport& report = reports[i];
+        if (!report.ok || !report.result || !report.result->azimuthDefined || report.quadrantByUser)
+            continue;
+        const StationResult& r = *report.result;
+        const double formulasWrong =
+            0.5 * std::erfc(quadrantSignificance(r, earth) / std::sqrt(2.0));
+        const double prior = r.quadrantMirrored ? 1.0 - formulasWrong : formulasWrong;
+        wrong[i] = prior;
+        if (const std::optional<NeighbourAzimuth> n = neighbourAzimuth(reports, i)) {
+            const double a = r.azimuth.value, b = units::wrapTwoPi(units::kPi - a);
+            const double offA = std::remainder(a - n->value, 2.0 * units::kPi);
+            const double offB = std::remainder(b - n->value, 2.0 * units::kPi);
+            const double s2 =
+                r.azimuth.sigma * r.azimuth.sigma + n->sigma * n->sigma + 0.25 * n->turn * n->turn;
+            const double ratio = std::exp(-(offB * offB - offA * offA) / (2.0 * s2));
+            wrong[i] = prior * ratio / (prior * ratio + (1.0 - prior));
+        }
+    }
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        if (!(wrong[i] > 0.0))
+            continue;
+        StationResult& r = *reports[i].result;
+        const double mirror = std::remainder(units::kPi - 2.0 * r.azimuth.value, 2.0 * units::kPi);
+        r.quadrantVariance = wrong[i] * mirror * mirror;
+        r.azimuth.sigma = std::sqrt(r.azimuth.sigma * r.azimuth.sigma + r.quadrantVariance);
+    }
     // The flags last: the quadrant rule can move an azimuth and with it the Earth-rate check.
     for (StationReport& report : reports) {
         if (!report.ok)

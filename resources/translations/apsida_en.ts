@@ -314,10 +314,10 @@
         <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
         <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
         <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="198"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
@@ -800,7 +800,7 @@ Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="42"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="43"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -931,75 +931,75 @@ Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="81"/>
         <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="83"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="77"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="64"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="65"/>
         <source>Reading %1 again…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="122"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="123"/>
         <source>The passport went to %1.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="128"/>
         <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="130"/>
         <source>Could not print: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="138"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="139"/>
         <source>Well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="165"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="166"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="170"/>
         <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="172"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="200"/>
         <source>The run has changes that are not saved in a project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="202"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="203"/>
         <source>Save them before going on?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="216"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="218"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="229"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="231"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1007,45 +1007,45 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::app::RunMessages</name>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="38"/>
         <source>line %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="36"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="38"/>
         <source>log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="44"/>
-        <location filename="../../app/desktop/RunMessages.cpp" line="67"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="48"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="70"/>
         <source>run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="48"/>
         <location filename="../../app/desktop/RunMessages.cpp" line="52"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="55"/>
         <source>station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="53"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="56"/>
         <source>rejected: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="58"/>
-        <location filename="../../app/desktop/RunMessages.cpp" line="63"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="61"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="66"/>
         <source>span %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="59"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="62"/>
         <source>not solved: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/RunMessages.cpp" line="68"/>
+        <location filename="../../app/desktop/RunMessages.cpp" line="71"/>
         <source>accuracy not stated: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1053,83 +1053,273 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::app::SettingsDialog</name>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="13"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="16"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="16"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="19"/>
         <source>least squares (lsq)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="17"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="20"/>
         <source>corrected closed form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="18"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="21"/>
         <source>the paper&apos;s closed form</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="21"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="24"/>
         <source>Estimator</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="24"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="27"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="25"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="28"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="28"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="31"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="31"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
         <source>Azimuth formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="34"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
         <source>°/10 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="35"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="38"/>
         <source>°/30 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="37"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="40"/>
         <source>Dogleg severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="41"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="44"/>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="43"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="46"/>
         <source>Output step of continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="45"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="48"/>
         <source>do not close continuous spans on the next station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/SettingsDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/SettingsDialog.cpp" line="50"/>
         <source>Continuous spans</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::app::ToolModelEditor</name>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="35"/>
+        <source>Gyro angle random walk, °/√h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="37"/>
+        <source>Gyro bias (run to run), °/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="39"/>
+        <source>Gyro bias trend, °/h per hour</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="41"/>
+        <source>Gyro bias instability (Gauss–Markov σ), °/h</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="43"/>
+        <source>Its correlation time τ, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="45"/>
+        <source>Gyro bias temperature coefficient, °/h per °C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="47"/>
+        <source>About the temperature, °C</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="49"/>
+        <source>Gyro g-sensitivity residual per axis, °/h per g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="51"/>
+        <source>Gyro scale factor, ppm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="53"/>
+        <source>Gyro input axis misalignment towards y, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="55"/>
+        <source>Gyro input axis misalignment towards z, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="57"/>
+        <source>Accelerometer bias per axis, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="59"/>
+        <source>Accelerometer noise per sample, g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="61"/>
+        <source>Accelerometer scale factor per axis, ppm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="63"/>
+        <source>Frame indexing per position, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="65"/>
+        <source>Frame angle sensor step, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="67"/>
+        <source>Cable depth scale factor, ppm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="69"/>
+        <source>Cable depth offset, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="71"/>
+        <source>Wellhead latitude, °</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="73"/>
+        <source>Frame turn of 90°, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="75"/>
+        <source>Settling after a turn, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="77"/>
+        <source>Shortest dwell per position, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="79"/>
+        <source>Longest dwell per position, s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="81"/>
+        <source>Slowest logging speed, m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="83"/>
+        <source>Fastest logging speed, m/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="85"/>
+        <source>Sampling rate, Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="90"/>
+        <source>Tool model (1σ of the data sheet; the tool&apos;s limits)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="94"/>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="115"/>
+        <source>Load…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="116"/>
+        <source>Save as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="117"/>
+        <source>Data sheet defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="147"/>
+        <source>Load a tool model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="148"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="160"/>
+        <source>Tool models (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <source>Apsida</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
+        <source>Could not load: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
+        <source>Save the tool model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1342,82 +1532,82 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::views::AzimuthErrorScene</name>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="74"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="77"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="114"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="140"/>
         <source>continuous σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="129"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="155"/>
         <source>sin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="131"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
         <source>tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="133"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="159"/>
         <source>ml</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="135"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="161"/>
         <source>vertical (heading σ)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="142"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="168"/>
         <source>Azimuth σ, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="183"/>
         <source>tolerance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="158"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="205"/>
         <source>out − in, accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="160"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="207"/>
         <source>out − in, outside</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="162"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="209"/>
         <source>Azimuth out − in, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="164"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="213"/>
         <source>No second pass to compare</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="202"/>
         <source>±σ predicted</source>
         <translation>±σ predicted</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="203"/>
         <source>error against the truth file</source>
         <translation>error against the truth file</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="210"/>
         <source>Azimuth error, deg</source>
         <translation>Azimuth error, deg</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="0"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="211"/>
         <source>Azimuth error, out − in, deg</source>
         <translation>Azimuth error, out − in, deg</translation>
     </message>
@@ -1425,57 +1615,57 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::views::ContinuousTableModel</name>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="84"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="85"/>
         <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="87"/>
         <source>in</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="86"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="87"/>
         <source>out</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="96"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="97"/>
         <source>bridged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="114"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="117"/>
         <source>Span</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="116"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="119"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="118"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="121"/>
         <source>Inclination, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="120"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="123"/>
         <source>Azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="122"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="125"/>
         <source>σ azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="124"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="127"/>
         <source>Bridged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/ContinuousTableModel.cpp" line="126"/>
+        <location filename="../../views/ContinuousTableModel.cpp" line="129"/>
         <source>QC</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1591,137 +1781,137 @@ station %1</source>
 <context>
     <name>apsida::views::RunSummaryPanel</name>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
         <source>Stations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="25"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
         <source>Continuous</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
         <source>In / out</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
         <source>QC</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="28"/>
         <source>Warnings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="27"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="28"/>
         <source>At TD, 95 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="28"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="29"/>
         <source>TVD at TD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="62"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="63"/>
         <source>%1 solved, %2 rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="67"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="68"/>
         <source>%1: %2–%3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="72"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="73"/>
         <source>, not solved: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="76"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
         <source>, %1, %2 points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="78"/>
         <source>in-run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="77"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="78"/>
         <source>out-run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="80"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="81"/>
         <source>; misfit %1 ± %2°, initial azimuth corrected by %3°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="84"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="85"/>
         <source>; not closed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="86"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="87"/>
         <source>; σA at the end %1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="89"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="90"/>
         <source>none (a point survey)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="92"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="93"/>
         <source>no second pass</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="103"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
         <source>%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
         <source>accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
         <source>NOT accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="116"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="117"/>
         <source>%1 station(s) flagged, %2 span flag(s), %3 run flag(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="125"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
         <source>not stated</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="127"/>
         <source>not stated: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="133"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="134"/>
         <source>MD %1 m: %2 × %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="138"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="139"/>
         <source>, major axis at %1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="140"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="141"/>
         <source>%1 ± %2 m (95 %)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1729,112 +1919,112 @@ station %1</source>
 <context>
     <name>apsida::views::StationTableModel</name>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="27"/>
+        <location filename="../../views/StationTableModel.cpp" line="28"/>
         <source>vertical</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="94"/>
+        <location filename="../../views/StationTableModel.cpp" line="95"/>
         <source>Changed by the last edit (%1), not by an override of its own</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="97"/>
+        <location filename="../../views/StationTableModel.cpp" line="98"/>
         <source>Formula set by the user</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="100"/>
+        <location filename="../../views/StationTableModel.cpp" line="101"/>
         <source>Quadrant set by the user: the mirror 180° − A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="101"/>
+        <location filename="../../views/StationTableModel.cpp" line="102"/>
         <source>Quadrant set by the user: the formulas&apos; branch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="103"/>
+        <location filename="../../views/StationTableModel.cpp" line="104"/>
         <source>Excluded by the user</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="104"/>
+        <location filename="../../views/StationTableModel.cpp" line="105"/>
         <source>Positions excluded by the user</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="123"/>
+        <location filename="../../views/StationTableModel.cpp" line="124"/>
         <source>ok</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="123"/>
+        <location filename="../../views/StationTableModel.cpp" line="124"/>
         <source>rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="162"/>
+        <location filename="../../views/StationTableModel.cpp" line="170"/>
         <source>#</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="164"/>
+        <location filename="../../views/StationTableModel.cpp" line="172"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="166"/>
+        <location filename="../../views/StationTableModel.cpp" line="174"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="168"/>
+        <location filename="../../views/StationTableModel.cpp" line="176"/>
         <source>Inclination, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="170"/>
+        <location filename="../../views/StationTableModel.cpp" line="178"/>
         <source>Azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="172"/>
+        <location filename="../../views/StationTableModel.cpp" line="180"/>
         <source>σ azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="174"/>
+        <location filename="../../views/StationTableModel.cpp" line="182"/>
         <source>Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="176"/>
+        <location filename="../../views/StationTableModel.cpp" line="184"/>
         <source>Why</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="178"/>
+        <location filename="../../views/StationTableModel.cpp" line="186"/>
         <source>Positions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="180"/>
+        <location filename="../../views/StationTableModel.cpp" line="188"/>
         <source>Toolface, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="182"/>
+        <location filename="../../views/StationTableModel.cpp" line="190"/>
         <source>Heading, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="184"/>
+        <location filename="../../views/StationTableModel.cpp" line="192"/>
         <source>Earth-rate check, °/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/StationTableModel.cpp" line="186"/>
+        <location filename="../../views/StationTableModel.cpp" line="194"/>
         <source>QC</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2000,57 +2190,57 @@ TVD %4 m, N %5 m, E %6 m</source>
 <context>
     <name>apsida::views::WhipstockScene</name>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>E</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>S</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="95"/>
+        <location filename="../../views/WhipstockScene.cpp" line="96"/>
         <source>W</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>HS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>90 R</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="96"/>
+        <location filename="../../views/WhipstockScene.cpp" line="97"/>
         <source>LS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="97"/>
+        <location filename="../../views/WhipstockScene.cpp" line="98"/>
         <source>270 L</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="133"/>
+        <location filename="../../views/WhipstockScene.cpp" line="140"/>
         <source>target %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="138"/>
+        <location filename="../../views/WhipstockScene.cpp" line="145"/>
         <source>Gravity toolface: high side up, clockwise looking down-hole</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WhipstockScene.cpp" line="139"/>
+        <location filename="../../views/WhipstockScene.cpp" line="146"/>
         <source>Housing-mark heading: north up, clockwise</source>
         <translation type="unfinished"></translation>
     </message>

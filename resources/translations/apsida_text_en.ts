@@ -132,6 +132,10 @@
         <translation>quadrant: %1°, the formulas' branch, set by the user (not %2°)</translation>
     </message>
     <message>
+        <source>angles: a position %1° off the nominal 90° steps (limit %2°); the closed form takes the nominal ones, the error that costs is in σ</source>
+        <translation>angles: a position %1° off the nominal 90° steps (limit %2°); the closed form takes the nominal ones, the error that costs is in σ</translation>
+    </message>
+    <message>
         <source>Earth rate: %1 °/h off (%2 σ)</source>
         <translation>Earth rate: %1 °/h off (%2 σ)</translation>
     </message>

@@ -132,6 +132,10 @@
         <translation>квадрант: %1°, ветвь формул, задан пользователем (не %2°)</translation>
     </message>
     <message>
+        <source>angles: a position %1° off the nominal 90° steps (limit %2°); the closed form takes the nominal ones, the error that costs is in σ</source>
+        <translation>углы: положение на %1° от номинальных шагов 90° (предел %2°); замкнутая формула берёт номинальные, вносимая погрешность учтена в σ</translation>
+    </message>
+    <message>
         <source>Earth rate: %1 °/h off (%2 σ)</source>
         <translation>скорость вращения Земли: отклонение %1 °/ч (%2 σ)</translation>
     </message>

@@ -11,6 +11,7 @@ add_executable(apsida_app_tests
   RunPanelsTest.cpp
   RussianStringsTest.cpp
   ScreenshotTest.cpp
+  ToolModelSettingsTest.cpp
   WellDataTest.cpp
 )
 target_include_directories(apsida_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
