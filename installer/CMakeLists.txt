@@ -9,6 +9,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.las
               ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.truth.csv
               ${PROJECT_SOURCE_DIR}/resources/samples/paper-bench-table.csv
         DESTINATION share/apsida/samples)
+# The tool model of the data sheet, every key listed: a start for a tool class's own file.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/tools/datasheet-1ax.json
+        DESTINATION share/apsida/tools)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/apsida)
 
 if(APSIDA_BUILD_VIEWS)
@@ -40,7 +43,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_STRIP_FILES ON)
 # fonts-dejavu-core: the views draw their text (Cyrillic, σ, τ) in DejaVu Sans (views/TextStyle).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, fonts-dejavu-core")
+# qt6-translations-l10n: Qt's own words (the dialogs' buttons) in Russian (qtbase_ru.qm).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, fonts-dejavu-core, qt6-translations-l10n")
 # The library packages from the binaries (dpkg-shlibdeps, in dpkg-dev); without it, the runtime
 # packages of what the build links on Debian 12.
 find_program(APSIDA_DPKG_SHLIBDEPS dpkg-shlibdeps)

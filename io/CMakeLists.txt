@@ -10,6 +10,8 @@ add_library(apsida_io STATIC
   StationTable.cpp
   FileBytes.cpp
   InputError.cpp
+  MessageText.cpp
+  Warning.cpp
   LasFile.cpp
   LasHeaderParser.cpp
   LasDataParser.cpp

@@ -67,6 +67,7 @@ io::ExportContext exportContext(const Run& run) {
     context.softwareVersion = kVersion;
     context.sourceFile = run.description.logName;
     context.description = run.description;
+    context.warnings = run.warnings;
     return context;
 }
 

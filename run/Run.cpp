@@ -1,5 +1,8 @@
 #include "run/Run.h"
 
+#include <QCryptographicHash>
+#include <QFile>
+#include <QString>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -10,6 +13,7 @@
 #include "geodesy/GridSystem.h"
 #include "io/InputError.h"
 #include "io/RawLogReader.h"
+#include "io/TruthTable.h"
 #include "run/Version.h"
 
 namespace apsida::run {
@@ -69,6 +73,22 @@ std::optional<GridTrajectory> gridTrajectory(const std::vector<core::TrajectoryP
     return out;
 }
 
+namespace {
+
+/// The file's SHA-256 as 64 hex digits (the passport names the log by its name and this); empty
+/// when it cannot be read.
+std::string sha256OfFile(const std::string& path) {
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file))
+        return {};
+    return hash.result().toHex().toStdString();
+}
+
+}  // namespace
+
 io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings& settings,
                             const core::ProcessedRun& result,
                             const std::optional<GridTrajectory>& grid, const core::WellSite& site) {
@@ -112,9 +132,21 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     std::error_code ec;
     const auto size = std::filesystem::file_size(log.path, ec);
     d.logSize = ec ? 0 : size;
+    d.logSha256 = sha256OfFile(log.path);
     d.softwareVersion = kVersion;
     d.tool = settings.tool;
     return d;
+}
+
+std::vector<io::Warning> runWarnings(const io::RawLogFile& log, const core::ProcessedRun& result,
+                                     const Overrides& overrides) {
+    std::vector<io::Warning> out;
+    const std::size_t stations = result.run.point.stations.size();
+    for (const auto& [index, change] : overrides)
+        if (index >= stations && !change.empty())
+            out.push_back(io::Warning::make(log.path, 0, io::WarningKind::OverrideUnknownStation,
+                                            {std::to_string(index + 1), std::to_string(stations)}));
+    return out;
 }
 
 Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings& settings,
@@ -145,6 +177,21 @@ Run process(std::shared_ptr<const io::RawLogFile> log, const io::ProjectSettings
     run.result = std::move(r).value();
     run.grid = gridTrajectory(run.result.trajectory, run.site, settings.grid);
     run.description = describe(*run.log, settings, run.result, run.grid, run.site);
+    run.warnings = run.log->warnings;
+    for (io::Warning& w : runWarnings(*run.log, run.result, overrides))
+        run.warnings.push_back(std::move(w));
+    // The simulator's truth beside the log (<stem>.truth.csv): the azimuth-error view plots the
+    // actual error against it. One that cannot be read is a warning, never a refusal.
+    const std::string truthPath = io::truthPathBeside(run.log->path);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(truthPath, ec)) {
+        try {
+            run.truth = io::readTruthTable(truthPath);
+        } catch (const io::InputError& e) {
+            run.warnings.push_back(
+                io::Warning::make(truthPath, 0, io::WarningKind::TruthUnreadable, {e.what()}));
+        }
+    }
     return run;
 }
 

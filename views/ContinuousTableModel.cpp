@@ -7,6 +7,7 @@
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
+#include "text/Wording.h"
 
 namespace apsida::views {
 
@@ -72,9 +73,9 @@ QVariant ContinuousTableModel::data(const QModelIndex& index, int role) const {
         return index.column() == Flags ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                        : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && index.column() == Flags) {
-        QStringList lines{QString::fromStdString(span.reason)};
-        for (const std::string& f : span.result->flags)
-            lines << QString::fromStdString(f);
+        QStringList lines{text::Wording().say(span.reason)};
+        for (const core::Message& f : span.result->flags)
+            lines << text::Wording().say(f);
         return lines.join('\n');
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -96,8 +97,10 @@ QVariant ContinuousTableModel::data(const QModelIndex& index, int role) const {
             return p.bridged ? tr("bridged") : QString();
         case Flags: {
             QStringList flags;
-            for (const std::string& f : span.result->flags)
-                flags << QString::fromStdString(f.substr(0, f.find(':')));
+            for (const core::Message& m : span.result->flags) {
+                const QString f = text::Wording().say(m);
+                flags << f.left(f.indexOf(QLatin1Char(':')));
+            }
             return flags.join(QStringLiteral(", "));
         }
         default:

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/base/Units.h"
+#include "text/Wording.h"
 
 namespace apsida::views {
 
@@ -108,9 +109,9 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
                    ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                    : QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && (index.column() == Reason || index.column() == Flags)) {
-        QStringList lines{QString::fromStdString(s.reason)};
-        for (const std::string& f : s.flags)
-            lines << QString::fromStdString(f);
+        QStringList lines{text::Wording().say(s.reason)};
+        for (const core::Message& f : s.flags)
+            lines << text::Wording().say(f);
         return lines.join('\n');
     }
     if (role != Qt::DisplayRole && role != Qt::EditRole)
@@ -133,7 +134,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
             return r ? formulaName(r->formula) + (o.formula ? QStringLiteral(" *") : QString())
                      : QString();
         case Reason:
-            return QString::fromStdString(s.reason);
+            return text::Wording().say(s.reason);
         case Positions:
             return static_cast<int>(s.segment.positions.size());
         case Toolface:
@@ -144,9 +145,16 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
             return r ? QString::number(core::units::radpsToDegph(r->earthRateCheck), 'f', 3)
                      : QString();
         case Flags: {
+            // Each flag by its first words ("quadrant", "Earth rate"), the whole in the tooltip;
+            // one mention of each.
             QStringList flags;
-            for (const std::string& f : s.flags)
-                flags << QString::fromStdString(f.substr(0, f.find(':')));
+            const text::Wording say;
+            for (const core::Message& f : s.flags) {
+                const QString text = say.message(f);
+                const QString head = text.left(text.indexOf(QLatin1Char(':')));
+                if (!flags.contains(head))
+                    flags << head;
+            }
             return flags.join(QStringLiteral(", "));
         }
         default:

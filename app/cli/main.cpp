@@ -14,6 +14,7 @@
 #include "PlanCommand.h"
 #include "ProcessCommand.h"
 #include "SimulateCommand.h"
+#include "SummaryCommand.h"
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
 #include "core/station/RateSolver.h"
@@ -69,7 +70,9 @@ int main(int argc, char** argv) {
                            "EPSG:n or none (default utm)");
     processCmd->add_option("--report", process.outputs.passportPath,
                            "write the well passport (PDF) here");
-    processCmd->add_option("--lang", process.outputs.language, "language of the passport: en or ru")
+    processCmd
+        ->add_option("--lang", process.outputs.language,
+                     "language of the passport and of the warnings' text: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
     processCmd
         ->add_option("--export", processExports,
@@ -178,6 +181,14 @@ int main(int argc, char** argv) {
     planCmd->add_option("--lang", plan.language, "language of the PDF: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
 
+    std::string summaryDir, summaryOut;
+    CLI::App* summaryCmd = app.add_subcommand(
+        "summary",
+        "every result.json below DIR as one CSV row per run (well, stations, QC and "
+        "warning counts, accuracy at TD)");
+    summaryCmd->add_option("DIR", summaryDir, "folder of the runs' output folders")->required();
+    summaryCmd->add_option("--out", summaryOut, "write the CSV here (default: standard output)");
+
     // CLI11 reports a mistyped command as "a subcommand is required": name the word instead.
     const auto known = [&app](const std::string& name) {
         for (const CLI::App* sub : app.get_subcommands({})) {
@@ -237,6 +248,8 @@ int main(int argc, char** argv) {
                 allan.base = apsida::io::readToolModel(allanTool);
             return apsida::cli::runAllan(allan, std::cout, std::cerr);
         }
+        if (summaryCmd->parsed())
+            return apsida::cli::runSummary(summaryDir, summaryOut, std::cout, std::cerr);
         if (uncertaintyCmd->parsed()) {
             if (!uncertaintyTool.empty())
                 uncertainty.tool = apsida::io::readToolModel(uncertaintyTool);

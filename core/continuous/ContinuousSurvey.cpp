@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/base/SignalFilter.h"
 
@@ -79,12 +78,6 @@ struct Integrals {
     /// ∫ Φ(t, s) f_j(s) ds: from each tool term per unit of it, f_j its forcing of δȦ.
     std::array<double, kContinuousToolTerms> s{};
 };
-
-std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, f, a, b, c);
-    return buf;
-}
 
 double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t end) {
     std::vector<double> steps;
@@ -169,12 +162,12 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                                          const EarthModel& earth, const GyroCalibration& gyro,
                                          const ContinuousSettings& cfg) {
     if (!(cfg.filterWindow >= 0.0) || !(cfg.rateSpan > 0.0) || !(cfg.outputStep > 0.0))
-        return Error{"continuous settings out of range"};
+        return Error{"continuous settings out of range", {MessageKind::SpanSettingsOutOfRange}};
     if (span.end > s.size() || span.end < span.begin + 3)
-        return Error{"the span in motion is too short to integrate"};
+        return Error{"the span in motion is too short to integrate", {MessageKind::SpanTooShort}};
     const double dt = medianStep(s.time, span.begin, span.end);
     if (!(dt > 0.0))
-        return Error{"no time step in the span"};
+        return Error{"no time step in the span", {MessageKind::SpanNoTimeStep}};
 
     // Work on the span with a margin on each side, so that the filters have no edge inside it.
     const auto margin = static_cast<std::size_t>(std::ceil((cfg.filterWindow + cfg.rateSpan) / dt));
@@ -197,7 +190,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         out.filledSamples += fillGaps(*v);
     fillGaps(depth);
     if (!std::isfinite(rate.front()) || !std::isfinite(nx.front()) || !std::isfinite(depth.front()))
-        return Error{"no usable gyro, accelerometer or depth sample in the span"};
+        return Error{"no usable gyro, accelerometer or depth sample in the span",
+                     {MessageKind::SpanNoUsableSamples}};
     for (std::size_t k = 0; k < n; ++k) {  // the start station's fitted transverse biases
         nx[k] -= start.accelBiasX;
         ny[k] -= start.accelBiasY;
@@ -429,10 +423,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         }
         if (hold != inSingular) {
             if (!hold) {
-                out.flags.push_back(
-                    format("singular (inclination or frame toolface) from %.1f m "
-                           "to %.1f m: azimuth held, not integrated",
-                           singularFrom, depth[k]));
+                out.flags.push_back({MessageKind::SpanSingular, {singularFrom, depth[k]}});
                 out.bridges.push_back({singularFrom, depth[k], singularTime, a.in.time, acc.h0});
             } else {
                 singularTime = a.in.time;
@@ -470,9 +461,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     }
     if (inSingular) {
         out.flags.push_back(
-            format("singular from %.1f m to the end of the span at %.1f m: azimuth "
-                   "held, not integrated",
-                   singularFrom, depth[span.end - 1 - lo]));
+            {MessageKind::SpanSingularToEnd, {singularFrom, depth[span.end - 1 - lo]}});
         out.bridges.push_back(
             {singularFrom, depth[span.end - 1 - lo], singularTime, a.in.time, acc.h0});
     }
@@ -542,9 +531,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         out.closure.gain = gain;
         out.closure.endAzimuthSigma = end->azimuthSigma;
         if (std::abs(misfit) > 3.0 * std::sqrt(sInnov))
-            out.flags.push_back(format("closure misfit %.3f deg is beyond 3 sigma (%.3f deg)",
-                                       units::radToDeg(misfit),
-                                       units::radToDeg(std::sqrt(sInnov))));
+            out.flags.push_back({MessageKind::ClosureMisfit,
+                                 {units::radToDeg(misfit), units::radToDeg(std::sqrt(sInnov))}});
     }
     out.startAzimuth = {units::wrapTwoPi(start.azimuth - xhat(0)),
                         std::sqrt(std::max(0.0, p(0, 0)))};

@@ -158,7 +158,7 @@ struct ContinuousResult {
     double bridgedTurnRateSigma = 0.0;  ///< the settings' [rad/m], for the bridges' budget
     double noiseDensity2 = 0.0;         ///< the gyro's white noise density² it used [rad²/s]
     std::size_t filledSamples = 0;      ///< NULL samples interpolated
-    std::vector<std::string> flags;
+    Messages flags;                     ///< SpanSingular, SpanSingularToEnd, ClosureMisfit
 };
 
 /// Whether a span in motion holds the frame near the apsidal plane (the settings' criteria).

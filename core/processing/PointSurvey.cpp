@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -24,12 +23,6 @@ MeanWithVariance curveMean(const std::vector<double>& curve, std::size_t begin, 
     return meanWithVariance(scratch);
 }
 
-std::string formatFlag(const char* format, double a, double b) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, format, a, b);
-    return buf;
-}
-
 }  // namespace
 
 double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
@@ -47,40 +40,34 @@ double quadrantSignificance(const StationResult& r, const EarthModel& earth) {
 namespace {
 
 /// The QC flags of a solved station (after the quadrant rule).
-std::vector<std::string> qcFlags(const StationReport& report, const EarthModel& earth,
-                                 const PointSurveySettings& cfg) {
+Messages qcFlags(const StationReport& report, const EarthModel& earth,
+                 const PointSurveySettings& cfg) {
     const StationResult& r = *report.result;
     const std::vector<PositionMean>& means = report.positions;
-    std::vector<std::string> flags;
+    Messages flags;
     if (report.quadrantWeak) {
-        flags.push_back(formatFlag(
-            r.quadrantMirrored ? "quadrant: R cos A cos inc is %.1f sigma from zero; the "
-                                 "formulas gave %.2f deg (180 - A)"
-                               : "quadrant: R cos A cos inc is %.1f sigma from zero; the "
-                                 "azimuth may be %.2f deg (180 - A)",
-            quadrantSignificance(r, earth),
-            units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))));
+        flags.push_back(
+            {r.quadrantMirrored ? MessageKind::QuadrantWeakMirrored : MessageKind::QuadrantWeak,
+             {quadrantSignificance(r, earth),
+              units::radToDeg(units::wrapTwoPi(units::kPi - r.azimuth.value))}});
     }
     if (!report.quadrantNote.empty())
         flags.push_back(report.quadrantNote);
     if (r.earthRateCheckSigma > 0.0 &&
         std::abs(r.earthRateCheck) > cfg.earthRateCheckSigmas * r.earthRateCheckSigma)
-        flags.push_back(formatFlag("earth-rate: %.4f deg/h off (%.1f sigma)",
-                                   units::radpsToDegph(r.earthRateCheck),
-                                   std::abs(r.earthRateCheck) / r.earthRateCheckSigma));
+        flags.push_back({MessageKind::EarthRateCheck,
+                         {units::radpsToDegph(r.earthRateCheck),
+                          std::abs(r.earthRateCheck) / r.earthRateCheckSigma}});
     if (r.rates.maxAngleOffNominal > cfg.angleOffNominalLimit)
-        flags.push_back(
-            formatFlag("angles: a position %.2f deg off the nominal 90 deg steps "
-                       "(limit %.2f); the closed form takes the nominal ones, the "
-                       "error that costs is in the sigma",
-                       units::radToDeg(r.rates.maxAngleOffNominal),
-                       units::radToDeg(cfg.angleOffNominalLimit)));
+        flags.push_back({MessageKind::AnglesOffNominal,
+                         {units::radToDeg(r.rates.maxAngleOffNominal),
+                          units::radToDeg(cfg.angleOffNominalLimit)}});
     const auto& res = r.rates.residuals;
     for (Eigen::Index k = 0; k < res.size() && k < static_cast<Eigen::Index>(means.size()); ++k) {
         const double sigma = std::sqrt(means[static_cast<std::size_t>(k)].rateVariance);
         if (sigma > 0.0 && std::abs(res(k)) > cfg.residualSigmas * sigma) {
-            flags.push_back(formatFlag("residual: position %.0f off by %.4f deg/h",
-                                       static_cast<double>(k + 1), units::radpsToDegph(res(k))));
+            flags.push_back({MessageKind::RateResidual,
+                             {static_cast<double>(k + 1), units::radpsToDegph(res(k))}});
             break;
         }
     }
@@ -173,21 +160,16 @@ void resolveQuadrants(std::vector<StationReport>& reports) {
         // farther from them than the mirror by 3σ of both (the station's and the neighbours') plus
         // the bound on the well's turn.
         const double margin = 3.0 * std::hypot(s.azimuth.sigma, expected->sigma) + expected->turn;
-        char note[200];
         if (offA - offB > margin) {
             mirrorQuadrant(s);
-            std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg taken for %.2f deg, nearer the neighbouring "
-                          "stations' %.2f deg",
-                          units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value));
+            r.quadrantNote = {
+                MessageKind::QuadrantTaken,
+                {units::radToDeg(b), units::radToDeg(a), units::radToDeg(expected->value)}};
         } else {
-            std::snprintf(note, sizeof note,
-                          "quadrant: %.2f deg kept, the neighbouring stations give %.2f deg (the "
-                          "mirror %.2f deg would have to lie %.1f deg nearer)",
-                          units::radToDeg(a), units::radToDeg(expected->value), units::radToDeg(b),
-                          units::radToDeg(margin));
+            r.quadrantNote = {MessageKind::QuadrantKept,
+                              {units::radToDeg(a), units::radToDeg(expected->value),
+                               units::radToDeg(b), units::radToDeg(margin)}};
         }
-        r.quadrantNote = note;
     }
 }
 
@@ -227,20 +209,21 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
         StationReport report;
         report.segment = seg;
         if (seg.rejected || user.excluded) {
-            report.reason = user.excluded ? "excluded by the user" : seg.reason;
+            report.reason = {user.excluded ? Message(MessageKind::ExcludedByUser) : seg.reason};
             reports.push_back(std::move(report));
             continue;
         }
-        std::string userNote;
+        Messages userNote;
+        std::vector<double> excludedPositions;
         for (std::size_t k = 0; k < seg.positions.size(); ++k) {
             if (std::find(user.excludedPositions.begin(), user.excludedPositions.end(), k) !=
                 user.excludedPositions.end()) {
-                userNote += (userNote.empty() ? "position " : ", ") + std::to_string(k + 1);
+                excludedPositions.push_back(static_cast<double>(k + 1));
                 continue;
             }
             report.positions.push_back(positionMean(log.samples, seg.positions[k]));
         }
-        if (!userNote.empty()) {
+        if (!excludedPositions.empty()) {
             // The kept positions are the station's now: its segment lists only those.
             StationSegment kept = seg;
             kept.positions.clear();
@@ -249,25 +232,26 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
                     user.excludedPositions.end())
                     kept.positions.push_back(seg.positions[k]);
             report.segment = kept;
-            userNote += " excluded by the user; ";
+            userNote.emplace_back(MessageKind::PositionsExcludedByUser, excludedPositions);
         }
         StationSettings own = stationSettings;
         if (user.formula) {
             own.formula = *user.formula;
-            userNote += "formula set by the user; ";
+            userNote.emplace_back(MessageKind::FormulaSetByUser);
         }
         if (user.quadrant)
-            userNote += "quadrant set by the user; ";
+            userNote.emplace_back(MessageKind::QuadrantSetByUser);
         double magnitude = 0.0;
         for (const PositionMean& m : report.positions)
             magnitude += m.specificForce.norm() / static_cast<double>(report.positions.size());
         report.gravityError = magnitude - earth.gravityRatio();
         Result<StationResult> solved = solveStation(report.positions, earth, own);
+        report.reason = std::move(userNote);
         if (!solved) {
-            report.reason = userNote + solved.error();
+            report.reason.push_back(solved.errorMessage());
         } else {
             report.ok = true;
-            report.reason = userNote + solved->reason;
+            report.reason.push_back(solved->reason);
             report.quadrantWeak =
                 solved->azimuthDefined && quadrantSignificance(*solved, earth) < 3.0;
             report.result = std::move(solved).value();
@@ -276,30 +260,61 @@ std::vector<StationReport> solveStations(const RawLog& log, const Segmentation& 
                 const double formulas = report.result->azimuth.value;
                 if (*user.quadrant == QuadrantChoice::Mirror)
                     mirrorQuadrant(*report.result);
-                report.quadrantNote = formatFlag(
-                    *user.quadrant == QuadrantChoice::Mirror
-                        ? "quadrant: %.2f deg set by the user (180 - A of the formulas' %.2f deg)"
-                        : "quadrant: %.2f deg, the formulas' branch, set by the user (not %.2f "
-                          "deg)",
-                    units::radToDeg(report.result->azimuth.value),
-                    units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
-                                        ? formulas
-                                        : units::wrapTwoPi(units::kPi - formulas)));
+                report.quadrantNote = {
+                    *user.quadrant == QuadrantChoice::Mirror ? MessageKind::QuadrantUserMirror
+                                                             : MessageKind::QuadrantUserFormula,
+                    {units::radToDeg(report.result->azimuth.value),
+                     units::radToDeg(*user.quadrant == QuadrantChoice::Mirror
+                                         ? formulas
+                                         : units::wrapTwoPi(units::kPi - formulas))}};
             }
         }
         reports.push_back(std::move(report));
     }
     if (cfg.quadrantFromNeighbours)
         resolveQuadrants(reports);
+    // A mirrored quadrant is an error of its full size (180° − 2A): its chance goes into σ, so the
+    // stated accuracy holds where the sign of cos A is uncertain (not after the user set it). The
+    // chance: the sign of C alone gives the formulas' branch Φ(−z) of being wrong (z: how many σ
+    // of C it stands from zero); the firm neighbouring stations, where there are any, weigh the
+    // two branches by how far each lies from them (their σ, the station's and half the turn bound
+    // as one σ: the bound is taken as 2σ of what the well may turn).
+    std::vector<double> wrong(reports.size(), 0.0);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        const StationReport& report = reports[i];
+        if (!report.ok || !report.result || !report.result->azimuthDefined || report.quadrantByUser)
+            continue;
+        const StationResult& r = *report.result;
+        const double formulasWrong =
+            0.5 * std::erfc(quadrantSignificance(r, earth) / std::sqrt(2.0));
+        const double prior = r.quadrantMirrored ? 1.0 - formulasWrong : formulasWrong;
+        wrong[i] = prior;
+        if (const std::optional<NeighbourAzimuth> n = neighbourAzimuth(reports, i)) {
+            const double a = r.azimuth.value, b = units::wrapTwoPi(units::kPi - a);
+            const double offA = std::remainder(a - n->value, 2.0 * units::kPi);
+            const double offB = std::remainder(b - n->value, 2.0 * units::kPi);
+            const double s2 =
+                r.azimuth.sigma * r.azimuth.sigma + n->sigma * n->sigma + 0.25 * n->turn * n->turn;
+            const double ratio = std::exp(-(offB * offB - offA * offA) / (2.0 * s2));
+            wrong[i] = prior * ratio / (prior * ratio + (1.0 - prior));
+        }
+    }
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+        if (!(wrong[i] > 0.0))
+            continue;
+        StationResult& r = *reports[i].result;
+        const double mirror = std::remainder(units::kPi - 2.0 * r.azimuth.value, 2.0 * units::kPi);
+        r.quadrantVariance = wrong[i] * mirror * mirror;
+        r.azimuth.sigma = std::sqrt(r.azimuth.sigma * r.azimuth.sigma + r.quadrantVariance);
+    }
     // The flags last: the quadrant rule can move an azimuth and with it the Earth-rate check.
     for (StationReport& report : reports) {
         if (!report.ok)
             continue;
         report.flags = qcFlags(report, earth, cfg);
         if (std::abs(report.gravityError) > cfg.gravityTolerance)
-            report.flags.push_back(
-                formatFlag("gravity: %.2f mg off the normal gravity (limit %.2f)",
-                           report.gravityError * 1e3, cfg.gravityTolerance * 1e3));
+            report.flags.push_back({MessageKind::GravityCheck,
+                                    {report.gravityError * 1e3, cfg.gravityTolerance * 1e3}});
     }
     return reports;
 }

@@ -15,7 +15,7 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
     runSettings.continuous.latitudeSigma = settings.tool.latitudeSigma;
     Result<RunSurvey> run = processRun(log, runSettings);
     if (!run)
-        return Error{run.error()};
+        return run.failure();
     ProcessedRun out;
     out.run = std::move(run).value();
     const std::vector<SurveyStation> stations = surveyStations(out.run.survey);
@@ -36,15 +36,15 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
         }
         Result<std::vector<TrajectoryPoint>> path = minimumCurvature(stations, tie);
         if (!path)
-            return Error{path.error()};
+            return path.failure();
         out.trajectory = std::move(path).value();
     }
     out.comparison = compareInRunOutRun(out.run, settings.comparison);
     out.qc = checkRun(log.samples, out.run.point.segmentation, settings.qc);
     if (out.trajectory.empty()) {
-        out.uncertaintyNote = "no survey: no position uncertainty";
+        out.uncertaintyNote = {Message(MessageKind::NoSurvey)};
     } else if (Result<OneAxisBudget> budget = oneAxisBudget(out, settings.tool); !budget) {
-        out.uncertaintyNote = "position uncertainty not computed: " + budget.error();
+        out.uncertaintyNote = {Message(MessageKind::UncertaintyNotComputed), budget.errorMessage()};
     } else if (Result<OneAxisUncertainty> u = propagateOneAxis(*budget); u) {
         // Every point states the σ of the whole budget (a continuous point's: its span's, its
         // stations', the tool's).
@@ -66,7 +66,7 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
                 pointAccuracy(out.positionCovariance[i], s.inclination, s.azimuth));
         }
     } else {
-        out.uncertaintyNote = "position uncertainty not computed: " + u.error();
+        out.uncertaintyNote = {Message(MessageKind::UncertaintyNotComputed), u.errorMessage()};
     }
     return out;
 }

@@ -76,7 +76,8 @@ StationInfo stationInfo(const StationReport& st) {
         if (r.quadrantMirrored)
             info.azimuthSlope = -info.azimuthSlope;  // A' = π − A
         info.azimuthOwn = std::sqrt(
-            std::max(0.0, (info.azimuthSlope * own * info.azimuthSlope.transpose())(0, 0)));
+            std::max(0.0, (info.azimuthSlope * own * info.azimuthSlope.transpose())(0, 0)) +
+            r.quadrantVariance);
     } else {
         info.azimuthSlope.setZero();
     }
@@ -168,7 +169,7 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& to
     const std::vector<SurveyPoint>& survey = run.run.survey;
     const std::size_t n = survey.size();
     if (n == 0)
-        return Error{"the run has no survey points"};
+        return Error{"the run has no survey points", {MessageKind::RunNoSurveyPoints}};
     const PointSurvey& ps = run.run.point;
 
     // The stations' slopes and own errors.
@@ -207,7 +208,8 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& to
             }
             if (!origin[i].station)
                 return Error{"survey point at " + std::to_string(p.station.measuredDepth) +
-                             " m: no solved station"};
+                                 " m: no solved station",
+                             {MessageKind::SurveyPointWithoutStation, {p.station.measuredDepth}}};
             continue;
         }
         for (std::size_t s = 0; s < spans.size() && !origin[i].span; ++s) {
@@ -416,7 +418,7 @@ Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run, const Too
                                               const OneAxisSettings& settings) {
     auto budget = oneAxisBudget(run, tool, settings);
     if (!budget)
-        return Error{budget.error()};
+        return budget.failure();
     return propagateOneAxis(*budget);
 }
 

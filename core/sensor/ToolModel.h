@@ -70,7 +70,7 @@ struct OperationalLimits {
 struct ToolModel {
     /// An identifier the passport and result.json print (a file's "name"); the defaults are codes,
     /// not sentences, so they read the same in every language.
-    std::string name = "apsida-datasheet-1ax";
+    std::string name = "apsida-1ax";
     GyroDataSheet gyro;
     AccelerometerDataSheet accelerometers;
     FrameDataSheet frame;

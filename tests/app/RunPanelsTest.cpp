@@ -107,15 +107,15 @@ TEST(RunPanels, AContinuousRunShowsItsPointsAndItsClosure) {
 TEST(RunPanels, MessagesListEveryWarningAndTakeTheRawLogToItsTime) {
     Opened o;
     const run::Run& run = o.window.document().processed();
-    std::size_t expected = run.log->warnings.size() + run.result.qc.flags.size();
+    std::size_t expected = run.warnings.size() + run.result.qc.flags.size();
     for (const auto& s : run.result.run.point.stations)
         expected += s.flags.size() + (s.ok ? 0 : 1);
     views::MessagesModel& m = o.window.messagesModel();
     ASSERT_EQ(m.rowCount(), static_cast<int>(expected));
     ASSERT_GT(m.rowCount(), 0) << "the sample has flagged stations";
     // Every reader warning is there with its text.
-    for (std::size_t i = 0; i < run.log->warnings.size(); ++i)
-        EXPECT_EQ(m.messages()[i].text, QString::fromStdString(run.log->warnings[i].message));
+    for (std::size_t i = 0; i < run.warnings.size(); ++i)
+        EXPECT_EQ(m.messages()[i].text, QString::fromStdString(run.warnings[i].text));
     int timed = -1;
     for (int r = 0; r < m.rowCount() && timed < 0; ++r)
         if (m.data(m.index(r, 0), views::MessagesModel::TimeRole).isValid())

@@ -12,11 +12,13 @@ add_executable(apsida_io_tests
   WitsmlTrajectoryWriterTest.cpp
   LasReaderTest.cpp
   LasStreamingTest.cpp
+  MessageTextTest.cpp
   NumberParsingTest.cpp
   ProjectFileTest.cpp
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp
   RawLogWriterTest.cpp
+  RawLogWarningsTest.cpp
   Spe90408AppendixETest.cpp
   StaticRecordAnalysisTest.cpp
   TextTest.cpp
