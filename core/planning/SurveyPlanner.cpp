@@ -245,7 +245,10 @@ Result<ProgrammeEvaluation> evaluateContinuousProgramme(const std::vector<Survey
     if (!run)
         return Error{"the programme's simulated run: " + run.error()};
     if (run->accuracy.size() != run->trajectory.size() || run->trajectory.size() < 2)
-        return Error{"the programme's simulated run states no accuracy: " + run->uncertaintyNote};
+        return Error{"the programme's simulated run states no accuracy: " +
+                     std::string(kindCode(run->uncertaintyNote.empty()
+                                              ? MessageKind::None
+                                              : run->uncertaintyNote.front().kind))};
 
     ProgrammeEvaluation out;
     const std::vector<double> ends = bridgeEnds(plan, ContinuousSettings{}.minimumInclination);

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "MessagePrint.h"
 #include "core/base/Units.h"
 #include "core/planning/ProgrammeSimulation.h"
 #include "core/planning/StationPrediction.h"

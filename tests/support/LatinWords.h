@@ -16,7 +16,7 @@ namespace apsida::test {
 inline const std::set<std::string>& fixedLatinAllowList() {
     static const std::set<std::string> words = {
         // the program and its tool model (apsida-1ax)
-        "Apsida", "APSIDA", "apsida", "ax", "json",
+        "Apsida", "APSIDA", "apsida", "ax", "json", "csv",
         // the formulas and estimators
         "sin", "tg", "ML", "LSQ",
         // unit symbols (°C, g0 and mg, m/s in the raw log's curves)
