@@ -99,7 +99,12 @@ ToolModelEditor::ToolModelEditor(const core::ToolModel& tool, QWidget* parent)
     for (const io::ToolModelEntry& e : io::toolModelEntries(tool)) {
         auto* spin = new QDoubleSpinBox;
         spin->setDecimals(decimalsFor(e.value));
-        spin->setRange(0.0, 1e6);
+        // A correlation time, a dwell, a speed or a rate of zero would divide by zero in the
+        // budget: the file refuses it (io/ToolModelFile), the dialog does not offer it.
+        const bool positive = e.key == "instability_tau_s" || e.key == "sample_rate_hz" ||
+                              e.key == "min_dwell_s" || e.key == "max_dwell_s" ||
+                              e.key == "min_speed_m_per_s" || e.key == "max_speed_m_per_s";
+        spin->setRange(positive ? std::pow(10.0, -spin->decimals()) : 0.0, 1e6);
         spin->setSingleStep(std::pow(10.0, -spin->decimals() + 1));
         spin->setObjectName(QString::fromStdString(e.section + "/" + e.key));
         form->addRow(labelOf(e.section, e.key), spin);

@@ -68,6 +68,11 @@ TEST(ToolModelSettings, AnEditReachesTheSettings) {
     EXPECT_DOUBLE_EQ(t.depth.scaleFactorSigma, 1e-3);
     EXPECT_EQ(t.name, "gyro-c");
     EXPECT_DOUBLE_EQ(t.gyro.misalignmentYSigma, core::defaultToolModel().gyro.misalignmentYSigma);
+    // A correlation time of zero is not offered (the budget would divide by it).
+    auto* tau = dialog.findChild<QDoubleSpinBox*>(QStringLiteral("gyro/instability_tau_s"));
+    ASSERT_NE(tau, nullptr);
+    tau->setValue(0.0);
+    EXPECT_GT(dialog.settings().tool.gyro.instabilityTime, 0.0);
 }
 
 TEST(ToolModelSettings, TheWindowReprocessesWithTheToolModel) {
