@@ -217,46 +217,46 @@ std::optional<Scenario> pointScenario(const Options& o, std::uint64_t seed) {
     return std::move(sc).value();
 }
 
-std::optional<Scenario> stationsScenario(const Options& o, std::uint64_t seed) {
-    auto s = scenarioSettings("stations");
-    if (!s)
-        return std::nullopt;
-    ScenarioSettings settings = *s;
-    std::mt19937_64 rng(seed * 7919 + 29);
+/// A named scenario turned to a random azimuth at a random latitude (45…70°), its seed, rate and
+/// dwell the options', its tool drawn from the options' magnitudes; `salt` keeps the two kinds'
+/// draws apart.
+ScenarioSettings turnedSettings(const ScenarioSettings& base, const Options& o, std::uint64_t seed,
+                                std::uint64_t salt) {
+    ScenarioSettings settings = base;
+    std::mt19937_64 rng(seed * 7919 + salt);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     settings.seed = seed;
     settings.sampleRate = o.rate;
     settings.dwell = o.dwell;
     settings.latitude = degToRad(45.0 + 25.0 * u(rng));
     settings.azimuthOffset = degToRad(360.0 * u(rng));
-    settings.magnitudes = magnitudesFor(o, settings.magnitudes.calibration);
-    auto sc = makeScenario("stations", settings);
+    settings.magnitudes = magnitudesFor(o, base.magnitudes.calibration);
+    return settings;
+}
+
+std::optional<Scenario> scenarioOf(const std::string& name, const ScenarioSettings& settings) {
+    auto sc = makeScenario(name, settings);
     if (!sc)
         return std::nullopt;
     return std::move(sc).value();
 }
 
-std::optional<Scenario> continuousScenario(const Options& o, std::uint64_t seed) {
-    auto s = scenarioSettings("bystrinskoye");
+std::optional<Scenario> stationsScenario(const Options& o, std::uint64_t seed) {
+    const auto s = scenarioSettings("stations");
     if (!s)
         return std::nullopt;
-    ScenarioSettings settings = *s;
-    std::mt19937_64 rng(seed * 7919 + 17);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    settings.seed = seed;
-    settings.sampleRate = o.rate;
-    settings.dwell = o.dwell;
-    settings.latitude = degToRad(45.0 + 25.0 * u(rng));
-    settings.azimuthOffset = degToRad(360.0 * u(rng));
-    const SensorErrorMagnitudes paper = settings.magnitudes;
-    settings.magnitudes = magnitudesFor(o, paper.calibration);
-    // The paper's accelerometers (bystrinskoye): keep its noise and bias.
-    settings.magnitudes.accelBiasSigma = paper.accelBiasSigma;
-    settings.magnitudes.accelNoise = paper.accelNoise * std::sqrt(o.rate / 100.0);
-    auto sc = makeScenario("bystrinskoye", settings);
-    if (!sc)
+    return scenarioOf("stations", turnedSettings(*s, o, seed, 29));
+}
+
+std::optional<Scenario> continuousScenario(const Options& o, std::uint64_t seed) {
+    const auto s = scenarioSettings("bystrinskoye");
+    if (!s)
         return std::nullopt;
-    return std::move(sc).value();
+    ScenarioSettings settings = turnedSettings(*s, o, seed, 17);
+    // The paper's accelerometers (bystrinskoye): keep its noise and bias.
+    settings.magnitudes.accelBiasSigma = s->magnitudes.accelBiasSigma;
+    settings.magnitudes.accelNoise = s->magnitudes.accelNoise * std::sqrt(o.rate / 100.0);
+    return scenarioOf("bystrinskoye", settings);
 }
 
 std::vector<Score> runOne(const Options& o, int run) {

@@ -266,15 +266,13 @@ TEST(ContinuousSurvey, ClosureMovesTheRunOntoTheClosingStationByTheSigmas) {
     EXPECT_GT(std::abs(beyond.flags[0].value(0)), 3.0 * beyond.flags[0].value(1));
 }
 
-TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
-    // 5° → under 1° between ~150 and ~300 m → 8°, the azimuth constant while near vertical.
-    std::vector<ProfilePoint> pts = {
-        {0, degToRad(5), degToRad(60)},     {100, degToRad(5), degToRad(60)},
-        {200, degToRad(0.8), degToRad(60)}, {260, degToRad(0.8), degToRad(60)},
-        {350, degToRad(6), degToRad(60)},   {500, degToRad(8), degToRad(70)}};
+/// A perfect probe on the profile `pts` (monotone): a station at 50 m, continuous to 450 m at
+/// 20 Hz, a closing station there; latitude 61.1°.
+Result<Simulation> nearVerticalRun(const std::vector<ProfilePoint>& pts) {
     auto profile =
         WellProfile::fromPoints(pts, ProfileOptions{ProfileInterpolation::Monotone, 0.0});
-    ASSERT_TRUE(profile.ok()) << profile.error();
+    if (!profile)
+        return profile.failure();
     SimulationSetup setup;
     setup.site.latitude = degToRad(61.1);
     setup.sampleRate = 20.0;
@@ -287,7 +285,16 @@ TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
     PointStation last = st;
     last.measuredDepth = 450.0;
     setup.programme = {st, span, last};
-    auto sim = ProbeSimulator(std::move(profile).value(), setup).run();
+    return ProbeSimulator(std::move(profile).value(), setup).run();
+}
+
+TEST(ContinuousSurvey, NearVerticalStretchIsHeldBridgedAndFlagged) {
+    // 5° → under 1° between ~150 and ~300 m → 8°, the azimuth constant while near vertical.
+    std::vector<ProfilePoint> pts = {
+        {0, degToRad(5), degToRad(60)},     {100, degToRad(5), degToRad(60)},
+        {200, degToRad(0.8), degToRad(60)}, {260, degToRad(0.8), degToRad(60)},
+        {350, degToRad(6), degToRad(60)},   {500, degToRad(8), degToRad(70)}};
+    const auto sim = nearVerticalRun(pts);
     ASSERT_TRUE(sim.ok()) << sim.error();
     const ContinuousResult r = solve(*sim, truthFix(*sim, 0, 0.0));
     ASSERT_EQ(r.flags.size(), 1u);
@@ -327,22 +334,7 @@ TEST(ContinuousSurvey, TurnWhileBridgedIsHeldInTheSigma) {
         {0, degToRad(5), degToRad(60)},     {100, degToRad(5), degToRad(60)},
         {200, degToRad(0.8), degToRad(62)}, {260, degToRad(0.8), degToRad(66)},
         {350, degToRad(6), degToRad(68)},   {500, degToRad(8), degToRad(68)}};
-    auto profile =
-        WellProfile::fromPoints(pts, ProfileOptions{ProfileInterpolation::Monotone, 0.0});
-    ASSERT_TRUE(profile.ok()) << profile.error();
-    SimulationSetup setup;
-    setup.site.latitude = degToRad(61.1);
-    setup.sampleRate = 20.0;
-    setup.startDepth = 50.0;
-    PointStation st;
-    st.measuredDepth = 50.0;
-    st.dwell = 15.0;
-    ContinuousSpan span;
-    span.toDepth = 450.0;
-    PointStation last = st;
-    last.measuredDepth = 450.0;
-    setup.programme = {st, span, last};
-    auto sim = ProbeSimulator(std::move(profile).value(), setup).run();
+    const auto sim = nearVerticalRun(pts);
     ASSERT_TRUE(sim.ok()) << sim.error();
 
     const ContinuousResult open = solve(*sim, truthFix(*sim, 0, 0.0));
