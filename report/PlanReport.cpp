@@ -8,6 +8,7 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QStringList>
 #include <QTextDocument>
 #include <cmath>
 
@@ -22,7 +23,8 @@ struct PlanWords {
         programme, kind, station, span, md, positions, dwell, formula, note, predicted, ellipse,
         method, rigTime, hours, minutes, verdict, meets, fails, binding, bindingH, bindingV,
         cheaper, shorterDwell, fewerStations, initial, closing, quadrantExtra, quadrantNeighbour,
-        intermediate, afterBridge, spanNote, more, sigmaA, allan, relative;
+        intermediate, afterBridge, spanNote, more, sigmaA, allan, relative, chance,
+        metre, second, depth;
 };
 
 PlanWords planWords(const QString& language) {
@@ -74,7 +76,11 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("ещё %1 точек — в programme.csv"),
             QStringLiteral("σ азимута"),
             QStringLiteral("выдержка по Аллану"),
-            QStringLiteral("относительно первой точки")};
+            QStringLiteral("относительно первой точки"),
+            QStringLiteral("Вероятность, что истинная погрешность на забое в пределах допуска"),
+            QStringLiteral("м"),
+            QStringLiteral("с"),
+            QStringLiteral("Глубина")};
     return {QStringLiteral("Survey programme"),
             QStringLiteral("Planned path"),
             QStringLiteral("Latitude"),
@@ -121,7 +127,11 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("%1 more stations: see programme.csv"),
             QStringLiteral("σ azimuth"),
             QStringLiteral("the gyro's Allan dwell"),
-            QStringLiteral("relative to the first station")};
+            QStringLiteral("relative to the first station"),
+            QStringLiteral("Chance that the true error at TD is within the tolerance"),
+            QStringLiteral("m"),
+            QStringLiteral("s"),
+            QStringLiteral("MD")};
 }
 
 QString num(double v, int decimals) {
@@ -158,18 +168,18 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                   num(core::units::radToDeg(in.latitude), 4), w.tool, in.toolName.toHtmlEscaped(),
                   w.mode, p.mode == core::SurveyMode::Point ? w.point : w.continuous, w.tolerance,
                   w.horizontal,
-                  in.toleranceHorizontal ? num(*in.toleranceHorizontal, 2) + QStringLiteral(" m")
+                  in.toleranceHorizontal ? num(*in.toleranceHorizontal, 2) + QStringLiteral(" ") + w.metre
                                          : w.none,
                   w.tvd,
-                  in.toleranceVertical ? num(*in.toleranceVertical, 2) + QStringLiteral(" m")
+                  in.toleranceVertical ? num(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
                                        : w.none);
     const long seconds = std::lround(e.rigTime);
-    h += QStringLiteral("<p><b>%1</b>: %2 %3 %4 %5; %6 %7 s.</p>")
+    h += QStringLiteral("<p><b>%1</b>: %2 %3 %4 %5; %6 %7 %8.</p>")
              .arg(w.rigTime)
              .arg(seconds / 3600)
              .arg(w.hours)
              .arg((seconds % 3600) / 60)
-             .arg(w.minutes, w.allan, num(p.allanDwell, 0));
+             .arg(w.minutes, w.allan, num(p.allanDwell, 0), w.second);
     h += QStringLiteral("<h3>%1</h3>").arg(w.programme);
     h += QStringLiteral(
              "<table border='1' cellspacing='0' cellpadding='2' width='100%'><tr><th>%1</th>"
@@ -210,24 +220,38 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
     h += QStringLiteral("</table>");
     const core::PredictedPoint& td = e.accuracy.back();
     h += QStringLiteral("<h3>%1</h3>").arg(w.predicted);
-    h += QStringLiteral("<p>MD %1 m: %2 %3 × %4 m; %5 ± %6 m; %7 %8 m / %9 m.</p>")
-             .arg(num(td.measuredDepth, 1), w.ellipse, num(td.accuracy.horizontal.semiMajor, 3),
+    h += QStringLiteral("<p>%1 %2 %3: %4 %5 × %6 %3; %7 ± %8 %3; %9 %10 %3 / %11 %3.</p>")
+             .arg(w.depth, num(td.measuredDepth, 1), w.metre, w.ellipse,
+                  num(td.accuracy.horizontal.semiMajor, 3),
                   num(td.accuracy.horizontal.semiMinor, 3), w.tvd, num(td.accuracy.vertical95, 3),
-                  w.method, num(e.methodError.head<2>().norm(), 3),
-                  num(std::abs(e.methodError.z()), 3));
-    h += QStringLiteral("<h3>%1</h3><p><b>%2</b>; %3 %4 m, %5 %6 m; %7: %8.</p>")
+                  w.method, num(e.methodError.head<2>().norm(), 3))
+             .arg(num(std::abs(e.methodError.z()), 3));
+    h += QStringLiteral("<h3>%1</h3><p><b>%2</b>; %3 %4 %9, %5 %6 %9; %7: %8.</p>")
              .arg(w.verdict, p.meets ? w.meets : w.fails, w.horizontal, num(e.horizontal95, 3),
                   w.tvd, num(e.vertical95, 3), w.binding,
-                  e.binding == core::Binding::Vertical ? w.bindingV : w.bindingH);
+                  e.binding == core::Binding::Vertical ? w.bindingV : w.bindingH, w.metre);
+    if (in.toleranceHorizontal || in.toleranceVertical) {
+        QStringList parts;
+        if (in.toleranceHorizontal)
+            parts << w.horizontal + QStringLiteral(" ") +
+                         num(100.0 * core::chanceWithinHorizontal(e, *in.toleranceHorizontal), 1) +
+                         QStringLiteral(" %");
+        if (in.toleranceVertical)
+            parts << w.tvd + QStringLiteral(" ") +
+                         num(100.0 * core::chanceWithinVertical(e, *in.toleranceVertical), 1) +
+                         QStringLiteral(" %");
+        h += QStringLiteral("<p>%1: %2.</p>").arg(w.chance, parts.join(QStringLiteral(", ")));
+    }
     if (p.meets && (p.shorterDwell || p.fewerStations)) {
         h += QStringLiteral("<p>%1:").arg(w.cheaper);
         if (p.shorterDwell)
-            h += QStringLiteral(" %1 (%2 s) — %3 %4 m;")
+            h += QStringLiteral(" %1 (%2 %5) — %3 %4 %6;")
                      .arg(w.shorterDwell, num(p.shorterDwellValue, 0), w.horizontal,
-                          num(p.shorterDwell->horizontal95, 3));
+                          num(p.shorterDwell->horizontal95, 3), w.second, w.metre);
         if (p.fewerStations)
-            h += QStringLiteral(" %1 — %2 %3 m.")
-                     .arg(w.fewerStations, w.horizontal, num(p.fewerStations->horizontal95, 3));
+            h += QStringLiteral(" %1 — %2 %3 %4.")
+                     .arg(w.fewerStations, w.horizontal, num(p.fewerStations->horizontal95, 3),
+                          w.metre);
         h += QStringLiteral("</p>");
     }
     h += QStringLiteral("<p><small>Apsida %1</small></p>").arg(in.softwareVersion.toHtmlEscaped());

@@ -190,6 +190,17 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
         if (!p.meets)
             out << " (" << limitText(p.limit, p, options.tool) << ")";
         out << '\n';
+        out << "  chance that the true error at TD is within the tolerance:";
+        if (options.toleranceHorizontal)
+            out << " horizontal "
+                << formatFixed(100.0 * core::chanceWithinHorizontal(e, *options.toleranceHorizontal),
+                               1)
+                << " %";
+        if (options.toleranceVertical)
+            out << (options.toleranceHorizontal ? "," : "") << " TVD "
+                << formatFixed(100.0 * core::chanceWithinVertical(e, *options.toleranceVertical), 1)
+                << " %";
+        out << '\n';
         if (p.meets && p.shorterDwell)
             out << "  one notch cheaper, " << formatFixed(p.shorterDwellValue, 0)
                 << " s dwell: horizontal " << formatFixed(p.shorterDwell->horizontal95, 3)

@@ -71,7 +71,61 @@ void judge(ProgrammeEvaluation& out, const PlanSettings& settings) {
                                                                                : Binding::Vertical;
 }
 
+/// Φ of the standard normal.
+double normalCdf(double x) {
+    return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
+
 }  // namespace
+
+double chanceWithinHorizontal(const ProgrammeEvaluation& evaluation, double tolerance) {
+    if (evaluation.accuracy.empty() || !(tolerance > 0.0))
+        return 0.0;
+    const Ellipse& h = evaluation.accuracy.back().accuracy.horizontal;
+    const double s1 = h.semiMajor / kEllipseScale95, s2 = h.semiMinor / kEllipseScale95;
+    // The bias in the ellipse's axes: x along the major axis (azimuth `orientation`), y across.
+    const double c = std::cos(h.orientation), s = std::sin(h.orientation);
+    const Eigen::Vector2d b = evaluation.methodError.head<2>();  // north, east
+    const double bx = c * b.x() + s * b.y(), by = -s * b.x() + c * b.y();
+    const double r = tolerance;
+    // P = ∫ N(x; bx, s1) · P(|y| ≤ √(r² − x²)) dx over |x| ≤ r, x = r sin t (no root at the ends).
+    const double tiny = 1e-12 * r;
+    const auto across = [&](double x) {
+        const double half = std::sqrt(std::max(0.0, r * r - x * x));
+        if (s2 <= tiny)
+            return std::abs(by) <= half ? 1.0 : 0.0;
+        return normalCdf((half - by) / s2) - normalCdf((-half - by) / s2);
+    };
+    if (s1 <= tiny)
+        return std::abs(bx) <= r ? across(bx) : 0.0;
+    // Simpson over t ∈ [−π/2, π/2], the density's span only (±10 σ) where it is narrower.
+    const double lo = std::asin(std::clamp((bx - 10.0 * s1) / r, -1.0, 1.0));
+    const double hi = std::asin(std::clamp((bx + 10.0 * s1) / r, -1.0, 1.0));
+    if (!(hi > lo))
+        return 0.0;
+    constexpr int n = 4000;  // even
+    const double step = (hi - lo) / n;
+    double sum = 0.0;
+    for (int i = 0; i <= n; ++i) {
+        const double t = lo + i * step;
+        const double x = r * std::sin(t);
+        const double z = (x - bx) / s1;
+        const double f = std::exp(-0.5 * z * z) / (s1 * std::sqrt(2.0 * units::kPi)) * across(x) * r *
+                         std::cos(t);
+        sum += (i == 0 || i == n ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * f;
+    }
+    return std::clamp(sum * step / 3.0, 0.0, 1.0);
+}
+
+double chanceWithinVertical(const ProgrammeEvaluation& evaluation, double tolerance) {
+    if (evaluation.accuracy.empty() || !(tolerance > 0.0))
+        return 0.0;
+    const double sigma = evaluation.accuracy.back().accuracy.vertical95 / kNormalScale95;
+    const double b = evaluation.methodError.z();
+    if (sigma <= 1e-12 * tolerance)
+        return std::abs(b) <= tolerance ? 1.0 : 0.0;
+    return normalCdf((tolerance - b) / sigma) - normalCdf((-tolerance - b) / sigma);
+}
 
 double gyroAllanDeviation(const GyroDataSheet& gyro, double tau) {
     const double white = gyro.angleRandomWalk * gyro.angleRandomWalk / tau;

@@ -163,6 +163,15 @@ Result<ProgrammeEvaluation> evaluateContinuousProgramme(const std::vector<Survey
                                                         double speed, const ToolModel& tool,
                                                         const PlanSettings& settings);
 
+/// The chance that the true horizontal error at TD (relative to the first station) lies within
+/// `tolerance` [m]: P(‖b + e‖ ≤ R) for e normal of the predicted plan covariance at TD (its 95 %
+/// ellipse's axes and orientation) and b minimum curvature's error against the plan in its own
+/// direction, by quadrature (deterministic). A tolerance on the 95 % semi-major axis is stricter
+/// than this chance at 95 %: a circle of that radius holds more than 95 % of a flat ellipse.
+double chanceWithinHorizontal(const ProgrammeEvaluation& evaluation, double tolerance);
+/// The same for the TVD at TD: P(|b + e| ≤ T), e normal of the predicted 95 % half-width.
+double chanceWithinVertical(const ProgrammeEvaluation& evaluation, double tolerance);
+
 /// The programme the planner recommends. Errors: a plan of fewer than 2 rows, MD not increasing.
 Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                               const PlanSettings& settings);

@@ -8,13 +8,16 @@
 // least 93 of 100 runs fall within the tolerance.
 //
 //   apsida_plan_check PLAN.csv --latitude DEG --tolerance-h M [--mode point|continuous]
-//                     [--runs N] [--seed S] [--rate HZ] [--check] [--min-share P]
+//                     [--runs N] [--seed S] [--rate HZ] [--check] [--min-share P] [--ladder]
 //   apsida_plan_check --paper [--rate HZ]      the paper's well and programme: the prediction
 //
 // It prints one row per programme: its stations, dwell, rig time, the predicted 95 % horizontal
-// figure (ellipse + minimum curvature's error), the count within the tolerance, and the rms true
-// error. With --check, exit 1 when the recommended programme's share is below --min-share (0.93),
-// or when a cheaper notch the planner predicts over the tolerance reaches it in simulation. Runs go
+// figure (ellipse + minimum curvature's error), the predicted chance within the tolerance
+// (chanceWithinHorizontal), the count within it, and the rms true error; --ladder adds every dwell
+// the planner tries at its spacing and every spacing at its dwell. With --check, exit 1 when the
+// recommended programme's share is below --min-share (0.93), when a cheaper notch the planner
+// predicts well below the share reaches it in simulation, or when any programme's simulated share
+// is off its predicted chance by more than 3 binomial σ + 5 points. Runs go
 // on APSIDA_MC_THREADS threads (default all cores), each seeded by its index.
 
 #include <Eigen/Core>
@@ -25,7 +28,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -52,6 +54,7 @@ struct Options {
     bool check = false;
     double minShare = 0.93;
     bool paper = false;
+    bool ladder = false;  ///< every dwell at the recommended spacing, every spacing at its dwell
 };
 
 unsigned threads() {
@@ -156,24 +159,6 @@ Outcome simulate(const std::vector<SurveyStation>& plan, const Programme& p, con
     return out;
 }
 
-/// P(|e| ≤ tolerance) for e ~ N(bias, diag(σ1², σ2²)) in the ellipse's axes, the plan's minimum
-/// curvature error taken along the major axis (the worse case), by 200 000 fixed-seed draws.
-double shareWithin(const ProgrammeEvaluation& e, double tolerance) {
-    const PointAccuracy& a = e.accuracy.back().accuracy;
-    const double s1 = a.horizontal.semiMajor / kEllipseScale95;
-    const double s2 = a.horizontal.semiMinor / kEllipseScale95;
-    const double bias = e.methodError.head<2>().norm();
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> g(0.0, 1.0);
-    int in = 0;
-    constexpr int n = 200000;
-    for (int i = 0; i < n; ++i) {
-        const double x = bias + s1 * g(rng), y = s2 * g(rng);
-        in += std::hypot(x, y) <= tolerance ? 1 : 0;
-    }
-    return static_cast<double>(in) / n;
-}
-
 Programme programmeOf(const std::string& name, const ProgrammeEvaluation& e, double tolerance) {
     Programme p;
     p.name = name;
@@ -182,7 +167,7 @@ Programme programmeOf(const std::string& name, const ProgrammeEvaluation& e, dou
     p.station = e.stops.front().programme;
     p.speed = e.spans.empty() ? 0.0 : e.spans.front().speed;
     p.predicted = e.horizontal95;
-    p.predictedShare = shareWithin(e, tolerance);
+    p.predictedShare = chanceWithinHorizontal(e, tolerance);
     p.rigTime = e.rigTime;
     return p;
 }
@@ -241,7 +226,7 @@ int usage() {
     std::fprintf(stderr,
                  "usage: apsida_plan_check PLAN.csv --latitude DEG --tolerance-h M "
                  "[--mode point|continuous] [--runs N] [--seed S] [--rate HZ] [--check] "
-                 "[--min-share P]\n       apsida_plan_check --paper [--rate HZ]\n");
+                 "[--min-share P] [--ladder]\n       apsida_plan_check --paper [--rate HZ]\n");
     return 2;
 }
 
@@ -270,6 +255,8 @@ int main(int argc, char** argv) {
             o.minShare = std::atof(next().c_str());
         else if (a == "--paper")
             o.paper = true;
+        else if (a == "--ladder")
+            o.ladder = true;
         else if (!a.empty() && a[0] != '-' && o.plan.empty())
             o.plan = a;
         else
@@ -311,6 +298,33 @@ int main(int argc, char** argv) {
         if (cheapest)
             programmes.push_back(programmeOf("cheapest tried", *cheapest, o.tolerance));
     }
+    // The ladder: the planner's own candidates around its choice, so that the predicted chance
+    // crosses the asked share and the simulation is seen to cross it where the prediction does.
+    if (o.ladder && o.mode == SurveyMode::Point) {
+        const double first = plan->front().measuredDepth, last = plan->back().measuredDepth;
+        const StationProgramme chosen = p->programme.stops.front().programme;
+        for (double dwell : s.dwells) {
+            if (dwell < tool.limits.minDwell || dwell > tool.limits.maxDwell ||
+                dwell == chosen.dwell)
+                continue;
+            Result<ProgrammeEvaluation> e =
+                evaluatePointProgramme(*plan, stationDepths(first, last, p->spacing),
+                                       StationProgramme{chosen.positions, dwell}, tool, s);
+            if (e)
+                programmes.push_back(programmeOf("dwell " + std::to_string(static_cast<int>(dwell)) +
+                                                     " s",
+                                                 *e, o.tolerance));
+        }
+        for (double spacing : s.spacings) {
+            if (spacing == p->spacing)
+                continue;
+            Result<ProgrammeEvaluation> e = evaluatePointProgramme(
+                *plan, stationDepths(first, last, spacing), chosen, tool, s);
+            if (e)
+                programmes.push_back(programmeOf(
+                    "spacing " + std::to_string(static_cast<int>(spacing)) + " m", *e, o.tolerance));
+        }
+    }
     std::printf(
         "%s, latitude %g, tolerance %.2f m (95 %% horizontal at TD), %s, %g Hz, %d runs, "
         "seeds from %llu; the planner %s\n",
@@ -322,6 +336,7 @@ int main(int argc, char** argv) {
         "| programme | stations | dwell s | rig time h | predicted 95 %% m | predicted "
         "within | simulated within | rms true error m |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
+    int calibrated = 0, outside = 0;
     bool ok = true;
     for (std::size_t k = 0; k < programmes.size(); ++k) {
         const Programme& pr = programmes[k];
@@ -337,6 +352,17 @@ int main(int argc, char** argv) {
             ok = false;
         if (k > 0 && pr.predictedShare < o.minShare - 0.05 && share >= o.minShare)
             ok = false;
+        // Calibration: the simulated share against the predicted chance, within the binomial
+        // spread of N runs (3σ) and 5 points for the prediction's own approximations.
+        const double spread = 3.0 * std::sqrt(pr.predictedShare * (1.0 - pr.predictedShare) / o.runs);
+        ++calibrated;
+        if (std::abs(share - pr.predictedShare) > spread + 0.05)
+            ++outside;
     }
+    std::printf("calibration: %d of %d programmes' simulated share within 3 binomial sigma + 5 %% "
+                "of the predicted chance\n",
+                calibrated - outside, calibrated);
+    if (outside > 0)
+        ok = false;
     return o.check && !ok ? 1 : 0;
 }

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <string>
 
 #include "CliRunner.h"
+#include "support/LatinWords.h"
 
 namespace apsida::cli::test {
 namespace {
@@ -31,6 +34,13 @@ TEST(PlanCommand, PaperWellMeetsTheToleranceWithTheContractsColumns) {
     EXPECT_NE(run.out.find("verdict: meets the tolerance"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("rig time"), std::string::npos);
     EXPECT_NE(run.out.find("binding: the horizontal tolerance"), std::string::npos);
+    // The chance within the tolerance: a circle of the 95 % semi-major axis holds at least 95 %.
+    const std::string chance = "is within the tolerance: horizontal ";
+    const auto at = run.out.find(chance);
+    ASSERT_NE(at, std::string::npos) << run.out;
+    const double percent = std::stod(run.out.substr(at + chance.size()));
+    EXPECT_GE(percent, 95.0);
+    EXPECT_LE(percent, 100.0);
 
     const std::string programme = readText((dir / "programme.csv").string());
     EXPECT_EQ(splitLines(programme).front(), "kind,md_m,positions,dwell_s,formula,note");
@@ -180,6 +190,36 @@ TEST(PlanCommand, BadInputExitsTwoWithTheLine) {
         runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "60", "--tolerance-h", "-1"})
             .exitCode,
         2);
+}
+
+// The Russian programme (PDF) holds no Latin word outside the allow-list and the plan's file name:
+// units, depths and the chance within the tolerance are worded in Russian too; the English one of
+// the same plan fails the same check (the check can fail).
+TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
+    if (std::system("command -v pdftotext >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "poppler-utils not installed";
+    const auto words = [](const std::string& lang) {
+        const fs::path dir = freshDir("apsida-plan-lang-" + lang);
+        const std::string pdf = (dir / "plan.pdf").string();
+        const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                                   "--tolerance-h", "1.1", "--tolerance-tvd", "1", "--out",
+                                   dir.string(), "--report", pdf, "--lang", lang});
+        EXPECT_EQ(run.exitCode, 0) << run.err;
+        const std::string txt = (dir / "plan.txt").string();
+        EXPECT_EQ(std::system(("pdftotext -layout '" + pdf + "' '" + txt + "'").c_str()), 0);
+        const std::string text = readText(txt);
+        if (lang == "ru") {
+            EXPECT_NE(text.find("в пределах допуска: по горизонтали"), std::string::npos) << text;
+        }
+        return apsida::test::latinWordsOutside(text,
+                                               apsida::test::latinWordsOf("bystrinskoye-690.csv"));
+    };
+    const std::set<std::string> ru = words("ru");
+    std::string list;
+    for (const std::string& w : ru)
+        list += w + " ";
+    EXPECT_TRUE(ru.empty()) << "Latin words in the Russian programme: " << list;
+    EXPECT_GT(words("en").size(), 10U);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "MessagePrint.h"
@@ -242,6 +243,84 @@ TEST(SurveyPlanner, MethodErrorOfSparseStationsOnACurvedWell) {
 TEST(SurveyPlanner, StationDepths) {
     EXPECT_EQ(stationDepths(10.0, 690.0, 300.0), (std::vector<double>{10.0, 310.0, 610.0, 690.0}));
     EXPECT_EQ(stationDepths(0.0, 100.0, 90.0), (std::vector<double>{0.0, 100.0}));
+}
+
+/// An evaluation with only what the chances read: the 95 % plan ellipse at TD (semi-axes [m],
+/// major axis azimuth [deg]), the TVD half-width and minimum curvature's error (N, E, TVD).
+ProgrammeEvaluation evaluationWith(double major, double minor, double orientationDeg,
+                                   double tvd95, Eigen::Vector3d method) {
+    ProgrammeEvaluation e;
+    PredictedPoint td;
+    td.accuracy.horizontal = {major, minor, degToRad(orientationDeg)};
+    td.accuracy.vertical95 = tvd95;
+    e.accuracy.push_back(td);
+    e.methodError = method;
+    return e;
+}
+
+/// The same chance by drawing (another method than the quadrature under test).
+double drawnChance(const ProgrammeEvaluation& e, double tolerance) {
+    const Ellipse& h = e.accuracy.back().accuracy.horizontal;
+    const Eigen::Vector2d major(std::cos(h.orientation), std::sin(h.orientation));
+    const Eigen::Vector2d minor(-major.y(), major.x());
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g;
+    int in = 0;
+    constexpr int n = 400000;
+    for (int i = 0; i < n; ++i) {
+        const Eigen::Vector2d d = e.methodError.head<2>() +
+                                  h.semiMajor / kEllipseScale95 * g(rng) * major +
+                                  h.semiMinor / kEllipseScale95 * g(rng) * minor;
+        in += d.norm() <= tolerance ? 1 : 0;
+    }
+    return static_cast<double>(in) / n;
+}
+
+TEST(SurveyPlanner, ChanceWithinOfACircleIsRayleigh) {
+    // No bias, a circle of σ: P(r ≤ R) = 1 − exp(−R²/2σ²); at R = the 95 % radius, 0.95.
+    const double sigma = 2.0;
+    const auto e = evaluationWith(kEllipseScale95 * sigma, kEllipseScale95 * sigma, 0.0, 1.0,
+                                  Eigen::Vector3d::Zero());
+    for (double r : {1.0, 3.0, kEllipseScale95 * sigma, 8.0})
+        EXPECT_NEAR(chanceWithinHorizontal(e, r), 1.0 - std::exp(-r * r / (2.0 * sigma * sigma)),
+                    1e-5)
+            << r;
+}
+
+TEST(SurveyPlanner, ChanceWithinCountsTheBiasInItsOwnDirection) {
+    // A flat ellipse along north (σ 4 m × 0.2 m) and minimum curvature's error of 10 m: along the
+    // minor axis (east) it leaves no chance within 8 m; along the major axis some.
+    const auto across = evaluationWith(9.79, 0.49, 0.0, 1.0, {0.0, 10.0, 0.0});
+    const auto along = evaluationWith(9.79, 0.49, 0.0, 1.0, {10.0, 0.0, 0.0});
+    EXPECT_LT(chanceWithinHorizontal(across, 8.0), 1e-6);
+    EXPECT_GT(chanceWithinHorizontal(along, 8.0), 0.25);
+    EXPECT_NEAR(chanceWithinHorizontal(along, 8.0), drawnChance(along, 8.0), 0.003);
+    // The ellipse and the bias turned together: the same chance.
+    const auto turned = evaluationWith(9.79, 0.49, 120.0, 1.0,
+                                       {10.0 * std::cos(degToRad(120.0)),
+                                        10.0 * std::sin(degToRad(120.0)), 0.0});
+    EXPECT_NEAR(chanceWithinHorizontal(turned, 8.0), chanceWithinHorizontal(along, 8.0), 1e-6);
+}
+
+TEST(SurveyPlanner, ChanceWithinAgreesWithDrawsOnGeneralCases) {
+    const std::vector<ProgrammeEvaluation> cases = {
+        evaluationWith(5.0, 2.0, 30.0, 1.0, {1.0, -2.0, 0.0}),
+        evaluationWith(12.9, 4.6, 155.0, 1.0, {4.6, 8.8, 0.0}),
+        evaluationWith(3.0, 3.0, 0.0, 1.0, {2.5, 0.0, 0.0}),
+        evaluationWith(7.6, 0.0, 80.0, 1.0, {0.5, 0.2, 0.0})};
+    for (const ProgrammeEvaluation& e : cases)
+        for (double r : {2.0, 5.0, 8.0})
+            EXPECT_NEAR(chanceWithinHorizontal(e, r), drawnChance(e, r), 0.003)
+                << e.accuracy.back().accuracy.horizontal.semiMajor << " " << r;
+}
+
+TEST(SurveyPlanner, ChanceWithinVertical) {
+    // TVD ± 1.96 m at 95 % (σ 1 m) and a bias of 1 m: P(|1 + e| ≤ 2) = Φ(1) − Φ(−3).
+    const auto e = evaluationWith(1.0, 1.0, 0.0, kNormalScale95, {0.0, 0.0, 1.0});
+    EXPECT_NEAR(chanceWithinVertical(e, 2.0), 0.8413447 - 0.0013499, 1e-6);
+    EXPECT_NEAR(chanceWithinVertical(evaluationWith(1, 1, 0, kNormalScale95, {0, 0, 0}),
+                                     kNormalScale95),
+                0.95, 1e-6);
 }
 
 }  // namespace
