@@ -19,13 +19,27 @@ set_tests_properties(core.plan_check_short PROPERTIES LABELS core ENVIRONMENT AP
                      TIMEOUT 300)
 add_test(NAME accuracy.plan_check_bystrinskoye
          COMMAND apsida_plan_check ${APSIDA_RESOURCES_DIR}/plans/bystrinskoye-690.csv
-                 --latitude 61.1 --tolerance-h 1.1 --runs 100 --rate 10 --check)
+                 --latitude 61.1 --tolerance-h 1.1 --runs 100 --rate 10 --check --ladder)
 add_test(NAME accuracy.plan_check_vertical_top
          COMMAND apsida_plan_check ${APSIDA_RESOURCES_DIR}/plans/vertical-top-build-60.csv
-                 --latitude 58 --tolerance-h 5 --runs 100 --rate 10 --check)
+                 --latitude 58 --tolerance-h 5 --runs 100 --rate 10 --check --ladder)
 add_test(NAME accuracy.plan_check_deviated
          COMMAND apsida_plan_check ${APSIDA_RESOURCES_DIR}/plans/deviated-2700.csv
-                 --latitude 61 --tolerance-h 8 --runs 100 --rate 10 --check)
+                 --latitude 61 --tolerance-h 8 --runs 100 --rate 10 --check --ladder)
+# The continuous programme of each plan, 100 runs (the planner's continuous prediction is itself
+# one simulated run of the programme; the runs here are seeded apart from it).
+foreach(plan bystrinskoye-690:61.1:1.1 vertical-top-build-60:58:8 deviated-2700:61:20)
+  string(REPLACE ":" ";" parts ${plan})
+  list(GET parts 0 name)
+  list(GET parts 1 latitude)
+  list(GET parts 2 tolerance)
+  add_test(NAME accuracy.plan_check_continuous_${name}
+           COMMAND apsida_plan_check ${APSIDA_RESOURCES_DIR}/plans/${name}.csv --latitude ${latitude}
+                   --tolerance-h ${tolerance} --mode continuous --runs 100 --rate 10 --seed 1001
+                   --check)
+  set_tests_properties(accuracy.plan_check_continuous_${name} PROPERTIES LABELS accuracy
+                       TIMEOUT 3600)
+endforeach()
 set_tests_properties(accuracy.plan_check_bystrinskoye accuracy.plan_check_vertical_top
                      accuracy.plan_check_deviated PROPERTIES LABELS accuracy TIMEOUT 3600)
 
