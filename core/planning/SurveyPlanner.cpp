@@ -383,51 +383,70 @@ std::vector<double> continuousDepths(const std::vector<SurveyStation>& plan, int
     return out;
 }
 
+/// One programme tried: its outer step (a spacing, or a number of intermediate stations) and dwell.
+struct Tried {
+    std::size_t outer, dwell;
+    ProgrammeEvaluation eval;
+};
+
+struct Search {
+    std::vector<Tried> tried;
+    std::optional<std::size_t> best;  ///< the first that meets, or the least ratio
+};
+
+/// The search both modes make: outer steps from the cheapest, at each the dwells from the shortest
+/// until one meets; it stops at the first outer step where one meets.
+template <class Evaluate>
+Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, Evaluate evaluate) {
+    Search out;
+    for (std::size_t o = 0; o < outerCount && !(out.best && out.tried[*out.best].eval.meets); ++o)
+        for (std::size_t d = 0; d < dwellCount; ++d) {
+            Result<ProgrammeEvaluation> e = evaluate(o, d);
+            if (!e)
+                return Error{e.error()};
+            out.tried.push_back({o, d, std::move(e).value()});
+            const ProgrammeEvaluation& t = out.tried.back().eval;
+            if (!out.best || t.meets || t.ratio < out.tried[*out.best].eval.ratio)
+                out.best = out.tried.size() - 1;
+            if (t.meets)
+                break;
+        }
+    return out;
+}
+
 Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                                   const PlanSettings& settings, SurveyPlan out) {
     const OperationalLimits& lim = tool.limits;
     const std::vector<double> dwells = dwellsTried(settings.continuousDwells, lim.minDwell,
                                                    std::min(lim.maxDwell, out.allanDwell));
     out.speed = continuousSpeedLimit(tool);
-    struct Tried {
-        int intermediate;
-        std::size_t dwell;
-        ProgrammeEvaluation eval;
-    };
-    std::vector<Tried> tried;
-    std::optional<std::size_t> best;
-    for (int m = 0; m <= settings.maxIntermediate && !(best && tried[*best].eval.meets); ++m) {
-        const std::vector<double> depths = continuousDepths(plan, m);
-        for (std::size_t di = 0; di < dwells.size(); ++di) {
-            Result<ProgrammeEvaluation> e = evaluateContinuousProgramme(
-                plan, depths, StationProgramme{settings.positions, dwells[di]}, out.speed, tool,
-                settings);
-            if (!e)
-                return Error{e.error()};
-            tried.push_back({m, di, std::move(e).value()});
-            const ProgrammeEvaluation& t = tried.back().eval;
-            if (!best || t.meets || t.ratio < tried[*best].eval.ratio)
-                best = tried.size() - 1;
-            if (t.meets)
-                break;
-        }
-    }
+    const auto search = searchProgrammes(
+        static_cast<std::size_t>(settings.maxIntermediate) + 1, dwells.size(),
+        [&](std::size_t m, std::size_t di) {
+            return evaluateContinuousProgramme(plan, continuousDepths(plan, static_cast<int>(m)),
+                                               StationProgramme{settings.positions, dwells[di]},
+                                               out.speed, tool, settings);
+        });
+    if (!search)
+        return Error{search.error()};
+    const std::vector<Tried>& tried = search->tried;
+    const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];
     out.programme = chosen.eval;
     out.meets = chosen.eval.meets;
     if (!out.meets)
         out.limit = Limit::Dwell;
     for (const Tried& t : tried)
-        if (t.intermediate == chosen.intermediate && t.dwell + 1 == chosen.dwell) {
+        if (t.outer == chosen.outer && t.dwell + 1 == chosen.dwell) {
             out.shorterDwell = t.eval;
             out.shorterDwellValue = dwells[t.dwell];
         }
     for (const Tried& t : tried)
-        if (t.intermediate + 1 == chosen.intermediate && t.dwell == chosen.dwell)
+        if (t.outer + 1 == chosen.outer && t.dwell == chosen.dwell)
             out.fewerStations = t.eval;
-    if (!out.fewerStations && chosen.intermediate > 0) {
+    if (!out.fewerStations && chosen.outer > 0) {
         Result<ProgrammeEvaluation> e = evaluateContinuousProgramme(
-            plan, continuousDepths(plan, chosen.intermediate - 1),
+            plan, continuousDepths(plan, static_cast<int>(chosen.outer) - 1),
             chosen.eval.stops.front().programme, out.speed, tool, settings);
         if (e)
             out.fewerStations = std::move(e).value();
@@ -454,33 +473,22 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
         settings.spacing ? std::vector<double>{*settings.spacing} : settings.spacings;
 
     const double first = plan.front().measuredDepth, last = plan.back().measuredDepth;
-    struct Tried {
-        std::size_t spacing, dwell;
-        ProgrammeEvaluation eval;
-    };
-    std::vector<Tried> tried;
     // The fewest stations that meet (the widest spacing), at the shortest dwell that meets there;
     // with none that meets, the least ratio.
-    std::optional<std::size_t> best;
-    for (std::size_t si = 0; si < spacings.size() && !(best && tried[*best].eval.meets); ++si) {
-        const std::vector<double> depths = stationDepths(first, last, spacings[si]);
-        for (std::size_t di = 0; di < dwells.size(); ++di) {
-            Result<ProgrammeEvaluation> e = evaluatePointProgramme(
-                plan, depths, StationProgramme{settings.positions, dwells[di]}, tool, settings);
-            if (!e)
-                return Error{e.error()};
-            tried.push_back({si, di, std::move(e).value()});
-            const ProgrammeEvaluation& t = tried.back().eval;
-            if (!best || t.meets || t.ratio < tried[*best].eval.ratio)
-                best = tried.size() - 1;
-            if (t.meets)
-                break;
-        }
-    }
+    const auto search =
+        searchProgrammes(spacings.size(), dwells.size(), [&](std::size_t si, std::size_t di) {
+            return evaluatePointProgramme(plan, stationDepths(first, last, spacings[si]),
+                                          StationProgramme{settings.positions, dwells[di]}, tool,
+                                          settings);
+        });
+    if (!search)
+        return Error{search.error()};
+    const std::vector<Tried>& tried = search->tried;
+    const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];
     out.programme = chosen.eval;
     out.meets = chosen.eval.meets;
-    out.spacing = spacings[chosen.spacing];
+    out.spacing = spacings[chosen.outer];
     if (!out.meets) {
         // Which limit stops it: at the closest spacing the method's error alone, or the dwell.
         const double methodH = chosen.eval.methodError.head<2>().norm();
@@ -490,18 +498,18 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
     }
     // One notch cheaper.
     for (const Tried& t : tried) {
-        if (t.spacing == chosen.spacing && t.dwell + 1 == chosen.dwell) {
+        if (t.outer == chosen.outer && t.dwell + 1 == chosen.dwell) {
             out.shorterDwell = t.eval;
             out.shorterDwellValue = dwells[t.dwell];
         }
     }
-    if (chosen.spacing > 0) {
-        const std::vector<double> depths = stationDepths(first, last, spacings[chosen.spacing - 1]);
+    if (chosen.outer > 0) {
+        const std::vector<double> depths = stationDepths(first, last, spacings[chosen.outer - 1]);
         Result<ProgrammeEvaluation> e = evaluatePointProgramme(
             plan, depths, chosen.eval.stops.front().programme, tool, settings);
         if (e) {
             out.fewerStations = std::move(e).value();
-            out.fewerStationsSpacing = spacings[chosen.spacing - 1];
+            out.fewerStationsSpacing = spacings[chosen.outer - 1];
         }
     }
     return out;
