@@ -22,4 +22,9 @@ class InputError : public std::runtime_error {
     std::size_t line_;
 };
 
+/// The 1-based line of a byte offset in a text (messages about a JSON file's value).
+std::size_t lineOfByte(const std::string& text, std::size_t byte);
+/// The line of the first occurrence of "key" (quoted) in a JSON text, else 0.
+std::size_t lineOfJsonKey(const std::string& text, const std::string& key);
+
 }  // namespace apsida::io

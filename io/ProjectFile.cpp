@@ -19,19 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 constexpr int kVersion = 2;  // 2: "well" (WellData), settings "tool" (the tool model); 1 still read
 
-std::size_t lineAt(const std::string& text, std::size_t byte) {
-    std::size_t line = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i)
-        line += text[i] == '\n' ? 1 : 0;
-    return line;
-}
-
-/// The line of the first occurrence of "key" in the text (for messages about a value), else 0.
-std::size_t lineOfKey(const std::string& text, const std::string& key) {
-    const auto at = text.find("\"" + key + "\"");
-    return at == std::string::npos ? 0 : lineAt(text, at);
-}
-
 }  // namespace
 
 bool ProjectSettings::operator==(const ProjectSettings& o) const {
@@ -147,11 +134,11 @@ Project readProject(const std::string& path) {
         const std::string what = e.what();
         const auto colon = what.find("syntax error");
         throw InputError(
-            path, lineAt(text, e.byte > 0 ? e.byte - 1 : 0),
+            path, lineOfByte(text, e.byte > 0 ? e.byte - 1 : 0),
             "not a project file: " + (colon == std::string::npos ? what : what.substr(colon)));
     }
     auto fail = [&](const std::string& key, const std::string& what) -> void {
-        throw InputError(path, lineOfKey(text, key), what);
+        throw InputError(path, lineOfJsonKey(text, key), what);
     };
     try {
         if (!j.is_object() || j.value("format", "") != "apsida-project")

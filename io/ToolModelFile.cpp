@@ -87,18 +87,6 @@ const std::vector<Field>& fields() {
 
 const char* const kSections[] = {"gyro", "accelerometers", "frame", "depth", "limits"};
 
-std::size_t lineAt(const std::string& text, std::size_t byte) {
-    std::size_t line = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i)
-        line += text[i] == '\n' ? 1 : 0;
-    return line;
-}
-
-std::size_t lineOfKey(const std::string& text, const std::string& key) {
-    const auto at = text.find("\"" + key + "\"");
-    return at == std::string::npos ? 0 : lineAt(text, at);
-}
-
 /// Values that must be strictly positive (a zero would divide: τ, sample rate, speeds, dwell).
 bool mustBePositive(const Field& f) {
     const std::string k = f.key;
@@ -148,7 +136,7 @@ std::string formatToolModel(const core::ToolModel& tool) {
 
 core::ToolModel toolModelFromJson(const json& j, const std::string& file, const std::string& text) {
     auto fail = [&](const std::string& key, const std::string& what) {
-        throw InputError(file, lineOfKey(text, key), what);
+        throw InputError(file, lineOfJsonKey(text, key), what);
     };
     if (!j.is_object() || !j.contains("format") || j["format"] != "apsida-tool-model")
         fail("format", "not a tool model (\"format\": \"apsida-tool-model\" missing)");
@@ -217,7 +205,7 @@ core::ToolModel readToolModel(const std::string& path) {
     } catch (const json::parse_error& e) {
         const std::string what = e.what();
         const auto at = what.find("syntax error");
-        throw InputError(path, lineAt(text, e.byte > 0 ? e.byte - 1 : 0),
+        throw InputError(path, lineOfByte(text, e.byte > 0 ? e.byte - 1 : 0),
                          "not a tool model: " + (at == std::string::npos ? what : what.substr(at)));
     }
     return toolModelFromJson(j, path, text);
