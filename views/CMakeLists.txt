@@ -16,6 +16,7 @@ add_library(apsida_views STATIC
   RunView.cpp
   WellPath.cpp
   UncertaintyGeometry.cpp
+  PlannedPath.cpp
   TrajectoryScene.cpp
   TrajectoryView.cpp
   WellPlotScene.cpp

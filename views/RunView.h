@@ -5,6 +5,7 @@
 // The selection the window shows in every view (a station or a continuous point) comes in through
 // setHighlight; a station the user clicks in a view goes out through stationPicked.
 
+#include <memory>
 #include <optional>
 
 #include "VtkView.h"
@@ -15,6 +16,8 @@ struct RawLog;
 }  // namespace apsida::core
 
 namespace apsida::views {
+
+struct PlannedPath;
 
 /// What the window has selected, for the views to show: a station (its index in
 /// run.point.stations, -1 none) or a point of the survey by its MD and time.
@@ -33,8 +36,11 @@ class RunView : public VtkView {
 
     /// Rebuilds the view's scene from the run and its log (both only read during the call).
     virtual void setRun(const core::ProcessedRun& run, const core::RawLog& log) = 0;
-    /// Empties the view (no run loaded).
+    /// Empties the view (no run loaded); a plan it shows stays.
     virtual void clear() = 0;
+    /// A survey plan to show beside the run, or alone (PlannedPath.h); null: none. The views that
+    /// draw a well path (3D, plan, section) draw it; the default ignores it.
+    virtual void setPlan(std::shared_ptr<const PlannedPath> plan);
     /// Shows the selection (a marker on the station or point; the raw log brings it into view).
     /// The default shows nothing.
     virtual void setHighlight(const Highlight& highlight);

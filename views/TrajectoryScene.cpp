@@ -33,6 +33,7 @@
 #include <string>
 
 #include "ChartSupport.h"
+#include "PlannedPath.h"
 #include "SceneLabels.h"
 #include "TextStyle.h"
 #include "UncertaintyGeometry.h"
@@ -59,6 +60,10 @@ struct TrajectoryScene::Impl {
     double highlightRadius = 1.0;
     std::array<double, 6> camera{};             // position, focal point as framed by build
     std::vector<std::array<double, 3>> points;  // the trajectory's, in world coordinates
+    bool framed = false;
+    std::vector<std::vector<std::array<double, 3>>> plannedRings;
+    std::vector<std::array<double, 3>> plannedCentres;
+    std::vector<double> plannedBars;
 
     void add(vtkProp* prop) {
         renderer->AddViewProp(prop);
@@ -189,6 +194,29 @@ Envelope envelopeOf(const core::ProcessedRun& run, double step, double scale) {
     return e;
 }
 
+/// The plan's colour (violet, as WellPlotScene's).
+constexpr double kPlanned[3] = {0.55, 0.2, 0.75};
+
+/// The planned path as dashes along the arcs: two pieces of a dense path drawn, one left out.
+vtkSmartPointer<vtkPolyData> dashesOf(const std::vector<TrajectoryPoint>& t) {
+    const double span = t.back().station.measuredDepth - t.front().station.measuredDepth;
+    const DensePath dense = densePath(t, std::max(0.5, span / 150.0));
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    for (std::size_t k = 0; k < dense.points.size(); ++k) {
+        const auto w = worldOf(dense.points[k]);
+        const vtkIdType id = points->InsertNextPoint(w.data());
+        if (k % 3 == 2) {
+            const vtkIdType ids[3] = {id - 2, id - 1, id};
+            lines->InsertNextCell(3, ids);
+        }
+    }
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->SetPoints(points);
+    out->SetLines(lines);
+    return out;
+}
+
 }  // namespace
 
 TrajectoryScene::TrajectoryScene() : impl_(std::make_unique<Impl>()) {}
@@ -209,6 +237,16 @@ std::size_t TrajectoryScene::ellipseCount() const {
 
 double TrajectoryScene::ellipseExaggeration() const {
     return impl_->exaggeration;
+}
+
+const std::vector<std::vector<std::array<double, 3>>>& TrajectoryScene::plannedRings() const {
+    return impl_->plannedRings;
+}
+const std::vector<std::array<double, 3>>& TrajectoryScene::plannedCentres() const {
+    return impl_->plannedCentres;
+}
+const std::vector<double>& TrajectoryScene::plannedBars() const {
+    return impl_->plannedBars;
 }
 
 const std::vector<StationQc>& TrajectoryScene::stationStates() const {
@@ -246,34 +284,112 @@ void TrajectoryScene::clear() {
     d.states.clear();
     d.ellipses = 0;
     d.exaggeration = 1.0;
+    d.framed = false;
+    d.plannedRings.clear();
+    d.plannedCentres.clear();
+    d.plannedBars.clear();
 }
 
 void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run,
                             const TrajectorySceneSettings& settings) {
+    build(renderer, &run, nullptr, settings);
+}
+
+void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun* runOrNull,
+                            const PlannedPath* plan, const TrajectorySceneSettings& settings) {
     clear();
     Impl& d = *impl_;
     d.renderer = renderer;
-    const auto& t = run.trajectory;
-    if (t.empty())
+    if (runOrNull && runOrNull->trajectory.empty())
+        runOrNull = nullptr;
+    if (plan && plan->trajectory.empty())
+        plan = nullptr;
+    if (!runOrNull && !plan)
         return;
+    // Without a run the plan's path sets the labels and the frame.
+    static const core::ProcessedRun kNoRun;
+    const core::ProcessedRun& run = runOrNull ? *runOrNull : kNoRun;
+    const auto& t = runOrNull ? run.trajectory : plan->trajectory;
+    d.framed = true;
 
     // The scene's size sets the sizes of tube, glyphs and markers (a 50 m well and a 5 km one).
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // the wellhead is in the box
-    for (const auto& p : t) {
-        const auto w = worldOf(p);
-        for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], w[static_cast<std::size_t>(k)]);
-            hi[k] = std::max(hi[k], w[static_cast<std::size_t>(k)]);
+    for (const auto* path : {&t, plan ? &plan->trajectory : &t})
+        for (const auto& p : *path) {
+            const auto w = worldOf(p);
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], w[static_cast<std::size_t>(k)]);
+                hi[k] = std::max(hi[k], w[static_cast<std::size_t>(k)]);
+            }
         }
-    }
     const double extent = std::max(50.0, std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
     const double mdTop = t.front().station.measuredDepth, mdBottom = t.back().station.measuredDepth;
+    const bool runEllipses =
+        settings.ellipses && runOrNull && t.size() > 1 && run.positionCovariance.size() == t.size();
+    const bool planEllipses = settings.ellipses && plan && !plan->points.empty();
+    if (runEllipses || planEllipses)
+        d.exaggeration = sharedExaggeration(runOrNull, planEllipses ? plan : nullptr);
+
+    // The plan: dashes along its path, horizontal rings and TVD bars at its predicted points.
+    if (plan) {
+        const vtkSmartPointer<vtkActor> dashes =
+            actorOf(dashesOf(plan->trajectory), kPlanned[0], kPlanned[1], kPlanned[2]);
+        dashes->GetProperty()->SetLineWidth(3.0f);
+        d.add(dashes);
+    }
+    if (planEllipses) {
+        const double k = core::kEllipseScale95 * d.exaggeration;
+        vtkNew<vtkPoints> ringPoints;
+        vtkNew<vtkCellArray> ringLines, barLines;
+        for (std::size_t i = 0; i < plan->points.size(); ++i) {
+            const TrajectoryPoint& p = plan->points[i];
+            const double z = -p.verticalDepth;
+            std::vector<std::array<double, 3>> ring;
+            for (const auto& q : planOutline(p, plan->covariance[i], k))
+                ring.push_back({q[0], q[1], z});
+            ringLines->InsertNextCell(static_cast<int>(ring.size()) + 1);
+            const vtkIdType first = ringPoints->GetNumberOfPoints();
+            for (const auto& q : ring)
+                ringLines->InsertCellPoint(ringPoints->InsertNextPoint(q.data()));
+            ringLines->InsertCellPoint(first);
+            const double half = core::kNormalScale95 *
+                                std::sqrt(std::max(0.0, plan->covariance[i](2, 2))) *
+                                d.exaggeration;
+            const vtkIdType bar[2] = {ringPoints->InsertNextPoint(p.east, p.north, z + half),
+                                      ringPoints->InsertNextPoint(p.east, p.north, z - half)};
+            barLines->InsertNextCell(2, bar);
+            d.plannedRings.push_back(std::move(ring));
+            d.plannedCentres.push_back(worldOf(p));
+            d.plannedBars.push_back(half);
+        }
+        for (vtkCellArray* cells : {ringLines.Get(), barLines.Get()}) {
+            vtkNew<vtkPolyData> lines;
+            lines->SetPoints(ringPoints);
+            lines->SetLines(cells);
+            const vtkSmartPointer<vtkActor> actor =
+                actorOf(lines, kPlanned[0], kPlanned[1], kPlanned[2]);
+            actor->GetProperty()->SetLineWidth(cells == barLines.Get() ? 4.0f : 2.0f);
+            d.add(actor);
+        }
+    }
+    if (plan) {
+        const QString caption =
+            !planEllipses ? Words::tr("planned path (dashed)")
+            : d.exaggeration > 1.0
+                ? Words::tr("planned (dashed), predicted 95 % x%1").arg(d.exaggeration, 0, 'f', 0)
+                : Words::tr("planned (dashed), predicted 95 %");
+        d.add(d.labels.addFixed({0.02, runEllipses ? 0.075 : 0.03}, caption, 13,
+                                {kPlanned[0], kPlanned[1], kPlanned[2]}));
+    }
 
     // The tube, coloured through a blue-to-red table, with its scalar bar.
-    vtkSmartPointer<vtkPolyData> path = pathOf(run, settings.colourBy, settings.doglegPer,
-                                               std::max(1.0, (mdBottom - mdTop) / 400.0));
-    double range[2];
-    path->GetPointData()->GetScalars()->GetRange(range);
+    vtkSmartPointer<vtkPolyData> path = runOrNull
+                                            ? pathOf(run, settings.colourBy, settings.doglegPer,
+                                                     std::max(1.0, (mdBottom - mdTop) / 400.0))
+                                            : vtkSmartPointer<vtkPolyData>::New();
+    double range[2] = {0.0, 1.0};
+    if (runOrNull)
+        path->GetPointData()->GetScalars()->GetRange(range);
     if (range[1] - range[0] < 1e-6)
         range[1] = range[0] + 1.0;
     impl_->colourRange = {range[0], range[1]};
@@ -281,7 +397,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     lut->SetHueRange(0.667, 0.0);
     lut->SetTableRange(range);
     lut->Build();
-    if (t.size() > 1) {
+    if (runOrNull && t.size() > 1) {
         vtkNew<vtkTubeFilter> tube;
         tube->SetInputData(path);
         tube->SetRadius(0.004 * extent);
@@ -322,8 +438,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     }
 
     // The 95 % uncertainty: a translucent envelope and its rings at the ellipse points.
-    if (settings.ellipses && t.size() > 1 && run.positionCovariance.size() == t.size()) {
-        d.exaggeration = runExaggeration(run);
+    if (runEllipses) {
         const Envelope envelope = envelopeOf(run, std::max(1.0, (mdBottom - mdTop) / 200.0),
                                              core::kEllipseScale95 * d.exaggeration);
         const vtkSmartPointer<vtkActor> surface = actorOf(envelope.surface, 0.95, 0.6, 0.2);
@@ -481,8 +596,9 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
     d.highlight->GetProperty()->SetOpacity(0.55);
     d.highlight->VisibilityOff();
     d.add(d.highlight);
-    for (const auto& p : t)
-        d.points.push_back(worldOf(p));
+    if (runOrNull)
+        for (const auto& p : t)
+            d.points.push_back(worldOf(p));
 
     // Looking from the south-east and above, z up.
     vtkCamera* camera = renderer->GetActiveCamera();
@@ -501,7 +617,7 @@ void TrajectoryScene::build(vtkRenderer* renderer, const core::ProcessedRun& run
 
 void TrajectoryScene::resetCamera() {
     Impl& d = *impl_;
-    if (!d.renderer || d.points.empty())
+    if (!d.renderer || !d.framed)
         return;
     vtkCamera* camera = d.renderer->GetActiveCamera();
     camera->SetPosition(d.camera[0], d.camera[1], d.camera[2]);

@@ -22,6 +22,8 @@ struct StationReport;
 
 namespace apsida::views {
 
+struct PlannedPath;
+
 /// What colours the tube.
 enum class ColourBy {
     DoglegSeverity,  ///< °/10 m (or per 30 m), of the interval ending at each point
@@ -52,6 +54,12 @@ class TrajectoryScene {
     /// Replaces what it added to the renderer before with the run's scene, and frames the camera.
     void build(vtkRenderer* renderer, const core::ProcessedRun& run,
                const TrajectorySceneSettings& settings);
+    /// The same with a survey plan beside the run, or alone (run null): the planned path as a
+    /// dashed line, its predicted 95 % horizontal ellipses as rings at their TVD and the 95 % TVD
+    /// interval as a vertical bar through each (settings.ellipses), in the plan's colour, under one
+    /// exaggeration with the run's (PlannedPath's sharedExaggeration), named in a caption.
+    void build(vtkRenderer* renderer, const core::ProcessedRun* run, const PlannedPath* plan,
+               const TrajectorySceneSettings& settings);
     /// Removes its props from the renderer.
     void clear();
 
@@ -75,6 +83,11 @@ class TrajectoryScene {
     [[nodiscard]] std::size_t ellipseCount() const;
     /// Their display exaggeration (UncertaintyGeometry's runExaggeration; the caption says it).
     [[nodiscard]] double ellipseExaggeration() const;
+    /// The plan's horizontal rings the last build drew (world coordinates, exaggerated), their
+    /// centres, and the half-length of each TVD bar [m, exaggerated]; empty without a plan.
+    [[nodiscard]] const std::vector<std::vector<std::array<double, 3>>>& plannedRings() const;
+    [[nodiscard]] const std::vector<std::array<double, 3>>& plannedCentres() const;
+    [[nodiscard]] const std::vector<double>& plannedBars() const;
 
     static StationQc qcOf(const core::StationReport& station);
     /// RGB in 0…1: ok green, flagged orange, rejected red.

@@ -23,6 +23,7 @@ struct TrajectoryView::Impl {
     TrajectorySceneSettings settings;
     // A copy of the run, so that a setting can rebuild the scene without the caller.
     std::optional<core::ProcessedRun> run;
+    std::shared_ptr<const PlannedPath> plan;
 };
 
 namespace {
@@ -63,7 +64,16 @@ void TrajectoryView::setRun(const core::ProcessedRun& run, const core::RawLog&) 
 void TrajectoryView::clear() {
     impl_->run.reset();
     impl_->scene.clear();
+    if (impl_->plan)
+        rebuild();
     vtkWidget()->requestRender();
+}
+
+void TrajectoryView::setPlan(std::shared_ptr<const PlannedPath> plan) {
+    impl_->plan = std::move(plan);
+    if (!impl_->run && !impl_->plan)
+        impl_->scene.clear();
+    rebuild();
 }
 
 void TrajectoryView::setColourBy(ColourBy colourBy) {
@@ -101,8 +111,9 @@ const TrajectoryScene& TrajectoryView::scene() const {
 }
 
 void TrajectoryView::rebuild() {
-    if (impl_->run)
-        impl_->scene.build(impl_->renderer, *impl_->run, impl_->settings);
+    if (impl_->run || impl_->plan)
+        impl_->scene.build(impl_->renderer, impl_->run ? &*impl_->run : nullptr, impl_->plan.get(),
+                           impl_->settings);
     setHighlight(highlight_);
     vtkWidget()->requestRender();
 }

@@ -18,6 +18,8 @@ class TrajectoryView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+    /// The plan dashed with its predicted ellipses and TVD bars, beside the run or alone.
+    void setPlan(std::shared_ptr<const PlannedPath> plan) override;
     /// A marker on the station (at its MD on the path) or on the point at the highlight's MD.
     void setHighlight(const Highlight& highlight) override;
     /// The camera as first framed.

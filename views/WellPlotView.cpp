@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "ChartSupport.h"
+#include "PlannedPath.h"
 #include "VtkWidget.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
@@ -30,6 +31,7 @@ struct WellPlotView::Impl {
     vtkNew<vtkCallbackCommand> beforeRender, afterRender;
     WellPlotScene scene;
     std::optional<core::ProcessedRun> run;  // a copy: the section azimuth can rebuild alone
+    std::shared_ptr<const PlannedPath> plan;
     double azimuth = 0.0;
     bool useDefaultAzimuth = true;
     double azimuthUsed = 0.0;
@@ -167,8 +169,22 @@ void WellPlotView::setRun(const core::ProcessedRun& run, const core::RawLog&) {
 void WellPlotView::clear() {
     impl_->run.reset();
     impl_->scene.setHighlight(impl_->chart, std::nullopt);
-    impl_->chart->ClearPlots();
+    if (impl_->plan)
+        rebuild();
+    else
+        impl_->scene.build(impl_->chart, nullptr, nullptr, impl_->projection, 0.0, false);
     vtkWidget()->requestRender();
+}
+
+void WellPlotView::setPlan(std::shared_ptr<const PlannedPath> plan) {
+    impl_->plan = std::move(plan);
+    if (impl_->run || impl_->plan) {
+        rebuild();
+    } else {
+        // Nothing to draw: the scene forgets what it drew (build with neither clears the chart).
+        impl_->scene.build(impl_->chart, nullptr, nullptr, impl_->projection, 0.0, false);
+        vtkWidget()->requestRender();
+    }
 }
 
 void WellPlotView::resetZoom() {
@@ -204,10 +220,13 @@ double WellPlotView::azimuthUsed() const {
 
 void WellPlotView::rebuild() {
     Impl& d = *impl_;
-    if (!d.run)
+    if (!d.run && !d.plan)
         return;
-    d.azimuthUsed = d.useDefaultAzimuth ? WellPlotScene::defaultSectionAzimuth(*d.run) : d.azimuth;
-    d.scene.build(d.chart, *d.run, d.projection, d.azimuthUsed, d.ellipses);
+    d.azimuthUsed = !d.useDefaultAzimuth ? d.azimuth
+                    : d.run              ? WellPlotScene::defaultSectionAzimuth(*d.run)
+                                         : WellPlotScene::defaultSectionAzimuth(*d.plan);
+    d.scene.build(d.chart, d.run ? &*d.run : nullptr, d.plan.get(), d.projection, d.azimuthUsed,
+                  d.ellipses);
     setHighlight(highlight_);
     resetZoom();
 }
@@ -221,7 +240,7 @@ void WellPlotView::beforeGrab() {
 
 void WellPlotView::resizeEvent(QResizeEvent* event) {
     RunView::resizeEvent(event);
-    if (impl_->run)
+    if (impl_->run || impl_->plan)
         resetZoom();
 }
 

@@ -19,6 +19,8 @@ class WellPlotView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+    /// The plan dashed with its predicted ellipses, beside the run or alone (rebuilds).
+    void setPlan(std::shared_ptr<const PlannedPath> plan) override;
 
     /// Back to true scale around the whole well (after a zoom).
     void resetZoom();

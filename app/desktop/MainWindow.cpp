@@ -18,6 +18,7 @@
 #include <QUndoStack>
 #include <algorithm>
 
+#include "PlanDialog.h"
 #include "RunMessages.h"
 #include "views/AzimuthErrorView.h"
 #include "views/ContinuousTableModel.h"
@@ -351,6 +352,8 @@ void MainWindow::refresh() {
         summary_->clear();
         for (auto& [name, view] : views_)
             view->clear();
+        if (planDialog_)
+            planDialog_->setRun(nullptr);
         return;
     }
     restoring_ = true;
@@ -374,6 +377,8 @@ void MainWindow::refresh() {
             azimuth->setTruth(document_.processed().truth);
         view->setRun(document_.run(), document_.log().log);
     }
+    if (planDialog_)
+        planDialog_->setRun(document_.processedPointer());
     for (QTableView* t : {table_, continuousTable_})
         t->resizeColumnsToContents();
     messagesTable_->resizeColumnToContents(0);

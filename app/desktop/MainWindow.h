@@ -42,6 +42,8 @@ struct Highlight;
 
 namespace apsida::app {
 
+class PlanDialog;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
@@ -105,8 +107,14 @@ class MainWindow : public QMainWindow {
     QMenu* contextMenuFor(views::RunView* view);
     /// Opens the Allan deviation tool on the open log (Tools menu).
     void allanDialog();
-    /// Opens the survey planner (Tools ▸ Plan a survey), with the open project's tool model.
+    /// Opens the survey planner (Tools ▸ Plan a survey), with the open project's tool model. One
+    /// dialog for the window's life: its plan stays (shown in the 3D, plan and section views, View
+    /// ▸ Planned survey) when it is closed, until Tools ▸ Close the plan or a new plan.
     void planDialog();
+    /// The planner's dialog, or null before it was first opened.
+    [[nodiscard]] PlanDialog* planner() const { return planDialog_; }
+    /// The plan in the 3D, plan and section views on or off (View ▸ Planned survey).
+    void showPlan(bool show);
 
   signals:
     /// A job ended (success or failure); the document holds the latest run.
@@ -147,6 +155,7 @@ class MainWindow : public QMainWindow {
     void wellDataDialog();
     void defaultsDialog();
     void askLatitude(const RunOutcome& outcome);
+    void planChanged();
     // MainWindowFiles.cpp
     [[nodiscard]] QString uiLanguage() const;
     bool writeFiles(const std::function<std::vector<std::string>()>& write, const QString& what);
@@ -194,6 +203,9 @@ class MainWindow : public QMainWindow {
     std::set<std::size_t> changed_;
     bool restoring_ = false;
     bool latitudeGiven_ = false;  ///< the file being opened got its latitude from the user
+    PlanDialog* planDialog_ = nullptr;
+    QAction* showPlan_ = nullptr;
+    QAction* closePlan_ = nullptr;
 };
 
 }  // namespace apsida::app

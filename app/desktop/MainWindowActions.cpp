@@ -20,6 +20,7 @@
 #include <algorithm>
 
 #include "MainWindow.h"
+#include "PlanDialog.h"
 #include "run/Version.h"
 #include "views/DependencyInfo.h"
 #include "views/StationTableModel.h"
@@ -147,6 +148,12 @@ void MainWindow::buildMenus() {
         showEllipses(on);
     });
     showEllipses(ellipses->isChecked());
+    showPlan_ = view->addAction(tr("P&lanned survey"));
+    showPlan_->setObjectName(QStringLiteral("showPlan"));
+    showPlan_->setCheckable(true);
+    showPlan_->setChecked(true);
+    showPlan_->setEnabled(false);
+    connect(showPlan_, &QAction::toggled, this, &MainWindow::showPlan);
     auto* colours = new QActionGroup(this);
     const std::pair<QString, views::ColourBy> colourings[] = {
         {tr("Colour the path by &dogleg severity"), views::ColourBy::DoglegSeverity},
@@ -175,6 +182,12 @@ void MainWindow::buildMenus() {
     allan->setObjectName(QStringLiteral("allanDeviation"));
     QAction* planSurvey = tools->addAction(tr("&Plan a survey…"), this, &MainWindow::planDialog);
     planSurvey->setObjectName(QStringLiteral("planSurvey"));
+    closePlan_ = tools->addAction(tr("&Close the plan"), this, [this] {
+        if (planDialog_)
+            planDialog_->closePlan();
+    });
+    closePlan_->setObjectName(QStringLiteral("closePlan"));
+    closePlan_->setEnabled(false);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Apsida"), this, [this] {

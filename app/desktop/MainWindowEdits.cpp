@@ -17,6 +17,8 @@
 #include "SettingsDialog.h"
 #include "WellDataDialog.h"
 #include "core/base/Units.h"
+#include "views/PlannedPath.h"
+#include "views/RunView.h"
 #include "views/StationTableModel.h"
 
 namespace apsida::app {
@@ -227,17 +229,37 @@ void MainWindow::allanDialog() {
 }
 
 void MainWindow::planDialog() {
-    auto* dialog = new PlanDialog(this);
-    dialog->setObjectName(QStringLiteral("planDialog"));
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
-    dialog->setProperty("quiet", property("quiet"));
-    if (document_.isOpen()) {
-        dialog->setTool(document_.settings().tool);
-        if (document_.settings().latitudeDeg)
-            dialog->setInputs(QString(), *document_.settings().latitudeDeg, 0.0, 0.0,
-                              core::SurveyMode::Point);
+    if (!planDialog_) {
+        planDialog_ = new PlanDialog(this);
+        planDialog_->setObjectName(QStringLiteral("planDialog"));
+        planDialog_->setProperty("quiet", property("quiet"));
+        connect(planDialog_, &PlanDialog::planChanged, this, &MainWindow::planChanged);
+        if (document_.isOpen() && document_.settings().latitudeDeg)
+            planDialog_->setLatitude(*document_.settings().latitudeDeg);
     }
-    dialog->show();
+    if (document_.isOpen())
+        planDialog_->setTool(document_.settings().tool);
+    planDialog_->setRun(document_.isOpen() ? document_.processedPointer() : nullptr);
+    planDialog_->show();
+    planDialog_->raise();
+}
+
+void MainWindow::planChanged() {
+    const bool has = planDialog_ && planDialog_->plan();
+    if (showPlan_)
+        showPlan_->setEnabled(has);
+    if (closePlan_)
+        closePlan_->setEnabled(has);
+    showPlan(showPlan_ ? showPlan_->isChecked() : true);
+}
+
+void MainWindow::showPlan(bool show) {
+    std::shared_ptr<const views::PlannedPath> path;
+    if (show && planDialog_ && planDialog_->plan())
+        path = std::make_shared<const views::PlannedPath>(
+            views::plannedPath(planDialog_->rows(), *planDialog_->plan()));
+    for (views::RunView* view : runViews())
+        view->setPlan(path);
 }
 
 }  // namespace apsida::app

@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -18,6 +19,7 @@
 #include "core/base/Units.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
+#include "run/Run.h"
 
 namespace apsida::app {
 
@@ -47,12 +49,12 @@ PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
     toleranceH_ = new QDoubleSpinBox(this);
     toleranceH_->setRange(0.0, 1000.0);
     toleranceH_->setDecimals(2);
-    toleranceH_->setSuffix(QStringLiteral(" m"));
+    toleranceH_->setSuffix(tr(" m"));
     toleranceH_->setSpecialValueText(tr("not bounded"));
     toleranceV_ = new QDoubleSpinBox(this);
     toleranceV_->setRange(0.0, 1000.0);
     toleranceV_->setDecimals(2);
-    toleranceV_->setSuffix(QStringLiteral(" m"));
+    toleranceV_->setSuffix(tr(" m"));
     toleranceV_->setSpecialValueText(tr("not bounded"));
     mode_ = new QComboBox(this);
     mode_->addItem(tr("Point survey"));
@@ -80,17 +82,45 @@ PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
     verdict_->setWordWrap(true);
     verdict_->setObjectName(QStringLiteral("planVerdict"));
 
+    // Predicted against achieved: the run's TD first, then each planned station it reached.
+    auto* compare = new QGroupBox(tr("Predicted against achieved (the open run)"), this);
+    comparisonTable_ = new QTableWidget(0, 9, compare);
+    comparisonTable_->setObjectName(QStringLiteral("planComparison"));
+    comparisonTable_->setHorizontalHeaderLabels(
+        {tr("MD, m"), tr("Semi-major\n95 %, m\npredicted"), tr("achieved"),
+         tr("Semi-minor\n95 %, m\npredicted"), tr("achieved"), tr("TVD\n95 %, m\npredicted"),
+         tr("achieved"), tr("σ azimuth,\n°\npredicted"), tr("achieved")});
+    comparisonTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    comparisonTable_->verticalHeader()->hide();
+    comparisonTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    comparisonVerdict_ = new QLabel(compare);
+    comparisonVerdict_->setWordWrap(true);
+    comparisonVerdict_->setObjectName(QStringLiteral("planComparisonVerdict"));
+    auto* compareLayout = new QVBoxLayout(compare);
+    compareLayout->addWidget(comparisonTable_);
+    compareLayout->addWidget(comparisonVerdict_);
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    QPushButton* closePlanButton =
+        buttons->addButton(tr("Close the plan"), QDialogButtonBox::ResetRole);
+    closePlanButton->setObjectName(QStringLiteral("closePlan"));
+    connect(closePlanButton, &QPushButton::clicked, this, &PlanDialog::closePlan);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(planButton);
-    layout->addWidget(table_, 1);
+    layout->addWidget(table_, 3);
     layout->addWidget(summary_);
     layout->addWidget(verdict_);
+    layout->addWidget(compare, 2);
     layout->addWidget(buttons);
-    resize(760, 620);
+    resize(860, 780);
+    showComparison();
+}
+
+void PlanDialog::setLatitude(double degrees) {
+    latitude_->setValue(degrees);
 }
 
 void PlanDialog::setInputs(const QString& planPath, double latitudeDeg, double toleranceHorizontal,
@@ -110,7 +140,11 @@ void PlanDialog::browse() {
 }
 
 bool PlanDialog::compute() {
+    const bool had = plan_.has_value();
     plan_.reset();
+    rows_.clear();
+    toleranceHorizontal_.reset();
+    toleranceVertical_.reset();
     error_.clear();
     try {
         const io::SurveyTable table = io::readSurveyTable(path_->text().toStdString());
@@ -126,10 +160,14 @@ bool PlanDialog::compute() {
         if (toleranceV_->value() > 0.0)
             s.toleranceVertical = toleranceV_->value();
         core::Result<core::SurveyPlan> result = core::planSurvey(table.stations(), tool_, s);
-        if (!result)
+        if (!result) {
             error_ = QString::fromStdString(result.error());
-        else
+        } else {
             plan_ = std::move(result).value();
+            rows_ = table.stations();
+            toleranceHorizontal_ = s.toleranceHorizontal;
+            toleranceVertical_ = s.toleranceVertical;
+        }
     } catch (const std::exception& e) {
         error_ = QString::fromStdString(e.what());
     }
@@ -137,12 +175,103 @@ bool PlanDialog::compute() {
         table_->setRowCount(0);
         summary_->clear();
         verdict_->setText(error_);
+        showComparison();
+        if (had)
+            emit planChanged();
         if (!property("quiet").toBool())
             QMessageBox::warning(this, tr("Plan a survey"), error_);
         return false;
     }
     showResult();
+    showComparison();
+    emit planChanged();
     return true;
+}
+
+void PlanDialog::closePlan() {
+    const bool had = plan_.has_value();
+    plan_.reset();
+    rows_.clear();
+    table_->setRowCount(0);
+    summary_->clear();
+    verdict_->clear();
+    showComparison();
+    if (had)
+        emit planChanged();
+}
+
+void PlanDialog::setRun(std::shared_ptr<const run::Run> run) {
+    run_ = std::move(run);
+    showComparison();
+}
+
+QString PlanDialog::comparisonText() const {
+    return comparisonVerdict_->text();
+}
+
+void PlanDialog::showComparison() {
+    comparison_.reset();
+    comparisonTable_->setRowCount(0);
+    if (!plan_ || !run_) {
+        comparisonVerdict_->setText(plan_ ? tr("Open and process a run to see its achieved "
+                                               "accuracy beside the plan's prediction.")
+                                          : QString());
+        return;
+    }
+    core::Result<core::PlanComparison> c =
+        core::comparePlanWithRun(*plan_, run_->result, toleranceHorizontal_, toleranceVertical_);
+    if (!c) {
+        comparisonVerdict_->setText(
+            tr("The run states no accuracy over the plan's depths: nothing to compare."));
+        return;
+    }
+    comparison_ = std::move(c).value();
+    const auto add = [this](const QString& md, const core::PlanComparisonPoint& p) {
+        const int row = comparisonTable_->rowCount();
+        comparisonTable_->insertRow(row);
+        QStringList cells{md,
+                          number(p.semiMajor.predicted, 3),
+                          number(p.semiMajor.achieved, 3),
+                          number(p.semiMinor.predicted, 3),
+                          number(p.semiMinor.achieved, 3),
+                          number(p.vertical95.predicted, 3),
+                          number(p.vertical95.achieved, 3)};
+        if (p.sigmaAzimuth)
+            cells << number(core::units::radToDeg(p.sigmaAzimuth->predicted), 3)
+                  << number(core::units::radToDeg(p.sigmaAzimuth->achieved), 3);
+        else
+            cells << QStringLiteral("—") << QStringLiteral("—");
+        for (int col = 0; col < cells.size(); ++col)
+            comparisonTable_->setItem(row, col, new QTableWidgetItem(cells[col]));
+    };
+    const core::PlanComparison& k = *comparison_;
+    add(tr("TD %1").arg(number(k.td.measuredDepth, 1)), k.td);
+    for (const core::PlanComparisonPoint& p : k.stations)
+        add(number(p.measuredDepth, 1), p);
+    comparisonTable_->resizeRowsToContents();
+    QString text;
+    switch (k.verdict) {
+        case core::PlanVerdict::NoTolerance:
+            text = tr("The plan was made without a tolerance: no verdict.");
+            break;
+        case core::PlanVerdict::Met:
+            text =
+                tr("At the run's TD the achieved accuracy is within the plan's tolerance: the "
+                   "run met the plan's tolerance.");
+            break;
+        case core::PlanVerdict::NotMet:
+            text = k.binding == core::Binding::Vertical
+                       ? tr("At the run's TD the achieved TVD 95 % exceeds the plan's tolerance: "
+                            "the run did not meet the plan's tolerance.")
+                       : tr("At the run's TD the achieved 95 % semi-major axis exceeds the plan's "
+                            "tolerance: the run did not meet the plan's tolerance.");
+            break;
+    }
+    if (!k.reachedPlanTd)
+        text +=
+            QLatin1Char(' ') + tr("The run stops short of the plan's TD (%1 m).")
+                                   .arg(number(plan_->programme.accuracy.back().measuredDepth, 1));
+    comparisonVerdict_->setText(text);
 }
 
 QString PlanDialog::verdictText() const {

@@ -4,12 +4,25 @@
 // spans, positions, dwell, formula, predicted σ_A, notes), the predicted accuracy at TD, the rig
 // time and the verdict out. The computation is core::planSurvey, the very code of
 // `apsida-cli plan`; a refused plan shows the CLI's FILE:LINE message.
+//
+// The plan stays after the dialog is closed (the main window shows it in the 3D, plan and section
+// views) until "Close the plan" or a new plan replaces it; planChanged says when. With a processed
+// run given (setRun), the dialog shows the plan's predicted accuracy beside the run's achieved one
+// (core::comparePlanWithRun) and whether the run met the plan's tolerance.
 
 #include <QDialog>
+#include <memory>
 #include <optional>
+#include <vector>
 
+#include "core/planning/PlanComparison.h"
 #include "core/planning/SurveyPlanner.h"
 #include "core/sensor/ToolModel.h"
+#include "core/trajectory/SurveyStation.h"
+
+namespace apsida::run {
+struct Run;
+}
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -29,18 +42,37 @@ class PlanDialog : public QDialog {
                    double toleranceVertical, core::SurveyMode mode);
     /// The tool model planned with (the open project's, or the data sheet).
     void setTool(const core::ToolModel& tool) { tool_ = tool; }
+    void setLatitude(double degrees);
     /// Plans with the inputs shown, on the calling thread. False on bad input: the message is
     /// shown in a box (unless the "quiet" property is set) and kept in errorText().
     bool compute();
 
     [[nodiscard]] const std::optional<core::SurveyPlan>& plan() const { return plan_; }
+    /// The planned path's rows the plan was made from (empty without a plan).
+    [[nodiscard]] const std::vector<core::SurveyStation>& rows() const { return rows_; }
     [[nodiscard]] QString errorText() const { return error_; }
     [[nodiscard]] QString verdictText() const;
     [[nodiscard]] QTableWidget& table() { return *table_; }
 
+    /// Forgets the plan (the views drop it); emits planChanged.
+    void closePlan();
+    /// The processed run to compare the plan with, or null (no run open).
+    void setRun(std::shared_ptr<const run::Run> run);
+    /// The comparison shown: none without a plan, a run, or the run's accuracy.
+    [[nodiscard]] const std::optional<core::PlanComparison>& comparison() const {
+        return comparison_;
+    }
+    [[nodiscard]] QTableWidget& comparisonTable() { return *comparisonTable_; }
+    [[nodiscard]] QString comparisonText() const;
+
+  signals:
+    /// A plan was computed, replaced or closed.
+    void planChanged();
+
   private:
     void browse();
     void showResult();
+    void showComparison();
 
     QLineEdit* path_;
     QDoubleSpinBox* latitude_;
@@ -50,8 +82,14 @@ class PlanDialog : public QDialog {
     QTableWidget* table_;
     QLabel* summary_;
     QLabel* verdict_;
+    QTableWidget* comparisonTable_;
+    QLabel* comparisonVerdict_;
     core::ToolModel tool_ = core::defaultToolModel();
     std::optional<core::SurveyPlan> plan_;
+    std::vector<core::SurveyStation> rows_;
+    std::optional<double> toleranceHorizontal_, toleranceVertical_;
+    std::shared_ptr<const run::Run> run_;
+    std::optional<core::PlanComparison> comparison_;
     QString error_;
 };
 

@@ -185,8 +185,9 @@ Result<ProgrammeEvaluation> evaluatePointProgramme(const std::vector<SurveyStati
     if (!u)
         return Error{u.error()};
     for (std::size_t i = 0; i < depths.size(); ++i)
-        out.accuracy.push_back({depths[i], pointAccuracy(u->covariance[i], planned[i].inclination,
-                                                         planned[i].azimuth)});
+        out.accuracy.push_back(
+            {depths[i], pointAccuracy(u->covariance[i], planned[i].inclination, planned[i].azimuth),
+             u->covariance[i]});
 
     Result<Eigen::Vector3d> method = methodError(*profile, depths);
     if (!method)
@@ -281,7 +282,7 @@ Result<ProgrammeEvaluation> evaluateContinuousProgramme(const std::vector<Survey
     std::vector<double> mds;
     for (std::size_t i = 0; i < run->trajectory.size(); ++i) {
         const double md = run->trajectory[i].station.measuredDepth;
-        out.accuracy.push_back({md, run->accuracy[i]});
+        out.accuracy.push_back({md, run->accuracy[i], run->positionCovariance[i]});
         if (mds.empty() || md > mds.back())
             mds.push_back(std::clamp(md, first, profile->lastDepth()));
     }

@@ -85,6 +85,8 @@ struct PlannedStop {
 struct PredictedPoint {
     double measuredDepth = 0.0;
     PointAccuracy accuracy;
+    /// The 1σ covariance of (north, east, vertical down) [m²] it comes from (the views draw it).
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 enum class Binding {

@@ -1008,6 +1008,14 @@ Qt %2, VTK %3.</source>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>P&amp;lanned survey</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Close the plan</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>apsida::app::PlanDialog</name>
@@ -1181,6 +1189,78 @@ Qt %2, VTK %3.</source>
     <message>
         <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
         <source>Binding: the horizontal tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Predicted against achieved (the open run)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Semi-major
+95 %, m
+predicted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>achieved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Semi-minor
+95 %, m
+predicted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TVD
+95 %, m
+predicted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>σ azimuth,
+°
+predicted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open and process a run to see its achieved accuracy beside the plan&apos;s prediction.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run states no accuracy over the plan&apos;s depths: nothing to compare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>TD %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan was made without a tolerance: no verdict.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved accuracy is within the plan&apos;s tolerance: the run met the plan&apos;s tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved TVD 95 % exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved 95 % semi-major axis exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run stops short of the plan&apos;s TD (%1 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> m</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2271,6 +2351,18 @@ station %1</source>
         <source>North, m</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>planned path (dashed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned (dashed), predicted 95 % x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned (dashed), predicted 95 %</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>apsida::views::TrajectoryView</name>
@@ -2348,6 +2440,18 @@ TVD %4 m, N %5 m, E %6 m</source>
     <message>
         <location filename="../../views/WellPlotScene.cpp" line="199"/>
         <source>TVD, m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned, predicted 95 % x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned, predicted 95 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned path</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

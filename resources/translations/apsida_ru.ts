@@ -1052,6 +1052,14 @@ grid %4
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>
+    <message>
+        <source>P&amp;lanned survey</source>
+        <translation>&amp;Программа инклинометрии</translation>
+    </message>
+    <message>
+        <source>&amp;Close the plan</source>
+        <translation>&amp;Закрыть программу</translation>
+    </message>
 </context>
 <context>
     <name>apsida::app::PlanDialog</name>
@@ -1226,6 +1234,86 @@ grid %4
         <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
         <source>Binding: the horizontal tolerance.</source>
         <translation>Определяющее ограничение: допуск по горизонтали.</translation>
+    </message>
+    <message>
+        <source>Predicted against achieved (the open run)</source>
+        <translation>Прогноз и фактическая точность (открытый замер)</translation>
+    </message>
+    <message>
+        <source>Semi-major
+95 %, m
+predicted</source>
+        <translation>Большая ось
+95 %, м
+прогноз</translation>
+    </message>
+    <message>
+        <source>achieved</source>
+        <translation>факт</translation>
+    </message>
+    <message>
+        <source>Semi-minor
+95 %, m
+predicted</source>
+        <translation>Малая ось
+95 %, м
+прогноз</translation>
+    </message>
+    <message>
+        <source>TVD
+95 %, m
+predicted</source>
+        <translation>Вертикаль
+95 %, м
+прогноз</translation>
+    </message>
+    <message>
+        <source>σ azimuth,
+°
+predicted</source>
+        <translation>σ азимута,
+°
+прогноз</translation>
+    </message>
+    <message>
+        <source>Close the plan</source>
+        <translation>Закрыть программу</translation>
+    </message>
+    <message>
+        <source>Open and process a run to see its achieved accuracy beside the plan&apos;s prediction.</source>
+        <translation>Откройте и обработайте замер, чтобы сравнить его точность с прогнозом программы.</translation>
+    </message>
+    <message>
+        <source>The run states no accuracy over the plan&apos;s depths: nothing to compare.</source>
+        <translation>Для глубин программы точность замера не оценена: сравнивать нечего.</translation>
+    </message>
+    <message>
+        <source>TD %1</source>
+        <translation>забой %1</translation>
+    </message>
+    <message>
+        <source>The plan was made without a tolerance: no verdict.</source>
+        <translation>Программа рассчитана без допуска: заключения нет.</translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved accuracy is within the plan&apos;s tolerance: the run met the plan&apos;s tolerance.</source>
+        <translation>На забое замера фактическая точность в пределах допуска программы: замер выполнен с заданной точностью.</translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved TVD 95 % exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
+        <translation>На забое замера фактическая погрешность по вертикали (95 %) больше допуска программы: заданная точность не достигнута.</translation>
+    </message>
+    <message>
+        <source>At the run&apos;s TD the achieved 95 % semi-major axis exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
+        <translation>На забое замера фактическая большая полуось эллипса 95 % больше допуска программы: заданная точность не достигнута.</translation>
+    </message>
+    <message>
+        <source>The run stops short of the plan&apos;s TD (%1 m).</source>
+        <translation>Замер не доходит до проектного забоя (%1 м).</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> м</translation>
     </message>
 </context>
 <context>
@@ -2337,6 +2425,18 @@ station %1</source>
         <source>North, m</source>
         <translation>Север, м</translation>
     </message>
+    <message>
+        <source>planned path (dashed)</source>
+        <translation>проектный профиль (штрихи)</translation>
+    </message>
+    <message>
+        <source>planned (dashed), predicted 95 % x%1</source>
+        <translation>программа (штрихи), прогноз 95 % ×%1</translation>
+    </message>
+    <message>
+        <source>planned (dashed), predicted 95 %</source>
+        <translation>программа (штрихи), прогноз 95 %</translation>
+    </message>
 </context>
 <context>
     <name>apsida::views::TrajectoryView</name>
@@ -2418,6 +2518,18 @@ H %4 м, С %5 м, В %6 м</translation>
         <location filename="../../views/WellPlotScene.cpp" line="199"/>
         <source>TVD, m</source>
         <translation>Вертикальная глубина, м</translation>
+    </message>
+    <message>
+        <source>planned, predicted 95 % x%1</source>
+        <translation>программа, прогноз 95 % ×%1</translation>
+    </message>
+    <message>
+        <source>planned, predicted 95 %</source>
+        <translation>программа, прогноз 95 %</translation>
+    </message>
+    <message>
+        <source>planned path</source>
+        <translation>проектный профиль</translation>
     </message>
 </context>
 <context>

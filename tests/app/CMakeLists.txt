@@ -9,6 +9,7 @@ add_executable(apsida_app_tests
   InteractionTest.cpp
   MainWindowTest.cpp
   PlanDialogTest.cpp
+  PlanOverlayTest.cpp
   RunPanelsTest.cpp
   RussianStringsTest.cpp
   ScreenshotTest.cpp

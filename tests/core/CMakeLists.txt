@@ -54,7 +54,7 @@ set_tests_properties(accuracy.continuous_monte_carlo PROPERTIES
 # runs at 10 Hz with a loose check; `ctest -L accuracy`: 500 runs at the scenarios' own rates
 # (100 Hz bystrinskoye, 50 Hz stations), within 15 %.
 target_sources(apsida_core_tests PRIVATE ErrorEllipseTest.cpp OneAxisMonteCarloTest.cpp
-  OneAxisUncertaintyTest.cpp PlannerTest.cpp)
+  OneAxisUncertaintyTest.cpp PlannerTest.cpp PlanComparisonTest.cpp)
 add_test(NAME accuracy.one_axis_monte_carlo
          COMMAND apsida_core_tests --gtest_filter=Scenario/OneAxisMonteCarlo*)
 set_tests_properties(accuracy.one_axis_monte_carlo PROPERTIES
