@@ -4,9 +4,12 @@
 # for both. Installed under /usr: the desktop app finds its sample at
 # <bindir>/../share/apsida/samples/sample-stations.las.
 
-# The sample raw log with its truth, and the paper's bench table (the `bench` command's sample).
+# The sample raw logs with their truth (the point survey; the in-run / out-run pair), and the
+# paper's bench table (the `bench` command's sample).
 install(FILES ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.las
               ${PROJECT_SOURCE_DIR}/resources/samples/sample-stations.truth.csv
+              ${PROJECT_SOURCE_DIR}/resources/samples/sample-inout.las
+              ${PROJECT_SOURCE_DIR}/resources/samples/sample-inout.truth.csv
               ${PROJECT_SOURCE_DIR}/resources/samples/paper-bench-table.csv
         DESTINATION share/apsida/samples)
 # The tool model of the data sheet, every key listed: a start for a tool class's own file.

@@ -48,7 +48,8 @@ endif()
 run(dpkg-deb -c ${deb})
 set(listing "${out}")
 set(wanted ./usr/bin/apsida-cli ./usr/share/apsida/samples/sample-stations.las
-    ./usr/share/apsida/samples/sample-stations.truth.csv)
+    ./usr/share/apsida/samples/sample-stations.truth.csv
+    ./usr/share/apsida/samples/sample-inout.las ./usr/share/apsida/samples/sample-inout.truth.csv)
 if(WITH_DESKTOP)
   list(APPEND wanted ./usr/bin/apsida ./usr/share/applications/apsida.desktop
        ./usr/share/icons/hicolor/scalable/apps/apsida.svg ./usr/share/mime/packages/apsida.xml

@@ -377,7 +377,12 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
              {"inclinationDifference_deg", deg(r.inclinationDifference)},
              {"azimuthDifference_deg", deg(r.azimuthDifference)},
              {"azimuthTolerance_deg", deg(r.azimuthTolerance)},
-             {"accepted", r.accepted}});
+             {"accepted", r.accepted},
+             {"sigmaAzimuthDifference_deg",
+              r.expectedStated ? deg(r.azimuthDifferenceSigma) : json(nullptr)},
+             {"sigmaInclinationDifference_deg",
+              r.expectedStated ? deg(r.inclinationDifferenceSigma) : json(nullptr)},
+             {"withinExpected", r.expectedStated ? json(r.withinExpected) : json(nullptr)}});
     doc["comparison"] = std::move(comparison);
     // The accuracy at the deepest point, as the CLI's summary and the passport state it; null when
     // the run states none (`apsida-cli summary` reads it).

@@ -98,15 +98,23 @@ std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
 std::string comparisonCsv(std::span<const core::ComparisonRow> rows) {
     std::ostringstream csv;
     csv << "md_m,kind,inclination_in_deg,inclination_out_deg,azimuth_in_deg,azimuth_out_deg,"
-           "inclination_difference_deg,azimuth_difference_deg,azimuth_tolerance_deg,accepted\n";
+           "inclination_difference_deg,azimuth_difference_deg,azimuth_tolerance_deg,accepted,"
+           "sigma_daz_deg,sigma_dinc_deg,within_expected\n";
     for (const core::ComparisonRow& r : rows) {
         csv << formatFixed(r.measuredDepth, 3) << ','
             << (r.kind == core::ComparisonRow::Kind::Continuous ? "continuous" : "station") << ','
             << formatDegrees(r.inclinationIn) << ',' << formatDegrees(r.inclinationOut) << ','
             << formatDegrees(r.azimuthIn) << ',' << formatDegrees(r.azimuthOut) << ','
             << formatDegrees(r.inclinationDifference) << ',' << formatDegrees(r.azimuthDifference)
-            << ',' << formatDegrees(r.azimuthTolerance) << ',' << (r.accepted ? "yes" : "no")
-            << '\n';
+            << ',' << formatDegrees(r.azimuthTolerance) << ',' << (r.accepted ? "yes" : "no");
+        // The expected band's σ; empty where the budget states none.
+        if (r.expectedStated)
+            csv << ',' << formatDegrees(r.azimuthDifferenceSigma) << ','
+                << formatDegrees(r.inclinationDifferenceSigma) << ','
+                << (r.withinExpected ? "yes" : "no");
+        else
+            csv << ",,,";
+        csv << '\n';
     }
     return csv.str();
 }

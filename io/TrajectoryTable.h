@@ -55,7 +55,10 @@ std::string trajectoryCsv(std::span<const core::TrajectoryPoint> points,
                           std::span<const GridValues> grid);
 
 /// The in-run / out-run comparison: md_m, kind, the two inclinations and azimuths, their
-/// differences, the azimuth tolerance applied and `accepted` (yes/no).
+/// differences, the azimuth tolerance applied and `accepted` (yes/no); then the expected 1σ of
+/// the two differences (sigma_daz_deg, sigma_dinc_deg: core::expectComparison, the two passes'
+/// budget with the sources they share counted once) and `within_expected` (yes/no: both within
+/// ±2σ); the three empty where the budget states none.
 std::string comparisonCsv(std::span<const core::ComparisonRow> rows);
 
 /// One row of a survey CSV, in SI units.

@@ -13,4 +13,5 @@ qt_add_translations(apsida_text
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/apsida_text_ru.ts
            ${PROJECT_SOURCE_DIR}/resources/translations/apsida_text_en.ts
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/MessageWords.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/ProcessCommand.cpp
   RESOURCE_PREFIX /i18n/text)

@@ -6,7 +6,9 @@
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkNew.h>
+#include <vtkPen.h>
 #include <vtkPlotArea.h>
+#include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
@@ -56,6 +58,24 @@ void addPoints(vtkChartXY* chart, const QString& label, const std::vector<double
     plot->SetMarkerStyle(marker);
     plot->SetMarkerSize(11.0f);
     plot->SetWidth(2.5f);
+}
+
+/// A dashed line along x (the acceptance's edges); `inLegend` false: drawn without a legend entry
+/// (the second edge of the same band).
+void addLine(vtkChartXY* chart, const QString& label, const std::vector<double>& x,
+             const std::vector<double>& y, Rgb colour, bool inLegend) {
+    if (x.empty())
+        return;
+    vtkNew<vtkTable> table;
+    chart::addColumn(table, "md", x);
+    chart::addColumn(table, "edge", y);
+    auto* line = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+    line->SetInputData(table, 0, 1);
+    line->SetLabel(label.toStdString());
+    line->SetColor(colour.r, colour.g, colour.b, 255);
+    line->SetWidth(2.0f);
+    line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    line->SetLegendVisibility(inLegend);
 }
 
 /// A band lo…hi along x; `valid` 0 breaks it (between continuous spans).
@@ -167,20 +187,42 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
     counts_.vertical = static_cast<int>(sx[static_cast<std::size_t>(F::Vertical)].size());
     style(sigmaChart, Words::tr("Azimuth σ, deg"));
 
-    // In-run / out-run: the band of each row's tolerance, and the differences inside or not.
-    std::vector<double> bx, blo, bhi, ax, ay, rx, ry;
+    // In-run / out-run: the band the run's budget expects of each difference (±2σ of out − in,
+    // the two passes' σ with the sources they share counted once: core::expectComparison), the
+    // trade's acceptance as two dashed edges (±1° above 10° of inclination, ±5° below), and the
+    // differences inside the expected band or not (inside the acceptance or not where the budget
+    // states no band).
+    std::vector<double> bx, blo, bhi, lx, lhi, llo, ax, ay, rx, ry;
     std::vector<char> bvalid;
+    bool anyExpected = false;
     for (const auto& row : run.comparison) {
         const double tol = radToDeg(row.azimuthTolerance);
-        bx.push_back(row.measuredDepth);
-        blo.push_back(-tol);
-        bhi.push_back(tol);
-        bvalid.push_back(1);
-        (row.accepted ? ax : rx).push_back(row.measuredDepth);
-        (row.accepted ? ay : ry).push_back(radToDeg(row.azimuthDifference));
+        lx.push_back(row.measuredDepth);
+        lhi.push_back(tol);
+        llo.push_back(-tol);
+        if (row.expectedStated) {
+            const double band = core::kExpectedBand * radToDeg(row.azimuthDifferenceSigma);
+            bx.push_back(row.measuredDepth);
+            blo.push_back(-band);
+            bhi.push_back(band);
+            bvalid.push_back(1);
+            anyExpected = true;
+            ++counts_.expectedRows;
+        }
+        const bool inside = row.expectedStated
+                                ? std::abs(row.azimuthDifference) <=
+                                      core::kExpectedBand * row.azimuthDifferenceSigma
+                                : row.accepted;
+        counts_.insideExpected += row.expectedStated && inside ? 1 : 0;
+        (inside ? ax : rx).push_back(row.measuredDepth);
+        (inside ? ay : ry).push_back(radToDeg(row.azimuthDifference));
         ++counts_.comparisonRows;
     }
-    addBand(differenceChart, Words::tr("tolerance"), bx, blo, bhi, bvalid, {60, 180, 90}, 80);
+    addBand(differenceChart, Words::tr("expected ±2σ (both runs, shared tool constants once)"), bx,
+            blo, bhi, bvalid, {60, 180, 90}, 80);
+    addLine(differenceChart, Words::tr("acceptance of the trade (±1°, ±5° below 10°)"), lx, lhi,
+            {120, 120, 120}, true);
+    addLine(differenceChart, QString(), lx, llo, {120, 120, 120}, false);
     // Against the truth: every survey point's actual error in its ±σ band.
     std::vector<double> tx, tlo, thi, ex, ey;
     std::vector<char> tvalid;
@@ -202,10 +244,12 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
     addBand(differenceChart, Words::tr("±σ predicted"), tx, tlo, thi, tvalid, {80, 140, 220}, 70);
     addPoints(differenceChart, Words::tr("error against the truth file"), ex, ey, {30, 60, 160},
               vtkPlotPoints::DIAMOND);
-    addPoints(differenceChart, Words::tr("out − in, accepted"), ax, ay, {20, 140, 60},
-              vtkPlotPoints::CIRCLE);
-    addPoints(differenceChart, Words::tr("out − in, outside"), rx, ry, {220, 30, 30},
-              vtkPlotPoints::CIRCLE);
+    addPoints(differenceChart,
+              anyExpected ? Words::tr("out − in, inside ±2σ") : Words::tr("out − in, accepted"), ax,
+              ay, {20, 140, 60}, vtkPlotPoints::CIRCLE);
+    addPoints(differenceChart,
+              anyExpected ? Words::tr("out − in, outside ±2σ") : Words::tr("out − in, outside"), rx,
+              ry, {220, 30, 30}, vtkPlotPoints::CIRCLE);
     style(differenceChart, counts_.truthRows == 0   ? Words::tr("Azimuth out − in, deg")
                            : run.comparison.empty() ? Words::tr("Azimuth error, deg")
                                                     : Words::tr("Azimuth error, out − in, deg"));

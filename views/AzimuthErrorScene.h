@@ -5,8 +5,12 @@
 //   top     the stations' predicted σ_A by formula (sin ● / tg ■ / ml ◆ / vertical ✕: a vertical
 //           station has no azimuth, so it shows its housing-mark heading σ), and the continuous
 //           spans' σ envelope (0…σ per output point, one band per span);
-//   bottom  the in-run/out-run azimuth differences (accepted / outside) inside their acceptance
-//           band (±1° above 10° of inclination, ±5° below: the row's own tolerance), and, when a
+//   bottom  the in-run/out-run azimuth differences (out − in) inside the band the run's own
+//           budget expects of them, ±2σ of the difference with the two passes' σ combined and the
+//           sources they share (the tool's constants, a station both rest on) counted once
+//           (core::expectComparison, RunComparison.h), green inside / red outside; the trade's
+//           acceptance (±1° above 10° of inclination, ±5° below: the row's own tolerance) as two
+//           dashed grey edges; and, when a
 //           truth file lies beside the log (the simulator's <stem>.truth.csv), the actual error
 //           of every survey point (azimuth − truth, wrapped) inside its own ±σ band; the legend
 //           says which is which.
@@ -31,7 +35,9 @@ class AzimuthErrorScene {
         int sin = 0, tg = 0, ml = 0, vertical = 0;
         int continuousPoints = 0;
         int comparisonRows = 0;
-        int truthRows = 0;  ///< survey points compared with the truth
+        int expectedRows = 0;    ///< comparison rows with an expected band
+        int insideExpected = 0;  ///< … whose azimuth difference lies inside it
+        int truthRows = 0;       ///< survey points compared with the truth
     };
 
     void build(vtkChartXY* sigmaChart, vtkChartXY* differenceChart, const core::ProcessedRun& run,

@@ -92,20 +92,28 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
     if (run.comparison.empty()) {
         value("inout")->setText(tr("no second pass"));
     } else {
-        std::size_t accepted = 0;
+        std::size_t accepted = 0, stated = 0, expected = 0;
         double worstInc = 0.0, worstAz = 0.0;
         for (const core::ComparisonRow& r : run.comparison) {
             accepted += r.accepted ? 1 : 0;
+            stated += r.expectedStated ? 1 : 0;
+            expected += r.expectedStated && r.withinExpected ? 1 : 0;
             worstInc = std::max(worstInc, std::abs(r.inclinationDifference));
             worstAz = std::max(worstAz, std::abs(r.azimuthDifference));
         }
         const bool all = accepted == run.comparison.size();
-        value("inout")->setText(
-            tr("%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°")
-                .arg(all ? tr("accepted") : tr("NOT accepted"))
-                .arg(accepted)
-                .arg(run.comparison.size())
-                .arg(deg(worstInc, 3), deg(worstAz, 3)));
+        QString text = tr("%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°")
+                           .arg(all ? tr("accepted") : tr("NOT accepted"))
+                           .arg(accepted)
+                           .arg(run.comparison.size())
+                           .arg(deg(worstInc, 3), deg(worstAz, 3));
+        // The band the run's own budget expects (core::expectComparison).
+        if (stated > 0)
+            text += '\n' + tr("%1 of %2 within the expected ±2σ of both runs (the tool's "
+                              "constants counted once)")
+                               .arg(expected)
+                               .arg(stated);
+        value("inout")->setText(text);
     }
 
     std::size_t flagged = 0;

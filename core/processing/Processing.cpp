@@ -40,6 +40,13 @@ Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& set
         out.trajectory = std::move(path).value();
     }
     out.comparison = compareInRunOutRun(out.run, settings.comparison);
+    if (!out.comparison.empty()) {
+        // The accelerometers' noise as the log shows it (the data sheet's where it cannot).
+        const double noise = accelerometerNoiseOf(log.samples);
+        expectComparison(out.comparison, out.run, settings.tool,
+                         noise > 0.0 ? noise : settings.tool.accelerometers.noise,
+                         runSettings.continuous.filterWindow);
+    }
     out.qc = checkRun(log.samples, out.run.point.segmentation, settings.qc);
     if (out.trajectory.empty()) {
         out.uncertaintyNote = {Message(MessageKind::NoSurvey)};

@@ -162,15 +162,16 @@ OneAxisErrorSource zeroSource(std::string name, std::size_t n) {
     return {std::move(name), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0, false};
 }
 
-}  // namespace
-
-Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& tool,
-                                    const OneAxisSettings& settings) {
-    const std::vector<SurveyPoint>& survey = run.run.survey;
+/// The budget at `survey`, points of the run: with `bothPasses` the spans of either direction, and
+/// the stations keep their own azimuths (the comparison's), else the spans of the survey's
+/// direction, a station that bounds one taking its fused azimuth (the survey's).
+Result<OneAxisBudget> budgetAt(const RunSurvey& runSurvey, const ToolModel& tool,
+                               const std::vector<SurveyPoint>& survey, bool bothPasses,
+                               const OneAxisSettings& settings) {
     const std::size_t n = survey.size();
     if (n == 0)
         return Error{"the run has no survey points", {MessageKind::RunNoSurveyPoints}};
-    const PointSurvey& ps = run.run.point;
+    const PointSurvey& ps = runSurvey.point;
 
     // The stations' slopes and own errors.
     std::vector<std::optional<StationInfo>> info(ps.stations.size());
@@ -181,8 +182,8 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& to
     // Each survey point's origin; the spans of the survey's direction and their points.
     std::vector<Origin> origin(n);
     std::vector<SpanLink> spans;
-    for (const ContinuousSpanReport& c : run.run.continuous) {
-        if (!c.solved || c.result->downward != run.run.surveyDownward)
+    for (const ContinuousSpanReport& c : runSurvey.continuous) {
+        if (!c.solved || (!bothPasses && c.result->downward != runSurvey.surveyDownward))
             continue;
         SpanLink link;
         link.result = &*c.result;
@@ -222,10 +223,14 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& to
                     break;
                 }
         }
+        if (bothPasses && !origin[i].span)
+            return Error{
+                "survey point at " + std::to_string(p.station.measuredDepth) + " m: no solved span",
+                {MessageKind::SurveyPointWithoutStation, {p.station.measuredDepth}}};
     }
     // A station that closes a span takes the span's fused azimuth (RunSurvey: in the spans'
     // order, a later span's start over an earlier one's end).
-    for (std::size_t s = 0; s < spans.size(); ++s) {
+    for (std::size_t s = 0; s < spans.size() && !bothPasses; ++s) {
         if (!spans[s].closed)
             continue;
         for (std::size_t i = 0; i < n; ++i) {
@@ -392,6 +397,18 @@ Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& to
         b.shared.clear();
     }
     return b;
+}
+
+}  // namespace
+
+Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& tool,
+                                    const OneAxisSettings& settings) {
+    return budgetAt(run.run, tool, run.run.survey, false, settings);
+}
+
+Result<OneAxisBudget> oneAxisBudgetAtPoints(const RunSurvey& run, const ToolModel& tool,
+                                            const std::vector<SurveyPoint>& points) {
+    return budgetAt(run, tool, points, true, {});
 }
 
 std::vector<PointSigma> pointSigmas(const OneAxisBudget& b) {

@@ -38,6 +38,14 @@ namespace apsida::core {
 Result<OneAxisBudget> oneAxisBudget(const ProcessedRun& run, const ToolModel& tool,
                                     const OneAxisSettings& settings = {});
 
+/// The same sources at chosen points of the run instead of its survey (the in-run / out-run
+/// comparison's, RunComparison.h): each point a solved station (by its depth and middle time; its
+/// own azimuth, not the one fused with a span) or a continuous point of either pass (by time).
+/// The budget's survey is the points in the order given (not for propagateOneAxis: MD need not
+/// increase). Errors: no points, a point found neither among the stations nor the spans.
+Result<OneAxisBudget> oneAxisBudgetAtPoints(const RunSurvey& run, const ToolModel& tool,
+                                            const std::vector<SurveyPoint>& points);
+
 /// oneAxisBudget, then propagateOneAxis.
 Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run, const ToolModel& tool,
                                               const OneAxisSettings& settings = {});

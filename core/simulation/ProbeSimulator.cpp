@@ -405,6 +405,16 @@ Result<Simulation> ProbeSimulator::run() const {
             sim.truth.path.push_back({logged(md), a.inclination, a.azimuth, r.z(), r.x(), r.y()});
         }
     }
+    // The path is the well's, one row per depth: a pass back over the same depths (an out-run)
+    // adds none (the truth file's MD increases).
+    std::stable_sort(
+        sim.truth.path.begin(), sim.truth.path.end(),
+        [](const auto& a, const auto& b) { return a.measuredDepth < b.measuredDepth; });
+    sim.truth.path.erase(std::unique(sim.truth.path.begin(), sim.truth.path.end(),
+                                     [](const auto& a, const auto& b) {
+                                         return std::abs(a.measuredDepth - b.measuredDepth) < 1e-6;
+                                     }),
+                         sim.truth.path.end());
 
     RawLog& log = sim.log;
     log.site = s.site;

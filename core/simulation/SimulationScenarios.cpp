@@ -1,6 +1,7 @@
 #include "core/simulation/SimulationScenarios.h"
 
 #include <array>
+#include <cmath>
 #include <random>
 
 namespace apsida::core {
@@ -9,7 +10,8 @@ namespace {
 
 using units::degToRad;
 
-constexpr std::array<std::string_view, 3> kNames = {"stations", "whipstock", "bystrinskoye"};
+constexpr std::array<std::string_view, 4> kNames = {"stations", "whipstock", "bystrinskoye",
+                                                    "inout"};
 
 struct PointDeg {
     double md, inclination, azimuth;
@@ -132,7 +134,9 @@ Result<Scenario> pointSurvey(std::string_view name, std::string description,
                     std::move(setup)};
 }
 
-Result<Scenario> continuousSurvey(const ScenarioSettings& s) {
+/// The paper's run; with `back`, surveyed out again: continuous from the last station up to the
+/// first one's depth, a station there (the in-run / out-run pair).
+Result<Scenario> continuousSurvey(const ScenarioSettings& s, bool back) {
     const auto points = toPoints(kBystrinskoyeProfile, s.azimuthOffset);
     ProfileOptions options;
     options.smoothingWindow = 40.0;
@@ -156,6 +160,20 @@ Result<Scenario> continuousSurvey(const ScenarioSettings& s) {
             setup.programme.emplace_back(span);
         }
         setup.programme.emplace_back(stationAt(s.stationDepths[i], s));
+    }
+    if (back) {
+        ContinuousSpan span;
+        span.toDepth = s.stationDepths.front();
+        span.speed = s.runSpeed;
+        span.turnTimePer90 = s.turnTimePer90;
+        setup.programme.emplace_back(span);
+        setup.programme.emplace_back(stationAt(s.stationDepths.front(), s));
+        setup.seed = rng();
+        return Scenario{"inout",
+                        "the paper's 690 m Bystrinskoye well surveyed in and out: initial "
+                        "station, continuous run down, station at the bottom, continuous run back "
+                        "up, station at the top",
+                        s, std::move(profile).value(), std::move(setup)};
     }
     setup.seed = rng();
     return Scenario{"bystrinskoye",
@@ -198,6 +216,12 @@ Result<ScenarioSettings> scenarioSettings(std::string_view name) {
         s.magnitudes.gyroBiasSigma = units::degphToRadps(0.033);
         s.magnitudes.accelBiasSigma = 4.4e-4 / 3.0;
         s.magnitudes.accelNoise = 2.9e-3;
+    } else if (name == "inout") {
+        // bystrinskoye's well and sensors, in and out, at 10 Hz (the bundled in-run / out-run
+        // sample): the accelerometers' noise density kept (2.9e-3 g per sample at 100 Hz).
+        s = scenarioSettings("bystrinskoye").value();
+        s.sampleRate = 10.0;
+        s.magnitudes.accelNoise = 2.9e-3 * std::sqrt(s.sampleRate / 100.0);
     } else {
         std::string known;
         for (std::string_view n : kNames)
@@ -227,7 +251,9 @@ Result<Scenario> makeScenario(std::string_view name, const ScenarioSettings& set
                            kWhipstockProfile, settings, true);
     }
     if (name == "bystrinskoye")
-        return continuousSurvey(settings);
+        return continuousSurvey(settings, false);
+    if (name == "inout")
+        return continuousSurvey(settings, true);
     const Result<ScenarioSettings> known = scenarioSettings(name);
     return Error{known.error()};
 }

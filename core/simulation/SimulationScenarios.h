@@ -11,6 +11,9 @@
 //                 40 m): initial station at 10 m, continuous run at 1 m/s to 680 m with the frame
 //                 held near the apsidal plane, closing station at 680 m; 100 Hz, the paper's
 //                 sensor magnitudes (the kind of ref-continuous-1)
+//   inout         the same well surveyed in and out at 10 Hz: station at 10 m, continuous down to
+//                 680 m, station there, continuous back up to 10 m, station there (the bundled
+//                 in-run / out-run sample, resources/samples/sample-inout.las)
 //
 // randomWell() makes the wells of Monte Carlo tests: random latitude, and per station a random
 // azimuth, inclination and housing toolface.

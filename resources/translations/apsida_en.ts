@@ -1712,6 +1712,22 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::views::AzimuthErrorScene</name>
     <message>
+        <source>expected ±2σ (both runs, shared tool constants once)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>acceptance of the trade (±1°, ±5° below 10°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>out − in, inside ±2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>out − in, outside ±2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location filename="../../views/AzimuthErrorScene.cpp" line="77"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
@@ -1960,6 +1976,10 @@ station %1</source>
 </context>
 <context>
     <name>apsida::views::RunSummaryPanel</name>
+    <message>
+        <source>%1 of %2 within the expected ±2σ of both runs (the tool's constants counted once)</source>
+        <translation type="unfinished"></translation>
+    </message>
     <message>
         <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
         <source>Stations</source>

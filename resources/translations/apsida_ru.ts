@@ -1772,6 +1772,22 @@ grid %4
 <context>
     <name>apsida::views::AzimuthErrorScene</name>
     <message>
+        <source>expected ±2σ (both runs, shared tool constants once)</source>
+        <translation>ожидаемые ±2σ (оба рейса, общие постоянные прибора один раз)</translation>
+    </message>
+    <message>
+        <source>acceptance of the trade (±1°, ±5° below 10°)</source>
+        <translation>допуск по нормам (±1°, ±5° при зенитном угле меньше 10°)</translation>
+    </message>
+    <message>
+        <source>out − in, inside ±2σ</source>
+        <translation>подъём − спуск, в пределах ±2σ</translation>
+    </message>
+    <message>
+        <source>out − in, outside ±2σ</source>
+        <translation>подъём − спуск, вне ±2σ</translation>
+    </message>
+    <message>
         <location filename="../../views/AzimuthErrorScene.cpp" line="77"/>
         <source>MD, m</source>
         <translation>Глубина по стволу, м</translation>
@@ -2024,6 +2040,10 @@ station %1</source>
 </context>
 <context>
     <name>apsida::views::RunSummaryPanel</name>
+    <message>
+        <source>%1 of %2 within the expected ±2σ of both runs (the tool's constants counted once)</source>
+        <translation>%1 из %2 в пределах ожидаемых ±2σ обоих рейсов (постоянные прибора учтены один раз)</translation>
+    </message>
     <message>
         <location filename="../../views/RunSummaryPanel.cpp" line="26"/>
         <source>Stations</source>

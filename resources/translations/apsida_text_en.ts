@@ -380,4 +380,187 @@
         <translation>the truth file beside the log is not read: %1</translation>
     </message>
 </context>
+<context>
+    <name>apsida::cli</name>
+    <message>
+        <source>lsq</source>
+        <translation>lsq</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>corrected</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>paper</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation>rule</translation>
+    </message>
+    <message>
+        <source>sin</source>
+        <translation>sin</translation>
+    </message>
+    <message>
+        <source>tg</source>
+        <translation>tg</translation>
+    </message>
+    <message>
+        <source>ml</source>
+        <translation>ml</translation>
+    </message>
+    <message>
+        <source>vertical</source>
+        <translation>vertical</translation>
+    </message>
+    <message>
+        <source>tie-on given by the user</source>
+        <translation>tie-on given by the user</translation>
+    </message>
+    <message>
+        <source>tie-on from the log's TIE*</source>
+        <translation>tie-on from the log's TIE*</translation>
+    </message>
+    <message>
+        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
+        <translation>no tie-on: the path is taken as vertical from MD 0 to the first station</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples, %3 to %4 s; latitude %5 deg (%6</source>
+        <translation>%1: %2 samples, %3 to %4 s; latitude %5 deg (%6</translation>
+    </message>
+    <message>
+        <source>--latitude</source>
+        <translation>--latitude</translation>
+    </message>
+    <message>
+        <source>LATI</source>
+        <translation>LATI</translation>
+    </message>
+    <message>
+        <source>; the log's LATI %1 deg</source>
+        <translation>; the log's LATI %1 deg</translation>
+    </message>
+    <message>
+        <source>); estimator %1, formula %2</source>
+        <translation>); estimator %1, formula %2</translation>
+    </message>
+    <message>
+        <source>  gap in time at line %1: %2 s</source>
+        <translation>  gap in time at line %1: %2 s</translation>
+    </message>
+    <message>
+        <source>stations: %1 found, %2 solved, %3 rejected</source>
+        <translation>stations: %1 found, %2 solved, %3 rejected</translation>
+    </message>
+    <message>
+        <source>stops without frame turns: %1; spans in motion: %2</source>
+        <translation>stops without frame turns: %1; spans in motion: %2</translation>
+    </message>
+    <message>
+        <source>  %1  md %2 m  </source>
+        <translation>  %1  md %2 m  </translation>
+    </message>
+    <message>
+        <source>REJECTED: %1</source>
+        <translation>REJECTED: %1</translation>
+    </message>
+    <message>
+        <source>inc %1  </source>
+        <translation>inc %1  </translation>
+    </message>
+    <message>
+        <source>az %1 +- %2 (%3)  TF %4  </source>
+        <translation>az %1 +- %2 (%3)  TF %4  </translation>
+    </message>
+    <message>
+        <source>vertical  </source>
+        <translation>vertical  </translation>
+    </message>
+    <message>
+        <source>heading %1 +- %2</source>
+        <translation>heading %1 +- %2</translation>
+    </message>
+    <message>
+        <source>     QC %1</source>
+        <translation>     QC %1</translation>
+    </message>
+    <message>
+        <source>QC: no flags</source>
+        <translation>QC: no flags</translation>
+    </message>
+    <message>
+        <source>QC: %1 station(s) flagged</source>
+        <translation>QC: %1 station(s) flagged</translation>
+    </message>
+    <message>
+        <source>continuous %1 to %2 m: </source>
+        <translation>continuous %1 to %2 m: </translation>
+    </message>
+    <message>
+        <source>NOT SOLVED: %1</source>
+        <translation>NOT SOLVED: %1</translation>
+    </message>
+    <message>
+        <source>%1 points, %2</source>
+        <translation>%1 points, %2</translation>
+    </message>
+    <message>
+        <source>; misfit %1 +- %2 deg, initial azimuth corrected by %3 deg</source>
+        <translation>; misfit %1 +- %2 deg, initial azimuth corrected by %3 deg</translation>
+    </message>
+    <message>
+        <source>; sigma A at the end %1 deg</source>
+        <translation>; sigma A at the end %1 deg</translation>
+    </message>
+    <message>
+        <source>in-run / out-run: %1 depths compared, %2 within the acceptance (dInc &lt;= 0.23, dAz &lt;= 1.0 deg above 10 deg, 5.0 below); largest dInc %3, dAz %4 deg</source>
+        <translation>in-run / out-run: %1 depths compared, %2 within the acceptance (dInc &lt;= 0.23, dAz &lt;= 1.0 deg above 10 deg, 5.0 below); largest dInc %3, dAz %4 deg</translation>
+    </message>
+    <message>
+        <source>in-run / out-run: %1 of %2 depths within the expected +-2 sigma of both runs (the tool's constants counted once)</source>
+        <translation>in-run / out-run: %1 of %2 depths within the expected +-2 sigma of both runs (the tool's constants counted once)</translation>
+    </message>
+    <message>
+        <source>uncertainty: %1</source>
+        <translation>uncertainty: %1</translation>
+    </message>
+    <message>
+        <source>uncertainty %1 at MD %2 m: 95 % horizontal ellipse %3 x %4 m</source>
+        <translation>uncertainty %1 at MD %2 m: 95 % horizontal ellipse %3 x %4 m</translation>
+    </message>
+    <message>
+        <source>, major axis at %1 deg</source>
+        <translation>, major axis at %1 deg</translation>
+    </message>
+    <message>
+        <source>; TVD +/- %1 m (95 %), relative to MD %2 m</source>
+        <translation>; TVD +/- %1 m (95 %), relative to MD %2 m</translation>
+    </message>
+    <message>
+        <source>QC run: %1</source>
+        <translation>QC run: %1</translation>
+    </message>
+    <message>
+        <source>trajectory: %1 points; %2</source>
+        <translation>trajectory: %1 points; %2</translation>
+    </message>
+    <message>
+        <source>grid %1: wellhead E %2 N %3, convergence %4 deg, scale %5</source>
+        <translation>grid %1: wellhead E %2 N %3, convergence %4 deg, scale %5</translation>
+    </message>
+    <message>
+        <source> (wellhead outside its area of use)</source>
+        <translation> (wellhead outside its area of use)</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>wrote %1</translation>
+    </message>
+</context>
 </TS>

@@ -380,4 +380,187 @@
         <translation>файл истинных значений рядом с записью не прочитан: %1</translation>
     </message>
 </context>
+<context>
+    <name>apsida::cli</name>
+    <message>
+        <source>lsq</source>
+        <translation>LSQ</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>исправленная</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>по статье</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>авто</translation>
+    </message>
+    <message>
+        <source>rule</source>
+        <translation>правило</translation>
+    </message>
+    <message>
+        <source>sin</source>
+        <translation>sin</translation>
+    </message>
+    <message>
+        <source>tg</source>
+        <translation>tg</translation>
+    </message>
+    <message>
+        <source>ml</source>
+        <translation>ML</translation>
+    </message>
+    <message>
+        <source>vertical</source>
+        <translation>вертикаль</translation>
+    </message>
+    <message>
+        <source>tie-on given by the user</source>
+        <translation>привязка задана пользователем</translation>
+    </message>
+    <message>
+        <source>tie-on from the log's TIE*</source>
+        <translation>привязка из параметров TIE* записи</translation>
+    </message>
+    <message>
+        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
+        <translation>привязки нет: ствол принят вертикальным от глубины 0 до первой станции</translation>
+    </message>
+    <message>
+        <source>%1: %2 samples, %3 to %4 s; latitude %5 deg (%6</source>
+        <translation>%1: отсчётов %2, время от %3 до %4 с; широта %5° (%6</translation>
+    </message>
+    <message>
+        <source>--latitude</source>
+        <translation>из командной строки</translation>
+    </message>
+    <message>
+        <source>LATI</source>
+        <translation>LATI</translation>
+    </message>
+    <message>
+        <source>; the log's LATI %1 deg</source>
+        <translation>; в записи LATI %1°</translation>
+    </message>
+    <message>
+        <source>); estimator %1, formula %2</source>
+        <translation>); оценка %1, формула %2</translation>
+    </message>
+    <message>
+        <source>  gap in time at line %1: %2 s</source>
+        <translation>  разрыв во времени в строке %1: %2 с</translation>
+    </message>
+    <message>
+        <source>stations: %1 found, %2 solved, %3 rejected</source>
+        <translation>станции: найдено %1, решено %2, отбраковано %3</translation>
+    </message>
+    <message>
+        <source>stops without frame turns: %1; spans in motion: %2</source>
+        <translation>остановок без поворотов рамки: %1; участков движения: %2</translation>
+    </message>
+    <message>
+        <source>  %1  md %2 m  </source>
+        <translation>  %1  глубина %2 м  </translation>
+    </message>
+    <message>
+        <source>REJECTED: %1</source>
+        <translation>ОТБРАКОВАНА: %1</translation>
+    </message>
+    <message>
+        <source>inc %1  </source>
+        <translation>зенит %1°  </translation>
+    </message>
+    <message>
+        <source>az %1 +- %2 (%3)  TF %4  </source>
+        <translation>азимут %1° ± %2° (%3)  отклонитель %4°  </translation>
+    </message>
+    <message>
+        <source>vertical  </source>
+        <translation>вертикаль  </translation>
+    </message>
+    <message>
+        <source>heading %1 +- %2</source>
+        <translation>азимут метки %1° ± %2°</translation>
+    </message>
+    <message>
+        <source>     QC %1</source>
+        <translation>     контроль: %1</translation>
+    </message>
+    <message>
+        <source>QC: no flags</source>
+        <translation>контроль: замечаний нет</translation>
+    </message>
+    <message>
+        <source>QC: %1 station(s) flagged</source>
+        <translation>контроль: станций с замечаниями %1</translation>
+    </message>
+    <message>
+        <source>continuous %1 to %2 m: </source>
+        <translation>непрерывный замер от %1 до %2 м: </translation>
+    </message>
+    <message>
+        <source>NOT SOLVED: %1</source>
+        <translation>НЕ РЕШЁН: %1</translation>
+    </message>
+    <message>
+        <source>%1 points, %2</source>
+        <translation>точек %1, %2</translation>
+    </message>
+    <message>
+        <source>; misfit %1 +- %2 deg, initial azimuth corrected by %3 deg</source>
+        <translation>; невязка %1° ± %2°, начальный азимут исправлен на %3°</translation>
+    </message>
+    <message>
+        <source>; sigma A at the end %1 deg</source>
+        <translation>; σ азимута в конце %1°</translation>
+    </message>
+    <message>
+        <source>in-run / out-run: %1 depths compared, %2 within the acceptance (dInc &lt;= 0.23, dAz &lt;= 1.0 deg above 10 deg, 5.0 below); largest dInc %3, dAz %4 deg</source>
+        <translation>спуск / подъём: сравнено глубин %1, в пределах допуска %2 (Δ зенитного угла ≤ 0.23°, Δ азимута ≤ 1.0° при зенитном угле больше 10°, 5.0° при меньшем); наибольшие Δ зенитного угла %3°, Δ азимута %4°</translation>
+    </message>
+    <message>
+        <source>in-run / out-run: %1 of %2 depths within the expected +-2 sigma of both runs (the tool's constants counted once)</source>
+        <translation>спуск / подъём: %1 из %2 глубин в пределах ожидаемых ±2σ обоих рейсов (постоянные прибора учтены один раз)</translation>
+    </message>
+    <message>
+        <source>uncertainty: %1</source>
+        <translation>погрешность: %1</translation>
+    </message>
+    <message>
+        <source>uncertainty %1 at MD %2 m: 95 % horizontal ellipse %3 x %4 m</source>
+        <translation>погрешность %1 на глубине %2 м: горизонтальный эллипс 95 % %3 × %4 м</translation>
+    </message>
+    <message>
+        <source>, major axis at %1 deg</source>
+        <translation>, большая ось по азимуту %1°</translation>
+    </message>
+    <message>
+        <source>; TVD +/- %1 m (95 %), relative to MD %2 m</source>
+        <translation>; вертикальная глубина ± %1 м (95 %), относительно глубины %2 м</translation>
+    </message>
+    <message>
+        <source>QC run: %1</source>
+        <translation>контроль рейса: %1</translation>
+    </message>
+    <message>
+        <source>trajectory: %1 points; %2</source>
+        <translation>траектория: точек %1; %2</translation>
+    </message>
+    <message>
+        <source>grid %1: wellhead E %2 N %3, convergence %4 deg, scale %5</source>
+        <translation>сетка %1: устье Y %2 X %3, сближение меридианов %4°, масштаб %5</translation>
+    </message>
+    <message>
+        <source> (wellhead outside its area of use)</source>
+        <translation> (устье вне области применения сетки)</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>записан %1</translation>
+    </message>
+</context>
 </TS>

@@ -61,3 +61,18 @@ foreach(kind point continuous stations)
       LABELS accuracy TIMEOUT 3600)
   endforeach()
 endforeach()
+
+# The in-run / out-run expected band (issue 14): pairs surveyed in and out by one tool (a new tool
+# per pair), every difference out − in against ±2σ of its expected band (core::expectComparison);
+# scored: the share inside ±2σ and the rms difference over the rms σ. CI: 60 pairs at 10 Hz
+# (label core, a few seconds; one pair's 67 rows are strongly correlated, so the bands are wider:
+# 85–100 % inside, ratio 0.8–1.25); `ctest -L accuracy`: 200 pairs, the issue's bands.
+# docs/ACCURACY.md gives the figures.
+add_test(NAME coverage.inout_short
+         COMMAND apsida_coverage inout --runs 60 --rate 10 --seed 7 --check
+                 --bands 0.85,1.0,0.8,1.25)
+set_tests_properties(coverage.inout_short PROPERTIES LABELS core
+                     ENVIRONMENT APSIDA_MC_THREADS=2 TIMEOUT 300)
+add_test(NAME accuracy.coverage_inout
+         COMMAND apsida_coverage inout --runs 200 --rate 10 --seed 1000 --check)
+set_tests_properties(accuracy.coverage_inout PROPERTIES LABELS accuracy TIMEOUT 3600)

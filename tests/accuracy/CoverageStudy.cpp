@@ -12,6 +12,11 @@
 //   continuous  the paper's kind of run on the Bystrinskoye profile turned to a random azimuth at
 //               a random latitude: station at 10 m, continuous to 680 m at 1 m/s, closing station;
 //               the bottom's position against its stated covariance
+//   inout       the same run surveyed in and out (continuous back up to 10 m, a station there):
+//               one tool per pair, both passes by it; every in-run / out-run difference of
+//               azimuth and inclination (core::compareInRunOutRun) against its expected σ
+//               (core::expectComparison): the share inside ±2σ (95.4 % for a normal difference)
+//               and the ratio of the rms difference to the rms σ
 //
 // The coverage: the share of truths inside the stated 95 % horizontal ellipse (d² ≤ χ²₂(0.95)),
 // inside ± 1.96σ of TVD and of azimuth, and the rms of the normalised distances (Mahalanobis/√2 in
@@ -259,11 +264,41 @@ std::optional<Scenario> continuousScenario(const Options& o, std::uint64_t seed)
     return scenarioOf("bystrinskoye", settings);
 }
 
+/// The continuous scenario and the way back: continuous up to 10 m, a station there.
+std::optional<Scenario> inOutScenario(const Options& o, std::uint64_t seed) {
+    std::optional<Scenario> sc = continuousScenario(o, seed);
+    if (!sc)
+        return std::nullopt;
+    ContinuousSpan back;
+    back.toDepth = 10.0;
+    back.speed = sc->settings.runSpeed;
+    sc->setup.programme.emplace_back(back);
+    PointStation top;
+    top.measuredDepth = 10.0;
+    top.dwell = sc->settings.dwell;
+    sc->setup.programme.emplace_back(top);
+    return sc;
+}
+
+/// Every compared depth's two differences (out − in) against their expected σ.
+void scoreComparison(int run, const ProcessedRun& r, std::vector<Score>& out) {
+    for (const ComparisonRow& c : r.comparison) {
+        if (!c.expectedStated)
+            continue;
+        const double da = radToDeg(c.azimuthDifference), sa = radToDeg(c.azimuthDifferenceSigma);
+        const double di = radToDeg(c.inclinationDifference),
+                     si = radToDeg(c.inclinationDifferenceSigma);
+        out.push_back({run, "daz", c.measuredDepth, da, sa, da / sa, std::abs(da) <= 2.0 * sa});
+        out.push_back({run, "dinc", c.measuredDepth, di, si, di / si, std::abs(di) <= 2.0 * si});
+    }
+}
+
 std::vector<Score> runOne(const Options& o, int run) {
     std::vector<Score> out;
     const std::uint64_t seed = o.seed + static_cast<std::uint64_t>(run);
     const std::optional<Scenario> sc = o.kind == "point"      ? pointScenario(o, seed)
                                        : o.kind == "stations" ? stationsScenario(o, seed)
+                                       : o.kind == "inout"    ? inOutScenario(o, seed)
                                                               : continuousScenario(o, seed);
     if (!sc)
         return out;
@@ -276,6 +311,10 @@ std::vector<Score> runOne(const Options& o, int run) {
     const Result<ProcessedRun> r = processLog(sim->log, settings);
     if (!r)
         return out;
+    if (o.kind == "inout") {
+        scoreComparison(run, *r, out);
+        return out;
+    }
     if (o.kind != "continuous") {
         const auto& truth = sim->truth.stations;
         for (const StationReport& st : r->run.point.stations) {
@@ -302,12 +341,12 @@ std::vector<Score> runOne(const Options& o, int run) {
 
 struct Summary {
     int n = 0;
-    double inside = 0.0, rms = 0.0, beyond3 = 0.0, rmsError = 0.0;
+    double inside = 0.0, rms = 0.0, beyond3 = 0.0, rmsError = 0.0, rmsSigma = 0.0;
 };
 
 Summary summarise(const std::vector<Score>& scores, const std::string& what) {
     Summary s;
-    double z2 = 0.0, e2 = 0.0;
+    double z2 = 0.0, e2 = 0.0, s2 = 0.0;
     int in = 0, b3 = 0;
     for (const Score& x : scores) {
         if (x.what != what)
@@ -315,6 +354,7 @@ Summary summarise(const std::vector<Score>& scores, const std::string& what) {
         ++s.n;
         z2 += x.normalised * x.normalised;
         e2 += x.error * x.error;
+        s2 += x.sigma * x.sigma;
         in += x.inside ? 1 : 0;
         b3 += std::abs(x.normalised) > 3.0 ? 1 : 0;
     }
@@ -324,6 +364,7 @@ Summary summarise(const std::vector<Score>& scores, const std::string& what) {
     s.rms = std::sqrt(z2 / s.n);
     s.beyond3 = static_cast<double>(b3) / s.n;
     s.rmsError = std::sqrt(e2 / s.n);
+    s.rmsSigma = std::sqrt(s2 / s.n);
     return s;
 }
 
@@ -343,12 +384,12 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 int usage() {
-    std::fprintf(
-        stderr,
-        "usage: apsida_coverage point|stations|continuous [--runs N] [--seed S] [--idealised] "
-        "[--spread LO,HI] [--heavy] [--unmodelled PPM_PER_DEGC] [--only SRC,...] "
-        "[--rate HZ] [--dwell S] [--estimator lsq|corrected|paper] [--csv FILE] [--check] "
-        "[--bands INSIDE_LO,INSIDE_HI,RMS_LO,RMS_HI] [--verbose]\n");
+    std::fprintf(stderr,
+                 "usage: apsida_coverage point|stations|continuous|inout [--runs N] [--seed S] "
+                 "[--idealised] "
+                 "[--spread LO,HI] [--heavy] [--unmodelled PPM_PER_DEGC] [--only SRC,...] "
+                 "[--rate HZ] [--dwell S] [--estimator lsq|corrected|paper] [--csv FILE] [--check] "
+                 "[--bands INSIDE_LO,INSIDE_HI,RMS_LO,RMS_HI] [--verbose]\n");
     return 2;
 }
 
@@ -359,7 +400,7 @@ int main(int argc, char** argv) {
         return usage();
     Options o;
     o.kind = argv[1];
-    if (o.kind != "point" && o.kind != "stations" && o.kind != "continuous")
+    if (o.kind != "point" && o.kind != "stations" && o.kind != "continuous" && o.kind != "inout")
         return usage();
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
@@ -466,6 +507,23 @@ int main(int argc, char** argv) {
             ok = false;
             if (o.check)
                 std::printf("  %s outside the bands %.0f–%.0f %% inside, rms %.2f–%.2f\n", what,
+                            100.0 * o.insideLo, 100.0 * o.insideHi, o.rmsLo, o.rmsHi);
+        }
+    }
+    // The in-run / out-run differences: inside ±2σ (95.4 % expected), and rms difference / rms σ.
+    for (const char* what : {"daz", "dinc"}) {
+        const Summary s = summarise(all, what);
+        if (s.n == 0)
+            continue;
+        const double ratio = s.rmsSigma > 0.0 ? s.rmsError / s.rmsSigma : 0.0;
+        std::printf(
+            "  %-8s n %4d  inside 2σ %5.1f %%  rms normalised %5.3f  rms difference %.4f deg / "
+            "rms σ %.4f deg = %5.3f  beyond 3σ %4.1f %%\n",
+            what, s.n, 100.0 * s.inside, s.rms, s.rmsError, s.rmsSigma, ratio, 100.0 * s.beyond3);
+        if (s.inside < o.insideLo || s.inside > o.insideHi || ratio < o.rmsLo || ratio > o.rmsHi) {
+            ok = false;
+            if (o.check)
+                std::printf("  %s outside the bands %.0f–%.0f %% inside, ratio %.2f–%.2f\n", what,
                             100.0 * o.insideLo, 100.0 * o.insideHi, o.rmsLo, o.rmsHi);
         }
     }

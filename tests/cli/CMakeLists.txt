@@ -9,6 +9,7 @@ add_executable(apsida_cli_tests
   ProcessBadInputTest.cpp
   ProcessCommandTest.cpp
   ProcessWarningsTest.cpp
+  ProcessSummaryTest.cpp
   LanguageTest.cpp
   PassportLayoutTest.cpp
   SummaryCommandTest.cpp

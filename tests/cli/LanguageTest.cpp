@@ -66,11 +66,14 @@ Passport passport(const std::string& log, const std::string& lang, const std::st
     const std::string txt = (dir / "passport.txt").string();
     EXPECT_EQ(std::system(("pdftotext -layout '" + pdf + "' '" + txt + "'").c_str()), 0);
     Passport p{readText(txt), r.out, r.err, ownWords(log)};
-    // The grid's registered name, as the summary states it ("grid NAME: wellhead ...").
+    // The grid's registered name, as the summary states it ("grid NAME: wellhead ...", in
+    // Russian "сетка NAME: устье ...").
     for (const std::string& line : splitLines(r.out))
-        if (line.rfind("grid ", 0) == 0)
-            for (const std::string& w : apsida::test::latinWordsOf(line.substr(5, line.find(':'))))
-                p.own.insert(w);
+        for (const std::string prefix : {"grid ", "сетка "})
+            if (line.rfind(prefix, 0) == 0)
+                for (const std::string& w :
+                     apsida::test::latinWordsOf(line.substr(prefix.size(), line.find(':'))))
+                    p.own.insert(w);
     return p;
 }
 

@@ -18,6 +18,7 @@ add_executable(apsida_core_tests
   QuadrantTest.cpp
   RateSolverTest.cpp
   RunSurveyTest.cpp
+  ComparisonBudgetTest.cpp
   SegmenterTest.cpp
   SimulatorTest.cpp
   StationSolverTest.cpp

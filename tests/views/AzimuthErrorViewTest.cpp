@@ -1,6 +1,7 @@
 // AzimuthErrorView under Xvfb. `bystrinskoye` at 25 Hz (a continuous run between two stations)
 // draws the orange σ envelope and the station markers; `stations` at 10 Hz with two comparison
-// rows added by hand (one inside its band, one outside) draws the green band and a red point.
+// rows added by hand (one inside its expected band, one outside) draws the green band and a red
+// point; an in-run / out-run pair (scenario `inout`) draws every row's expected band.
 // Images: <build>/view-images/azimuth-error-*.png.
 
 #include <gtest/gtest.h>
@@ -42,13 +43,15 @@ TEST(AzimuthErrorView, ContinuousEnvelopeAndStations) {
     EXPECT_GT(test::countPixels(image, markerBlueOrPurpleOrGreen), 30) << "no station markers";
 }
 
-TEST(AzimuthErrorView, DifferencesWithTheirAcceptanceBand) {
+TEST(AzimuthErrorView, DifferencesWithTheirExpectedBand) {
     core::ProcessedRun run = test::sampleRun("stations", 10.0).processed;
     core::ComparisonRow inside, outside;
     inside.measuredDepth = 800.0;
     inside.azimuthTolerance = core::units::degToRad(1.0);
     inside.azimuthDifference = core::units::degToRad(0.4);
     inside.accepted = true;
+    inside.expectedStated = true;
+    inside.azimuthDifferenceSigma = core::units::degToRad(0.5);  // band ±1°
     outside = inside;
     outside.measuredDepth = 1600.0;
     outside.azimuthDifference = core::units::degToRad(-1.6);
@@ -57,13 +60,15 @@ TEST(AzimuthErrorView, DifferencesWithTheirAcceptanceBand) {
     AzimuthErrorView view;
     view.setRun(run, test::sampleRun("stations", 10.0).simulation.log);
     EXPECT_EQ(view.counts().comparisonRows, 2);
+    EXPECT_EQ(view.counts().expectedRows, 2);
+    EXPECT_EQ(view.counts().insideExpected, 1);
     const QImage image = view.renderImage(QSize(900, 650));
     test::savePng(image, "azimuth-error-comparison");
     EXPECT_GT(test::countPixels(image, red), 20) << "no out-of-band point";
     const auto bandGreen = [](QRgb c) {
         return qGreen(c) > 200 && qRed(c) > 170 && qRed(c) < 215 && qBlue(c) < qGreen(c) - 15;
     };
-    EXPECT_GT(test::countPixels(image, bandGreen), 5000) << "no acceptance band";
+    EXPECT_GT(test::countPixels(image, bandGreen), 5000) << "no expected band";
     EXPECT_GT(test::countPixels(image, markerBlueOrPurpleOrGreen), 30);
 }
 
@@ -114,6 +119,24 @@ TEST(AzimuthErrorView, ErrorsAgainstTheTruthInTheirSigmaBand) {
     AzimuthErrorView without;
     without.setRun(sample.processed, sample.simulation.log);
     EXPECT_EQ(without.counts().truthRows, 0);
+}
+
+TEST(AzimuthErrorView, InRunOutRunPairHasItsExpectedBand) {
+    const auto& pair = test::sampleRun("inout", 10.0);
+    AzimuthErrorView view;
+    view.setRun(pair.processed, pair.simulation.log);
+    int inside = 0;
+    for (const core::ComparisonRow& r : pair.processed.comparison)
+        inside += std::abs(r.azimuthDifference) <= 2.0 * r.azimuthDifferenceSigma ? 1 : 0;
+    EXPECT_GT(view.counts().comparisonRows, 60);
+    EXPECT_EQ(view.counts().expectedRows, view.counts().comparisonRows);
+    EXPECT_EQ(view.counts().insideExpected, inside);
+    const QImage image = view.renderImage(QSize(900, 650));
+    test::savePng(image, "azimuth-error-inout");
+    const auto bandGreen = [](QRgb c) {
+        return qGreen(c) > 200 && qRed(c) > 170 && qRed(c) < 215 && qBlue(c) < qGreen(c) - 15;
+    };
+    EXPECT_GT(test::countPixels(image, bandGreen), 3000) << "no expected band";
 }
 
 }  // namespace
