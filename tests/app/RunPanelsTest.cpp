@@ -131,5 +131,23 @@ TEST(RunPanels, MessagesListEveryWarningAndTakeTheRawLogToItsTime) {
     EXPECT_NEAR(range[1] - range[0], 50.0, 1e-6) << "the zoom is kept";
 }
 
+TEST(RunPanels, AnInRunOutRunPairCountsItsExpectedBand) {
+    // The bundled pair (sample-inout.las): the verdict against the acceptance, then the count
+    // inside the band the run's budget expects (core::expectComparison).
+    Opened o(QStringLiteral(APSIDA_RESOURCES_DIR "/samples/sample-inout.las"));
+    const auto& run = o.window.document().run();
+    ASSERT_GT(run.comparison.size(), 60U);
+    int inside = 0;
+    for (const core::ComparisonRow& r : run.comparison)
+        inside += r.expectedStated && r.withinExpected ? 1 : 0;
+    const QString text = o.window.summary().text(QStringLiteral("inout"));
+    EXPECT_TRUE(text.contains(QStringLiteral("%1 of %2 within the expected ±2σ of both runs")
+                                  .arg(inside)
+                                  .arg(run.comparison.size())))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("depths within the acceptance")))
+        << text.toStdString();
+}
+
 }  // namespace
 }  // namespace apsida::app

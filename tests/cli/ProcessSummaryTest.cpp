@@ -138,8 +138,9 @@ TEST(ProcessSummary, InRunOutRunCsvHasTheExpectedBandAfterItsColumns) {
         EXPECT_GT(sinc, 0.0);
         // 4 decimals: the rule read back, away from the edge.
         const double z = std::max(std::abs(daz) / saz, std::abs(dinc) / sinc);
-        if (std::abs(z - 2.0) > 0.01)
+        if (std::abs(z - 2.0) > 0.01) {
             EXPECT_EQ(row.at("within_expected"), z <= 2.0 ? "yes" : "no") << row.at("md_m");
+        }
         inside += row.at("within_expected") == "yes" ? 1 : 0;
     }
     EXPECT_GT(inside, rows.size() / 2);
