@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                            "write the well passport (PDF) here");
     processCmd
         ->add_option("--lang", process.outputs.language,
-                     "language of the passport and of the warnings' text: en or ru")
+                     "language of the summary, the passport and the warnings' text: en or ru")
         ->check(CLI::IsMember({"en", "ru"}));
     processCmd
         ->add_option("--export", processExports,
