@@ -399,7 +399,7 @@ TEST(SimulationScenarios, TruthHasTheReadmeColumnsAndSensibleValues) {
 
 TEST(SimulationScenarios, BystrinskoyeFollowsTheSharedProfile) {
     const auto names = scenarioNames();
-    ASSERT_EQ(names.size(), 3u);
+    ASSERT_EQ(names.size(), 4u);  // stations, whipstock, bystrinskoye, inout
     EXPECT_FALSE(scenarioByName("nonesuch").ok());
     ScenarioSettings settings = *scenarioSettings("bystrinskoye");
     EXPECT_EQ(settings.sampleRate, 100.0);
