@@ -86,14 +86,16 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
         return grid;
     }
 
+    if (const auto& loaded = loadProj(); !loaded)
+        return core::Error{loaded.error()};
     auto proj = std::make_unique<Proj>();
     ProjContext& context = proj->context;
     const std::string code = "EPSG:" + std::to_string(*system.epsgCode());
     auto target = context.create(code);
     if (!target)
         return core::Error{target.error()};
-    if (proj_get_type(target->get()) != PJ_TYPE_PROJECTED_CRS)
-        return core::Error{code + " (" + proj_get_name(target->get()) + ") is not a projected CRS"};
+    if (pj().proj_get_type(target->get()) != PJ_TYPE_PROJECTED_CRS)
+        return core::Error{code + " (" + pj().proj_get_name(target->get()) + ") is not a projected CRS"};
     auto wgs84 = context.create("EPSG:4326");
     if (!wgs84)
         return core::Error{wgs84.error()};
@@ -108,19 +110,19 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
     grid.longitude_ = longitude;
     PJ_CONTEXT* ctx = grid.proj_->context.get();
     PJ* crs = grid.proj_->target.get();
-    grid.crsName_ = proj_get_name(crs);
+    grid.crsName_ = pj().proj_get_name(crs);
 
     auto head = grid.project(latitude, longitude);
     if (!head)
         return core::Error{head.error()};
     grid.wellhead_ = *head;
     const ProjContext::Object used(
-        proj_trans_get_last_used_operation(grid.proj_->wgs84ToGrid.get()));
+        pj().proj_trans_get_last_used_operation(grid.proj_->wgs84ToGrid.get()));
     grid.operationName_ =
-        used ? proj_get_name(used.get()) : proj_get_name(grid.proj_->wgs84ToGrid.get());
+        used ? pj().proj_get_name(used.get()) : pj().proj_get_name(grid.proj_->wgs84ToGrid.get());
 
     double west = 0.0, south = 0.0, east = 0.0, north = 0.0;
-    if (proj_get_area_of_use(ctx, crs, &west, &south, &east, &north, nullptr) != 0) {
+    if (pj().proj_get_area_of_use(ctx, crs, &west, &south, &east, &north, nullptr) != 0) {
         const double lat = degrees(latitude);
         const double lon = GeographicLib::Math::AngNormalize(degrees(longitude));
         const bool inLon =
@@ -130,15 +132,15 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
 
     // γ and k from PROJ's factors of the projection, at the wellhead in the CRS's own geographic
     // CRS (for SK-42: Pulkovo 1942 on Krassovsky), reached by the exact inverse projection.
-    const ProjContext::Object base(proj_crs_get_geodetic_crs(ctx, crs));
+    const ProjContext::Object base(pj().proj_crs_get_geodetic_crs(ctx, crs));
     if (!base)
         return core::Error{grid.proj_->context.error(code + ": no geodetic CRS")};
     auto gridToBase = grid.proj_->context.crsToCrs(crs, base.get());
     if (!gridToBase)
         return core::Error{gridToBase.error()};
     const PJ_COORD onBase =
-        proj_trans(gridToBase->get(), PJ_FWD,
-                   proj_coord(grid.wellhead_.easting, grid.wellhead_.northing, 0.0, 0.0));
+        pj().proj_trans(gridToBase->get(), PJ_FWD,
+                   projCoord(grid.wellhead_.easting, grid.wellhead_.northing, 0.0, 0.0));
     if (!finite(onBase))
         return core::Error{grid.proj_->context.error(code + ": the inverse projection failed")};
     grid.proj_->baseLongitude = onBase.lp.lam;
@@ -147,12 +149,12 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
     if (!baseToGrid)
         return core::Error{baseToGrid.error()};
     grid.proj_->baseToGrid = std::move(baseToGrid).value();
-    const ProjContext::Object ellipsoid(proj_get_ellipsoid(ctx, crs));
+    const ProjContext::Object ellipsoid(pj().proj_get_ellipsoid(ctx, crs));
     double semiMinor = 0.0;
     double inverseFlattening = 0.0;
     int computed = 0;
     if (!ellipsoid ||
-        proj_ellipsoid_get_parameters(ctx, ellipsoid.get(), &grid.proj_->equatorialRadius,
+        pj().proj_ellipsoid_get_parameters(ctx, ellipsoid.get(), &grid.proj_->equatorialRadius,
                                       &semiMinor, &computed, &inverseFlattening) == 0) {
         return core::Error{grid.proj_->context.error(code + ": no ellipsoid")};
     }
@@ -160,13 +162,13 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
     // proj_factors on the CRS with its axes normalised to easting, northing: PROJ 9.1 returns
     // nonsense (k ≈ 7·10⁶ for EPSG:28413) for a CRS whose first axis is northing, as the
     // Gauss–Krüger CRSs' X is.
-    const ProjContext::Object eastNorth(proj_normalize_for_visualization(ctx, crs));
+    const ProjContext::Object eastNorth(pj().proj_normalize_for_visualization(ctx, crs));
     if (!eastNorth)
         return core::Error{grid.proj_->context.error(code + ": cannot normalise the axis order")};
-    proj_errno_reset(eastNorth.get());
-    const PJ_FACTORS f = proj_factors(
-        eastNorth.get(), proj_coord(radians(onBase.lp.lam), radians(onBase.lp.phi), 0.0, 0.0));
-    if (proj_errno(eastNorth.get()) != 0)
+    pj().proj_errno_reset(eastNorth.get());
+    const PJ_FACTORS f = pj().proj_factors(
+        eastNorth.get(), projCoord(radians(onBase.lp.lam), radians(onBase.lp.phi), 0.0, 0.0));
+    if (pj().proj_errno(eastNorth.get()) != 0)
         return core::Error{grid.proj_->context.error(code + ": PROJ gives no scale factors")};
     if (!(std::abs(f.angular_distortion) < kConformalTolerance)) {
         return core::Error{code + " (" + grid.crsName_ +
@@ -202,7 +204,7 @@ core::Result<GridPoint> GridProjection::toGridExact(double north, double east) c
                                               earth);
     local.Reverse(east, north, 0.0, latDeg, lonDeg, h);
     const PJ_COORD c =
-        proj_trans(proj_->baseToGrid.get(), PJ_FWD, proj_coord(lonDeg, latDeg, 0.0, 0.0));
+        pj().proj_trans(proj_->baseToGrid.get(), PJ_FWD, projCoord(lonDeg, latDeg, 0.0, 0.0));
     if (!finite(c))
         return core::Error{proj_->context.error("PROJ cannot take the point to " + crsName_)};
     return GridPoint{c.xy.x, c.xy.y};
@@ -224,8 +226,8 @@ core::Result<GridPoint> GridProjection::project(double latitude, double longitud
             return core::Error{std::string("UTM: ") + e.what()};
         }
     }
-    const PJ_COORD c = proj_trans(proj_->wgs84ToGrid.get(), PJ_FWD,
-                                  proj_coord(degrees(longitude), degrees(latitude), 0.0, 0.0));
+    const PJ_COORD c = pj().proj_trans(proj_->wgs84ToGrid.get(), PJ_FWD,
+                                  projCoord(degrees(longitude), degrees(latitude), 0.0, 0.0));
     if (!finite(c)) {
         return core::Error{proj_->context.error("PROJ cannot take the point to " + crsName_)};
     }
@@ -244,8 +246,8 @@ core::Result<GeographicPoint> GridProjection::unproject(const GridPoint& point) 
             return core::Error{std::string("UTM: ") + e.what()};
         }
     }
-    const PJ_COORD c = proj_trans(proj_->wgs84ToGrid.get(), PJ_INV,
-                                  proj_coord(point.easting, point.northing, 0.0, 0.0));
+    const PJ_COORD c = pj().proj_trans(proj_->wgs84ToGrid.get(), PJ_INV,
+                                  projCoord(point.easting, point.northing, 0.0, 0.0));
     if (!finite(c))
         return core::Error{
             proj_->context.error("PROJ cannot take the point back from " + crsName_)};

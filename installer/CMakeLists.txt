@@ -47,12 +47,17 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, fonts-dejavu-core, qt6-translations-l10n")
 # The library packages from the binaries (dpkg-shlibdeps, in dpkg-dev); without it, the runtime
 # packages of what the build links on Debian 12.
+# PROJ is loaded on demand (dlopen, geodesy/ProjContext.cpp), so dpkg-shlibdeps cannot see it:
+# its runtime package is named here (libproj25 for libproj.so.25), CPack adds what it finds.
+string(REGEX REPLACE "^lib([a-z]+)\\.so\\.([0-9]+)$" "lib\\1\\2" apsida_proj_package
+       "${APSIDA_PROJ_SONAME}")
 find_program(APSIDA_DPKG_SHLIBDEPS dpkg-shlibdeps)
 if(APSIDA_DPKG_SHLIBDEPS)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${apsida_proj_package}")
 else()
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
-  set(apsida_depends "libc6, libstdc++6, libgcc-s1, libgeographiclib23, libproj25")
+  set(apsida_depends "libc6, libstdc++6, libgcc-s1, libgeographiclib23, ${apsida_proj_package}")
   if(APSIDA_BUILD_VIEWS)
     string(APPEND apsida_depends ", libqt6core6, libqt6gui6, libqt6widgets6, libqt6opengl6, "
            "libqt6openglwidgets6, libqt6printsupport6, libqt6test6, libvtk9.1")

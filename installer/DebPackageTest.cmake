@@ -35,6 +35,11 @@ foreach(want "Package: apsida" "Version: ${VERSION}" "Section: science" "Depends
     message(FATAL_ERROR "the control file lacks '${want}'")
   endif()
 endforeach()
+# libproj25: loaded on demand, not linked (geodesy/ProjContext.cpp), so named by hand.
+string(FIND "${out}" "libproj" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "Depends lacks PROJ's runtime package")
+endif()
 if(WITH_DESKTOP)
   foreach(lib libqt6widgets6 libvtk9.1)
     string(FIND "${out}" "${lib}" at)

@@ -44,6 +44,7 @@ struct RunDescription {
     std::string logName;         ///< the raw log's file name, never its path
     std::uintmax_t logSize = 0;  ///< [bytes]
     std::string logSha256;       ///< the raw log's SHA-256, 64 hex digits; empty if unreadable
+                                 ///< or not yet taken (the passport takes it: run/PassportModule)
     std::string softwareVersion;
     core::ToolModel tool;  ///< the tool model the budget propagated (named with its magnitudes)
 };

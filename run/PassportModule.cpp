@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 
 #include <QByteArray>
+#include <QCryptographicHash>
+#include <QFile>
 #include <QString>
 #include <cstdlib>
 #include <filesystem>
@@ -91,6 +93,19 @@ bool passportModuleLoaded() {
 
 namespace {
 
+/// The file's SHA-256 as 64 hex digits (the passport names the log by its name and this); empty
+/// when it cannot be read. Only the passport shows it, so it is taken when a passport is made, not
+/// with every run (hashing the log cost a third of a whole `apsida-cli process`, issue 17).
+std::string sha256OfFile(const std::string& path) {
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file))
+        return {};
+    return hash.result().toHex().toStdString();
+}
+
 report::PassportInput passportInput(const Run& run, const std::string& language,
                                     std::int64_t processedAt) {
     report::PassportInput in;
@@ -99,6 +114,8 @@ report::PassportInput passportInput(const Run& run, const std::string& language,
     in.site = run.site;
     in.language = QString::fromStdString(language);
     in.description = run.description;
+    if (in.description.logSha256.empty() && run.log)
+        in.description.logSha256 = sha256OfFile(run.log->path);
     in.processedAt = processedAt;
     in.warnings = run.warnings;
     if (run.grid) {

@@ -1,8 +1,5 @@
 #include "run/Run.h"
 
-#include <QCryptographicHash>
-#include <QFile>
-#include <QString>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -73,22 +70,6 @@ std::optional<GridTrajectory> gridTrajectory(const std::vector<core::TrajectoryP
     return out;
 }
 
-namespace {
-
-/// The file's SHA-256 as 64 hex digits (the passport names the log by its name and this); empty
-/// when it cannot be read.
-std::string sha256OfFile(const std::string& path) {
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    QCryptographicHash hash(QCryptographicHash::Sha256);
-    if (!hash.addData(&file))
-        return {};
-    return hash.result().toHex().toStdString();
-}
-
-}  // namespace
-
 io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings& settings,
                             const core::ProcessedRun& result,
                             const std::optional<GridTrajectory>& grid, const core::WellSite& site) {
@@ -132,7 +113,6 @@ io::RunDescription describe(const io::RawLogFile& log, const io::ProjectSettings
     std::error_code ec;
     const auto size = std::filesystem::file_size(log.path, ec);
     d.logSize = ec ? 0 : size;
-    d.logSha256 = sha256OfFile(log.path);
     d.softwareVersion = kVersion;
     d.tool = settings.tool;
     return d;

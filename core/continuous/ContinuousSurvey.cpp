@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/base/SignalFilter.h"
 
@@ -174,28 +175,41 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     const std::size_t lo = span.begin > margin ? span.begin - margin : 0;
     const std::size_t hi = std::min(s.size(), span.end + margin);
     const std::size_t n = hi - lo;
-    auto slice = [&](const std::vector<double>& v) {
-        return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(lo),
-                                   v.begin() + static_cast<std::ptrdiff_t>(hi));
+    // A series over the slice [lo, hi): the log's own samples where the slice has no gap (no
+    // copy: the copies and their page faults were a third of the solver's time, issue 17), else
+    // a copy with its gaps filled (fillGaps), kept in `filled`.
+    std::size_t filledSamples = 0;
+    auto series = [&](const std::vector<double>& v, std::vector<double>& filled,
+                      bool counted) -> const double* {
+        const auto from = v.begin() + static_cast<std::ptrdiff_t>(lo);
+        const auto to = v.begin() + static_cast<std::ptrdiff_t>(hi);
+        if (std::all_of(from, to, [](double x) { return std::isfinite(x); }))
+            return v.data() + lo;
+        filled.assign(from, to);
+        const std::size_t k = fillGaps(filled);
+        if (counted)
+            filledSamples += k;
+        return filled.data();
     };
-    std::vector<double> nx = slice(s.accelX), ny = slice(s.accelY), nz = slice(s.accelZ);
-    std::vector<double> rate = slice(s.gyroRate), depth = slice(s.depth);
+    std::vector<double> filledX, filledY, filledZ, rate, filledDepth, filledTemperature;
+    const double* const accX = series(s.accelX, filledX, true);
+    const double* const accY = series(s.accelY, filledY, true);
+    const double* const accZ = series(s.accelZ, filledZ, true);
+    const double* const rawRate = series(s.gyroRate, rate, true);
+    const double* const depth = series(s.depth, filledDepth, false);
     const bool hasTemperature = s.temperature.size() == s.size();
-    std::vector<double> temperature = hasTemperature ? slice(s.temperature) : std::vector<double>();
-    if (hasTemperature)
-        fillGaps(temperature);
+    const double* const temperature =
+        hasTemperature ? series(s.temperature, filledTemperature, false) : nullptr;
     ContinuousResult out;
     out.span = span;
-    for (std::vector<double>* v : {&nx, &ny, &nz, &rate})
-        out.filledSamples += fillGaps(*v);
-    fillGaps(depth);
-    if (!std::isfinite(rate.front()) || !std::isfinite(nx.front()) || !std::isfinite(depth.front()))
+    out.filledSamples = filledSamples;
+    if (!std::isfinite(rawRate[0]) || !std::isfinite(accX[0]) || !std::isfinite(depth[0]))
         return Error{"no usable gyro, accelerometer or depth sample in the span",
                      {MessageKind::SpanNoUsableSamples}};
-    for (std::size_t k = 0; k < n; ++k) {  // the start station's fitted transverse biases
-        nx[k] -= start.accelBiasX;
-        ny[k] -= start.accelBiasY;
-    }
+    // θ, ψ and the corrected rate are written here (the rate in place of its filled copy).
+    std::vector<double> theta(n), psi(n);
+    if (rate.empty())
+        rate.resize(n);
 
     const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
     const auto half =
@@ -205,32 +219,36 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     // up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ by up
     // to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps, the
     // tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's well.
+    // theta holds the axial correction m̈d/g0 per sample until θ is written (NaN: none, n_z as
+    // it is), psi the smoothed depth it is taken from.
     std::vector<double> scratch;  // the smoothing's ring, for all three series
     {
-        std::vector<double> d = depth;
+        std::vector<double>& d = psi;
+        std::copy(depth, depth + n, d.begin());
         smoothZeroPhaseInPlace(d, window, scratch);
         for (std::size_t k = 0; k < n; ++k) {
+            theta[k] = std::numeric_limits<double>::quiet_NaN();
             const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
             const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
             if (!(tb > tk && tk > ta))
                 continue;
             const double acc =
                 2.0 * ((d[b] - d[k]) / (tb - tk) - (d[k] - d[a]) / (tk - ta)) / (tb - ta);
-            nz[k] += acc / units::kStandardGravity;
+            theta[k] = acc / units::kStandardGravity;
         }
     }
 
-    // The gyro rate less its g-sensitivity; θ and ψ per sample (in the place of n_x, n_y), then
-    // smoothed (the angles, never the turning components: §6).
+    // The gyro rate less its g-sensitivity; θ and ψ per sample (the start station's fitted
+    // transverse biases taken off n_x, n_y), then smoothed (the angles, never the turning
+    // components: §6).
     const double scale = 1.0 + gyro.scaleFactor;
     for (std::size_t i = 0; i < n; ++i) {
-        const double x = nx[i], y = ny[i], z = nz[i];
-        rate[i] = rate[i] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
-        nx[i] = std::atan2(std::hypot(x, y), z);
-        ny[i] = std::atan2(x, y);
+        const double x = accX[i] - start.accelBiasX, y = accY[i] - start.accelBiasY;
+        const double z = std::isnan(theta[i]) ? accZ[i] : accZ[i] + theta[i];
+        rate[i] = rawRate[i] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
+        theta[i] = std::atan2(std::hypot(x, y), z);
+        psi[i] = std::atan2(x, y);
     }
-    std::vector<double> theta = std::move(nx), psi = std::move(ny);
-    nz = {};
     unwrapAngles(psi);
     smoothZeroPhaseInPlace(theta, window, scratch);
     smoothZeroPhaseInPlace(psi, window, scratch);

@@ -12,6 +12,10 @@
 //                                            write a simulated run with continuous spans at
 //                                            100 Hz (in- and out-runs 10 ↔ 680 m on the paper's
 //                                            well, a station every 134 m), at least HOURS long
+//   apsida_rss_probe --simulate-long FILE SPEED
+//                                            write the paper's well (bystrinskoye) at 100 Hz as
+//                                            one continuous in-run at SPEED m/s between its two
+//                                            stations (0.2: about 1.1 h, 28 MB; scripts/bench.sh)
 //
 // The processing is timed twice: processRun (the run alone) and processLog (the run, the
 // trajectory, the in-run / out-run comparison and the QC, as the CLI runs it); end_to_end_seconds
@@ -74,6 +78,14 @@ int main(int argc, char** argv) {
         }
         if (argc == 4 && std::string(argv[1]) == "--simulate-continuous") {
             const core::Simulation sim = bench::continuousRoundTrips(std::strtod(argv[3], nullptr));
+            io::writeRawLog(argv[2], sim.log);
+            std::printf("wrote %zu rows (%.2f h) to %s\n", sim.log.samples.size(),
+                        (sim.log.samples.time.back() - sim.log.samples.time.front()) / 3600.0,
+                        argv[2]);
+            return 0;
+        }
+        if (argc == 4 && std::string(argv[1]) == "--simulate-long") {
+            const core::Simulation sim = bench::longContinuousRun(std::strtod(argv[3], nullptr));
             io::writeRawLog(argv[2], sim.log);
             std::printf("wrote %zu rows (%.2f h) to %s\n", sim.log.samples.size(),
                         (sim.log.samples.time.back() - sim.log.samples.time.front()) / 3600.0,

@@ -3,6 +3,7 @@
 add_executable(apsida_cli_tests
   CliRunner.cpp
   PassportModuleTest.cpp
+  ProjLoadTest.cpp
   AllanCommandTest.cpp
   BenchCommandTest.cpp
   BadInputTest.cpp
