@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <system_error>
 
 #include "LasParser.h"
@@ -84,53 +83,6 @@ bool isRunOnPoints(std::string_view token) {
         return false;
     return std::all_of(token.begin(), token.end(),
                        [](char c) { return isDigit(c) || c == '.' || c == '-' || c == '+'; });
-}
-
-constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7,
-                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-
-/// The plain decimal of a data row, "[-]d…d[<mark>d…d]" up to a blank or the end with at most 15
-/// digits, read as m / 10^k: both are exact doubles (m < 10^15 < 2^53, k ≤ 15), so the one IEEE
-/// division is the correctly rounded value, the very double fast_float returns (which takes the
-/// same path, Clinger's, for such a number): the result is bit for bit fast_float's. Returns the
-/// end of the number, or nullptr for any other shape (an exponent, a '+', no digit before or after
-/// the mark, more digits), which fast_float then reads as before. About three times faster than
-/// the general parser on the rows of a raw log (docs/PERFORMANCE.md, issue 17).
-inline const char* plainDecimal(const char* p, const char* end, char mark, double& out) {
-    const bool negative = p != end && *p == '-';
-    if (negative)
-        ++p;
-    const char* const first = p;
-    std::uint64_t m = 0;
-    while (p != end) {
-        const unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*p)) - 48U;
-        if (d > 9U)
-            break;
-        m = m * 10U + d;
-        ++p;
-    }
-    const auto whole = static_cast<std::size_t>(p - first);
-    if (whole == 0)
-        return nullptr;
-    std::size_t fraction = 0;
-    if (p != end && *p == mark) {
-        const char* const point = ++p;
-        while (p != end) {
-            const unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*p)) - 48U;
-            if (d > 9U)
-                break;
-            m = m * 10U + d;
-            ++p;
-        }
-        fraction = static_cast<std::size_t>(p - point);
-        if (fraction == 0)
-            return nullptr;
-    }
-    if (whole + fraction > 15 || (p != end && !isBlank(*p)))
-        return nullptr;
-    const double v = static_cast<double>(m) / kPow10[fraction];
-    out = negative ? -v : v;
-    return p;
 }
 
 }  // namespace
@@ -308,7 +260,7 @@ bool LasParser::fastRow(std::string_view text, std::size_t lineNo) {
         if (p == end)
             return false;
         double v = 0.0;
-        if (const char* next = plainDecimal(p, end, numberFormat_.decimal_point, v)) {
+        if (const char* next = detail::parsePlainDecimal(p, end, numberFormat_.decimal_point, v)) {
             rowValues_[k] = v;
             p = next;
             continue;

@@ -14,6 +14,7 @@ add_executable(apsida_io_tests
   LasStreamingTest.cpp
   MessageTextTest.cpp
   NumberParsingTest.cpp
+  PlainDecimalTest.cpp
   ProjectFileTest.cpp
   RawLogBadInputTest.cpp
   RawLogReaderTest.cpp
