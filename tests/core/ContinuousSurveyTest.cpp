@@ -435,3 +435,56 @@ TEST(SignalFilter, UnwrapsAngles) {
 
 }  // namespace
 }  // namespace apsida::test
+
+namespace apsida::test {
+namespace {
+
+// The solver reads a gap-free series of the log in place and a series with gaps through a copy
+// with its gaps filled (fillGaps): a log whose gaps inside the span were filled beforehand (read
+// in place) gives bit for bit the same run as the log with the gaps, and the gaps of the gyro and
+// the accelerometers are counted.
+TEST(ContinuousSurvey, AGappedLogSolvesAsTheSameLogFilledBeforehand) {
+    const Simulation sim = simulateBystrinskoye(perfectBystrinskoye());
+    const auto span = heldSpan(sim.log.samples);
+    ASSERT_TRUE(span.has_value());
+    RawSamples gapped = sim.log.samples;
+    const std::size_t mid = (span->begin + span->end) / 2;
+    std::size_t counted = 0;
+    for (std::vector<double>* v : {&gapped.accelX, &gapped.accelY, &gapped.accelZ,
+                                   &gapped.gyroRate, &gapped.depth, &gapped.temperature}) {
+        if (v->size() != gapped.size())
+            continue;
+        const bool isCounted = v != &gapped.depth && v != &gapped.temperature;
+        for (std::size_t k = mid; k < mid + 7; ++k) {
+            (*v)[k] = std::nan("");
+            counted += isCounted ? 1 : 0;
+        }
+        (*v)[span->begin + 40] = std::nan("");
+        counted += isCounted ? 1 : 0;
+    }
+    RawSamples filled = gapped;
+    for (std::vector<double>* v : {&filled.accelX, &filled.accelY, &filled.accelZ,
+                                   &filled.gyroRate, &filled.depth, &filled.temperature})
+        fillGaps(*v);
+    const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
+    const StationFix start = truthFix(sim, 0, 0.0);
+    const auto a = solveContinuous(gapped, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
+    const auto b = solveContinuous(filled, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
+    ASSERT_TRUE(a.ok()) << a.error();
+    ASSERT_TRUE(b.ok()) << b.error();
+    EXPECT_EQ(a->filledSamples, counted);
+    EXPECT_EQ(b->filledSamples, 0u);
+    ASSERT_EQ(a->points.size(), b->points.size());
+    ASSERT_GT(a->points.size(), 10u);
+    for (std::size_t i = 0; i < a->points.size(); ++i) {
+        EXPECT_EQ(a->points[i].azimuth, b->points[i].azimuth) << i;
+        EXPECT_EQ(a->points[i].inclination, b->points[i].inclination) << i;
+        EXPECT_EQ(a->points[i].measuredDepth, b->points[i].measuredDepth) << i;
+        EXPECT_EQ(a->points[i].frameToolface, b->points[i].frameToolface) << i;
+    }
+    // And the gaps are not left as they were: the run stays on the truth.
+    EXPECT_LT(compare(sim, *a).maxAzimuth, 0.03);
+}
+
+}  // namespace
+}  // namespace apsida::test
