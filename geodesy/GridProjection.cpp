@@ -95,7 +95,8 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
     if (!target)
         return core::Error{target.error()};
     if (pj().proj_get_type(target->get()) != PJ_TYPE_PROJECTED_CRS)
-        return core::Error{code + " (" + pj().proj_get_name(target->get()) + ") is not a projected CRS"};
+        return core::Error{code + " (" + pj().proj_get_name(target->get()) +
+                           ") is not a projected CRS"};
     auto wgs84 = context.create("EPSG:4326");
     if (!wgs84)
         return core::Error{wgs84.error()};
@@ -140,7 +141,7 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
         return core::Error{gridToBase.error()};
     const PJ_COORD onBase =
         pj().proj_trans(gridToBase->get(), PJ_FWD,
-                   projCoord(grid.wellhead_.easting, grid.wellhead_.northing, 0.0, 0.0));
+                        projCoord(grid.wellhead_.easting, grid.wellhead_.northing, 0.0, 0.0));
     if (!finite(onBase))
         return core::Error{grid.proj_->context.error(code + ": the inverse projection failed")};
     grid.proj_->baseLongitude = onBase.lp.lam;
@@ -155,7 +156,7 @@ core::Result<GridProjection> GridProjection::create(const GridSystem& requested,
     int computed = 0;
     if (!ellipsoid ||
         pj().proj_ellipsoid_get_parameters(ctx, ellipsoid.get(), &grid.proj_->equatorialRadius,
-                                      &semiMinor, &computed, &inverseFlattening) == 0) {
+                                           &semiMinor, &computed, &inverseFlattening) == 0) {
         return core::Error{grid.proj_->context.error(code + ": no ellipsoid")};
     }
     grid.proj_->flattening = inverseFlattening != 0.0 ? 1.0 / inverseFlattening : 0.0;
@@ -227,7 +228,7 @@ core::Result<GridPoint> GridProjection::project(double latitude, double longitud
         }
     }
     const PJ_COORD c = pj().proj_trans(proj_->wgs84ToGrid.get(), PJ_FWD,
-                                  projCoord(degrees(longitude), degrees(latitude), 0.0, 0.0));
+                                       projCoord(degrees(longitude), degrees(latitude), 0.0, 0.0));
     if (!finite(c)) {
         return core::Error{proj_->context.error("PROJ cannot take the point to " + crsName_)};
     }
@@ -247,7 +248,7 @@ core::Result<GeographicPoint> GridProjection::unproject(const GridPoint& point) 
         }
     }
     const PJ_COORD c = pj().proj_trans(proj_->wgs84ToGrid.get(), PJ_INV,
-                                  projCoord(point.easting, point.northing, 0.0, 0.0));
+                                       projCoord(point.easting, point.northing, 0.0, 0.0));
     if (!finite(c))
         return core::Error{
             proj_->context.error("PROJ cannot take the point back from " + crsName_)};

@@ -15,9 +15,9 @@ core::Result<const ProjApi*> openProj() {
                            (why != nullptr ? std::string(": ") + why : std::string())};
     }
     static ProjApi api;
-#define APSIDA_PROJ_RESOLVE(name)                                                                 \
-    api.name = reinterpret_cast<decltype(&::name)>(dlsym(library, #name));                        \
-    if (api.name == nullptr)                                                                      \
+#define APSIDA_PROJ_RESOLVE(name)                                          \
+    api.name = reinterpret_cast<decltype(&::name)>(dlsym(library, #name)); \
+    if (api.name == nullptr)                                               \
         return core::Error{"PROJ (" APSIDA_PROJ_SONAME ") has no " #name};
     APSIDA_PROJ_FUNCTIONS(APSIDA_PROJ_RESOLVE)
 #undef APSIDA_PROJ_RESOLVE

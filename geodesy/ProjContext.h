@@ -20,28 +20,28 @@
 namespace apsida::geodesy {
 
 // The PROJ functions apsida_geodesy calls, one X(name) each.
-#define APSIDA_PROJ_FUNCTIONS(X)                                                                  \
-    X(proj_context_create)                                                                        \
-    X(proj_context_destroy)                                                                       \
-    X(proj_context_errno)                                                                         \
-    X(proj_context_errno_string)                                                                  \
-    X(proj_context_set_enable_network)                                                            \
-    X(proj_create)                                                                                \
-    X(proj_create_crs_to_crs_from_pj)                                                             \
-    X(proj_crs_get_geodetic_crs)                                                                  \
-    X(proj_destroy)                                                                               \
-    X(proj_ellipsoid_get_parameters)                                                              \
-    X(proj_errno)                                                                                 \
-    X(proj_errno_reset)                                                                           \
-    X(proj_factors)                                                                               \
-    X(proj_get_area_of_use)                                                                       \
-    X(proj_get_ellipsoid)                                                                         \
-    X(proj_get_name)                                                                              \
-    X(proj_get_type)                                                                              \
-    X(proj_log_func)                                                                              \
-    X(proj_log_level)                                                                             \
-    X(proj_normalize_for_visualization)                                                           \
-    X(proj_trans)                                                                                 \
+#define APSIDA_PROJ_FUNCTIONS(X)        \
+    X(proj_context_create)              \
+    X(proj_context_destroy)             \
+    X(proj_context_errno)               \
+    X(proj_context_errno_string)        \
+    X(proj_context_set_enable_network)  \
+    X(proj_create)                      \
+    X(proj_create_crs_to_crs_from_pj)   \
+    X(proj_crs_get_geodetic_crs)        \
+    X(proj_destroy)                     \
+    X(proj_ellipsoid_get_parameters)    \
+    X(proj_errno)                       \
+    X(proj_errno_reset)                 \
+    X(proj_factors)                     \
+    X(proj_get_area_of_use)             \
+    X(proj_get_ellipsoid)               \
+    X(proj_get_name)                    \
+    X(proj_get_type)                    \
+    X(proj_log_func)                    \
+    X(proj_log_level)                   \
+    X(proj_normalize_for_visualization) \
+    X(proj_trans)                       \
     X(proj_trans_get_last_used_operation)
 
 /// PROJ's functions, resolved once from the shared library (thread-safe).

@@ -38,8 +38,8 @@ TEST(ProjLoad, VersionMapsNeitherProjNorItsNetworkLibraries) {
     ASSERT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
     EXPECT_NE(r.out.find("apsida-cli "), std::string::npos);
     EXPECT_NE(r.err.find("libQt6Core"), std::string::npos) << "the trace is not the loader's";
-    for (const char* lib : {"libproj", "libcurl", "libgnutls", "libsqlite3", "libtiff", "libQt6Gui",
-                            "libQt6DBus"})
+    for (const char* lib :
+         {"libproj", "libcurl", "libgnutls", "libsqlite3", "libtiff", "libQt6Gui", "libQt6DBus"})
         EXPECT_EQ(r.err.find(lib), std::string::npos) << lib;
 }
 

@@ -450,8 +450,8 @@ TEST(ContinuousSurvey, AGappedLogSolvesAsTheSameLogFilledBeforehand) {
     RawSamples gapped = sim.log.samples;
     const std::size_t mid = (span->begin + span->end) / 2;
     std::size_t counted = 0;
-    for (std::vector<double>* v : {&gapped.accelX, &gapped.accelY, &gapped.accelZ,
-                                   &gapped.gyroRate, &gapped.depth, &gapped.temperature}) {
+    for (std::vector<double>* v : {&gapped.accelX, &gapped.accelY, &gapped.accelZ, &gapped.gyroRate,
+                                   &gapped.depth, &gapped.temperature}) {
         if (v->size() != gapped.size())
             continue;
         const bool isCounted = v != &gapped.depth && v != &gapped.temperature;
@@ -463,13 +463,15 @@ TEST(ContinuousSurvey, AGappedLogSolvesAsTheSameLogFilledBeforehand) {
         counted += isCounted ? 1 : 0;
     }
     RawSamples filled = gapped;
-    for (std::vector<double>* v : {&filled.accelX, &filled.accelY, &filled.accelZ,
-                                   &filled.gyroRate, &filled.depth, &filled.temperature})
+    for (std::vector<double>* v : {&filled.accelX, &filled.accelY, &filled.accelZ, &filled.gyroRate,
+                                   &filled.depth, &filled.temperature})
         fillGaps(*v);
     const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
     const StationFix start = truthFix(sim, 0, 0.0);
-    const auto a = solveContinuous(gapped, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
-    const auto b = solveContinuous(filled, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
+    const auto a =
+        solveContinuous(gapped, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
+    const auto b =
+        solveContinuous(filled, *span, start, std::nullopt, earth, sim.log.probe.gyro, {});
     ASSERT_TRUE(a.ok()) << a.error();
     ASSERT_TRUE(b.ok()) << b.error();
     EXPECT_EQ(a->filledSamples, counted);

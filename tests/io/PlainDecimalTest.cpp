@@ -3,8 +3,8 @@
 // C library's strtod (glibc: correctly rounded, another implementation than fast_float and than
 // m / 10^k), compared bit for bit. Every other shape is left to the general parser (nullptr). And
 // through readLas: a file of random tokens of every shape (plain, exponent, '+' sign, more digits
-// than 15, NULL, -0) with CRLF line ends and no newline after the last row, read in pieces that split
-// rows anywhere, holds strtod's value of each token.
+// than 15, NULL, -0) with CRLF line ends and no newline after the last row, read in pieces that
+// split rows anywhere, holds strtod's value of each token.
 
 #include <gtest/gtest.h>
 
@@ -105,9 +105,9 @@ TEST(PlainDecimal, StopsAtABlankOrATab) {
 }
 
 TEST(PlainDecimal, OtherShapesAreLeftToTheGeneralParser) {
-    for (const std::string s : {"", "-", "+1", "+1.5", "1e5", "1.5E-3", ".5", "-.5", "1.", "1.5x",
-                                "1,5", "1.2.3", "0x10", "1234567890123456", "1.234567890123456",
-                                "nan", "inf", "-999.25abc", "1-2"}) {
+    for (const std::string s :
+         {"", "-", "+1", "+1.5", "1e5", "1.5E-3", ".5", "-.5", "1.", "1.5x", "1,5", "1.2.3", "0x10",
+          "1234567890123456", "1.234567890123456", "nan", "inf", "-999.25abc", "1-2"}) {
         double v = 0.0;
         EXPECT_EQ(parse(s, '.', v), nullptr) << "'" << s << "'";
     }
