@@ -28,6 +28,11 @@ inline bool isBlank(char c) {
     return c == ' ' || c == '\t';
 }
 
+/// madvise(MADV_HUGEPAGE) on the whole 2 MiB pages inside [data, data + bytes) where the system
+/// has it (Linux); nothing otherwise. Only a hint: the values and what is resident are unchanged
+/// (a huge page is faulted in whole, but only the pages of the reserved capacity are advised).
+void adviseHugePages(void* data, std::size_t bytes);
+
 enum class Kind { None, Version, Well, Curve, Parameter, Other, Data, Extra };
 
 class LasParser {
@@ -45,9 +50,13 @@ class LasParser {
     void streamFirstLines(const std::vector<TextLine>& lines);
     void streamLine(const TextLine& line) { sectionLine(line); }
     /// Room for about rows rows in every curve, so that growing never copies.
+    /// The columns' memory is offered to the kernel as transparent huge pages (adviseHugePages):
+    /// the page faults of filling them were half the parse's time on this project's machine.
     void reserveRows(std::size_t rows) {
-        for (LasCurve& c : file_.curves)
+        for (LasCurve& c : file_.curves) {
             c.values.reserve(rows);
+            adviseHugePages(c.values.data(), c.values.capacity() * sizeof(double));
+        }
     }
     [[nodiscard]] std::size_t rowsSoFar() const { return file_.rowCount(); }
     [[nodiscard]] std::size_t firstDataLine() const { return nextLine_; }

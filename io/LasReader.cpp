@@ -5,6 +5,10 @@
 
 #include "LasReader.h"
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -20,6 +24,20 @@
 namespace apsida::io {
 
 namespace detail {
+
+void adviseHugePages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+    const auto from = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t begin = (from + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t end = (from + bytes) & ~(kHuge - 1);
+    if (data != nullptr && end > begin)
+        ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
 
 /// The whole file at once (parseLas; files that cannot be streamed).
 LasFile LasParser::parse(std::string_view bytes) {
