@@ -260,6 +260,11 @@ bool LasParser::fastRow(std::string_view text, std::size_t lineNo) {
         if (p == end)
             return false;
         double v = 0.0;
+        if (const char* next = detail::parsePlainDecimal(p, end, numberFormat_.decimal_point, v)) {
+            rowValues_[k] = v;
+            p = next;
+            continue;
+        }
         const auto r = fast_float::from_chars_advanced(p, end, v, numberFormat_);
         if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr)) || !std::isfinite(v))
             return false;
