@@ -23,8 +23,8 @@ struct PlanWords {
         programme, kind, station, span, md, positions, dwell, formula, note, predicted, ellipse,
         method, rigTime, hours, minutes, verdict, meets, fails, binding, bindingH, bindingV,
         cheaper, shorterDwell, fewerStations, initial, closing, quadrantExtra, quadrantNeighbour,
-        intermediate, afterBridge, spanNote, more, sigmaA, allan, relative, chance,
-        metre, second, depth;
+        intermediate, afterBridge, spanNote, more, sigmaA, allan, relative, chance, metre, second,
+        depth;
 };
 
 PlanWords planWords(const QString& language) {
@@ -168,11 +168,13 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                   num(core::units::radToDeg(in.latitude), 4), w.tool, in.toolName.toHtmlEscaped(),
                   w.mode, p.mode == core::SurveyMode::Point ? w.point : w.continuous, w.tolerance,
                   w.horizontal,
-                  in.toleranceHorizontal ? num(*in.toleranceHorizontal, 2) + QStringLiteral(" ") + w.metre
-                                         : w.none,
+                  in.toleranceHorizontal
+                      ? num(*in.toleranceHorizontal, 2) + QStringLiteral(" ") + w.metre
+                      : w.none,
                   w.tvd,
-                  in.toleranceVertical ? num(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
-                                       : w.none);
+                  in.toleranceVertical
+                      ? num(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
+                      : w.none);
     const long seconds = std::lround(e.rigTime);
     h += QStringLiteral("<p><b>%1</b>: %2 %3 %4 %5; %6 %7 %8.</p>")
              .arg(w.rigTime)

@@ -193,8 +193,8 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
         out << "  chance that the true error at TD is within the tolerance:";
         if (options.toleranceHorizontal)
             out << " horizontal "
-                << formatFixed(100.0 * core::chanceWithinHorizontal(e, *options.toleranceHorizontal),
-                               1)
+                << formatFixed(
+                       100.0 * core::chanceWithinHorizontal(e, *options.toleranceHorizontal), 1)
                 << " %";
         if (options.toleranceVertical)
             out << (options.toleranceHorizontal ? "," : "") << " TVD "

@@ -110,8 +110,8 @@ double chanceWithinHorizontal(const ProgrammeEvaluation& evaluation, double tole
         const double t = lo + i * step;
         const double x = r * std::sin(t);
         const double z = (x - bx) / s1;
-        const double f = std::exp(-0.5 * z * z) / (s1 * std::sqrt(2.0 * units::kPi)) * across(x) * r *
-                         std::cos(t);
+        const double f = std::exp(-0.5 * z * z) / (s1 * std::sqrt(2.0 * units::kPi)) * across(x) *
+                         r * std::cos(t);
         sum += (i == 0 || i == n ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * f;
     }
     return std::clamp(sum * step / 3.0, 0.0, 1.0);
@@ -421,13 +421,13 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
     const std::vector<double> dwells = dwellsTried(settings.continuousDwells, lim.minDwell,
                                                    std::min(lim.maxDwell, out.allanDwell));
     out.speed = continuousSpeedLimit(tool);
-    const auto search = searchProgrammes(
-        static_cast<std::size_t>(settings.maxIntermediate) + 1, dwells.size(),
-        [&](std::size_t m, std::size_t di) {
-            return evaluateContinuousProgramme(plan, continuousDepths(plan, static_cast<int>(m)),
-                                               StationProgramme{settings.positions, dwells[di]},
-                                               out.speed, tool, settings);
-        });
+    const auto search = searchProgrammes(static_cast<std::size_t>(settings.maxIntermediate) + 1,
+                                         dwells.size(), [&](std::size_t m, std::size_t di) {
+                                             return evaluateContinuousProgramme(
+                                                 plan, continuousDepths(plan, static_cast<int>(m)),
+                                                 StationProgramme{settings.positions, dwells[di]},
+                                                 out.speed, tool, settings);
+                                         });
     if (!search)
         return Error{search.error()};
     const std::vector<Tried>& tried = search->tried;

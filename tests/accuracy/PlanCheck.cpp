@@ -311,18 +311,18 @@ int main(int argc, char** argv) {
                 evaluatePointProgramme(*plan, stationDepths(first, last, p->spacing),
                                        StationProgramme{chosen.positions, dwell}, tool, s);
             if (e)
-                programmes.push_back(programmeOf("dwell " + std::to_string(static_cast<int>(dwell)) +
-                                                     " s",
-                                                 *e, o.tolerance));
+                programmes.push_back(programmeOf(
+                    "dwell " + std::to_string(static_cast<int>(dwell)) + " s", *e, o.tolerance));
         }
         for (double spacing : s.spacings) {
             if (spacing == p->spacing)
                 continue;
-            Result<ProgrammeEvaluation> e = evaluatePointProgramme(
-                *plan, stationDepths(first, last, spacing), chosen, tool, s);
+            Result<ProgrammeEvaluation> e =
+                evaluatePointProgramme(*plan, stationDepths(first, last, spacing), chosen, tool, s);
             if (e)
-                programmes.push_back(programmeOf(
-                    "spacing " + std::to_string(static_cast<int>(spacing)) + " m", *e, o.tolerance));
+                programmes.push_back(
+                    programmeOf("spacing " + std::to_string(static_cast<int>(spacing)) + " m", *e,
+                                o.tolerance));
         }
     }
     std::printf(
@@ -354,14 +354,16 @@ int main(int argc, char** argv) {
             ok = false;
         // Calibration: the simulated share against the predicted chance, within the binomial
         // spread of N runs (3σ) and 5 points for the prediction's own approximations.
-        const double spread = 3.0 * std::sqrt(pr.predictedShare * (1.0 - pr.predictedShare) / o.runs);
+        const double spread =
+            3.0 * std::sqrt(pr.predictedShare * (1.0 - pr.predictedShare) / o.runs);
         ++calibrated;
         if (std::abs(share - pr.predictedShare) > spread + 0.05)
             ++outside;
     }
-    std::printf("calibration: %d of %d programmes' simulated share within 3 binomial sigma + 5 %% "
-                "of the predicted chance\n",
-                calibrated - outside, calibrated);
+    std::printf(
+        "calibration: %d of %d programmes' simulated share within 3 binomial sigma + 5 %% "
+        "of the predicted chance\n",
+        calibrated - outside, calibrated);
     if (outside > 0)
         ok = false;
     return o.check && !ok ? 1 : 0;

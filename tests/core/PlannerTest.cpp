@@ -247,8 +247,8 @@ TEST(SurveyPlanner, StationDepths) {
 
 /// An evaluation with only what the chances read: the 95 % plan ellipse at TD (semi-axes [m],
 /// major axis azimuth [deg]), the TVD half-width and minimum curvature's error (N, E, TVD).
-ProgrammeEvaluation evaluationWith(double major, double minor, double orientationDeg,
-                                   double tvd95, Eigen::Vector3d method) {
+ProgrammeEvaluation evaluationWith(double major, double minor, double orientationDeg, double tvd95,
+                                   Eigen::Vector3d method) {
     ProgrammeEvaluation e;
     PredictedPoint td;
     td.accuracy.horizontal = {major, minor, degToRad(orientationDeg)};
@@ -296,9 +296,9 @@ TEST(SurveyPlanner, ChanceWithinCountsTheBiasInItsOwnDirection) {
     EXPECT_GT(chanceWithinHorizontal(along, 8.0), 0.25);
     EXPECT_NEAR(chanceWithinHorizontal(along, 8.0), drawnChance(along, 8.0), 0.003);
     // The ellipse and the bias turned together: the same chance.
-    const auto turned = evaluationWith(9.79, 0.49, 120.0, 1.0,
-                                       {10.0 * std::cos(degToRad(120.0)),
-                                        10.0 * std::sin(degToRad(120.0)), 0.0});
+    const auto turned =
+        evaluationWith(9.79, 0.49, 120.0, 1.0,
+                       {10.0 * std::cos(degToRad(120.0)), 10.0 * std::sin(degToRad(120.0)), 0.0});
     EXPECT_NEAR(chanceWithinHorizontal(turned, 8.0), chanceWithinHorizontal(along, 8.0), 1e-6);
 }
 
@@ -318,9 +318,9 @@ TEST(SurveyPlanner, ChanceWithinVertical) {
     // TVD ± 1.96 m at 95 % (σ 1 m) and a bias of 1 m: P(|1 + e| ≤ 2) = Φ(1) − Φ(−3).
     const auto e = evaluationWith(1.0, 1.0, 0.0, kNormalScale95, {0.0, 0.0, 1.0});
     EXPECT_NEAR(chanceWithinVertical(e, 2.0), 0.8413447 - 0.0013499, 1e-6);
-    EXPECT_NEAR(chanceWithinVertical(evaluationWith(1, 1, 0, kNormalScale95, {0, 0, 0}),
-                                     kNormalScale95),
-                0.95, 1e-6);
+    EXPECT_NEAR(
+        chanceWithinVertical(evaluationWith(1, 1, 0, kNormalScale95, {0, 0, 0}), kNormalScale95),
+        0.95, 1e-6);
 }
 
 }  // namespace
