@@ -268,7 +268,7 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
             flags += (flags.isEmpty() ? QString() : QStringLiteral("; ")) + say.message(fl);
         h += row({QString::number(n), num(st.segment.depth, 2), st.ok ? w.ok : w.rejected,
                   QString::number(st.segment.positions.size()),
-                  r ? QString::fromUtf8(core::toString(r->formula).data()) : QString(),
+                  r ? say.formula(r->formula) : QString(),
                   r && r->azimuthDefined ? deg(r->azimuth.sigma) : QString(),
                   r ? num(core::units::radpsToDegph(r->earthRateCheck), 3) : QString(),
                   say.messages(st.reason), flags});

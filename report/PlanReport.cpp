@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "core/base/Units.h"
+#include "text/Wording.h"
 
 namespace apsida::report {
 
@@ -205,9 +206,7 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                  "<td align='right'>%4</td><td>%5</td><td align='right'>%6</td>"
                  "<td>%7</td></tr>")
                  .arg(w.station, num(s.measuredDepth, 1), QString::number(s.programme.positions),
-                      num(s.programme.dwell, 0),
-                      QString::fromUtf8(core::toString(s.formula).data(),
-                                        static_cast<qsizetype>(core::toString(s.formula).size())),
+                      num(s.programme.dwell, 0), text::Wording(in.language).formula(s.formula),
                       s.formula == core::AzimuthFormula::Vertical
                           ? QStringLiteral("—")
                           : num(core::units::radToDeg(s.sigmaAzimuth), 3),

@@ -132,6 +132,13 @@ QString Wording::andMore(std::size_t count) const {
     return translate(kContext, "and %1 more").arg(count);
 }
 
+QString Wording::formula(core::AzimuthFormula formula) const {
+    if (formula == core::AzimuthFormula::Vertical)
+        return translate(kContext, "vertical");
+    const std::string_view name = core::toString(formula);
+    return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
+
 QString uiLanguage() {
     QString lang;
     {

@@ -11,6 +11,7 @@
 #include <span>
 
 #include "core/base/Message.h"
+#include "core/station/StationSettings.h"
 #include "io/Warning.h"
 
 class QTranslator;
@@ -42,6 +43,9 @@ class Wording {
     [[nodiscard]] QString warning(const io::Warning& warning) const;
     /// "and N more" (the CLI's last warning line).
     [[nodiscard]] QString andMore(std::size_t count) const;
+    /// A station's azimuth formula as a table prints it: sin, tg and ml stay as they are (the
+    /// trade's symbols, in every language); a vertical station's "vertical" is translated.
+    [[nodiscard]] QString formula(core::AzimuthFormula formula) const;
 
     /// A source string of the context "apsida::text" in this language (the source itself when
     /// the catalogue has none).

@@ -20,6 +20,7 @@
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
 #include "run/Run.h"
+#include "text/Wording.h"
 
 namespace apsida::app {
 
@@ -312,10 +313,8 @@ void PlanDialog::showResult() {
             case core::StopNote::None:
                 break;
         }
-        const std::string_view formula = core::toString(s.formula);
         add({tr("station"), number(s.measuredDepth, 1), QString::number(s.programme.positions),
-             number(s.programme.dwell, 0),
-             QString::fromUtf8(formula.data(), static_cast<qsizetype>(formula.size())),
+             number(s.programme.dwell, 0), text::Wording().formula(s.formula),
              s.formula == core::AzimuthFormula::Vertical
                  ? QStringLiteral("—")
                  : number(core::units::radToDeg(s.sigmaAzimuth), 3),

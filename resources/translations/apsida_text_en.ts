@@ -232,6 +232,10 @@
         <translation>: </translation>
     </message>
     <message>
+        <source>vertical</source>
+        <translation>vertical</translation>
+    </message>
+    <message>
         <source>and %1 more</source>
         <translation>and %1 more</translation>
     </message>

@@ -232,6 +232,10 @@
         <translation>: </translation>
     </message>
     <message>
+        <source>vertical</source>
+        <translation>вертикаль</translation>
+    </message>
+    <message>
         <source>and %1 more</source>
         <translation>и ещё %1</translation>
     </message>

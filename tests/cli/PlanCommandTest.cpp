@@ -198,12 +198,17 @@ TEST(PlanCommand, BadInputExitsTwoWithTheLine) {
 TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
     if (std::system("command -v pdftotext >/dev/null 2>&1") != 0)
         GTEST_SKIP() << "poppler-utils not installed";
-    const auto words = [](const std::string& lang) {
-        const fs::path dir = freshDir("apsida-plan-lang-" + lang);
+    // The deviated well's programme has vertical stations (their formula is worded, not coded).
+    const auto words = [](const std::string& lang, const std::string& plan = "bystrinskoye-690") {
+        const fs::path dir = freshDir("apsida-plan-lang-" + lang + "-" + plan);
         const std::string pdf = (dir / "plan.pdf").string();
-        const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
-                                   "--tolerance-h", "1.1", "--tolerance-tvd", "1", "--out",
-                                   dir.string(), "--report", pdf, "--lang", lang});
+        const CliRun run =
+            plan == "bystrinskoye-690"
+                ? runCli({"plan", kPlans + plan + ".csv", "--latitude", "61.1", "--tolerance-h",
+                          "1.1", "--tolerance-tvd", "1", "--out", dir.string(), "--report", pdf,
+                          "--lang", lang})
+                : runCli({"plan", kPlans + plan + ".csv", "--latitude", "61", "--tolerance-h", "8",
+                          "--out", dir.string(), "--report", pdf, "--lang", lang});
         EXPECT_EQ(run.exitCode, 0) << run.err;
         const std::string txt = (dir / "plan.txt").string();
         EXPECT_EQ(std::system(("pdftotext -layout '" + pdf + "' '" + txt + "'").c_str()), 0);
@@ -211,14 +216,21 @@ TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
         if (lang == "ru") {
             EXPECT_NE(text.find("в пределах допуска: по горизонтали"), std::string::npos) << text;
         }
-        return apsida::test::latinWordsOutside(text,
-                                               apsida::test::latinWordsOf("bystrinskoye-690.csv"));
+        if (lang == "ru" && plan != "bystrinskoye-690") {
+            EXPECT_NE(text.find("вертикаль"), std::string::npos) << text;
+        }
+        // The plan's file name and the contract's programme.csv (cli.md) are names, not words.
+        return apsida::test::latinWordsOutside(
+            text, apsida::test::latinWordsOf(plan + ".csv programme.csv"));
     };
-    const std::set<std::string> ru = words("ru");
-    std::string list;
-    for (const std::string& w : ru)
-        list += w + " ";
-    EXPECT_TRUE(ru.empty()) << "Latin words in the Russian programme: " << list;
+    for (const std::string plan : {"bystrinskoye-690", "deviated-2700"}) {
+        const std::set<std::string> ru = words("ru", plan);
+        std::string list;
+        for (const std::string& w : ru)
+            list += w + " ";
+        EXPECT_TRUE(ru.empty()) << "Latin words in the Russian programme of " << plan << ": "
+                                << list;
+    }
     EXPECT_GT(words("en").size(), 10U);
 }
 

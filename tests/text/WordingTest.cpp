@@ -81,6 +81,14 @@ TEST(Wording, TheValuesLandInTheirPlaces) {
     EXPECT_EQ(en.warning(w), QStringLiteral("mnemonic '%2' repeated; read as 'OPER:1'"));
 }
 
+TEST(Wording, FormulaNamesStayButVerticalIsWorded) {
+    const Wording ru(QStringLiteral("ru")), en(QStringLiteral("en"));
+    EXPECT_EQ(ru.formula(core::AzimuthFormula::Vertical), QStringLiteral("вертикаль"));
+    EXPECT_EQ(en.formula(core::AzimuthFormula::Vertical), QStringLiteral("vertical"));
+    EXPECT_EQ(ru.formula(core::AzimuthFormula::Sin), QStringLiteral("sin"));
+    EXPECT_EQ(ru.formula(core::AzimuthFormula::Tg), QStringLiteral("tg"));
+}
+
 TEST(Wording, AnUnwordedMessageKeepsCoresText) {
     EXPECT_EQ(Wording(QStringLiteral("ru")).message(core::unworded("inner error")),
               QStringLiteral("inner error"));
