@@ -11,12 +11,16 @@ scripts/install-deps.sh
 xvfb_pid=""
 cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true; }
 trap cleanup EXIT
+# -noreset: by default the server resets when its last client leaves, and a test that connects
+# during the reset fails with "could not connect to display" (xorg/xserver#1102) — with two test
+# processes at a time that moment comes often enough to fail a run now and then.
 if [ -z "${DISPLAY:-}" ]; then
   display=":$(( (RANDOM % 400) + 100 ))"
-  Xvfb "$display" -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
+  Xvfb "$display" -screen 0 1280x1024x24 -nolisten tcp -noreset >/dev/null 2>&1 &
   xvfb_pid=$!
   export DISPLAY="$display"
-  sleep 1
+  # Ready when its socket is there (a loaded machine takes longer than a second).
+  for _ in $(seq 100); do [ -S "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
 fi
 
 echo "== strict release build, all tests"
