@@ -342,6 +342,16 @@ void PlanDialog::showResult() {
         verdict += QLatin1Char(' ') + (e.binding == core::Binding::Vertical
                                            ? tr("Binding: the TVD tolerance.")
                                            : tr("Binding: the horizontal tolerance."));
+    // The chance that the true error at TD lies within each tolerance given (SurveyPlanner.h).
+    if (toleranceH_->value() > 0.0)
+        verdict +=
+            QLatin1Char(' ') +
+            tr("Chance within the horizontal tolerance: %1 %.")
+                .arg(number(100.0 * core::chanceWithinHorizontal(e, toleranceH_->value()), 1));
+    if (toleranceV_->value() > 0.0)
+        verdict += QLatin1Char(' ') +
+                   tr("Chance within the TVD tolerance: %1 %.")
+                       .arg(number(100.0 * core::chanceWithinVertical(e, toleranceV_->value()), 1));
     verdict_->setText(verdict);
 }
 

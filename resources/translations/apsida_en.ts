@@ -1192,6 +1192,14 @@ Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Chance within the horizontal tolerance: %1 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Chance within the TVD tolerance: %1 %.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Predicted against achieved (the open run)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -1236,6 +1236,14 @@ grid %4
         <translation>Определяющее ограничение: допуск по горизонтали.</translation>
     </message>
     <message>
+        <source>Chance within the horizontal tolerance: %1 %.</source>
+        <translation>Вероятность попасть в допуск по горизонтали: %1 %.</translation>
+    </message>
+    <message>
+        <source>Chance within the TVD tolerance: %1 %.</source>
+        <translation>Вероятность попасть в допуск по вертикали: %1 %.</translation>
+    </message>
+    <message>
         <source>Predicted against achieved (the open run)</source>
         <translation>Прогноз и фактическая точность (открытый замер)</translation>
     </message>

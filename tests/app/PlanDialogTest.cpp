@@ -46,6 +46,13 @@ TEST(PlanDialog, ShowsTheProgrammeTheCliComputes) {
     EXPECT_TRUE(dialog.plan()->meets);
     EXPECT_TRUE(dialog.verdictText().contains(QStringLiteral("meets")))
         << dialog.verdictText().toStdString();
+    // The chance within the tolerance, as the CLI prints it (99.3 % for this plan at 1.1 m).
+    const QString chance =
+        QStringLiteral("Chance within the horizontal tolerance: %1 %.")
+            .arg(QString::number(100.0 * core::chanceWithinHorizontal(expected->programme, 1.1),
+                                 'f', 1));
+    EXPECT_TRUE(dialog.verdictText().contains(chance)) << dialog.verdictText().toStdString();
+    EXPECT_FALSE(dialog.verdictText().contains(QStringLiteral("TVD tolerance:")));
 }
 
 TEST(PlanDialog, NoProgrammeMeetsAndABadPlan) {
