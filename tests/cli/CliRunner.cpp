@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -166,6 +167,21 @@ std::string readText(const std::string& path) {
     std::ostringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+CliRun tracedRun(const std::vector<std::string>& args) {
+    ::setenv("LD_DEBUG", "files", 1);
+    CliRun r = runCli(args, 120);
+    ::unsetenv("LD_DEBUG");
+    return r;
+}
+
+std::filesystem::path scratchPath(const std::string& prefix, const std::string& name) {
+    const std::filesystem::path p =
+        std::filesystem::temp_directory_path() /
+        ("apsida-" + prefix + "-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(p);
+    return p;
 }
 
 }  // namespace apsida::cli::test

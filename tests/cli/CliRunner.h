@@ -2,6 +2,7 @@
 // Runs apsida-cli as a child process (posix_spawn), its standard output and error redirected to
 // temporary files, and returns what it printed and how it ended.
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +19,12 @@ struct CliRun {
 
 /// Runs APSIDA_CLI with args (stdin from /dev/null) and waits at most timeoutSeconds.
 CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds = 60);
+
+/// runCli with the dynamic loader's trace of what it maps (LD_DEBUG=files) on standard error.
+CliRun tracedRun(const std::vector<std::string>& args);
+
+/// A fresh, empty path in the temp directory: "apsida-<prefix>-<name>-<pid>" (not created).
+std::filesystem::path scratchPath(const std::string& prefix, const std::string& name);
 
 /// Splits text into lines at '\n' (a final newline ends the last line, it does not start one).
 std::vector<std::string> splitLines(const std::string& text);

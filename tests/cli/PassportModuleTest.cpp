@@ -21,18 +21,7 @@ namespace fs = std::filesystem;
 const std::string kSample = std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations.las";
 
 fs::path scratch(const std::string& name) {
-    const fs::path p =
-        fs::temp_directory_path() / ("apsida-module-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    return p;
-}
-
-/// The run's stderr with the loader's trace of what it mapped.
-CliRun tracedRun(const std::vector<std::string>& args) {
-    ::setenv("LD_DEBUG", "files", 1);
-    CliRun r = runCli(args, 120);
-    ::unsetenv("LD_DEBUG");
-    return r;
+    return scratchPath("module", name);
 }
 
 TEST(PassportModule, AProcessRunWithoutAPassportMapsNoQtGui) {

@@ -20,17 +20,7 @@ namespace fs = std::filesystem;
 const std::string kSample = std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations.las";
 
 fs::path scratch(const std::string& name) {
-    const fs::path p =
-        fs::temp_directory_path() / ("apsida-proj-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    return p;
-}
-
-CliRun tracedRun(const std::vector<std::string>& args) {
-    ::setenv("LD_DEBUG", "files", 1);
-    CliRun r = runCli(args, 120);
-    ::unsetenv("LD_DEBUG");
-    return r;
+    return scratchPath("proj", name);
 }
 
 TEST(ProjLoad, VersionMapsNeitherProjNorItsNetworkLibraries) {
