@@ -88,10 +88,14 @@ double twiceSmoothedShare(double n) {
 }  // namespace
 
 double accelerometerNoiseOf(const RawSamples& samples) {
+    // At most ~100 000 differences per curve, evenly strided: the median of that many is within
+    // a fraction of a per cent of the whole log's, and a 6-hour log needs no copy of its curves.
+    constexpr std::size_t kMaxPerCurve = 100000;
+    const std::size_t stride = std::max<std::size_t>(1, samples.size() / kMaxPerCurve);
     std::vector<double> d;
-    d.reserve(2 * samples.size());
+    d.reserve(2 * (samples.size() / stride + 1));
     for (const std::vector<double>* v : {&samples.accelX, &samples.accelY})
-        for (std::size_t k = 1; k < v->size(); ++k) {
+        for (std::size_t k = 1; k < v->size(); k += stride) {
             const double x = (*v)[k] - (*v)[k - 1];
             if (std::isfinite(x))
                 d.push_back(std::abs(x));

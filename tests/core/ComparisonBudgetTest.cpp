@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 
 #include "core/processing/Processing.h"
@@ -106,6 +108,21 @@ TEST(ComparisonBudget, NoiseOfTheAccelerometersFromTheLog) {
     s.accelY = s.accelX;
     EXPECT_NEAR(accelerometerNoiseOf(s), 2e-3 / (0.6744897501960817 * std::sqrt(2.0)), 1e-12);
     EXPECT_EQ(accelerometerNoiseOf(RawSamples{}), 0.0);
+}
+
+// A long log (more samples than the estimator strides over): white noise of σ 1 mg comes back
+// within 1.5 %, read from a strided subset rather than a copy of every difference.
+TEST(ComparisonBudget, NoiseOfALongLogFromAStridedSubset) {
+    RawSamples s;
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g(0.0, 1e-3);
+    constexpr int n = 1200000;
+    for (int i = 0; i < n; ++i) {
+        s.time.push_back(0.01 * i);
+        s.accelX.push_back(g(rng));
+        s.accelY.push_back(g(rng));
+    }
+    EXPECT_NEAR(accelerometerNoiseOf(s), 1e-3, 1.5e-5);
 }
 
 }  // namespace
