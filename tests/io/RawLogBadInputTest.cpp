@@ -33,13 +33,8 @@ void PrintTo(const Expected& e, std::ostream* os) {
 }
 
 std::vector<Expected> expectedTable() {
-    std::ifstream in(kBad / "EXPECTED.csv");
     std::vector<Expected> rows;
-    std::string line;
-    std::getline(in, line);  // the column names
-    while (std::getline(in, line)) {
-        if (line.empty())
-            continue;
+    for (const std::string& line : test::expectedRows(kBad / "EXPECTED.csv")) {
         const auto a = line.find(',');
         const auto b = line.find(',', a + 1);
         rows.push_back(

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "TestSupport.h"
 #include "io/RawLogReader.h"
 #include "io/Warning.h"
 
@@ -34,13 +35,8 @@ void PrintTo(const Expected& e, std::ostream* os) {
 }
 
 std::vector<Expected> table() {
-    std::ifstream in(kWarn / "EXPECTED.csv");
     std::vector<Expected> rows;
-    std::string line;
-    std::getline(in, line);  // the column names
-    while (std::getline(in, line)) {
-        if (line.empty())
-            continue;
+    for (const std::string& line : test::expectedRows(kWarn / "EXPECTED.csv")) {
         // file,line,kind,fragment,samples: the fragment may hold commas, the rest do not.
         const auto c1 = line.find(','), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
         const auto last = line.rfind(',');

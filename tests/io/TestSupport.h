@@ -1,9 +1,13 @@
 #pragma once
-// Helpers shared by the io tests: the message of the InputError a call throws.
+// Helpers shared by the io tests: the message of the InputError a call throws; the rows of a
+// folder's EXPECTED.csv.
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "io/InputError.h"
 
@@ -35,6 +39,20 @@ long inputErrorLineOf(F&& f) {
     } catch (...) {
     }
     return -1;
+}
+
+/// The data rows of a table of expected results (one header row, blank lines skipped), as text:
+/// each test splits its own columns.
+inline std::vector<std::string> expectedRows(const std::filesystem::path& csv) {
+    std::ifstream in(csv);
+    EXPECT_TRUE(in) << csv;
+    std::vector<std::string> rows;
+    std::string line;
+    std::getline(in, line);  // the column names
+    while (std::getline(in, line))
+        if (!line.empty())
+            rows.push_back(line);
+    return rows;
 }
 
 }  // namespace apsida::io::test
