@@ -279,10 +279,13 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
 
     if (!run.comparison.empty()) {
         h += QStringLiteral("<h3>%1</h3>").arg(esc(w.inOut)) + tableStart();
-        h += headerRow({w.md, w.dInc, w.dAz, w.accepted});
+        // The trade's acceptance and the band the run's own budget expects (RunComparison.h).
+        h += headerRow({w.md, w.dInc, w.dAz, w.accepted, w.sigmaDAz, w.withinExpected});
         for (const core::ComparisonRow& c : run.comparison)
             h += row({num(c.measuredDepth, 2), deg(c.inclinationDifference, 3),
-                      deg(c.azimuthDifference, 3), c.accepted ? w.yes : w.no});
+                      deg(c.azimuthDifference, 3), c.accepted ? w.yes : w.no,
+                      c.expectedStated ? deg(c.azimuthDifferenceSigma, 3) : w.none,
+                      c.expectedStated ? (c.withinExpected ? w.yes : w.no) : w.none});
         h += QStringLiteral("</table>");
     }
     if (anyWhipstock) {

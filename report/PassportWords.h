@@ -13,7 +13,8 @@ struct PassportWords {
         ground, inclinometry, md, inc, azTrue, azGrid, tvd, stretch, absDepth, north, east, disp,
         dispAz, dls, qcTitle, station, status, positions, formula, why, sigmaAz, earthRate, flags,
         inOut, whipstock, heading, toolface, sigma, plots, plan, section, azError, rose, settings,
-        version, ok, rejected, none, page, dInc, dAz, accepted, yes, no, metre;
+        version, ok, rejected, none, page, dInc, dAz, accepted, yes, no, metre, sigmaDAz,
+        withinExpected;
     // The accuracy statement: title, table columns, the sources, the sentences (with %n).
     QString accuracy, accSource, accStation, accContinuous, accMajor, accMinor, accMajorAz,
         accHighSide, accLateral, accSigmaTvd, accTvd95, accModel, accConfidence, accAxes, accRows,

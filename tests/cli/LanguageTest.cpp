@@ -21,6 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kSample = std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations.las";
+const std::string kInOut = std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-inout.las";
 const std::string kRepeated = std::string(APSIDA_TEST_DATA_DIR) + "/rawlog/warn/time-repeated.las";
 
 bool have(const char* tool) {
@@ -93,6 +94,11 @@ TEST(Language, TheRussianPassportHasNoLatinWordOutsideTheAllowList) {
     expectNoLatinWords(sample);
     const Passport odd = passport(kRepeated, "ru", "odd");
     expectNoLatinWords(odd);
+    // The in-run / out-run sample: the comparison with its expected band, in Russian too.
+    const Passport inout = passport(kInOut, "ru", "inout");
+    EXPECT_NE(inout.text.find("ожидаемое σ ΔАз"), std::string::npos) << inout.text;
+    EXPECT_NE(inout.text.find("в пределах ±2σ"), std::string::npos);
+    expectNoLatinWords(inout);
 }
 
 // The check can fail: the English passport of the same run is full of Latin words.
