@@ -8,6 +8,7 @@ add_executable(apsida-cli
   SummaryCommand.cpp
   TrajectoryCommand.cpp
   UncertaintyCommand.cpp
+  ${PROJECT_SOURCE_DIR}/app/LargeBlocks.cpp
 )
 target_include_directories(apsida-cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida-cli PRIVATE apsida_run apsida_text apsida_io apsida_geodesy apsida_core CLI11::CLI11

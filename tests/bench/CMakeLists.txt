@@ -12,6 +12,6 @@ target_link_libraries(apsida_bench PRIVATE apsida_core apsida_io benchmark::benc
 apsida_target_options(apsida_bench)
 
 # Peak resident memory of reading a raw log (docs/PERFORMANCE.md).
-add_executable(apsida_rss_probe RssProbe.cpp)
+add_executable(apsida_rss_probe RssProbe.cpp ${PROJECT_SOURCE_DIR}/app/LargeBlocks.cpp)
 target_link_libraries(apsida_rss_probe PRIVATE apsida_io apsida_core)
 apsida_target_options(apsida_rss_probe)
