@@ -35,7 +35,8 @@ add_library(apsida_io STATIC
 )
 add_library(apsida::io ALIAS apsida_io)
 target_include_directories(apsida_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float nlohmann_json::nlohmann_json)
+target_link_libraries(apsida_io PUBLIC apsida_core PRIVATE FastFloat::fast_float nlohmann_json::nlohmann_json
+                      Threads::Threads)
 # The exports of a processed run (reports and exchange): WITSML through pugixml.
 target_link_libraries(apsida_io PRIVATE pugixml::pugixml)
 apsida_target_options(apsida_io)

@@ -1,6 +1,9 @@
 #include "FileBytes.h"
 
+#include <sys/types.h>
+
 #include <filesystem>
+#include <limits>
 #include <system_error>
 
 #include "InputError.h"
@@ -24,6 +27,12 @@ std::size_t InputFile::readInto(std::string& buffer, std::size_t n) {
     if (got < n && std::ferror(file_.get()))
         throw InputError(path_, "cannot read the file");
     return got;
+}
+
+void InputFile::seek(std::uint64_t offset) {
+    if (offset > static_cast<std::uint64_t>(std::numeric_limits<off_t>::max()) ||
+        ::fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0)
+        throw InputError(path_, "cannot read the file");
 }
 
 std::optional<std::uintmax_t> InputFile::size() const {

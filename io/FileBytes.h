@@ -24,6 +24,10 @@ class InputFile {
     /// end of the file. Throws InputError when the file cannot be read.
     std::size_t readInto(std::string& buffer, std::size_t n);
 
+    /// The next read starts at offset [bytes from the file's start]. Throws InputError when the
+    /// file cannot be positioned.
+    void seek(std::uint64_t offset);
+
     /// The size of the file [bytes] when the file system tells it.
     [[nodiscard]] std::optional<std::uintmax_t> size() const;
     [[nodiscard]] const std::string& path() const { return path_; }

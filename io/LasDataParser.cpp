@@ -242,44 +242,66 @@ void LasParser::beginData() {
     }
     fastRows_ = !file_.wrapped && delimiter_ == ' ' &&
                 std::find(isText_.begin(), isText_.end(), true) == isText_.end();
-    numberFormat_ =
+    plain_.curves = file_.curves.size();
+    plain_.number =
         fast_float::parse_options(fast_float::chars_format::general, commaDecimal_ ? ',' : '.');
+    plain_.hasNull = hasNull_;
+    plain_.nullValue = nullValue_;
     rowValues_.resize(file_.curves.size());
 }
 
-/// The common row: exactly one plain number per curve, blank-delimited. Nothing is stored
-/// unless the whole row reads so; anything else (NULL words, run-on numbers, a '+' sign, a
-/// wrong count) is left to the general path and its messages.
-bool LasParser::fastRow(std::string_view text, std::size_t lineNo) {
+bool parsePlainRow(const PlainRowFormat& format, std::string_view text, double* out) {
     const char* p = text.data();
     const char* const end = p + text.size();
-    const std::size_t n = rowValues_.size();
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < format.curves; ++k) {
         while (p < end && isBlank(*p))
             ++p;
         if (p == end)
             return false;
         double v = 0.0;
-        if (const char* next = detail::parsePlainDecimal(p, end, numberFormat_.decimal_point, v)) {
-            rowValues_[k] = v;
+        if (const char* next = parsePlainDecimal(p, end, format.number.decimal_point, v)) {
             p = next;
-            continue;
+        } else {
+            const auto r = fast_float::from_chars_advanced(p, end, v, format.number);
+            if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr)) || !std::isfinite(v))
+                return false;
+            p = r.ptr;
         }
-        const auto r = fast_float::from_chars_advanced(p, end, v, numberFormat_);
-        if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr)) || !std::isfinite(v))
-            return false;
-        rowValues_[k] = v;
-        p = r.ptr;
+        out[k] = format.hasNull && v == format.nullValue ? kNaN : v;
     }
     while (p < end && isBlank(*p))
         ++p;
-    if (p != end)
+    return p == end;
+}
+
+std::optional<PlainRowFormat> LasParser::plainRows() const {
+    if (!streaming_ || !fastRows_ || shortRow_ || !record_.empty() || kind_ != Kind::Data ||
+        dataDone_)
+        return std::nullopt;
+    return plain_;
+}
+
+void LasParser::appendPlainRows(std::vector<std::vector<double>>&& columns,
+                                std::size_t firstLine) {
+    if (columns.empty() || columns.front().empty())
+        return;
+    file_.rowLines.add(file_.curves[0].values.size(), firstLine);
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+        std::vector<double>& into = file_.curves[k].values;
+        into.insert(into.end(), columns[k].begin(), columns[k].end());
+        std::vector<double>().swap(columns[k]);  // its memory, not only its values
+    }
+}
+
+/// The common row (parsePlainRow). Nothing is stored unless the whole row reads so; anything
+/// else (NULL words, run-on numbers, a '+' sign, a wrong count) is left to the general path and
+/// its messages.
+bool LasParser::fastRow(std::string_view text, std::size_t lineNo) {
+    if (!parsePlainRow(plain_, text, rowValues_.data()))
         return false;
     file_.rowLines.add(file_.curves[0].values.size(), lineNo);
-    for (std::size_t k = 0; k < n; ++k) {
-        const double v = rowValues_[k];
-        file_.curves[k].values.push_back(hasNull_ && v == nullValue_ ? kNaN : v);
-    }
+    for (std::size_t k = 0; k < rowValues_.size(); ++k)
+        file_.curves[k].values.push_back(rowValues_[k]);
     return true;
 }
 

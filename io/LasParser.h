@@ -35,6 +35,21 @@ void adviseHugePages(void* data, std::size_t bytes);
 
 enum class Kind { None, Version, Well, Curve, Parameter, Other, Data, Extra };
 
+/// What reading a plain row needs (LasParser::plainRows): away from the parser, so that the
+/// streamed read's worker threads (io/LasReader.cpp) read their parts of the ~A section with it.
+struct PlainRowFormat {
+    std::size_t curves = 0;
+    fast_float::parse_options number;
+    bool hasNull = false;
+    double nullValue = 0.0;
+};
+
+/// A plain row: exactly one number per curve, blank-delimited, no NULL word, '+' sign or run-on
+/// number, every value finite. Its values go to out[0 .. curves), the declared NULL as NaN; false
+/// (out then undefined) for any other row, which the parser's general path reads with its
+/// messages.
+bool parsePlainRow(const PlainRowFormat& format, std::string_view text, double* out);
+
 class LasParser {
   public:
     LasParser(std::string path, const LasReadOptions& options)
@@ -59,6 +74,14 @@ class LasParser {
         }
     }
     [[nodiscard]] std::size_t rowsSoFar() const { return file_.rowCount(); }
+    /// The plain-row format while the next data line may be read by parsePlainRow with the
+    /// same effect as by the parser (streaming, inside the ~A section, no short row or wrapped
+    /// record pending); nothing otherwise.
+    [[nodiscard]] std::optional<PlainRowFormat> plainRows() const;
+    /// Appends the rows read elsewhere by parsePlainRow (columns[k]: curve k's values, all of
+    /// one length) as if read here, the first from firstLine and the rest on the lines after it.
+    /// Each column is let go once copied (the peak memory of a long log's read).
+    void appendPlainRows(std::vector<std::vector<double>>&& columns, std::size_t firstLine);
     [[nodiscard]] std::size_t firstDataLine() const { return nextLine_; }
     LasFile finishStream() {
         finishData();
@@ -117,7 +140,7 @@ class LasParser {
     bool streaming_ = false;
     std::size_t nextLine_ = 1;
     bool fastRows_ = false;
-    fast_float::parse_options numberFormat_;
+    PlainRowFormat plain_;
     std::vector<double> rowValues_;
     std::vector<std::string> record_;
     std::size_t recordLine_ = 0;

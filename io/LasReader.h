@@ -51,9 +51,14 @@ LasFile readLas(const std::string& path, const LasReadOptions& options = {});
 
 /// readLas with the file read in pieces of chunkBytes (readLas: 1 MiB); the decimal mark is
 /// detected from the first detectBytes of the ~A section (readLas: 1 MiB; parseLas: all of it).
-/// For the tests and the fuzzer, which check that the pieces' boundaries change nothing.
+/// The data after those first bytes are cut into up to maxParts parts (0: one per core, at most
+/// 8) of at least partBytes (readLas: 4 MiB); each part but the first has its plain rows read
+/// by a thread of its own and taken in order, the rest of it read in order as ever.
+/// For the tests and the fuzzer, which check that the pieces' and the parts' boundaries change
+/// nothing.
 LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
-                       std::size_t chunkBytes, std::size_t detectBytes = std::size_t{1} << 20);
+                       std::size_t chunkBytes, std::size_t detectBytes = std::size_t{1} << 20,
+                       std::size_t partBytes = std::size_t{4} << 20, std::size_t maxParts = 0);
 
 /// Parses bytes as if read from a file named path.
 LasFile parseLas(std::string_view bytes, const std::string& path,
