@@ -33,3 +33,9 @@ target_compile_definitions(apsida_cli_tests PRIVATE
 add_dependencies(apsida_cli_tests apsida-cli)
 apsida_target_options(apsida_cli_tests)
 apsida_add_gtest(apsida_cli_tests cli)
+
+# apsida_large_blocks_tests: the programs' operator new (app/LargeBlocks.cpp). Label `cli`.
+add_executable(apsida_large_blocks_tests LargeBlocksTest.cpp ${PROJECT_SOURCE_DIR}/app/LargeBlocks.cpp)
+target_link_libraries(apsida_large_blocks_tests PRIVATE GTest::gtest_main)
+apsida_target_options(apsida_large_blocks_tests)
+apsida_add_gtest(apsida_large_blocks_tests cli)
