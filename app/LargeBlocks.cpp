@@ -35,7 +35,7 @@ constexpr std::size_t kLargeBytes = std::size_t{1} << 20;
 constexpr std::uint64_t kTag = 0x41707369644c4267ULL;  // "ApsidLBg"
 
 struct Header {
-    std::uint64_t tag;  // kTag ^ the block's address
+    std::uint64_t tag;        // kTag ^ the block's address
     std::size_t mappedBytes;  // from the header page to the end of the block
     std::uint64_t spare[2];
 };

@@ -281,8 +281,7 @@ std::optional<PlainRowFormat> LasParser::plainRows() const {
     return plain_;
 }
 
-void LasParser::appendPlainRows(std::vector<std::vector<double>>&& columns,
-                                std::size_t firstLine) {
+void LasParser::appendPlainRows(std::vector<std::vector<double>>&& columns, std::size_t firstLine) {
     if (columns.empty() || columns.front().empty())
         return;
     file_.rowLines.add(file_.curves[0].values.size(), firstLine);

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -60,8 +61,8 @@ LasFile LasParser::parse(std::string_view bytes) {
 }  // namespace detail
 
 using detail::LasParser;
-using detail::PlainRowFormat;
 using detail::parsePlainRow;
+using detail::PlainRowFormat;
 
 LasFile parseLas(std::string_view bytes, const std::string& path, const LasReadOptions& options) {
     return LasParser(path, options).parse(bytes);
@@ -141,7 +142,7 @@ struct PlainPart {
     std::uint64_t to = kToTheEnd;
     std::size_t reserveRows = 16;  ///< room in each column (from the first rows' bytes per row)
     // What the thread found:
-    bool usable = false;     ///< false: nothing to take (an error, or no line starts in the part)
+    bool usable = false;      ///< false: nothing to take (an error, or no line starts in the part)
     std::uint64_t start = 0;  ///< the offset of the part's first line
     std::uint64_t stop = 0;   ///< the offset of the first line not read
     std::size_t rows = 0;     ///< plain rows read from start, one per line
@@ -202,8 +203,8 @@ void readPlainPart(const std::string& path, const PlainRowFormat& format, std::s
                 more();
                 continue;
             }
-            const std::size_t lf = static_cast<std::size_t>(static_cast<const char*>(hit) -
-                                                            buffer.data());
+            const std::size_t lf =
+                static_cast<std::size_t>(static_cast<const char*>(hit) - buffer.data());
             std::string_view line(buffer.data() + pos, lf - pos);
             if (!line.empty() && line.back() == '\r')
                 line.remove_suffix(1);
@@ -235,10 +236,18 @@ class PartReaders {
                 t.join();
         }
     }
+    /// The k-th part's thread (k from 0, in order); none when the system has no thread to give
+    /// (then the part stays unusable and is read in order).
     void start(const std::string& path, const PlainRowFormat& format, std::size_t chunk,
                PlainPart& part) {
-        threads_.emplace_back(
-            [&path, format, chunk, &part, this] { readPlainPart(path, format, chunk, part, stop_); });
+        threads_.emplace_back();
+        try {
+            threads_.back() = std::thread([&path, format, chunk, &part, this] {
+                readPlainPart(path, format, chunk, part, stop_);
+            });
+        } catch (const std::system_error&) {
+            part.usable = false;
+        }
     }
     void join(std::size_t k) {
         if (threads_[k].joinable())
@@ -319,11 +328,11 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     double rowsPerByte = 0.0;
     if (!atEnd && used > 0 && fileSize && *fileSize > bufferAt + used) {
         rowsPerByte = static_cast<double>(parser.rowsSoFar()) / static_cast<double>(used);
-        parser.reserveRows(parser.rowsSoFar() +
-                           static_cast<std::size_t>(rowsPerByte * 1.02 *
-                                                    static_cast<double>(*fileSize - bufferAt -
-                                                                        used)) +
-                           16);
+        parser.reserveRows(
+            parser.rowsSoFar() +
+            static_cast<std::size_t>(rowsPerByte * 1.02 *
+                                     static_cast<double>(*fileSize - bufferAt - used)) +
+            16);
     }
     buffer.erase(0, used);
     bufferAt += used;
@@ -335,9 +344,9 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
                                            ? static_cast<std::size_t>(std::min<std::uint64_t>(
                                                  limit - bufferAt, buffer.size() + 1))
                                            : 0;
-            const std::size_t n = forEachLineBefore(
-                buffer, number, atEnd, before,
-                [&](const TextLine& line) { parser.streamLine(line); });
+            const std::size_t n =
+                forEachLineBefore(buffer, number, atEnd, before,
+                                  [&](const TextLine& line) { parser.streamLine(line); });
             buffer.erase(0, n);
             bufferAt += n;
             if (atEnd || bufferAt >= limit)
@@ -350,9 +359,9 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     // the first part; then each part taken in order if the parser can take its rows as they
     // are, the rest of the part (from its first row that is not plain) read here.
     const std::uint64_t rest = fileSize && *fileSize > bufferAt ? *fileSize - bufferAt : 0;
-    std::size_t parts = maxParts != 0 ? maxParts
-                                      : std::clamp<std::size_t>(std::thread::hardware_concurrency(),
-                                                                1, kMaxParts);
+    std::size_t parts =
+        maxParts != 0 ? maxParts
+                      : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kMaxParts);
     parts = std::min<std::size_t>(parts, rest / std::max<std::size_t>(partBytes, 1));
     const std::optional<PlainRowFormat> plain = parser.plainRows();
     if (atEnd || parts < 2 || !plain) {
@@ -363,9 +372,8 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     for (std::size_t j = 1; j < parts; ++j) {
         part[j].from = bufferAt + rest * j / parts;
         part[j].to = j + 1 < parts ? bufferAt + rest * (j + 1) / parts : kToTheEnd;
-        const std::uint64_t bytes = (j + 1 < parts ? bufferAt + rest * (j + 1) / parts
-                                                   : bufferAt + rest) -
-                                    part[j].from;
+        const std::uint64_t bytes =
+            (j + 1 < parts ? bufferAt + rest * (j + 1) / parts : bufferAt + rest) - part[j].from;
         part[j].reserveRows =
             static_cast<std::size_t>(rowsPerByte * 1.02 * static_cast<double>(bytes)) + 16;
     }

@@ -55,8 +55,8 @@ std::optional<Mapping> mappingOf(const void* a) {
 }
 
 TEST(LargeBlocks, EverySizeRoundTrips) {
-    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{100}, kMiB - 1, kMiB, kMiB + 1,
-                          2 * kMiB, 2 * kMiB + 4096, 3 * kMiB + kMiB / 2, 64 * kMiB}) {
+    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{100}, kMiB - 1, kMiB,
+                          kMiB + 1, 2 * kMiB, 2 * kMiB + 4096, 3 * kMiB + kMiB / 2, 64 * kMiB}) {
         std::unique_ptr<unsigned char[]> p(new unsigned char[n + 1]);
         for (std::size_t i = 0; i <= n; i += 997)
             p[i] = static_cast<unsigned char>(i * 31U);
@@ -90,9 +90,10 @@ TEST(LargeBlocks, ALargeBlockLiesOnHugePagesOfItsOwn) {
         std::size_t bytes;
         std::size_t body;  // the pages that hold it: the tail made a whole huge page if >= 1 MiB
     };
-    for (const Case c : {Case{kMiB, 2 * kMiB}, Case{2 * kMiB, 2 * kMiB},
-                         Case{2 * kMiB + kMiB / 2, 2 * kMiB + kMiB / 2},
-                         Case{3 * kMiB + kMiB / 4, 4 * kMiB}, Case{16 * kMiB + 100, 16 * kMiB + 4096}}) {
+    for (const Case c :
+         {Case{kMiB, 2 * kMiB}, Case{2 * kMiB, 2 * kMiB},
+          Case{2 * kMiB + kMiB / 2, 2 * kMiB + kMiB / 2}, Case{3 * kMiB + kMiB / 4, 4 * kMiB},
+          Case{16 * kMiB + 100, 16 * kMiB + 4096}}) {
         std::vector<double> v(c.bytes / sizeof(double));
         const auto a = reinterpret_cast<std::uintptr_t>(v.data());
         EXPECT_EQ(a % (2 * kMiB), 0u) << c.bytes;

@@ -148,11 +148,10 @@ TEST(LasStreaming, PartsReadByThreadsReadAsTheWholeFile) {
         const auto whole = attempt([&] { return parseLas(bytes, path); });
         for (std::size_t parts : {2, 3, 5}) {
             for (std::size_t partBytes : {1, 97}) {
-                expectSame(whole, attempt([&] {
-                               return readLasChunked(path, {}, 61, detect, partBytes, parts);
-                           }),
-                           path + " parts " + std::to_string(parts) + " of " +
-                               std::to_string(partBytes));
+                expectSame(
+                    whole,
+                    attempt([&] { return readLasChunked(path, {}, 61, detect, partBytes, parts); }),
+                    path + " parts " + std::to_string(parts) + " of " + std::to_string(partBytes));
             }
         }
     }
@@ -175,8 +174,7 @@ TEST(LasStreaming, OddRowsInEveryPart) {
         {"crlf", rows(0, 400, "\r\n")},
         {"no final line end", rows(0, 400, "\n").substr(0, rows(0, 400, "\n").size() - 1)},
         {"comment and blank", rows(0, 150, "\n") + "# a note\n\n" + rows(150, 400, "\n")},
-        {"null words", rows(0, 250, "\n") + "250 -999.25 NaN\n251 n/a 1\n" +
-                           rows(252, 400, "\n")},
+        {"null words", rows(0, 250, "\n") + "250 -999.25 NaN\n251 n/a 1\n" + rows(252, 400, "\n")},
         {"run-on", rows(0, 300, "\n") + "300 7.330-19508.961\n" + rows(301, 400, "\n")},
         {"short last row", rows(0, 400, "\n") + "400 1\n"},
         {"short row inside", rows(0, 320, "\n") + "320 1\n" + rows(321, 400, "\n")},
@@ -221,8 +219,8 @@ TEST(LasStreaming, ALargeLogReadInPartsAsInOne) {
     EXPECT_EQ(one.first->rowCount(), 120000u);
     expectSame(one, attempt([&] { return readLas(p.string()); }), "readLas");
     expectSame(one, attempt([&] {
-                   return readLasChunked(p.string(), {}, std::size_t{1} << 20,
-                                         std::size_t{1} << 20, std::size_t{1} << 20, 4);
+                   return readLasChunked(p.string(), {}, std::size_t{1} << 20, std::size_t{1} << 20,
+                                         std::size_t{1} << 20, 4);
                }),
                "four parts");
 }
