@@ -134,6 +134,24 @@ std::string_view pattern(MessageKind kind) {
             return "the run has no survey points";
         case MessageKind::SurveyPointWithoutStation:
             return "survey point at {0.f} m: no solved station";
+        case MessageKind::PlanTooFewRows:
+            return "a plan needs at least 2 rows";
+        case MessageKind::PlanPointTooFewStations:
+            return "a point survey needs at least 2 stations";
+        case MessageKind::PlanDepthsNotIncreasing:
+            return "station depths must increase";
+        case MessageKind::PlanContinuousNeedsStations:
+            return "a continuous survey needs an initial and a closing station";
+        case MessageKind::ProfileTooFewPoints:
+            return "a well profile needs at least two points";
+        case MessageKind::ProfilePointNotFinite:
+            return "profile point {0} is not finite";
+        case MessageKind::ProfileNegativeMd:
+            return "profile point {0} has a negative MD";
+        case MessageKind::ProfileMdNotIncreasing:
+            return "profile MDs must increase (point {0})";
+        case MessageKind::ProfileInclinationOutOfRange:
+            return "profile point {0} has inclination outside 0...180 deg";
         case MessageKind::Unworded:
             return "";  // the message's own text
     }

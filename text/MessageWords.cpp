@@ -16,7 +16,7 @@ using io::WarningKind;
 
 #define W(s) QT_TRANSLATE_NOOP("apsida::text", s)
 
-constexpr std::array<MessagePattern, 63> kMessages{{
+constexpr std::array<MessagePattern, 72> kMessages{{
     {MessageKind::FormulaVertical, W("inclination %1° below %2°: housing-mark heading only"), "44"},
     {MessageKind::FormulaAutoSin, W("auto: σ sin %1° < σ tg %2°"), "44"},
     {MessageKind::FormulaAutoTg, W("auto: σ tg %1° ≤ σ sin %2°"), "44"},
@@ -102,6 +102,18 @@ constexpr std::array<MessagePattern, 63> kMessages{{
     {MessageKind::UncertaintyNotComputed, W("position uncertainty not computed"), ""},
     {MessageKind::RunNoSurveyPoints, W("the run has no survey points"), ""},
     {MessageKind::SurveyPointWithoutStation, W("survey point at %1 m: no solved station"), "2"},
+    {MessageKind::PlanTooFewRows, W("a plan needs at least two rows (MD, inclination, azimuth)"),
+     ""},
+    {MessageKind::PlanPointTooFewStations, W("a point survey needs at least two stations"), ""},
+    {MessageKind::PlanDepthsNotIncreasing, W("the stations' depths must increase"), ""},
+    {MessageKind::PlanContinuousNeedsStations,
+     W("a continuous survey needs an initial and a closing station"), ""},
+    {MessageKind::ProfileTooFewPoints, W("a well profile needs at least two points"), ""},
+    {MessageKind::ProfilePointNotFinite, W("profile point %1: a value is not a finite number"),
+     "0"},
+    {MessageKind::ProfileNegativeMd, W("profile point %1 has a negative MD"), "0"},
+    {MessageKind::ProfileMdNotIncreasing, W("profile MDs must increase (point %1)"), "0"},
+    {MessageKind::ProfileInclinationOutOfRange, W("profile point %1 has θ outside 0…180°"), "0"},
     // Not kinds of core: the words that join them.
     {MessageKind::None, W("; "), ""},
     {MessageKind::None, W(": "), ""},

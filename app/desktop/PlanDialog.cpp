@@ -17,7 +17,6 @@
 #include <cmath>
 
 #include "core/base/Units.h"
-#include "io/InputError.h"
 #include "io/TrajectoryTable.h"
 #include "run/Run.h"
 #include "text/Wording.h"
@@ -149,9 +148,6 @@ bool PlanDialog::compute() {
     error_.clear();
     try {
         const io::SurveyTable table = io::readSurveyTable(path_->text().toStdString());
-        if (table.rows.size() < 2)
-            throw io::InputError(path_->text().toStdString(),
-                                 "a plan needs at least 2 rows (MD, inc, az)");
         core::PlanSettings s;
         s.latitude = core::units::degToRad(latitude_->value());
         s.mode =
@@ -162,7 +158,7 @@ bool PlanDialog::compute() {
             s.toleranceVertical = toleranceV_->value();
         core::Result<core::SurveyPlan> result = core::planSurvey(table.stations(), tool_, s);
         if (!result) {
-            error_ = QString::fromStdString(result.error());
+            error_ = text::Wording().message(result.errorMessage());  // in the user's language
         } else {
             plan_ = std::move(result).value();
             rows_ = table.stations();

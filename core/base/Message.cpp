@@ -8,7 +8,7 @@ namespace apsida::core {
 namespace {
 
 // The codes are part of result.json: never rename one, add new kinds at the end of their group.
-constexpr std::array<std::pair<MessageKind, std::string_view>, 57> kCodes{{
+constexpr std::array<std::pair<MessageKind, std::string_view>, 66> kCodes{{
     {MessageKind::None, "none"},
     {MessageKind::FormulaVertical, "formula-vertical"},
     {MessageKind::FormulaAutoSin, "formula-auto-sin"},
@@ -65,11 +65,20 @@ constexpr std::array<std::pair<MessageKind, std::string_view>, 57> kCodes{{
     {MessageKind::UncertaintyNotComputed, "uncertainty-not-computed"},
     {MessageKind::RunNoSurveyPoints, "run-no-survey-points"},
     {MessageKind::SurveyPointWithoutStation, "survey-point-without-station"},
+    {MessageKind::PlanTooFewRows, "plan-too-few-rows"},
+    {MessageKind::PlanPointTooFewStations, "plan-point-too-few-stations"},
+    {MessageKind::PlanDepthsNotIncreasing, "plan-depths-not-increasing"},
+    {MessageKind::PlanContinuousNeedsStations, "plan-continuous-needs-stations"},
+    {MessageKind::ProfileTooFewPoints, "profile-too-few-points"},
+    {MessageKind::ProfilePointNotFinite, "profile-point-not-finite"},
+    {MessageKind::ProfileNegativeMd, "profile-negative-md"},
+    {MessageKind::ProfileMdNotIncreasing, "profile-md-not-increasing"},
+    {MessageKind::ProfileInclinationOutOfRange, "profile-inclination-out-of-range"},
     {MessageKind::Unworded, "unworded"},
 }};
 
-constexpr std::array<MessageKind, 56> kKinds = [] {
-    std::array<MessageKind, 56> out{};
+constexpr std::array<MessageKind, 65> kKinds = [] {
+    std::array<MessageKind, 65> out{};
     for (std::size_t i = 1; i < kCodes.size(); ++i)
         out[i - 1] = kCodes[i].first;
     return out;

@@ -89,6 +89,18 @@ enum class MessageKind : std::uint8_t {
     UncertaintyNotComputed,     ///< {}: the messages after it say why
     RunNoSurveyPoints,          ///< {}
     SurveyPointWithoutStation,  ///< {MD m}
+
+    // Why a survey could not be planned (planSurvey's errors) and why a well profile is refused.
+    PlanTooFewRows,               ///< {}: a plan needs at least two rows (MD, inclination, azimuth)
+    PlanPointTooFewStations,      ///< {}: a point survey needs at least two stations
+    PlanDepthsNotIncreasing,      ///< {}: the stations' depths must increase
+    PlanContinuousNeedsStations,  ///< {}: a continuous survey needs an initial and a closing
+                                  ///< station
+    ProfileTooFewPoints,          ///< {}: a well profile needs at least two points
+    ProfilePointNotFinite,        ///< {point}: a value is not a finite number
+    ProfileNegativeMd,            ///< {point}
+    ProfileMdNotIncreasing,       ///< {point}: its MD not above the one before
+    ProfileInclinationOutOfRange,  ///< {point}: θ outside 0…180°
     /// A core error that has no kind of its own (an inconsistency inside core, not a user's
     /// matter): Message::text holds core's own English, shown as it is.
     Unworded,

@@ -19,7 +19,7 @@ Result<Scenario> programmeScenario(const std::vector<SurveyStation>& plan,
         points.push_back({s.measuredDepth, s.inclination, s.azimuth});
     Result<WellProfile> profile = WellProfile::fromPoints(points);
     if (!profile)
-        return Error{profile.error()};
+        return profile.failure();
     if (depths.empty())
         return Error{"no station depths"};
     ScenarioSettings s;

@@ -18,7 +18,7 @@ namespace {
 
 Result<WellProfile> planProfile(const std::vector<SurveyStation>& plan) {
     if (plan.size() < 2)
-        return Error{"a plan needs at least 2 rows"};
+        return Error{"a plan needs at least 2 rows", {MessageKind::PlanTooFewRows}};
     std::vector<ProfilePoint> points;
     for (const SurveyStation& s : plan)
         points.push_back({s.measuredDepth, s.inclination, s.azimuth});
@@ -170,9 +170,10 @@ Result<ProgrammeEvaluation> evaluatePointProgramme(const std::vector<SurveyStati
                                                    const PlanSettings& settings) {
     Result<WellProfile> profile = planProfile(plan);
     if (!profile)
-        return Error{profile.error()};
+        return profile.failure();
     if (depths.size() < 2)
-        return Error{"a point survey needs at least 2 stations"};
+        return Error{"a point survey needs at least 2 stations",
+                     {MessageKind::PlanPointTooFewStations}};
     const OperationalLimits& lim = tool.limits;
 
     ProgrammeEvaluation out;
@@ -183,7 +184,8 @@ Result<ProgrammeEvaluation> evaluatePointProgramme(const std::vector<SurveyStati
         const double md = depths[i];
         if (i > 0) {
             if (!(md > depths[i - 1]))
-                return Error{"station depths must increase"};
+                return Error{"station depths must increase",
+                             {MessageKind::PlanDepthsNotIncreasing}};
             const double travel = (md - depths[i - 1]) / lim.maxSpeed;
             clock += travel;
             out.rigTime += travel;
@@ -281,9 +283,10 @@ Result<ProgrammeEvaluation> evaluateContinuousProgramme(const std::vector<Survey
                                                         const PlanSettings& settings) {
     Result<WellProfile> profile = planProfile(plan);
     if (!profile)
-        return Error{profile.error()};
+        return profile.failure();
     if (depths.size() < 2)
-        return Error{"a continuous survey needs an initial and a closing station"};
+        return Error{"a continuous survey needs an initial and a closing station",
+                     {MessageKind::PlanContinuousNeedsStations}};
     Result<Scenario> sc = continuousProgrammeScenario(plan, depths, programme, speed, tool,
                                                       settings.latitude, settings.predictionSeed);
     if (!sc)
@@ -404,7 +407,7 @@ Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, 
         for (std::size_t d = 0; d < dwellCount; ++d) {
             Result<ProgrammeEvaluation> e = evaluate(o, d);
             if (!e)
-                return Error{e.error()};
+                return e.failure();
             out.tried.push_back({o, d, std::move(e).value()});
             const ProgrammeEvaluation& t = out.tried.back().eval;
             if (!out.best || t.meets || t.ratio < out.tried[*out.best].eval.ratio)
@@ -429,7 +432,7 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
                                                  out.speed, tool, settings);
                                          });
     if (!search)
-        return Error{search.error()};
+        return search.failure();
     const std::vector<Tried>& tried = search->tried;
     const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];
@@ -460,7 +463,7 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
 Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                               const PlanSettings& settings) {
     if (plan.size() < 2)
-        return Error{"a plan needs at least 2 rows"};
+        return Error{"a plan needs at least 2 rows", {MessageKind::PlanTooFewRows}};
     const OperationalLimits& lim = tool.limits;
     SurveyPlan out;
     out.mode = settings.mode;
@@ -483,7 +486,7 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
                                           settings);
         });
     if (!search)
-        return Error{search.error()};
+        return search.failure();
     const std::vector<Tried>& tried = search->tried;
     const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];

@@ -145,18 +145,23 @@ constexpr std::array<double, 3> kGaussWeights = {0.5555555555555556, 0.888888888
 Result<WellProfile> WellProfile::fromPoints(std::span<const ProfilePoint> points,
                                             const ProfileOptions& options) {
     if (points.size() < 2)
-        return Error{"a well profile needs at least two points"};
+        return Error{"a well profile needs at least two points",
+                     {MessageKind::ProfileTooFewPoints}};
     for (std::size_t i = 0; i < points.size(); ++i) {
         const ProfilePoint& p = points[i];
         if (!std::isfinite(p.measuredDepth) || !std::isfinite(p.inclination) ||
             !std::isfinite(p.azimuth))
-            return Error{"profile point " + std::to_string(i + 1) + " is not finite"};
+            return Error{"profile point " + std::to_string(i + 1) + " is not finite",
+                         {MessageKind::ProfilePointNotFinite, {static_cast<double>(i + 1)}}};
         if (p.measuredDepth < 0.0)
-            return Error{"profile point " + std::to_string(i + 1) + " has a negative MD"};
+            return Error{"profile point " + std::to_string(i + 1) + " has a negative MD",
+                         {MessageKind::ProfileNegativeMd, {static_cast<double>(i + 1)}}};
         if (i > 0 && !(p.measuredDepth > points[i - 1].measuredDepth))
-            return Error{"profile MDs must increase (point " + std::to_string(i + 1) + ")"};
+            return Error{"profile MDs must increase (point " + std::to_string(i + 1) + ")",
+                         {MessageKind::ProfileMdNotIncreasing, {static_cast<double>(i + 1)}}};
         if (p.inclination < 0.0 || p.inclination > units::kPi)
-            return Error{"profile point " + std::to_string(i + 1) + " has θ outside 0…180°"};
+            return Error{"profile point " + std::to_string(i + 1) + " has θ outside 0…180°",
+                         {MessageKind::ProfileInclinationOutOfRange, {static_cast<double>(i + 1)}}};
     }
     if (options.smoothingWindow < 0.0)
         return Error{"the smoothing window must not be negative"};

@@ -224,6 +224,42 @@
         <translation>survey point at %1 m: no solved station</translation>
     </message>
     <message>
+        <source>a plan needs at least two rows (MD, inclination, azimuth)</source>
+        <translation>a plan needs at least two rows (MD, inclination, azimuth)</translation>
+    </message>
+    <message>
+        <source>a point survey needs at least two stations</source>
+        <translation>a point survey needs at least two stations</translation>
+    </message>
+    <message>
+        <source>the stations&apos; depths must increase</source>
+        <translation>the stations&apos; depths must increase</translation>
+    </message>
+    <message>
+        <source>a continuous survey needs an initial and a closing station</source>
+        <translation>a continuous survey needs an initial and a closing station</translation>
+    </message>
+    <message>
+        <source>a well profile needs at least two points</source>
+        <translation>a well profile needs at least two points</translation>
+    </message>
+    <message>
+        <source>profile point %1: a value is not a finite number</source>
+        <translation>profile point %1: a value is not a finite number</translation>
+    </message>
+    <message>
+        <source>profile point %1 has a negative MD</source>
+        <translation>profile point %1 has a negative MD</translation>
+    </message>
+    <message>
+        <source>profile MDs must increase (point %1)</source>
+        <translation>profile MDs must increase (point %1)</translation>
+    </message>
+    <message>
+        <source>profile point %1 has θ outside 0…180°</source>
+        <translation>profile point %1 has θ outside 0…180°</translation>
+    </message>
+    <message>
         <source>; </source>
         <translation>; </translation>
     </message>

@@ -224,6 +224,42 @@
         <translation>точка съёмки на %1 м: нет решённой точки замера</translation>
     </message>
     <message>
+        <source>a plan needs at least two rows (MD, inclination, azimuth)</source>
+        <translation>в плане нужно не меньше двух строк (глубина, зенитный угол, азимут)</translation>
+    </message>
+    <message>
+        <source>a point survey needs at least two stations</source>
+        <translation>для точечной съёмки нужно не меньше двух точек замера</translation>
+    </message>
+    <message>
+        <source>the stations&apos; depths must increase</source>
+        <translation>глубины точек замера должны возрастать</translation>
+    </message>
+    <message>
+        <source>a continuous survey needs an initial and a closing station</source>
+        <translation>для непрерывной съёмки нужны начальная и замыкающая точки замера</translation>
+    </message>
+    <message>
+        <source>a well profile needs at least two points</source>
+        <translation>профилю скважины нужно не меньше двух точек</translation>
+    </message>
+    <message>
+        <source>profile point %1: a value is not a finite number</source>
+        <translation>точка профиля %1: значение не является конечным числом</translation>
+    </message>
+    <message>
+        <source>profile point %1 has a negative MD</source>
+        <translation>у точки профиля %1 отрицательная глубина по стволу</translation>
+    </message>
+    <message>
+        <source>profile MDs must increase (point %1)</source>
+        <translation>глубины профиля по стволу должны возрастать (точка %1)</translation>
+    </message>
+    <message>
+        <source>profile point %1 has θ outside 0…180°</source>
+        <translation>у точки профиля %1 зенитный угол вне 0…180°</translation>
+    </message>
+    <message>
         <source>; </source>
         <translation>; </translation>
     </message>

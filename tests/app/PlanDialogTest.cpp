@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QFile>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <string>
 
@@ -14,6 +16,7 @@
 #include "PlanDialog.h"
 #include "core/base/Units.h"
 #include "io/TrajectoryTable.h"
+#include "text/Wording.h"
 
 namespace apsida::app {
 namespace {
@@ -71,6 +74,32 @@ TEST(PlanDialog, NoProgrammeMeetsAndABadPlan) {
     EXPECT_TRUE(dialog.errorText().startsWith(QString::fromStdString(bad + ":5:")))
         << dialog.errorText().toStdString();
     EXPECT_EQ(dialog.table().rowCount(), 0);
+}
+
+// A plan that core refuses (one row) is said in the user's language, from core's kind and not its
+// English (PlanTooFewRows).
+TEST(PlanDialog, APlanCoreRefusesIsSaidInTheUsersLanguage) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("one-row.csv"));
+    {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("md_m,inclination_deg,azimuth_deg\n100,5,30\n");
+    }
+    PlanDialog dialog;
+    dialog.setProperty("quiet", true);
+    dialog.setInputs(path, 61.0, 1.0, 0.0, core::SurveyMode::Point);
+    EXPECT_FALSE(dialog.compute());
+    EXPECT_FALSE(dialog.plan());
+    EXPECT_EQ(dialog.errorText(),
+              QStringLiteral("a plan needs at least two rows (MD, inclination, azimuth)"));
+    text::setUiLanguage(QStringLiteral("ru"));
+    EXPECT_FALSE(dialog.compute());
+    EXPECT_EQ(dialog.errorText(), QStringLiteral("в плане нужно не меньше двух строк (глубина, "
+                                                 "зенитный угол, азимут)"));
+    EXPECT_EQ(dialog.verdictText(), dialog.errorText());
+    text::setUiLanguage(QString());
 }
 
 TEST(PlanDialog, TheMenuOpensIt) {
