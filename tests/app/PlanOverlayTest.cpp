@@ -28,6 +28,7 @@
 #include "support/LatinWords.h"
 #include "text/Wording.h"
 #include "views/PlanView.h"
+#include "views/PlannedPath.h"
 #include "views/SectionView.h"
 #include "views/TrajectoryView.h"
 
@@ -160,6 +161,64 @@ TEST(PlanOverlay, ThePlanInTheViewsAsTheCliPredictsIt) {
     EXPECT_EQ(v.section->scene().plannedEllipseCount(), 0u);
     EXPECT_TRUE(scene.plannedRings().empty());
     EXPECT_FALSE(toggle->isEnabled());
+}
+
+// A continuous plan in the views: its every station (initial, the ones between, closing) and
+// its continuous points thinned to at most 20 get an ellipse, each on the planned path at its MD,
+// as large as the plan predicts there (the predicted points' own covariance, not a run's).
+TEST(PlanOverlay, AContinuousPlanInTheViews) {
+    MainWindow window;
+    window.setProperty("quiet", true);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    auto* action = window.findChild<QAction*>(QStringLiteral("planSurvey"));
+    ASSERT_NE(action, nullptr);
+    action->trigger();
+    PlanDialog* dialog = window.planner();
+    ASSERT_NE(dialog, nullptr);
+    dialog->setProperty("quiet", true);
+    dialog->setInputs(QStringLiteral(APSIDA_RESOURCES_DIR "/plans/bystrinskoye-690.csv"), 61.1, 1.1,
+                      0.0, core::SurveyMode::Continuous);
+    ASSERT_TRUE(dialog->compute()) << dialog->errorText().toStdString();
+    const core::SurveyPlan& plan = *dialog->plan();
+    ASSERT_EQ(plan.mode, core::SurveyMode::Continuous);
+    const auto& stops = plan.programme.stops;
+    const auto& predicted = plan.programme.accuracy;
+    ASSERT_GE(stops.size(), 2u);
+    ASSERT_GT(predicted.size(), stops.size() + 20) << "continuous points between the stations";
+
+    const Views v = viewsOf(window);
+    const auto& planScene = v.plan->scene();
+    const auto& scene = v.trajectory->scene();
+    const std::size_t drawn = planScene.plannedEllipseCount();
+    EXPECT_EQ(scene.plannedRings().size(), drawn);
+    EXPECT_EQ(v.section->scene().plannedEllipseCount(), drawn);
+    EXPECT_GE(drawn, stops.size());
+    EXPECT_LE(drawn, stops.size() + 20 + 1);
+
+    // Each drawn ellipse: at a predicted point's MD on the planned path, its size the plan's.
+    const views::PlannedPath path = views::plannedPath(dialog->rows(), plan);
+    ASSERT_EQ(path.points.size(), drawn);
+    const double k = planScene.ellipseExaggeration();
+    std::size_t stations = 0;
+    for (std::size_t i = 0; i < drawn; ++i) {
+        const double md = path.points[i].station.measuredDepth;
+        const auto at = std::find_if(predicted.begin(), predicted.end(),
+                                     [&](const auto& p) { return p.measuredDepth == md; });
+        ASSERT_NE(at, predicted.end()) << md;
+        EXPECT_TRUE(path.covariance[i].isApprox(at->covariance)) << md;
+        EXPECT_NEAR(planScene.plannedCentres()[i][0], path.points[i].east, 1e-9) << md;
+        EXPECT_NEAR(planScene.plannedCentres()[i][1], path.points[i].north, 1e-9) << md;
+        const double major =
+            drawnSemiMajor(planScene.plannedOutlines()[i], planScene.plannedCentres()[i]) / k;
+        EXPECT_NEAR(major, at->accuracy.horizontal.semiMajor,
+                    0.0006 + 0.003 * at->accuracy.horizontal.semiMajor)
+            << md;
+        stations += std::any_of(stops.begin(), stops.end(), [&](const auto& s) {
+            return std::abs(s.measuredDepth - md) < 0.5;
+        });
+    }
+    EXPECT_EQ(stations, stops.size()) << "every station of the programme has its ellipse";
 }
 
 TEST(PlanOverlay, PredictedBesideAchievedWithTheSampleRun) {
