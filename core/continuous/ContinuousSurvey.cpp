@@ -140,8 +140,12 @@ bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSet
         return false;
     auto spread = [](std::vector<double>& v) {  // 5…95 % of the unwrapped angles
         unwrapAngles(v);
-        std::sort(v.begin(), v.end());
-        return v[v.size() - 1 - v.size() / 20] - v[v.size() / 20];
+        // The two order statistics a sort would put there, without sorting the rest (issue 17).
+        const auto hi = v.begin() + static_cast<std::ptrdiff_t>(v.size() - 1 - v.size() / 20);
+        const auto lo = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 20);
+        std::nth_element(v.begin(), hi, v.end());
+        std::nth_element(v.begin(), lo, hi);  // everything before hi is ≤ *hi
+        return *hi - *lo;
     };
     const double psiSpread = spread(psi);
     if (!(psiSpread <= cfg.heldSpread))
@@ -191,11 +195,11 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             filledSamples += k;
         return filled.data();
     };
-    std::vector<double> filledX, filledY, filledZ, rate, filledDepth, filledTemperature;
+    std::vector<double> filledX, filledY, filledZ, filledRate, filledDepth, filledTemperature;
     const double* const accX = series(s.accelX, filledX, true);
     const double* const accY = series(s.accelY, filledY, true);
     const double* const accZ = series(s.accelZ, filledZ, true);
-    const double* const rawRate = series(s.gyroRate, rate, true);
+    const double* const rawRate = series(s.gyroRate, filledRate, true);
     const double* const depth = series(s.depth, filledDepth, false);
     const bool hasTemperature = s.temperature.size() == s.size();
     const double* const temperature =
@@ -206,54 +210,98 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     if (!std::isfinite(rawRate[0]) || !std::isfinite(accX[0]) || !std::isfinite(depth[0]))
         return Error{"no usable gyro, accelerometer or depth sample in the span",
                      {MessageKind::SpanNoUsableSamples}};
-    // θ, ψ and the corrected rate are written here (the rate in place of its filled copy).
-    std::vector<double> theta(n), psi(n);
-    if (rate.empty())
-        rate.resize(n);
-
     const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
     const auto half =
         std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 * cfg.rateSpan / dt)));
+    // The series are made block by block as the integration below reaches them, each stage a few
+    // windows behind the one it reads, in rings of a few thousand samples that stay in the cache:
+    // no series of the slice's length is written (issue 17: their first-touch page faults and
+    // zero fill were a quarter of the solver's time). Every value is computed as when the stages
+    // ran over whole series one after the other, in the same order: bit for bit the same.
+    //
     // The path's tangential acceleration m̈d (the smoothed depth's second difference over the rate
-    // span) taken out of the axial specific force: z points up-hole (t = −z), so a probe speeding
-    // up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ by up
-    // to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps, the
-    // tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's well.
-    // theta holds the axial correction m̈d/g0 per sample until θ is written (NaN: none, n_z as
-    // it is), psi the smoothed depth it is taken from.
-    std::vector<double> scratch;  // the smoothing's ring, for all three series
-    {
-        std::vector<double>& d = psi;
-        std::copy(depth, depth + n, d.begin());
-        smoothZeroPhaseInPlace(d, window, scratch);
-        for (std::size_t k = 0; k < n; ++k) {
-            theta[k] = std::numeric_limits<double>::quiet_NaN();
-            const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
-            const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
-            if (!(tb > tk && tk > ta))
-                continue;
-            const double acc =
-                2.0 * ((d[b] - d[k]) / (tb - tk) - (d[k] - d[a]) / (tk - ta)) / (tb - ta);
-            theta[k] = acc / units::kStandardGravity;
-        }
-    }
-
-    // The gyro rate less its g-sensitivity; θ and ψ per sample (the start station's fitted
-    // transverse biases taken off n_x, n_y), then smoothed (the angles, never the turning
-    // components: §6).
+    // span) is taken out of the axial specific force: z points up-hole (t = −z), so a probe
+    // speeding up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ
+    // by up to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps,
+    // the tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's
+    // well. Then the gyro rate less its g-sensitivity, and θ and ψ per sample (the start station's
+    // fitted transverse biases taken off n_x, n_y), ψ unwrapped, both smoothed (the angles, never
+    // the turning components: §6).
+    constexpr std::size_t kBlock = 512;
+    const std::size_t reach = 4 * ((window | 1U) / 2 + half) + 16;
+    std::size_t ringSize = 1;
+    while (ringSize < 2 * kBlock + reach)
+        ringSize *= 2;
+    const std::size_t mask = ringSize - 1;
+    struct Ring {
+        std::vector<double> v;
+        std::size_t mask;
+        double& operator[](std::size_t i) { return v[i & mask]; }
+        double operator[](std::size_t i) const { return v[i & mask]; }
+    };
+    auto ring = [&] { return Ring{std::vector<double>(ringSize), mask}; };
+    Ring depth1 = ring(), depth2 = ring(), theta0 = ring(), theta1 = ring(), theta = ring(),
+         psi0 = ring(), psi1 = ring(), psi = ring(), rate = ring();
+    MovingAverageStream depthBox1(n, window), depthBox2(n, window), thetaBox1(n, window),
+        thetaBox2(n, window), psiBox1(n, window), psiBox2(n, window);
     const double scale = 1.0 + gyro.scaleFactor;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double x = accX[i] - start.accelBiasX, y = accY[i] - start.accelBiasY;
-        const double z = std::isnan(theta[i]) ? accZ[i] : accZ[i] + theta[i];
-        rate[i] = rawRate[i] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
-        theta[i] = std::atan2(std::hypot(x, y), z);
-        psi[i] = std::atan2(x, y);
-    }
-    unwrapAngles(psi);
-    smoothZeroPhaseInPlace(theta, window, scratch);
-    smoothZeroPhaseInPlace(psi, window, scratch);
-    scratch = {};
+    std::size_t perSample = 0;  // samples with θ, ψ and the rate written
+    double psiOffset = 0.0;     // unwrapAngles' offset
+    auto writeAngles = [&](std::size_t k) {
+        double axial = std::numeric_limits<double>::quiet_NaN();  // m̈d/g0 (NaN: none)
+        const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+        const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
+        if (tb > tk && tk > ta) {
+            const double acc =
+                2.0 * ((depth2[b] - depth2[k]) / (tb - tk) - (depth2[k] - depth2[a]) / (tk - ta)) /
+                (tb - ta);
+            axial = acc / units::kStandardGravity;
+        }
+        const double x = accX[k] - start.accelBiasX, y = accY[k] - start.accelBiasY;
+        const double z = std::isnan(axial) ? accZ[k] : accZ[k] + axial;
+        rate[k] = rawRate[k] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
+        theta0[k] = std::atan2(std::hypot(x, y), z);
+        const double p = std::atan2(x, y);
+        if (k == 0) {
+            psi0[k] = p;
+            return;
+        }
+        const double jump = (p + psiOffset) - psi0[k - 1];
+        if (jump > units::kPi)
+            psiOffset -= 2.0 * units::kPi * std::round(jump / (2.0 * units::kPi));
+        else if (jump < -units::kPi)
+            psiOffset += 2.0 * units::kPi * std::round(-jump / (2.0 * units::kPi));
+        psi0[k] = p + psiOffset;
+    };
+    std::size_t fed = 0;  // depth samples handed to the first stage
+    auto from = [](const Ring& r) {
+        return [p = r.v.data(), m = r.mask](std::size_t i) { return p[i & m]; };
+    };
+    auto into = [](Ring& r) {
+        return [p = r.v.data(), m = r.mask](std::size_t i, double v) { p[i & m] = v; };
+    };
+    auto pump = [&] {  // one block further through every stage
+        fed = std::min(n, fed + kBlock);
+        depthBox1.advance(
+            fed, [&](std::size_t i) { return depth[i]; }, into(depth1));
+        const std::size_t smoothed =
+            depthBox2.advance(depthBox1.produced(), from(depth1), into(depth2));
+        const std::size_t upTo = smoothed == n ? n : (smoothed > half ? smoothed - half : 0);
+        for (; perSample < upTo; ++perSample)
+            writeAngles(perSample);
+        thetaBox1.advance(perSample, from(theta0), into(theta1));
+        thetaBox2.advance(thetaBox1.produced(), from(theta1), into(theta));
+        psiBox1.advance(perSample, from(psi0), into(psi1));
+        psiBox2.advance(psiBox1.produced(), from(psi1), into(psi));
+    };
+    // Whether inputs(k) can be taken: θ, ψ smoothed to k + half.
+    auto ready = [&](std::size_t k) {
+        const std::size_t need = std::min(n - 1, k + half) + 1;
+        return thetaBox2.produced() >= need && psiBox2.produced() >= need;
+    };
     auto inputs = [&](std::size_t k) {  // k indexes the slice
+        while (!ready(k))
+            pump();
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
         const double tk = s.time[lo + k];
         const double span_ = s.time[lo + b] - s.time[lo + a];

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -406,6 +408,35 @@ TEST(SignalFilter, SmoothsConstantsAndRampsExactlyInTheInterior) {
         EXPECT_NEAR(sr[i], ramp[i], 1e-12) << i;
     // A window < 2 leaves the signal unchanged.
     EXPECT_EQ(smoothZeroPhase(ramp, 1), ramp);
+}
+
+TEST(SignalFilter, TheStreamedMovingAverageIsTheWholeSeriesOneBitForBit) {
+    // Fed in uneven pieces from a ring, as the continuous solver feeds it: each pass equals
+    // smoothZeroPhaseInPlace's pass exactly, the ends and windows longer than the series included.
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (const std::size_t n : {1UL, 2UL, 7UL, 40UL, 1000UL, 20000UL})
+        for (const std::size_t window : {0UL, 1UL, 2UL, 3UL, 10UL, 101UL, 5000UL}) {
+            std::vector<double> x(n);
+            for (std::size_t i = 0; i < n; ++i)
+                x[i] = 1e3 * std::sin(1e-3 * static_cast<double>(i)) + noise(rng);
+            const std::vector<double> whole = smoothZeroPhase(x, window);
+            MovingAverageStream first(n, window), second(n, window);
+            std::vector<double> mid(n, std::nan("")), out(n, std::nan(""));
+            std::size_t fed = 0, piece = 1;
+            while (second.produced() < n) {
+                fed = std::min(n, fed + piece);
+                piece = piece * 3 % 97 + 1;
+                first.advance(
+                    fed, [&](std::size_t i) { return x[i]; },
+                    [&](std::size_t i, double v) { mid[i] = v; });
+                second.advance(
+                    first.produced(), [&](std::size_t i) { return mid[i]; },
+                    [&](std::size_t i, double v) { out[i] = v; });
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                ASSERT_EQ(out[i], whole[i]) << "n " << n << " window " << window << " at " << i;
+        }
 }
 
 TEST(SignalFilter, FillsGapsLinearlyAndAtTheEnds) {
