@@ -2,8 +2,10 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/base/SignalFilter.h"
 
@@ -79,6 +81,9 @@ struct Integrals {
     /// ∫ Φ(t, s) f_j(s) ds: from each tool term per unit of it, f_j its forcing of δȦ.
     std::array<double, kContinuousToolTerms> s{};
 };
+
+/// From this many samples of a slice on, its per-sample stages run on a second thread.
+constexpr std::size_t kThreadedSamples = 50000;
 
 double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t end) {
     std::vector<double> steps;
@@ -227,10 +232,16 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     // well. Then the gyro rate less its g-sensitivity, and θ and ψ per sample (the start station's
     // fitted transverse biases taken off n_x, n_y), ψ unwrapped, both smoothed (the angles, never
     // the turning components: §6).
+    //
+    // A long slice's stages run on a second thread (the producer, some 45 % of the work) while
+    // this one integrates (the consumer): the producer fills the rings ahead up to the ring's
+    // size, the consumer says how far back it still reads; each waits on the other's counter.
     constexpr std::size_t kBlock = 512;
+    const bool threaded =
+        cfg.secondThread && n >= kThreadedSamples && std::thread::hardware_concurrency() > 1;
     const std::size_t reach = 4 * ((window | 1U) / 2 + half) + 16;
     std::size_t ringSize = 1;
-    while (ringSize < 2 * kBlock + reach)
+    while (ringSize < (threaded ? 32 : 2) * kBlock + reach)
         ringSize *= 2;
     const std::size_t mask = ringSize - 1;
     struct Ring {
@@ -294,14 +305,60 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         psiBox1.advance(perSample, from(psi0), into(psi1));
         psiBox2.advance(psiBox1.produced(), from(psi1), into(psi));
     };
-    // Whether inputs(k) can be taken: θ, ψ smoothed to k + half.
-    auto ready = [&](std::size_t k) {
-        const std::size_t need = std::min(n - 1, k + half) + 1;
-        return thetaBox2.produced() >= need && psiBox2.produced() >= need;
-    };
-    auto inputs = [&](std::size_t k) {  // k indexes the slice
-        while (!ready(k))
+    // The producer's side: θ and ψ smoothed to `produced`; the consumer's: nothing before
+    // `oldest` is read again.
+    std::atomic<std::size_t> produced{0}, oldest{0};
+    std::atomic<bool> stop{false};
+    auto produce = [&] {
+        while (psiBox2.produced() < n && !stop.load(std::memory_order_acquire)) {
+            // The next pump writes the shared rings (θ, ψ, the rate) below fed + kBlock.
+            std::size_t from_ = oldest.load(std::memory_order_acquire);
+            while (fed + kBlock > from_ + ringSize && !stop.load(std::memory_order_acquire)) {
+                oldest.wait(from_, std::memory_order_acquire);
+                from_ = oldest.load(std::memory_order_acquire);
+            }
             pump();
+            produced.store(std::min(thetaBox2.produced(), psiBox2.produced()),
+                           std::memory_order_release);
+            produced.notify_one();
+        }
+    };
+    std::thread producer;
+    auto finishProducer = [&] {
+        if (!producer.joinable())
+            return;
+        stop.store(true, std::memory_order_release);
+        oldest.store(std::numeric_limits<std::size_t>::max() / 2, std::memory_order_release);
+        oldest.notify_one();
+        producer.join();
+    };
+    struct Joiner {  // on every way out of the integration
+        decltype(finishProducer)& finish;
+        ~Joiner() { finish(); }
+    } joiner{finishProducer};
+    if (threaded)
+        producer = std::thread(produce);
+    auto inputs = [&](std::size_t k) {  // k indexes the slice
+        const std::size_t need = std::min(n - 1, k + half) + 1;
+        const std::size_t first = k >= half ? k - half : 0;
+        if (!threaded) {
+            while (thetaBox2.produced() < need || psiBox2.produced() < need)
+                pump();
+        } else {
+            if (k % 256 == 0) {
+                oldest.store(first, std::memory_order_release);
+                oldest.notify_one();
+            }
+            std::size_t have = produced.load(std::memory_order_acquire);
+            if (have < need) {
+                oldest.store(first, std::memory_order_release);
+                oldest.notify_one();
+                while (have < need) {
+                    produced.wait(have, std::memory_order_acquire);
+                    have = produced.load(std::memory_order_acquire);
+                }
+            }
+        }
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
         const double tk = s.time[lo + k];
         const double span_ = s.time[lo + b] - s.time[lo + a];
@@ -525,6 +582,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         slopeA = slopeB;
         forceA = forceB;
     }
+    finishProducer();
     if (inSingular) {
         out.flags.push_back(
             {MessageKind::SpanSingularToEnd, {singularFrom, depth[span.end - 1 - lo]}});

@@ -51,6 +51,9 @@ struct ContinuousSettings {
     /// toolSensitivity) and its σ weighs the closure. Zero σ: not integrated.
     GyroDataSheet gyroErrors = zeroGyroErrors();
     double latitudeSigma = 0.0;  ///< [rad]
+    /// A long span's per-sample stages (θ, ψ, the rate, the smoothings) on a second thread while
+    /// this one integrates; the results are the same either way, bit for bit.
+    bool secondThread = true;
 
     static GyroDataSheet zeroGyroErrors();
 };

@@ -519,5 +519,52 @@ TEST(ContinuousSurvey, AGappedLogSolvesAsTheSameLogFilledBeforehand) {
     EXPECT_LT(compare(sim, *a).maxAzimuth, 0.03);
 }
 
+// A long span's per-sample stages run on a second thread (ContinuousSettings::secondThread),
+// handed over through rings as the integration reaches them: the same run bit for bit as on one
+// thread, with the sensor errors, the tool terms and a closing station, and with gaps.
+TEST(ContinuousSurvey, TheSecondThreadGivesTheSameRunBitForBit) {
+    ScenarioSettings settings = scenarioSettings("bystrinskoye").value();
+    settings.sampleRate = 100.0;
+    Simulation sim = simulateBystrinskoye(settings);
+    const auto span = heldSpan(sim.log.samples);
+    ASSERT_TRUE(span.has_value());
+    ASSERT_GT(span->end - span->begin, 60000u);  // the second thread starts at 50 000
+    for (std::size_t k = span->begin + 1000; k < span->end; k += 20011)
+        sim.log.samples.accelY[k] = sim.log.samples.depth[k + 3] = std::nan("");
+    const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
+    ContinuousSettings cfg;
+    cfg.gyroErrors = GyroDataSheet{};
+    cfg.latitudeSigma = 1e-4;
+    const StationFix start = truthFix(sim, 0, 0.0), end = truthFix(sim, 1, 0.0);
+    ContinuousSettings one = cfg;
+    one.secondThread = false;
+    const auto a =
+        solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, cfg);
+    const auto b =
+        solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, one);
+    ASSERT_TRUE(a.ok()) << a.error();
+    ASSERT_TRUE(b.ok()) << b.error();
+    ASSERT_EQ(a->points.size(), b->points.size());
+    ASSERT_GT(a->points.size(), 50u);
+    EXPECT_GT(a->filledSamples, 0u);
+    EXPECT_EQ(a->filledSamples, b->filledSamples);
+    EXPECT_EQ(a->closure.misfit, b->closure.misfit);
+    EXPECT_EQ(a->endAzimuth.value, b->endAzimuth.value);
+    EXPECT_EQ(a->endAzimuth.sigma, b->endAzimuth.sigma);
+    for (std::size_t i = 0; i < a->points.size(); ++i) {
+        const ContinuousPoint &p = a->points[i], &q = b->points[i];
+        EXPECT_EQ(p.time, q.time) << i;
+        EXPECT_EQ(p.measuredDepth, q.measuredDepth) << i;
+        EXPECT_EQ(p.inclination, q.inclination) << i;
+        EXPECT_EQ(p.frameToolface, q.frameToolface) << i;
+        EXPECT_EQ(p.azimuth, q.azimuth) << i;
+        EXPECT_EQ(p.azimuthOpen, q.azimuthOpen) << i;
+        EXPECT_EQ(p.azimuthSigma, q.azimuthSigma) << i;
+        EXPECT_EQ(p.h0, q.h0) << i;
+        EXPECT_EQ(p.v, q.v) << i;
+        EXPECT_EQ(p.toolSensitivity, q.toolSensitivity) << i;
+    }
+}
+
 }  // namespace
 }  // namespace apsida::test
