@@ -240,19 +240,27 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     const bool threaded =
         cfg.secondThread && n >= kThreadedSamples && std::thread::hardware_concurrency() > 1;
     const std::size_t reach = 4 * ((window | 1U) / 2 + half) + 16;
-    std::size_t ringSize = 1;
-    while (ringSize < (threaded ? 32 : 2) * kBlock + reach)
-        ringSize *= 2;
-    const std::size_t mask = ringSize - 1;
+    auto powerOfTwo = [](std::size_t atLeast) {
+        std::size_t size = 1;
+        while (size < atLeast)
+            size *= 2;
+        return size;
+    };
+    // The producer's own rings need a block and the stages' reach; θ, ψ and the rate, which the
+    // consumer reads, as far as the producer may run ahead (64 KiB each at 100 Hz: on the heap,
+    // not mapped and faulted in afresh by every call).
+    const std::size_t ownSize = powerOfTwo(2 * kBlock + reach);
+    const std::size_t ringSize = powerOfTwo((threaded ? 8 : 2) * kBlock + 2 * reach);
     struct Ring {
         std::vector<double> v;
         std::size_t mask;
         double& operator[](std::size_t i) { return v[i & mask]; }
         double operator[](std::size_t i) const { return v[i & mask]; }
     };
-    auto ring = [&] { return Ring{std::vector<double>(ringSize), mask}; };
-    Ring depth1 = ring(), depth2 = ring(), theta0 = ring(), theta1 = ring(), theta = ring(),
-         psi0 = ring(), psi1 = ring(), psi = ring(), rate = ring();
+    auto ring = [&](std::size_t size) { return Ring{std::vector<double>(size), size - 1}; };
+    Ring depth1 = ring(ownSize), depth2 = ring(ownSize), theta0 = ring(ownSize),
+         theta1 = ring(ownSize), psi0 = ring(ownSize), psi1 = ring(ownSize);
+    Ring theta = ring(ringSize), psi = ring(ringSize), rate = ring(ringSize);
     MovingAverageStream depthBox1(n, window), depthBox2(n, window), thetaBox1(n, window),
         thetaBox2(n, window), psiBox1(n, window), psiBox2(n, window);
     const double scale = 1.0 + gyro.scaleFactor;
@@ -399,6 +407,21 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         return Node{in, tr, u, w, c0, -omega * cphi * tr.cP * w, omega * cphi * tr.cT * tr.sP * w};
     };
     auto nodeOf = [&](const Inputs& in) { return nodeWith(in, trigOf(in)); };
+    // The next sample's node: its sines and cosines from the one before by the addition theorem
+    // (θ and ψ move some 10⁻⁵ rad a sample), taken afresh every 64 samples so that no rounding
+    // accumulates (issue 17: two sincos a sample were a tenth of the solver's time).
+    int sinceTrig = 0;
+    auto nextNode = [&](const Node& prev, const Inputs& in) {
+        if (++sinceTrig >= 64) {
+            sinceTrig = 0;
+            return nodeOf(in);
+        }
+        const SinCos t = sinCosNear({prev.tr.sT, prev.tr.cT}, in.inclination,
+                                    in.inclination - prev.in.inclination);
+        const SinCos p =
+            sinCosNear({prev.tr.sP, prev.tr.cP}, in.toolface, in.toolface - prev.in.toolface);
+        return nodeWith(in, Trig{t.s, t.c, p.s, p.c});
+    };
     // The midpoint's sines and cosines from a's, θ and ψ moving little over a sample.
     auto midNode = [&](const Node& a, const Node& b) {
         const Inputs m = mid(a.in, b.in);
@@ -501,7 +524,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     std::array<double, kContinuousToolTerms> forceA = forcing(a, azTrig, azimuthRate(a, azTrig));
     bool bridgedSoFar = false;
     for (std::size_t k = span.begin - lo; k + 1 < span.end - lo; ++k) {
-        const Node b = nodeOf(inputs(k + 1));
+        const Node b = nextNode(a, inputs(k + 1));
         const double h = b.in.time - a.in.time;
         const bool hold = singular(a) || singular(b);
         double next = azimuth;
