@@ -261,8 +261,8 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     Ring depth1 = ring(ownSize), depth2 = ring(ownSize), theta0 = ring(ownSize),
          theta1 = ring(ownSize), psi0 = ring(ownSize), psi1 = ring(ownSize);
     Ring theta = ring(ringSize), psi = ring(ringSize), rate = ring(ringSize);
-    MovingAverageStream depthBox1(n, window), depthBox2(n, window), thetaBox1(n, window),
-        thetaBox2(n, window), psiBox1(n, window), psiBox2(n, window);
+    MovingAverageStream depthBox1(n, window), depthBox2(n, window);
+    MovingAverageStreams<2> angleBox1(n, window), angleBox2(n, window);  // θ and ψ together
     const double scale = 1.0 + gyro.scaleFactor;
     std::size_t perSample = 0;  // samples with θ, ψ and the rate written
     double psiOffset = 0.0;     // unwrapAngles' offset
@@ -299,6 +299,15 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     auto into = [](Ring& r) {
         return [p = r.v.data(), m = r.mask](std::size_t i, double v) { p[i & m] = v; };
     };
+    auto fromBoth = [](const Ring& r0, const Ring& r1) {
+        return [p0 = r0.v.data(), p1 = r1.v.data(), m0 = r0.mask, m1 = r1.mask](
+                   std::size_t c, std::size_t i) { return c == 0 ? p0[i & m0] : p1[i & m1]; };
+    };
+    auto intoBoth = [](Ring& r0, Ring& r1) {
+        return
+            [p0 = r0.v.data(), p1 = r1.v.data(), m0 = r0.mask, m1 = r1.mask](
+                std::size_t c, std::size_t i, double v) { (c == 0 ? p0[i & m0] : p1[i & m1]) = v; };
+    };
     auto pump = [&] {  // one block further through every stage
         fed = std::min(n, fed + kBlock);
         depthBox1.advance(
@@ -308,17 +317,15 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         const std::size_t upTo = smoothed == n ? n : (smoothed > half ? smoothed - half : 0);
         for (; perSample < upTo; ++perSample)
             writeAngles(perSample);
-        thetaBox1.advance(perSample, from(theta0), into(theta1));
-        thetaBox2.advance(thetaBox1.produced(), from(theta1), into(theta));
-        psiBox1.advance(perSample, from(psi0), into(psi1));
-        psiBox2.advance(psiBox1.produced(), from(psi1), into(psi));
+        angleBox1.advance(perSample, fromBoth(theta0, psi0), intoBoth(theta1, psi1));
+        angleBox2.advance(angleBox1.produced(), fromBoth(theta1, psi1), intoBoth(theta, psi));
     };
     // The producer's side: θ and ψ smoothed to `produced`; the consumer's: nothing before
     // `oldest` is read again.
     std::atomic<std::size_t> produced{0}, oldest{0};
     std::atomic<bool> stop{false};
     auto produce = [&] {
-        while (psiBox2.produced() < n && !stop.load(std::memory_order_acquire)) {
+        while (angleBox2.produced() < n && !stop.load(std::memory_order_acquire)) {
             // The next pump writes the shared rings (θ, ψ, the rate) below fed + kBlock.
             std::size_t from_ = oldest.load(std::memory_order_acquire);
             while (fed + kBlock > from_ + ringSize && !stop.load(std::memory_order_acquire)) {
@@ -326,8 +333,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
                 from_ = oldest.load(std::memory_order_acquire);
             }
             pump();
-            produced.store(std::min(thetaBox2.produced(), psiBox2.produced()),
-                           std::memory_order_release);
+            produced.store(angleBox2.produced(), std::memory_order_release);
             produced.notify_one();
         }
     };
@@ -350,7 +356,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         const std::size_t need = std::min(n - 1, k + half) + 1;
         const std::size_t first = k >= half ? k - half : 0;
         if (!threaded) {
-            while (thetaBox2.produced() < need || psiBox2.produced() < need)
+            while (angleBox2.produced() < need)
                 pump();
         } else {
             if (k % 256 == 0) {

@@ -436,6 +436,30 @@ TEST(SignalFilter, TheStreamedMovingAverageIsTheWholeSeriesOneBitForBit) {
             }
             for (std::size_t i = 0; i < n; ++i)
                 ASSERT_EQ(out[i], whole[i]) << "n " << n << " window " << window << " at " << i;
+            // Two series advanced together: each as one pass of its own.
+            std::vector<double> y(n);
+            for (std::size_t i = 0; i < n; ++i)
+                y[i] = 3.0 - 0.25 * x[i] * x[i];
+            auto onePass = [&](const std::vector<double>& v) {
+                MovingAverageStream alone(n, window);
+                std::vector<double> r(n);
+                alone.advance(
+                    n, [&](std::size_t j) { return v[j]; },
+                    [&](std::size_t i, double value) { r[i] = value; });
+                return r;
+            };
+            const std::vector<double> aloneX = onePass(x), aloneY = onePass(y);
+            MovingAverageStreams<2> both(n, window);
+            std::vector<double> outX(n, std::nan("")), outY(n, std::nan(""));
+            for (std::size_t have = 0; both.produced() < n;) {
+                have = std::min(n, have + piece);
+                piece = piece * 5 % 89 + 1;
+                both.advance(
+                    have, [&](std::size_t c, std::size_t j) { return c == 0 ? x[j] : y[j]; },
+                    [&](std::size_t c, std::size_t i, double v) { (c == 0 ? outX : outY)[i] = v; });
+            }
+            EXPECT_EQ(outX, aloneX) << "n " << n << " window " << window;
+            EXPECT_EQ(outY, aloneY) << "n " << n << " window " << window;
         }
 }
 
