@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <system_error>
 #include <thread>
 
 #include "core/base/SignalFilter.h"
@@ -237,7 +238,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     // this one integrates (the consumer): the producer fills the rings ahead up to the ring's
     // size, the consumer says how far back it still reads; each waits on the other's counter.
     constexpr std::size_t kBlock = 512;
-    const bool threaded =
+    bool threaded =
         cfg.secondThread && n >= kThreadedSamples && std::thread::hardware_concurrency() > 1;
     const std::size_t reach = 4 * ((window | 1U) / 2 + half) + 16;
     auto powerOfTwo = [](std::size_t atLeast) {
@@ -350,8 +351,13 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         decltype(finishProducer)& finish;
         ~Joiner() { finish(); }
     } joiner{finishProducer};
-    if (threaded)
-        producer = std::thread(produce);
+    if (threaded) {
+        try {
+            producer = std::thread(produce);
+        } catch (const std::system_error&) {
+            threaded = false;  // no thread to be had: all on this one (core never throws)
+        }
+    }
     auto inputs = [&](std::size_t k) {  // k indexes the slice
         const std::size_t need = std::min(n - 1, k + half) + 1;
         const std::size_t first = k >= half ? k - half : 0;
