@@ -2,8 +2,11 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <system_error>
+#include <thread>
 
 #include "core/base/SignalFilter.h"
 
@@ -80,6 +83,9 @@ struct Integrals {
     std::array<double, kContinuousToolTerms> s{};
 };
 
+/// From this many samples of a slice on, its per-sample stages run on a second thread.
+constexpr std::size_t kThreadedSamples = 50000;
+
 double medianStep(const std::vector<double>& t, std::size_t begin, std::size_t end) {
     std::vector<double> steps;
     for (std::size_t i = begin + 1; i < end; i += std::max<std::size_t>(1, (end - begin) / 1000))
@@ -140,8 +146,12 @@ bool isHeldSpan(const RawSamples& s, const SampleSpan& span, const ContinuousSet
         return false;
     auto spread = [](std::vector<double>& v) {  // 5…95 % of the unwrapped angles
         unwrapAngles(v);
-        std::sort(v.begin(), v.end());
-        return v[v.size() - 1 - v.size() / 20] - v[v.size() / 20];
+        // The two order statistics a sort would put there, without sorting the rest (issue 17).
+        const auto hi = v.begin() + static_cast<std::ptrdiff_t>(v.size() - 1 - v.size() / 20);
+        const auto lo = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 20);
+        std::nth_element(v.begin(), hi, v.end());
+        std::nth_element(v.begin(), lo, hi);  // everything before hi is ≤ *hi
+        return *hi - *lo;
     };
     const double psiSpread = spread(psi);
     if (!(psiSpread <= cfg.heldSpread))
@@ -191,11 +201,11 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             filledSamples += k;
         return filled.data();
     };
-    std::vector<double> filledX, filledY, filledZ, rate, filledDepth, filledTemperature;
+    std::vector<double> filledX, filledY, filledZ, filledRate, filledDepth, filledTemperature;
     const double* const accX = series(s.accelX, filledX, true);
     const double* const accY = series(s.accelY, filledY, true);
     const double* const accZ = series(s.accelZ, filledZ, true);
-    const double* const rawRate = series(s.gyroRate, rate, true);
+    const double* const rawRate = series(s.gyroRate, filledRate, true);
     const double* const depth = series(s.depth, filledDepth, false);
     const bool hasTemperature = s.temperature.size() == s.size();
     const double* const temperature =
@@ -206,54 +216,169 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     if (!std::isfinite(rawRate[0]) || !std::isfinite(accX[0]) || !std::isfinite(depth[0]))
         return Error{"no usable gyro, accelerometer or depth sample in the span",
                      {MessageKind::SpanNoUsableSamples}};
-    // θ, ψ and the corrected rate are written here (the rate in place of its filled copy).
-    std::vector<double> theta(n), psi(n);
-    if (rate.empty())
-        rate.resize(n);
-
     const auto window = static_cast<std::size_t>(std::lround(cfg.filterWindow / dt));
     const auto half =
         std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 * cfg.rateSpan / dt)));
+    // The series are made block by block as the integration below reaches them, each stage a few
+    // windows behind the one it reads, in rings of a few thousand samples that stay in the cache:
+    // no series of the slice's length is written (issue 17: their first-touch page faults and
+    // zero fill were a quarter of the solver's time). Every value is computed as when the stages
+    // ran over whole series one after the other, in the same order: bit for bit the same.
+    //
     // The path's tangential acceleration m̈d (the smoothed depth's second difference over the rate
-    // span) taken out of the axial specific force: z points up-hole (t = −z), so a probe speeding
-    // up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ by up
-    // to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps, the
-    // tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's well.
-    // theta holds the axial correction m̈d/g0 per sample until θ is written (NaN: none, n_z as
-    // it is), psi the smoothed depth it is taken from.
-    std::vector<double> scratch;  // the smoothing's ring, for all three series
-    {
-        std::vector<double>& d = psi;
-        std::copy(depth, depth + n, d.begin());
-        smoothZeroPhaseInPlace(d, window, scratch);
-        for (std::size_t k = 0; k < n; ++k) {
-            theta[k] = std::numeric_limits<double>::quiet_NaN();
-            const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
-            const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
-            if (!(tb > tk && tk > ta))
-                continue;
+    // span) is taken out of the axial specific force: z points up-hole (t = −z), so a probe
+    // speeding up down-hole reads n_z = cos θ − m̈d/g0. Left in, a 5 s speed ramp at 1 m/s tilts θ
+    // by up to 0.16° at 5° inclination, and since a span begins and ends a few cm into its ramps,
+    // the tilt at either end stays in the azimuth as δθ cos ψ / sin θ: 0.08° rms on the paper's
+    // well. Then the gyro rate less its g-sensitivity, and θ and ψ per sample (the start station's
+    // fitted transverse biases taken off n_x, n_y), ψ unwrapped, both smoothed (the angles, never
+    // the turning components: §6).
+    //
+    // A long slice's stages run on a second thread (the producer, some 45 % of the work) while
+    // this one integrates (the consumer): the producer fills the rings ahead up to the ring's
+    // size, the consumer says how far back it still reads; each waits on the other's counter.
+    constexpr std::size_t kBlock = 512;
+    bool threaded =
+        cfg.secondThread && n >= kThreadedSamples && std::thread::hardware_concurrency() > 1;
+    const std::size_t reach = 4 * ((window | 1U) / 2 + half) + 16;
+    auto powerOfTwo = [](std::size_t atLeast) {
+        std::size_t size = 1;
+        while (size < atLeast)
+            size *= 2;
+        return size;
+    };
+    // The producer's own rings need a block and the stages' reach; θ, ψ and the rate, which the
+    // consumer reads, as far as the producer may run ahead (64 KiB each at 100 Hz: on the heap,
+    // not mapped and faulted in afresh by every call).
+    const std::size_t ownSize = powerOfTwo(2 * kBlock + reach);
+    const std::size_t ringSize = powerOfTwo((threaded ? 8 : 2) * kBlock + 2 * reach);
+    struct Ring {
+        std::vector<double> v;
+        std::size_t mask;
+        double& operator[](std::size_t i) { return v[i & mask]; }
+        double operator[](std::size_t i) const { return v[i & mask]; }
+    };
+    auto ring = [&](std::size_t size) { return Ring{std::vector<double>(size), size - 1}; };
+    Ring depth1 = ring(ownSize), depth2 = ring(ownSize), theta0 = ring(ownSize),
+         theta1 = ring(ownSize), psi0 = ring(ownSize), psi1 = ring(ownSize);
+    Ring theta = ring(ringSize), psi = ring(ringSize), rate = ring(ringSize);
+    MovingAverageStream depthBox1(n, window), depthBox2(n, window);
+    MovingAverageStreams<2> angleBox1(n, window), angleBox2(n, window);  // θ and ψ together
+    const double scale = 1.0 + gyro.scaleFactor;
+    std::size_t perSample = 0;  // samples with θ, ψ and the rate written
+    double psiOffset = 0.0;     // unwrapAngles' offset
+    auto writeAngles = [&](std::size_t k) {
+        double axial = std::numeric_limits<double>::quiet_NaN();  // m̈d/g0 (NaN: none)
+        const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+        const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
+        if (tb > tk && tk > ta) {
             const double acc =
-                2.0 * ((d[b] - d[k]) / (tb - tk) - (d[k] - d[a]) / (tk - ta)) / (tb - ta);
-            theta[k] = acc / units::kStandardGravity;
+                2.0 * ((depth2[b] - depth2[k]) / (tb - tk) - (depth2[k] - depth2[a]) / (tk - ta)) /
+                (tb - ta);
+            axial = acc / units::kStandardGravity;
+        }
+        const double x = accX[k] - start.accelBiasX, y = accY[k] - start.accelBiasY;
+        const double z = std::isnan(axial) ? accZ[k] : accZ[k] + axial;
+        rate[k] = rawRate[k] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
+        theta0[k] = std::atan2(std::hypot(x, y), z);
+        const double p = std::atan2(x, y);
+        if (k == 0) {
+            psi0[k] = p;
+            return;
+        }
+        const double jump = (p + psiOffset) - psi0[k - 1];
+        if (jump > units::kPi)
+            psiOffset -= 2.0 * units::kPi * std::round(jump / (2.0 * units::kPi));
+        else if (jump < -units::kPi)
+            psiOffset += 2.0 * units::kPi * std::round(-jump / (2.0 * units::kPi));
+        psi0[k] = p + psiOffset;
+    };
+    std::size_t fed = 0;  // depth samples handed to the first stage
+    auto from = [](const Ring& r) {
+        return [p = r.v.data(), m = r.mask](std::size_t i) { return p[i & m]; };
+    };
+    auto into = [](Ring& r) {
+        return [p = r.v.data(), m = r.mask](std::size_t i, double v) { p[i & m] = v; };
+    };
+    auto fromBoth = [](const Ring& r0, const Ring& r1) {
+        return [p0 = r0.v.data(), p1 = r1.v.data(), m0 = r0.mask, m1 = r1.mask](
+                   std::size_t c, std::size_t i) { return c == 0 ? p0[i & m0] : p1[i & m1]; };
+    };
+    auto intoBoth = [](Ring& r0, Ring& r1) {
+        return
+            [p0 = r0.v.data(), p1 = r1.v.data(), m0 = r0.mask, m1 = r1.mask](
+                std::size_t c, std::size_t i, double v) { (c == 0 ? p0[i & m0] : p1[i & m1]) = v; };
+    };
+    auto pump = [&] {  // one block further through every stage
+        fed = std::min(n, fed + kBlock);
+        depthBox1.advance(
+            fed, [&](std::size_t i) { return depth[i]; }, into(depth1));
+        const std::size_t smoothed =
+            depthBox2.advance(depthBox1.produced(), from(depth1), into(depth2));
+        const std::size_t upTo = smoothed == n ? n : (smoothed > half ? smoothed - half : 0);
+        for (; perSample < upTo; ++perSample)
+            writeAngles(perSample);
+        angleBox1.advance(perSample, fromBoth(theta0, psi0), intoBoth(theta1, psi1));
+        angleBox2.advance(angleBox1.produced(), fromBoth(theta1, psi1), intoBoth(theta, psi));
+    };
+    // The producer's side: θ and ψ smoothed to `produced`; the consumer's: nothing before
+    // `oldest` is read again.
+    std::atomic<std::size_t> produced{0}, oldest{0};
+    std::atomic<bool> stop{false};
+    auto produce = [&] {
+        while (angleBox2.produced() < n && !stop.load(std::memory_order_acquire)) {
+            // The next pump writes the shared rings (θ, ψ, the rate) below fed + kBlock.
+            std::size_t from_ = oldest.load(std::memory_order_acquire);
+            while (fed + kBlock > from_ + ringSize && !stop.load(std::memory_order_acquire)) {
+                oldest.wait(from_, std::memory_order_acquire);
+                from_ = oldest.load(std::memory_order_acquire);
+            }
+            pump();
+            produced.store(angleBox2.produced(), std::memory_order_release);
+            produced.notify_one();
+        }
+    };
+    std::thread producer;
+    auto finishProducer = [&] {
+        if (!producer.joinable())
+            return;
+        stop.store(true, std::memory_order_release);
+        oldest.store(std::numeric_limits<std::size_t>::max() / 2, std::memory_order_release);
+        oldest.notify_one();
+        producer.join();
+    };
+    struct Joiner {  // on every way out of the integration
+        decltype(finishProducer)& finish;
+        ~Joiner() { finish(); }
+    } joiner{finishProducer};
+    if (threaded) {
+        try {
+            producer = std::thread(produce);
+        } catch (const std::system_error&) {
+            threaded = false;  // no thread to be had: all on this one (core never throws)
         }
     }
-
-    // The gyro rate less its g-sensitivity; θ and ψ per sample (the start station's fitted
-    // transverse biases taken off n_x, n_y), then smoothed (the angles, never the turning
-    // components: §6).
-    const double scale = 1.0 + gyro.scaleFactor;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double x = accX[i] - start.accelBiasX, y = accY[i] - start.accelBiasY;
-        const double z = std::isnan(theta[i]) ? accZ[i] : accZ[i] + theta[i];
-        rate[i] = rawRate[i] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
-        theta[i] = std::atan2(std::hypot(x, y), z);
-        psi[i] = std::atan2(x, y);
-    }
-    unwrapAngles(psi);
-    smoothZeroPhaseInPlace(theta, window, scratch);
-    smoothZeroPhaseInPlace(psi, window, scratch);
-    scratch = {};
     auto inputs = [&](std::size_t k) {  // k indexes the slice
+        const std::size_t need = std::min(n - 1, k + half) + 1;
+        const std::size_t first = k >= half ? k - half : 0;
+        if (!threaded) {
+            while (angleBox2.produced() < need)
+                pump();
+        } else {
+            if (k % 256 == 0) {
+                oldest.store(first, std::memory_order_release);
+                oldest.notify_one();
+            }
+            std::size_t have = produced.load(std::memory_order_acquire);
+            if (have < need) {
+                oldest.store(first, std::memory_order_release);
+                oldest.notify_one();
+                while (have < need) {
+                    produced.wait(have, std::memory_order_acquire);
+                    have = produced.load(std::memory_order_acquire);
+                }
+            }
+        }
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
         const double tk = s.time[lo + k];
         const double span_ = s.time[lo + b] - s.time[lo + a];
@@ -294,6 +419,21 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         return Node{in, tr, u, w, c0, -omega * cphi * tr.cP * w, omega * cphi * tr.cT * tr.sP * w};
     };
     auto nodeOf = [&](const Inputs& in) { return nodeWith(in, trigOf(in)); };
+    // The next sample's node: its sines and cosines from the one before by the addition theorem
+    // (θ and ψ move some 10⁻⁵ rad a sample), taken afresh every 64 samples so that no rounding
+    // accumulates (issue 17: two sincos a sample were a tenth of the solver's time).
+    int sinceTrig = 0;
+    auto nextNode = [&](const Node& prev, const Inputs& in) {
+        if (++sinceTrig >= 64) {
+            sinceTrig = 0;
+            return nodeOf(in);
+        }
+        const SinCos t = sinCosNear({prev.tr.sT, prev.tr.cT}, in.inclination,
+                                    in.inclination - prev.in.inclination);
+        const SinCos p =
+            sinCosNear({prev.tr.sP, prev.tr.cP}, in.toolface, in.toolface - prev.in.toolface);
+        return nodeWith(in, Trig{t.s, t.c, p.s, p.c});
+    };
     // The midpoint's sines and cosines from a's, θ and ψ moving little over a sample.
     auto midNode = [&](const Node& a, const Node& b) {
         const Inputs m = mid(a.in, b.in);
@@ -396,7 +536,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     std::array<double, kContinuousToolTerms> forceA = forcing(a, azTrig, azimuthRate(a, azTrig));
     bool bridgedSoFar = false;
     for (std::size_t k = span.begin - lo; k + 1 < span.end - lo; ++k) {
-        const Node b = nodeOf(inputs(k + 1));
+        const Node b = nextNode(a, inputs(k + 1));
         const double h = b.in.time - a.in.time;
         const bool hold = singular(a) || singular(b);
         double next = azimuth;
@@ -477,6 +617,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         slopeA = slopeB;
         forceA = forceB;
     }
+    finishProducer();
     if (inSingular) {
         out.flags.push_back(
             {MessageKind::SpanSingularToEnd, {singularFrom, depth[span.end - 1 - lo]}});

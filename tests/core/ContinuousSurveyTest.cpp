@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -408,6 +410,59 @@ TEST(SignalFilter, SmoothsConstantsAndRampsExactlyInTheInterior) {
     EXPECT_EQ(smoothZeroPhase(ramp, 1), ramp);
 }
 
+TEST(SignalFilter, TheStreamedMovingAverageIsTheWholeSeriesOneBitForBit) {
+    // Fed in uneven pieces from a ring, as the continuous solver feeds it: each pass equals
+    // smoothZeroPhaseInPlace's pass exactly, the ends and windows longer than the series included.
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (const std::size_t n : {1UL, 2UL, 7UL, 40UL, 1000UL, 20000UL})
+        for (const std::size_t window : {0UL, 1UL, 2UL, 3UL, 10UL, 101UL, 5000UL}) {
+            std::vector<double> x(n);
+            for (std::size_t i = 0; i < n; ++i)
+                x[i] = 1e3 * std::sin(1e-3 * static_cast<double>(i)) + noise(rng);
+            const std::vector<double> whole = smoothZeroPhase(x, window);
+            MovingAverageStream first(n, window), second(n, window);
+            std::vector<double> mid(n, std::nan("")), out(n, std::nan(""));
+            std::size_t fed = 0, piece = 1;
+            while (second.produced() < n) {
+                fed = std::min(n, fed + piece);
+                piece = piece * 3 % 97 + 1;
+                first.advance(
+                    fed, [&](std::size_t i) { return x[i]; },
+                    [&](std::size_t i, double v) { mid[i] = v; });
+                second.advance(
+                    first.produced(), [&](std::size_t i) { return mid[i]; },
+                    [&](std::size_t i, double v) { out[i] = v; });
+            }
+            for (std::size_t i = 0; i < n; ++i)
+                ASSERT_EQ(out[i], whole[i]) << "n " << n << " window " << window << " at " << i;
+            // Two series advanced together: each as one pass of its own.
+            std::vector<double> y(n);
+            for (std::size_t i = 0; i < n; ++i)
+                y[i] = 3.0 - 0.25 * x[i] * x[i];
+            auto onePass = [&](const std::vector<double>& v) {
+                MovingAverageStream alone(n, window);
+                std::vector<double> r(n);
+                alone.advance(
+                    n, [&](std::size_t j) { return v[j]; },
+                    [&](std::size_t i, double value) { r[i] = value; });
+                return r;
+            };
+            const std::vector<double> aloneX = onePass(x), aloneY = onePass(y);
+            MovingAverageStreams<2> both(n, window);
+            std::vector<double> outX(n, std::nan("")), outY(n, std::nan(""));
+            for (std::size_t have = 0; both.produced() < n;) {
+                have = std::min(n, have + piece);
+                piece = piece * 5 % 89 + 1;
+                both.advance(
+                    have, [&](std::size_t c, std::size_t j) { return c == 0 ? x[j] : y[j]; },
+                    [&](std::size_t c, std::size_t i, double v) { (c == 0 ? outX : outY)[i] = v; });
+            }
+            EXPECT_EQ(outX, aloneX) << "n " << n << " window " << window;
+            EXPECT_EQ(outY, aloneY) << "n " << n << " window " << window;
+        }
+}
+
 TEST(SignalFilter, FillsGapsLinearlyAndAtTheEnds) {
     const double nan = std::nan("");
     std::vector<double> v = {nan, 1.0, nan, nan, 4.0, 5.0, nan};
@@ -486,6 +541,53 @@ TEST(ContinuousSurvey, AGappedLogSolvesAsTheSameLogFilledBeforehand) {
     }
     // And the gaps are not left as they were: the run stays on the truth.
     EXPECT_LT(compare(sim, *a).maxAzimuth, 0.03);
+}
+
+// A long span's per-sample stages run on a second thread (ContinuousSettings::secondThread),
+// handed over through rings as the integration reaches them: the same run bit for bit as on one
+// thread, with the sensor errors, the tool terms and a closing station, and with gaps.
+TEST(ContinuousSurvey, TheSecondThreadGivesTheSameRunBitForBit) {
+    ScenarioSettings settings = scenarioSettings("bystrinskoye").value();
+    settings.sampleRate = 100.0;
+    Simulation sim = simulateBystrinskoye(settings);
+    const auto span = heldSpan(sim.log.samples);
+    ASSERT_TRUE(span.has_value());
+    ASSERT_GT(span->end - span->begin, 60000u);  // the second thread starts at 50 000
+    for (std::size_t k = span->begin + 1000; k < span->end; k += 20011)
+        sim.log.samples.accelY[k] = sim.log.samples.depth[k + 3] = std::nan("");
+    const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
+    ContinuousSettings cfg;
+    cfg.gyroErrors = GyroDataSheet{};
+    cfg.latitudeSigma = 1e-4;
+    const StationFix start = truthFix(sim, 0, 0.0), end = truthFix(sim, 1, 0.0);
+    ContinuousSettings one = cfg;
+    one.secondThread = false;
+    const auto a =
+        solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, cfg);
+    const auto b =
+        solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, one);
+    ASSERT_TRUE(a.ok()) << a.error();
+    ASSERT_TRUE(b.ok()) << b.error();
+    ASSERT_EQ(a->points.size(), b->points.size());
+    ASSERT_GT(a->points.size(), 50u);
+    EXPECT_GT(a->filledSamples, 0u);
+    EXPECT_EQ(a->filledSamples, b->filledSamples);
+    EXPECT_EQ(a->closure.misfit, b->closure.misfit);
+    EXPECT_EQ(a->endAzimuth.value, b->endAzimuth.value);
+    EXPECT_EQ(a->endAzimuth.sigma, b->endAzimuth.sigma);
+    for (std::size_t i = 0; i < a->points.size(); ++i) {
+        const ContinuousPoint &p = a->points[i], &q = b->points[i];
+        EXPECT_EQ(p.time, q.time) << i;
+        EXPECT_EQ(p.measuredDepth, q.measuredDepth) << i;
+        EXPECT_EQ(p.inclination, q.inclination) << i;
+        EXPECT_EQ(p.frameToolface, q.frameToolface) << i;
+        EXPECT_EQ(p.azimuth, q.azimuth) << i;
+        EXPECT_EQ(p.azimuthOpen, q.azimuthOpen) << i;
+        EXPECT_EQ(p.azimuthSigma, q.azimuthSigma) << i;
+        EXPECT_EQ(p.h0, q.h0) << i;
+        EXPECT_EQ(p.v, q.v) << i;
+        EXPECT_EQ(p.toolSensitivity, q.toolSensitivity) << i;
+    }
 }
 
 }  // namespace
