@@ -1,11 +1,16 @@
 // decimateMinMax, the display decimation of the raw-log view: every bucket's extremes survive, at
-// most two points per bucket, time order kept, NaN skipped. Data: synthetic curves made here.
+// most two points per bucket, time order kept, NaN skipped. MinMaxIndex and the decimation from it
+// (what the view runs on every frame of a pan): the same points as the scan, bit for bit, for
+// random ranges and bucket counts, ties, NaN runs, irregular and repeated times. Data: synthetic
+// curves made here.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <span>
 
 #include "core/base/Decimation.h"
 
@@ -74,6 +79,89 @@ TEST(Decimation, AConstantCurveGivesOnePointPerBucket) {
     for (std::size_t i = 0; i < t.size(); ++i)
         t[i] = static_cast<double>(i);
     EXPECT_EQ(decimateMinMax(t, v, 100).time.size(), 100U);
+}
+
+/// A curve with what can trip an index up: ties (values rounded to a coarse grid), NaN alone and
+/// in runs longer than a block, ±0, infinities, and times that repeat and jump.
+void awkwardCurve(std::size_t n, std::uint64_t seed, std::vector<double>& t,
+                  std::vector<double>& v) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    t.assign(n, 0.0);
+    v.assign(n, 0.0);
+    double time = 3.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = u(rng);
+        time += r < 0.05 ? 0.0 : (r < 0.06 ? 7.5 : 0.01);  // repeated samples, gaps
+        t[i] = time;
+        v[i] = std::round(8.0 * std::sin(0.001 * static_cast<double>(i)) + 3.0 * u(rng));
+    }
+    for (std::size_t i = n / 3; i < n / 3 + 100; ++i)
+        v[i] = std::nan("");
+    for (std::size_t k = 0; k < n / 500; ++k)
+        v[static_cast<std::size_t>(u(rng) * static_cast<double>(n))] = std::nan("");
+    v[n / 2] = -0.0;
+    v[n / 2 + 1] = 0.0;
+    v[n / 5] = INFINITY;
+    v[n / 7] = -INFINITY;
+}
+
+TEST(Decimation, TheIndexFindsTheExtremesAScanFinds) {
+    std::vector<double> t, v;
+    awkwardCurve(20011, 3, t, v);
+    const MinMaxIndex index(v);
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::size_t a = rng() % (v.size() + 1), b = rng() % (v.size() + 1);
+        if (trial % 3 == 0)
+            b = std::min(v.size(), a + rng() % 100);  // short ranges, within a block or two
+        if (a > b)
+            std::swap(a, b);
+        std::size_t lo = MinMaxIndex::npos, hi = MinMaxIndex::npos;
+        for (std::size_t i = a; i < b; ++i) {
+            if (std::isnan(v[i]))
+                continue;
+            if (lo == MinMaxIndex::npos || v[i] < v[lo])
+                lo = i;
+            if (hi == MinMaxIndex::npos || v[i] > v[hi])
+                hi = i;
+        }
+        const auto [l, h] = index.extremes(a, b);
+        ASSERT_EQ(l, lo) << "[" << a << ", " << b << ")";
+        ASSERT_EQ(h, hi) << "[" << a << ", " << b << ")";
+    }
+    std::vector<double> nan(100, std::nan(""));
+    const MinMaxIndex none(nan);
+    EXPECT_EQ(none.extremes(0, 100).first, MinMaxIndex::npos);
+    EXPECT_EQ(MinMaxIndex().extremes(0, 10).second, MinMaxIndex::npos);
+}
+
+TEST(Decimation, FromTheIndexIsTheScanBitForBit) {
+    std::vector<double> t, v;
+    awkwardCurve(300007, 11, t, v);
+    const MinMaxIndex index(v);
+    std::mt19937_64 rng(13);
+    const std::span<const double> time(t), values(v);
+    for (int trial = 0; trial < 400; ++trial) {
+        std::size_t a = rng() % t.size(), b = rng() % (t.size() + 1);
+        if (trial % 4 == 0)
+            a = 0, b = t.size();  // the whole log
+        if (a > b)
+            std::swap(a, b);
+        const std::size_t buckets = trial % 5 == 0 ? 1 + rng() % 20 : 1 + rng() % 2500;
+        const DecimatedSeries scan =
+            decimateMinMax(time.subspan(a, b - a), values.subspan(a, b - a), buckets);
+        const DecimatedSeries fast = decimateMinMax(time, index, a, b, buckets);
+        ASSERT_EQ(fast.time.size(), scan.time.size())
+            << "[" << a << ", " << b << ") in " << buckets;
+        for (std::size_t k = 0; k < scan.time.size(); ++k) {
+            ASSERT_EQ(std::signbit(fast.value[k]), std::signbit(scan.value[k]));
+            ASSERT_EQ(fast.time[k], scan.time[k]) << k;
+            ASSERT_EQ(fast.value[k], scan.value[k]) << k;
+        }
+    }
+    EXPECT_TRUE(decimateMinMax(time, index, 5, 5, 100).time.empty());
+    EXPECT_TRUE(decimateMinMax(time, index, 0, t.size(), 0).time.empty());
 }
 
 }  // namespace
