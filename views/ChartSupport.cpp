@@ -72,6 +72,30 @@ void addColumn(vtkTable* table, const char* name, const std::vector<double>& val
     table->AddColumn(column);
 }
 
+vtkPlotArea* addArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
+                     const std::vector<double>& lo, const char* name, const std::vector<double>& hi,
+                     const unsigned char (&rgba)[4]) {
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    if (!area)
+        return nullptr;
+    area->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+    area->GetBrush()->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
+    setAreaData(area, xName, x, lo, name, hi);
+    return area;
+}
+
+void setAreaData(vtkPlotArea* area, const char* xName, const std::vector<double>& x,
+                 const std::vector<double>& lo, const char* name, const std::vector<double>& hi) {
+    vtkNew<vtkTable> table;
+    addColumn(table, xName, x);
+    addColumn(table, "lo", lo);
+    addColumn(table, name, hi);
+    area->SetInputData(table);
+    area->SetInputArray(0, xName);
+    area->SetInputArray(1, "lo");
+    area->SetInputArray(2, name);
+}
+
 vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
                            const std::vector<double>& lo, const char* name,
                            const std::vector<double>& hi, const std::vector<char>& valid,

@@ -26,8 +26,20 @@ void equalScale(vtkChartXY* chart, double xMin, double xMax, double yMin, double
 /// Appends a column of doubles named `name` to the table.
 void addColumn(vtkTable* table, const char* name, const std::vector<double>& values);
 
+/// A filled band lo…hi along x, without masked points (a break is a stretch of zero height), in
+/// the colour given; its upper array is named `name` (its legend label).
+vtkPlotArea* addArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
+                     const std::vector<double>& lo, const char* name, const std::vector<double>& hi,
+                     const unsigned char (&rgba)[4]);
+
+/// Gives an area of addArea new points (the same array names).
+void setAreaData(vtkPlotArea* area, const char* xName, const std::vector<double>& x,
+                 const std::vector<double>& lo, const char* name, const std::vector<double>& hi);
+
 /// A filled band lo…hi along x, broken where `valid` is 0, in the colour given; its upper array
-/// is named `name` (its legend label). The caller styles the returned plot further.
+/// is named `name` (its legend label). The caller styles the returned plot further. (VTK 9.1's
+/// vtkPlotArea draws each masked segment once more after every move of an axis: for charts that
+/// are zoomed and panned much, addArea.)
 vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
                            const std::vector<double>& lo, const char* name,
                            const std::vector<double>& hi, const std::vector<char>& valid,

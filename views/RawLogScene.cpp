@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "ChartSupport.h"
@@ -63,11 +64,18 @@ struct ChartSpec {
 }  // namespace
 
 struct RawLogScene::Impl {
-    std::vector<double> time;
-    std::array<std::vector<double>, kRawCurves> values;  // display units; empty: not logged
+    std::shared_ptr<const core::RawLog> log;  // the curves: the log's own memory, not a copy
+    std::span<const double> time;
+    std::array<std::span<const double>, kRawCurves> values;  // SI, the log's; empty: not logged
+    std::array<double, kRawCurves> scale{};                  // display units = scale × SI
+    std::array<core::MinMaxIndex, kRawCurves> index;         // over values
     std::array<core::DecimatedSeries, kRawCurves> shown;
-    std::array<vtkPlot*, kRawCurves> plots{};         // owned by their charts
-    std::vector<vtkSmartPointer<vtkChartXY>> charts;  // top first
+    std::array<vtkSmartPointer<vtkPlot>, kRawCurves> plots;  // also held by their charts
+    std::vector<std::array<vtkPlotArea*, 2>> bands;          // each chart's stations, positions
+    std::vector<vtkSmartPointer<vtkChartXY>> charts;         // top first
+    std::vector<std::vector<RawCurve>> chartCurves;          // each chart's curves
+    std::vector<std::array<double, 2>> chartRange;           // each chart's value range
+    std::vector<std::vector<double>> ticks;                  // each value axis's ticks as last set
     vtkChartXY* depth = nullptr;
     double t0 = 0.0, t1 = 0.0;
     std::size_t buckets = 0;
@@ -80,34 +88,48 @@ void RawLogScene::clear() {
     Impl& d = *impl_;
     for (auto& chart : d.charts)
         chart->ClearPlots();
-    d.time.clear();
-    for (auto& v : d.values)
-        v.clear();
+    d.time = {};
+    d.values = {};
+    d.log.reset();
+    d.index = {};
     d.shown = {};
     d.plots = {};
+    d.chartCurves.clear();
+    d.chartRange.clear();
+    d.bands.clear();
+    d.ticks.clear();
     d.buckets = 0;
 }
 
 void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
                         const core::Segmentation& segmentation) {
+    setLog(matrix, std::make_shared<const core::RawLog>(log));
+    setSegmentation(segmentation);
+}
+
+void RawLogScene::setLog(vtkChartMatrix* matrix, std::shared_ptr<const core::RawLog> log) {
     clear();
     Impl& d = *impl_;
-    const auto& s = log.samples;
+    d.log = std::move(log);
+    const auto& s = d.log->samples;
     d.time = s.time;
-    const auto convert = [](const std::vector<double>& in, double scale) {
-        std::vector<double> out(in.size());
-        std::transform(in.begin(), in.end(), out.begin(), [scale](double v) { return v * scale; });
-        return out;
-    };
     using core::units::kDegree;
-    d.values[0] = convert(s.gyroRate, 1.0 / core::units::kDegreePerHour);
-    d.values[1] = convert(s.frameAngle, 1.0 / kDegree);
-    d.values[2] = convert(s.depth, -1.0);  // drawn downward, labelled positive
-    d.values[3] = s.accelX;
-    d.values[4] = s.accelY;
-    d.values[5] = s.accelZ;
-    if (s.temperature.size() == s.time.size())
-        d.values[6] = s.temperature;
+    const std::pair<const std::vector<double>*, double> curves[kRawCurves] = {
+        {&s.gyroRate, 1.0 / core::units::kDegreePerHour},
+        {&s.frameAngle, 1.0 / kDegree},
+        {&s.depth, -1.0},  // drawn downward, labelled positive
+        {&s.accelX, 1.0},
+        {&s.accelY, 1.0},
+        {&s.accelZ, 1.0},
+        {&s.temperature, 1.0}};
+    for (std::size_t c = 0; c < kRawCurves; ++c) {
+        d.scale[c] = curves[c].second;
+        if (curves[c].first->size() == s.time.size())
+            d.values[c] = *curves[c].first;
+        // A scale > 0 keeps every sample's rank; −1 swaps the minimum and the maximum: the index
+        // of the log's values finds the samples of the display's.
+        d.index[c] = core::MinMaxIndex(d.values[c]);
+    }
 
     std::vector<ChartSpec> specs = {
         {Words::tr("Gyro rate, deg/h"), {RawCurve::Gyro}},
@@ -129,57 +151,49 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
         d.charts.emplace_back(chart);
         const ChartSpec& spec = specs[static_cast<std::size_t>(k)];
 
-        // The y range of the chart's curves, fixed so that the shading fills it.
+        // The y range of the chart's curves, fixed so that the shading fills it: from the index
+        // (the scan of an infinite value's curve skips it).
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (RawCurve c : spec.curves)
-            for (double v : d.values[static_cast<std::size_t>(c)])
-                if (std::isfinite(v)) {
-                    lo = std::min(lo, v);
-                    hi = std::max(hi, v);
+        for (RawCurve c : spec.curves) {
+            const auto i = static_cast<std::size_t>(c);
+            const auto [mn, mx] = d.index[i].extremes(0, d.values[i].size());
+            if (mn == core::MinMaxIndex::npos)
+                continue;
+            const double a = d.scale[i] * d.values[i][mn], b = d.scale[i] * d.values[i][mx];
+            if (std::isfinite(a) && std::isfinite(b)) {
+                lo = std::min({lo, a, b});
+                hi = std::max({hi, a, b});
+                continue;
+            }
+            for (double v : d.values[i])
+                if (std::isfinite(d.scale[i] * v)) {
+                    lo = std::min(lo, d.scale[i] * v);
+                    hi = std::max(hi, d.scale[i] * v);
                 }
+        }
         if (!(hi >= lo))
             lo = 0.0, hi = 1.0;
         const double pad = std::max(0.05 * (hi - lo), 1e-6 * std::max(1.0, std::abs(hi)));
         lo -= pad;
         hi += pad;
 
-        // Stations, then their positions, as bands over the whole height.
+        d.chartCurves.push_back(spec.curves);
+        d.chartRange.push_back({lo, hi});
+        // The stations' and positions' bands under the curves, empty until setSegmentation.
+        // Opaque: a translucent band drawn over itself where VTK split its polygon came out
+        // darker on zoom.
+        std::array<vtkPlotArea*, 2> bands{};
         for (int layer = 0; layer < 2; ++layer) {
-            std::vector<double> x, ylo, yhi;
-            std::vector<char> valid;
-            const auto band = [&](std::size_t b, std::size_t e) {
-                if (d.time.empty() || b >= e || e > d.time.size())
-                    return;
-                for (double t : {d.time[b], d.time[e - 1]}) {
-                    x.push_back(t);
-                    ylo.push_back(lo);
-                    yhi.push_back(hi);
-                    valid.push_back(1);
-                }
-                x.push_back(d.time[e - 1]);  // a masked point ends the band
-                ylo.push_back(lo);
-                yhi.push_back(hi);
-                valid.push_back(0);
-            };
-            for (const auto& station : segmentation.stations) {
-                if (layer == 0)
-                    band(station.begin, station.end);
-                else
-                    for (const auto& p : station.positions)
-                        band(p.begin, p.end);
-            }
-            if (x.empty())
-                continue;
-            // Opaque: a translucent band drawn over itself where VTK splits its polygon (it
-            // does so at the visible range's edges) came out darker on zoom.
             const unsigned char rgba[4] = {static_cast<unsigned char>(layer == 0 ? 226 : 200),
                                            static_cast<unsigned char>(layer == 0 ? 235 : 216),
                                            static_cast<unsigned char>(layer == 0 ? 249 : 243), 255};
-            vtkPlotArea* area = chart::addMaskedArea(
-                chart, "t", x, ylo, layer == 0 ? "station" : "position", yhi, valid, rgba);
+            vtkPlotArea* area =
+                chart::addArea(chart, "t", {}, {}, layer == 0 ? "station" : "position", {}, rgba);
             area->SetSelectable(false);
             area->SetLegendVisibility(false);
+            bands[static_cast<std::size_t>(layer)] = area;
         }
+        d.bands.push_back(bands);
         for (RawCurve c : spec.curves) {
             const auto i = static_cast<std::size_t>(c);
             vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
@@ -219,13 +233,59 @@ void RawLogScene::build(vtkChartMatrix* matrix, const core::RawLog& log,
     update(d.t0, d.t1, 1000);
 }
 
-void RawLogScene::labelValueAxes() {
+void RawLogScene::setSegmentation(const core::Segmentation& segmentation) {
     Impl& d = *impl_;
     for (std::size_t k = 0; k < d.charts.size(); ++k) {
+        const auto [lo, hi] = d.chartRange[k];
+        // Stations, then their positions, as bands over the whole height: one area each, no
+        // masked points — between two bands the area runs at zero height (lo to lo), so it is
+        // drawn as one quad strip. (vtkPlotArea 9.1 appends its masked points to a list it never
+        // clears whenever an axis moves, and draws every segment once per entry: each pan step
+        // made every later frame slower.)
+        for (int layer = 0; layer < 2; ++layer) {
+            std::vector<double> x, ylo, yhi;
+            const auto band = [&](std::size_t b, std::size_t e) {
+                if (d.time.empty() || b >= e || e > d.time.size())
+                    return;
+                const double ta = d.time[b], tb = d.time[e - 1];
+                for (const auto& [t, top] :
+                     {std::pair{ta, lo}, std::pair{ta, hi}, std::pair{tb, hi}, std::pair{tb, lo}}) {
+                    x.push_back(t);
+                    ylo.push_back(lo);
+                    yhi.push_back(top);
+                }
+            };
+            for (const auto& station : segmentation.stations) {
+                if (layer == 0)
+                    band(station.begin, station.end);
+                else
+                    for (const auto& p : station.positions)
+                        band(p.begin, p.end);
+            }
+            chart::setAreaData(d.bands[k][static_cast<std::size_t>(layer)], "t", x, ylo,
+                               layer == 0 ? "station" : "position", yhi);
+        }
+    }
+}
+
+void RawLogScene::labelValueAxes() {
+    Impl& d = *impl_;
+    d.ticks.resize(d.charts.size());
+    for (std::size_t k = 0; k < d.charts.size(); ++k) {
         vtkAxis* left = d.charts[k]->GetAxis(vtkAxis::LEFT);
+        // Called before every frame: the axis is set again only when its ticks change (new
+        // ticks lay the chart out again, every label measured; a pan keeps them).
+        const auto changed = [&](std::vector<double> ticks) {
+            if (ticks == d.ticks[k])
+                return false;
+            d.ticks[k] = std::move(ticks);
+            return true;
+        };
         if (d.charts[k] == d.depth) {
             const int h = d.charts[k]->GetPoint2()[1] - d.charts[k]->GetPoint1()[1];
-            chart::labelDownward(left, h > 10 ? std::clamp(h / 32, 2, 5) : 4);
+            const int count = h > 10 ? std::clamp(h / 32, 2, 5) : 4;
+            if (changed(chart::niceTicks(left->GetMinimum(), left->GetMaximum(), count)))
+                chart::labelDownward(left, count);
             continue;
         }
         // The range shown (a wheel zooms the values too), a few round ticks of it: about one per
@@ -239,6 +299,8 @@ void RawLogScene::labelValueAxes() {
         std::vector<double> ticks;
         for (int c = count; c <= 10 && ticks.size() < least; ++c)
             ticks = chart::niceTicks(left->GetMinimum(), left->GetMaximum(), c);
+        if (!changed(ticks))
+            continue;
         vtkNew<vtkDoubleArray> positions;
         vtkNew<vtkStringArray> labels;
         for (double t : ticks) {
@@ -265,8 +327,10 @@ std::optional<std::size_t> RawLogScene::sampleAt(double t) const {
 }
 
 double RawLogScene::value(RawCurve curve, std::size_t sample) const {
-    const auto& v = impl_->values[static_cast<std::size_t>(curve)];
-    return sample < v.size() ? v[sample] : std::numeric_limits<double>::quiet_NaN();
+    const auto c = static_cast<std::size_t>(curve);
+    const auto& v = impl_->values[c];
+    return sample < v.size() ? impl_->scale[c] * v[sample]
+                             : std::numeric_limits<double>::quiet_NaN();
 }
 
 double RawLogScene::time(std::size_t sample) const {
@@ -288,12 +352,16 @@ bool RawLogScene::update(double t0, double t1, std::size_t buckets) {
         std::lower_bound(d.time.begin(), d.time.end(), t0 - margin) - d.time.begin());
     const auto i1 = static_cast<std::size_t>(
         std::upper_bound(d.time.begin(), d.time.end(), t1 + margin) - d.time.begin());
-    const std::span<const double> time(d.time.data() + i0, i1 - i0);
+    // The buckets' sample runs once for all curves (one time axis); a short range whole.
+    const std::vector<std::size_t> starts = core::bucketStarts(d.time, i0, i1, buckets + 2);
     for (std::size_t c = 0; c < kRawCurves; ++c) {
         if (d.values[c].empty() || !d.plots[c])
             continue;
-        d.shown[c] = core::decimateMinMax(
-            time, std::span<const double>(d.values[c].data() + i0, i1 - i0), buckets + 2);
+        d.shown[c] = starts.empty() ? core::decimateMinMax(d.time, d.index[c], i0, i1, buckets + 2)
+                                    : core::decimateRuns(d.time, d.index[c], starts, i1);
+        if (d.scale[c] != 1.0)
+            for (double& v : d.shown[c].value)
+                v *= d.scale[c];
         vtkNew<vtkTable> table;
         chart::addColumn(table, "t", d.shown[c].time);
         chart::addColumn(table, "value", d.shown[c].value);

@@ -2,8 +2,11 @@
 // Builds the raw log's stacked charts against time (one chart per quantity, top to bottom: gyro
 // rate °/h, frame angle °, cable depth downward m, the three accelerometers g0, temperature °C),
 // with the detected stations (light) and their positions (darker) shaded. Curves are decimated
-// min/max per pixel bucket (core::decimateMinMax) and re-decimated for the visible time range,
-// so a 6-hour 100 Hz log stays fluid. Keeps a copy of the curves, in display units, for that.
+// min/max per pixel bucket (core::decimateMinMax) and re-decimated for the visible time range
+// from a min/max index of each curve (core::MinMaxIndex: a bucket's extremes in O(log n), the
+// same points as the scan), so a 6-hour 100 Hz log pans at full frame rate. Keeps the log for
+// that (shared with the window's document, or its own copy), and scales to display units only
+// what it draws.
 
 #include <array>
 #include <cstddef>
@@ -31,9 +34,16 @@ class RawLogScene {
     RawLogScene(const RawLogScene&) = delete;
     RawLogScene& operator=(const RawLogScene&) = delete;
 
-    /// Lays the charts out in the matrix (replacing what was there) and draws the whole log.
+    /// Lays the charts out in the matrix (replacing what was there) and draws the whole log:
+    /// setLog of a copy of the log, then setSegmentation.
     void build(vtkChartMatrix* matrix, const core::RawLog& log,
                const core::Segmentation& segmentation);
+    /// The curves alone (no shading yet), the whole log: what the window shows while the log is
+    /// processed. The scene keeps the log (its curves are drawn from the log's own memory).
+    void setLog(vtkChartMatrix* matrix, std::shared_ptr<const core::RawLog> log);
+    /// Shades the stations and positions of the log given to setLog (replacing any shading);
+    /// the curves, their copies and the range shown stay.
+    void setSegmentation(const core::Segmentation& segmentation);
     void clear();
 
     /// Re-decimates every curve for [t0, t1] into `buckets` buckets when the range or the

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include <QString>
+#include <QTimer>
 
 #include "ChartSupport.h"
 #include "VtkWidget.h"
@@ -26,7 +27,8 @@ struct RawLogView::Impl {
     vtkNew<vtkContextView> view;
     vtkNew<vtkChartMatrix> matrix;
     vtkNew<vtkContextInteractorStyle> style;
-    vtkNew<vtkCallbackCommand> startRender;
+    vtkNew<vtkCallbackCommand> startRender, endRender;
+    std::vector<int> layout;  // every chart's plot corners when the curves were last decimated
     RawLogScene scene;
     std::array<double, 2> shared{0.0, 1.0};       // the time range all charts show
     std::vector<std::array<double, 2>> stations;  // each station's time span [s]
@@ -42,6 +44,16 @@ RawLogView::RawLogView(QWidget* parent) : RunView(parent), impl_(std::make_uniqu
         static_cast<RawLogView*>(client)->beforeRender();
     });
     d.view->GetRenderer()->AddObserver(vtkCommand::StartEvent, d.startRender);
+    // The decimation (a bucket per pixel) and the value ticks (one per 32 px) are made from the
+    // layout of the frame before: when this frame laid the charts out anew, one more frame.
+    d.endRender->SetClientData(this);
+    d.endRender->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+        auto* self = static_cast<RawLogView*>(client);
+        if (self->layout() != self->impl_->layout)
+            QTimer::singleShot(0, self->vtkWidget(),
+                               [self] { self->vtkWidget()->requestRender(); });
+    });
+    d.view->GetRenderer()->AddObserver(vtkCommand::EndEvent, d.endRender);
     // A click inside a station's span selects it.
     connect(vtkWidget(), &VtkWidget::clicked, this, [this](QPoint at) {
         const auto t = timeAt(at);
@@ -60,6 +72,21 @@ RawLogView::~RawLogView() = default;
 void RawLogView::setRun(const core::ProcessedRun& run, const core::RawLog& log) {
     impl_->scene.build(impl_->matrix, log, run.run.point.segmentation);
     impl_->shared = impl_->scene.fullRange();
+    impl_->stations.clear();
+    for (const auto& s : run.run.point.stations)
+        impl_->stations.push_back({s.segment.startTime, s.segment.endTime});
+    vtkWidget()->requestRender();
+}
+
+void RawLogView::showLog(std::shared_ptr<const core::RawLog> log) {
+    impl_->scene.setLog(impl_->matrix, std::move(log));
+    impl_->shared = impl_->scene.fullRange();
+    impl_->stations.clear();
+    vtkWidget()->requestRender();
+}
+
+void RawLogView::showRun(const core::ProcessedRun& run) {
+    impl_->scene.setSegmentation(run.run.point.segmentation);
     impl_->stations.clear();
     for (const auto& s : run.run.point.stations)
         impl_->stations.push_back({s.segment.startTime, s.segment.endTime});
@@ -146,6 +173,10 @@ const RawLogScene& RawLogView::scene() const {
     return impl_->scene;
 }
 
+const std::vector<std::array<double, 2>>& RawLogView::stationSpans() const {
+    return impl_->stations;
+}
+
 void RawLogView::beforeRender() {
     Impl& d = *impl_;
     const std::size_t n = d.scene.chartCount();
@@ -169,6 +200,17 @@ void RawLogView::beforeRender() {
     const int width = p2[0] - p1[0];
     d.scene.update(d.shared[0], d.shared[1], width > 50 ? static_cast<std::size_t>(width) : 1000);
     d.scene.labelValueAxes();
+    d.layout = layout();
+}
+
+std::vector<int> RawLogView::layout() const {
+    std::vector<int> corners;
+    for (std::size_t k = 0; k < impl_->scene.chartCount(); ++k) {
+        const int* p1 = impl_->scene.chart(k)->GetPoint1();
+        const int* p2 = impl_->scene.chart(k)->GetPoint2();
+        corners.insert(corners.end(), {p1[0], p1[1], p2[0], p2[1]});
+    }
+    return corners;
 }
 
 }  // namespace apsida::views

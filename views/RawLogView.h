@@ -22,6 +22,12 @@ class RawLogView : public RunView {
 
     void setRun(const core::ProcessedRun& run, const core::RawLog& log) override;
     void clear() override;
+    /// The log's curves alone, the whole log, before it is processed (no stations yet); the view
+    /// keeps the log (no copy).
+    void showLog(std::shared_ptr<const core::RawLog> log);
+    /// The stations of a run of the log last given to showLog or setRun (shaded, clickable); the
+    /// curves and the range shown stay. What setRun does, without copying the curves again.
+    void showRun(const core::ProcessedRun& run);
 
     /// A station: its span in view with a margin; a time: centred, the zoom kept.
     void setHighlight(const Highlight& highlight) override;
@@ -37,9 +43,13 @@ class RawLogView : public RunView {
     /// The time range on display [s].
     [[nodiscard]] std::array<double, 2> timeRange() const;
     [[nodiscard]] const RawLogScene& scene() const;
+    /// Each station's time span [s] as shaded and clickable (none before the log is processed).
+    [[nodiscard]] const std::vector<std::array<double, 2>>& stationSpans() const;
 
   private:
     void beforeRender();
+    /// Every chart's plot-area corners of the last layout.
+    [[nodiscard]] std::vector<int> layout() const;
 
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -32,6 +32,7 @@ struct VtkWidget::Impl {
     bool dragged = false;
     std::function<QString(QPoint)> toolTip;
     int wheelDelta = 0;
+    bool painting = false;  // inside paintGL: the frame VTK finishes is the one being painted
 };
 
 namespace {
@@ -70,8 +71,13 @@ VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_u
     });
     d.window->AddObserver(vtkCommand::WindowIsCurrentEvent, d.isCurrent);
     d.frame->SetClientData(this);
+    // A frame VTK rendered of its own accord (outside paintGL) is painted by Qt. Not the frame of
+    // paintGL itself: that asked for the next one, and the view drew ~40 frames a second, left
+    // alone, for ever (a core and the rasteriser busy; the worker's processing took twice as long).
     d.frame->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-        static_cast<VtkWidget*>(client)->update();
+        auto* self = static_cast<VtkWidget*>(client);
+        if (!self->impl_->painting)
+            self->update();
     });
     d.window->AddObserver(vtkCommand::WindowFrameEvent, d.frame);
 }
@@ -166,7 +172,9 @@ void VtkWidget::paintGL() {
     state->Reset();
     state->Push();
     state->vtkglDepthFunc(GL_LEQUAL);
+    d.painting = true;
     d.window->Render();
+    d.painting = false;
     // Blit VTK's frame into the widget's framebuffer.
     QOpenGLExtraFunctions* gl = d.context->extraFunctions();
     const int* size = d.window->GetSize();

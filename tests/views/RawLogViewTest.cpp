@@ -1,19 +1,28 @@
 // RawLogView under Xvfb. The `stations` scenario at 10 Hz draws its curves and the shaded
 // stations; a synthetic 6-hour 100 Hz log (2.16 M samples) with two spikes renders within a
 // generous bound (a sanity check of the decimation, not a benchmark), keeps the spikes, shows at
-// most two points per pixel bucket, and a zoom re-decimates for the range shown.
-// Images: <build>/view-images/raw-log-*.png.
+// most two points per pixel bucket, and a zoom re-decimates for the range shown. What each
+// frame shows is the scan's decimation of the range shown (brute force, every curve, the whole
+// log, zoomed and panned); the log shown before its run and the run after it draw what setRun
+// draws; a view left alone draws no more frames. Images: <build>/view-images/raw-log-*.png.
 
 #include <gtest/gtest.h>
 
+#include <vtkChartXY.h>
+
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <span>
+#include <utility>
 
 #include "ViewTestSupport.h"
 #include "core/base/Decimation.h"
 #include "core/base/Units.h"
 #include "views/RawLogView.h"
+#include "views/VtkWidget.h"
 
 namespace apsida::views {
 namespace {
@@ -87,6 +96,110 @@ TEST(RawLogView, TwoMillionSamplesAreDecimatedAndKeepTheirExtremes) {
     EXPECT_LE(zoomed.time.back(), 10600.0 + 2.0);
     EXPECT_LE(zoomed.value.size(), 2U * 1002U);
     EXPECT_EQ(view.timeRange()[0], 10000.0);
+}
+
+/// Every curve on display against the scan of the range shown (RawLogScene::update's range: a
+/// bucket's width beyond each side, a bucket per pixel of the plot's width plus the two), in the
+/// display's units: the same points, bit for bit.
+void expectTheScanOfTheRangeShown(const RawLogView& view, const core::RawLog& log) {
+    const RawLogScene& scene = view.scene();
+    const int width = scene.chart(0)->GetPoint2()[0] - scene.chart(0)->GetPoint1()[0];
+    const std::size_t buckets = width > 50 ? static_cast<std::size_t>(width) : 1000;
+    const auto [t0, t1] = view.timeRange();
+    const auto& s = log.samples;
+    const double margin = (t1 - t0) / static_cast<double>(buckets);
+    const auto i0 = static_cast<std::size_t>(
+        std::lower_bound(s.time.begin(), s.time.end(), t0 - margin) - s.time.begin());
+    const auto i1 = static_cast<std::size_t>(
+        std::upper_bound(s.time.begin(), s.time.end(), t1 + margin) - s.time.begin());
+    const std::pair<RawCurve, const std::vector<double>*> curves[] = {
+        {RawCurve::Gyro, &s.gyroRate},
+        {RawCurve::FrameAngle, &s.frameAngle},
+        {RawCurve::Depth, &s.depth},
+        {RawCurve::AccelX, &s.accelX},
+        {RawCurve::AccelY, &s.accelY},
+        {RawCurve::AccelZ, &s.accelZ},
+        {RawCurve::Temperature, &s.temperature}};
+    const double scale[] = {
+        1.0 / core::units::kDegreePerHour, 1.0 / core::units::kDegree, -1.0, 1.0, 1.0, 1.0, 1.0};
+    for (const auto& [curve, values] : curves) {
+        const std::span<const double> time(s.time.data() + i0, i1 - i0);
+        const std::span<const double> v(values->data() + i0, i1 - i0);
+        core::DecimatedSeries scan = core::decimateMinMax(time, v, buckets + 2);
+        for (double& x : scan.value)
+            x *= scale[static_cast<std::size_t>(curve)];
+        const core::DecimatedSeries& shown = scene.displayed(curve);
+        ASSERT_EQ(shown.time.size(), scan.time.size()) << static_cast<int>(curve);
+        for (std::size_t k = 0; k < scan.time.size(); ++k) {
+            ASSERT_EQ(shown.time[k], scan.time[k]) << static_cast<int>(curve) << " point " << k;
+            ASSERT_EQ(shown.value[k], scan.value[k]) << static_cast<int>(curve) << " point " << k;
+        }
+    }
+}
+
+TEST(RawLogView, EveryFrameShowsTheScanOfItsRange) {
+    core::RawLog log = longLog();
+    log.samples.accelX[777777] = std::nan("");  // a gap the scan skips
+    for (std::size_t i = 1500000; i < 1500100; ++i)
+        log.samples.frameAngle[i] = std::nan("");
+    core::ProcessedRun run;
+    RawLogView view;
+    view.setRun(run, log);
+    view.renderImage(QSize(1000, 900));
+    expectTheScanOfTheRangeShown(view, log);  // the whole log
+    for (const auto& [t0, t1] :
+         {std::pair{10000.0, 10600.0}, std::pair{10003.7, 10603.7}, std::pair{0.0, 7200.0},
+          std::pair{21000.0, 21600.5}, std::pair{-500.0, 30000.0}, std::pair{12345.0, 12347.0}}) {
+        view.setTimeRange(t0, t1);
+        view.renderImage(QSize(1000, 900));
+        expectTheScanOfTheRangeShown(view, log);
+    }
+}
+
+TEST(RawLogView, TheLogShownBeforeItsRunDrawsWhatSetRunDraws) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    RawLogView once;
+    once.setRun(sample.processed, sample.simulation.log);
+    const QImage whole = once.renderImage(QSize(1000, 900));
+
+    RawLogView early;
+    early.showLog(std::make_shared<const core::RawLog>(sample.simulation.log));
+    const QImage curves = early.renderImage(QSize(1000, 900));
+    EXPECT_TRUE(early.stationSpans().empty());
+    EXPECT_EQ(test::countPixels(curves, shadedBlue), 0) << "shaded before the run";
+    EXPECT_GT(test::countPixels(curves, gyroRed), 300) << "the curves not drawn before the run";
+    early.showRun(sample.processed);
+    const QImage after = early.renderImage(QSize(1000, 900));
+    test::savePng(after, "raw-log-shown-early");
+    EXPECT_EQ(early.stationSpans().size(), sample.processed.run.point.stations.size());
+    EXPECT_GT(test::countPixels(after, shadedBlue), 5000) << "stations not shaded";
+    EXPECT_TRUE(after == whole) << "showLog + showRun differs from setRun";
+    // Processed again (an edit): the stations replaced, not added; the zoom kept.
+    early.setTimeRange(100.0, 400.0);
+    early.showRun(sample.processed);
+    early.renderImage(QSize(1000, 900));
+    EXPECT_EQ(early.timeRange()[0], 100.0);
+    EXPECT_EQ(early.stationSpans().size(), sample.processed.run.point.stations.size());
+}
+
+TEST(RawLogView, LeftAloneItDrawsNoMoreFrames) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    RawLogView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    view.renderImage(QSize(800, 600));
+    int frames = 0;
+    QObject::connect(view.vtkWidget(), &QOpenGLWidget::frameSwapped, [&frames] { ++frames; });
+    const auto wait = [](int ms) {
+        QElapsedTimer t;
+        t.start();
+        while (t.elapsed() < ms)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    };
+    wait(400);  // the frame after a new layout, if any
+    frames = 0;
+    wait(600);
+    // The frame's own end asked for the next one: ~40 frames a second, for ever.
+    EXPECT_LE(frames, 1) << "frames drawn with nothing changed";
 }
 
 }  // namespace
