@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTimer>
 #include <QUndoStack>
 #include <algorithm>
 
@@ -72,10 +73,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(cancel_);
     connect(cancel_, &QPushButton::clicked, &processor_, &Processor::cancel);
-    connect(&processor_, &Processor::progress, this,
-            [this](double done) { progress_->setValue(static_cast<int>(done * 100.0)); });
+    // The bar in steps of 2 % (or after 0.1 s without one): QProgressBar repaints at once, and
+    // each repaint composes the whole window (the views are OpenGL) on the GUI thread while the
+    // worker reads; 50 repaints a job instead of 100.
+    connect(&processor_, &Processor::progress, this, [this](double done) {
+        const int value = static_cast<int>(done * 100.0);
+        if (value < progress_->value() + 2 && progressClock_.isValid() &&
+            progressClock_.elapsed() < 100)
+            return;
+        progressClock_.start();
+        progress_->setValue(value);
+    });
     connect(&processor_, &Processor::finished, this, &MainWindow::onFinished);
     connect(&processor_, &Processor::failed, this, &MainWindow::onFailed);
+    connect(&processor_, &Processor::logRead, this, &MainWindow::showLogRead);
+    highlight_ = std::make_unique<views::Highlight>();
     connect(&document_, &RunDocument::changed, this, &MainWindow::refresh);
     connect(undo_, &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
 
@@ -202,11 +214,85 @@ void MainWindow::buildViews() {
         connect(view, &views::VtkView::contextMenuRequested, this,
                 [this, view](QPoint at) { viewContextMenu(view, at); });
     }
+    // A view shown gets the run it has not been given yet before it is painted.
+    connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
+        if (auto* view = qobject_cast<views::RunView*>(tabs_->widget(index)))
+            buildStaleViews(view);
+    });
+}
+
+namespace {
+
+views::RawLogView* rawLogOf(const std::vector<std::pair<QString, views::RunView*>>& all) {
+    for (const auto& [name, view] : all)
+        if (auto* raw = qobject_cast<views::RawLogView*>(view))
+            return raw;
+    return nullptr;
+}
+
+}  // namespace
+
+void MainWindow::buildView(views::RunView* view) const {
+    const io::ProjectSettings& s = document_.settings();
+    if (auto* trajectory = qobject_cast<views::TrajectoryView*>(view))
+        trajectory->setDoglegPer(s.doglegPer);
+    if (auto* section = qobject_cast<views::SectionView*>(view))
+        section->presetSectionAzimuth(s.well.sectionAzimuthDeg);
+    if (auto* azimuth = qobject_cast<views::AzimuthErrorView*>(view))
+        azimuth->setTruth(document_.processed().truth);
+    view->setRun(document_.run(), document_.log().log);
+    view->setHighlight(*highlight_);
+}
+
+void MainWindow::buildStaleViews(views::RunView* only) const {
+    // Taken off the list before each build: a build that asks for the views finds it done.
+    while (!stale_.empty()) {
+        const auto it = only ? std::find(stale_.begin(), stale_.end(), only) : stale_.begin();
+        if (it == stale_.end())
+            return;
+        views::RunView* view = *it;
+        stale_.erase(it);
+        if (document_.isOpen())
+            buildView(view);
+        if (only)
+            return;
+    }
+}
+
+void MainWindow::buildNextStaleView() {
+    if (stale_.empty())
+        return;
+    buildStaleViews(stale_.front());
+    if (!stale_.empty())
+        QTimer::singleShot(0, this, [this] { buildNextStaleView(); });
+}
+
+void MainWindow::showLogRead(const std::shared_ptr<const io::RawLogFile>& log) {
+    if (views::RawLogView* raw = rawLogOf(views_); raw && log) {
+        raw->showLog(std::shared_ptr<const core::RawLog>(log, &log->log));
+        shownLog_ = log;
+    }
+}
+
+void MainWindow::syncRawLog() {
+    const auto log = document_.isOpen() ? document_.logPointer() : nullptr;
+    views::RawLogView* raw = rawLogOf(views_);
+    if (!raw || shownLog_ == log)
+        return;
+    if (log) {
+        raw->showLog(std::shared_ptr<const core::RawLog>(log, &log->log));
+        raw->showRun(document_.run());
+        raw->setHighlight(*highlight_);
+    } else {
+        raw->clear();
+    }
+    shownLog_ = log;
 }
 
 QWidget* MainWindow::viewByName(const QString& name) const {
     if (name == QStringLiteral("stations"))
         return table_;
+    buildStaleViews();  // the caller looks at it: it shows the document's run
     for (const auto& [n, v] : views_)
         if (n == name)
             return v;
@@ -214,6 +300,7 @@ QWidget* MainWindow::viewByName(const QString& name) const {
 }
 
 std::vector<views::RunView*> MainWindow::runViews() const {
+    buildStaleViews();
     std::vector<views::RunView*> out;
     for (const auto& [n, v] : views_)
         out.push_back(v);
@@ -241,8 +328,10 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::highlight(const views::Highlight& h) {
+    *highlight_ = h;
     for (auto& [name, view] : views_)
-        view->setHighlight(h);
+        if (std::find(stale_.begin(), stale_.end(), view) == stale_.end())
+            view->setHighlight(h);  // a stale view takes it when it is built
 }
 
 std::optional<std::size_t> MainWindow::currentStation() const {
@@ -262,6 +351,7 @@ void MainWindow::startJob(Processor::Job job, const QString& what) {
     processor_.start(std::move(job));
     status_->setText(what);
     progress_->setValue(0);
+    progressClock_.invalidate();
     progress_->show();
     cancel_->show();
     updateStationMenu();
@@ -280,8 +370,10 @@ void MainWindow::onFinished(const std::shared_ptr<RunOutcome>& outcome) {
     cancel_->hide();
     if (outcome->needsLatitude) {
         askLatitude(*outcome);  // processes it when one is given
-        if (!processor_.busy())
+        if (!processor_.busy()) {
+            syncRawLog();
             emit processed(false);
+        }
         return;
     }
     const bool newFile = !pendingProjectPath_.isEmpty();
@@ -327,6 +419,7 @@ void MainWindow::onFailed(const QString& message, bool badInput, bool cancelled)
     pendingProjectPath_.clear();
     pendingEdit_.reset();
     latitudeGiven_ = false;
+    syncRawLog();
     status_->setText(cancelled ? tr("Cancelled.") : message);
     updateStationMenu();
     if (!cancelled) {
@@ -350,6 +443,8 @@ void MainWindow::refresh() {
         continuousModel_->setRun(nullptr);
         messagesModel_->setMessages({});
         summary_->clear();
+        stale_.clear();
+        shownLog_.reset();
         for (auto& [name, view] : views_)
             view->clear();
         if (planDialog_)
@@ -367,16 +462,29 @@ void MainWindow::refresh() {
     summary_->setRun(document_.run(), warnings);
     tableTabs_->setTabText(2, tr("Messages (%1)").arg(warnings));
     tableTabs_->setTabText(1, tr("Continuous points (%1)").arg(continuousModel_->rowCount()));
-    const io::ProjectSettings& s = document_.settings();
-    for (auto& [name, view] : views_) {
-        if (auto* trajectory = qobject_cast<views::TrajectoryView*>(view))
-            trajectory->setDoglegPer(s.doglegPer);
-        if (auto* section = qobject_cast<views::SectionView*>(view))
-            section->presetSectionAzimuth(s.well.sectionAzimuthDeg);
-        if (auto* azimuth = qobject_cast<views::AzimuthErrorView*>(view))
-            azimuth->setTruth(document_.processed().truth);
-        view->setRun(document_.run(), document_.log().log);
+    // The raw log first: when it shows this log's curves already (read before the processing,
+    // or an edit that processed the same log again) only its stations are new. Then the view on
+    // show; the others are built when shown or asked for, or one at a time at the next turns of
+    // the event loop, after this frame is painted.
+    stale_.clear();
+    views::RawLogView* raw = rawLogOf(views_);
+    if (raw && shownLog_ && shownLog_ == document_.logPointer()) {
+        raw->showRun(document_.run());
+    } else if (raw) {
+        shownLog_ = document_.logPointer();
+        raw->showLog(std::shared_ptr<const core::RawLog>(shownLog_, &shownLog_->log));
+        raw->showRun(document_.run());
     }
+    for (auto& [name, view] : views_) {
+        if (view == raw)
+            continue;
+        if (view == tabs_->currentWidget())
+            buildView(view);
+        else
+            stale_.push_back(view);
+    }
+    if (!stale_.empty())
+        QTimer::singleShot(0, this, [this] { buildNextStaleView(); });
     if (planDialog_)
         planDialog_->setRun(document_.processedPointer());
     for (QTableView* t : {table_, continuousTable_})

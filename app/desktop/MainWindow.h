@@ -6,6 +6,7 @@
 // copy), MainWindowEdits.cpp (the undoable edits and what they changed) and MainWindowFiles.cpp
 // (open, save and the unsaved-changes prompt, export, print, recent files).
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 #include <functional>
@@ -130,6 +131,17 @@ class MainWindow : public QMainWindow {
     void buildLayout();
     void buildViews();
     void refresh();
+    /// The log of a job, read and not yet processed: the raw-log view shows its curves.
+    void showLogRead(const std::shared_ptr<const io::RawLogFile>& log);
+    /// Puts the raw-log view back to the document's run (after a job that showed its log
+    /// failed or was cancelled).
+    void syncRawLog();
+    /// Gives a view the document's run (the settings it takes, the run, the selection).
+    void buildView(views::RunView* view) const;
+    /// Builds the views the last run has not reached yet (all, or only `view` when given).
+    void buildStaleViews(views::RunView* only = nullptr) const;
+    /// One stale view built, the next at the next turn of the event loop.
+    void buildNextStaleView();
     void updateTitle();
     void startJob(Processor::Job job, const QString& what);
     void onFinished(const std::shared_ptr<RunOutcome>& outcome);
@@ -202,7 +214,14 @@ class MainWindow : public QMainWindow {
     std::optional<PendingEdit> pendingEdit_;
     std::set<std::size_t> changed_;
     bool restoring_ = false;
-    bool latitudeGiven_ = false;  ///< the file being opened got its latitude from the user
+    /// The log the raw-log view shows the curves of (it may be ahead of the document's while a
+    /// job runs), and the views not yet given the document's run: the view on show and the raw
+    /// log get it at once, the others when shown, asked for, or at the next turns of the loop.
+    std::shared_ptr<const io::RawLogFile> shownLog_;
+    mutable std::vector<views::RunView*> stale_;
+    std::unique_ptr<views::Highlight> highlight_;
+    QElapsedTimer progressClock_;  ///< since the progress bar last moved
+    bool latitudeGiven_ = false;   ///< the file being opened got its latitude from the user
     PlanDialog* planDialog_ = nullptr;
     QAction* showPlan_ = nullptr;
     QAction* closePlan_ = nullptr;

@@ -38,9 +38,14 @@ bool MainWindow::openFile(const QString& path) {
     if (processor_.busy() || !maybeSave())
         return false;
     const io::ProjectSettings defaults = CompanyDefaults::load().settings();
-    startJob([path, defaults](
-                 const core::ProgressCallback& p) { return loadAndProcess(path, defaults, p); },
-             tr("Opening %1…").arg(QFileInfo(path).fileName()));
+    Processor* processor = &processor_;  // the job's log is shown as soon as it is read
+    startJob(
+        [path, defaults, processor](const core::ProgressCallback& p) {
+            return loadAndProcess(path, defaults, p, [processor](auto log) {
+                processor->reportLogRead(std::move(log));
+            });
+        },
+        tr("Opening %1…").arg(QFileInfo(path).fileName()));
     pendingProjectPath_ = path;
     latitudeGiven_ = false;
     return true;
@@ -53,12 +58,14 @@ void MainWindow::reprocessFromDisk() {
     const io::ProjectSettings settings = document_.settings();
     const run::Overrides overrides = document_.overrides();
     pendingEdit_.reset();
+    Processor* processor = &processor_;
     startJob(
-        [path, settings, overrides](const core::ProgressCallback& p) {
+        [path, settings, overrides, processor](const core::ProgressCallback& p) {
             run::ReadOptions read;
             if (p)
                 read.progress = [&p](double done) { return p(0.4 * done); };
             const auto log = run::readLog(path, settings, read);
+            processor->reportLogRead(log);
             return reprocess(log, settings, overrides,
                              [&p](double done) { return !p || p(0.4 + 0.6 * done); });
         },

@@ -23,6 +23,16 @@ void Processor::cancel() {
     cancel_ = true;
 }
 
+void Processor::reportLogRead(std::shared_ptr<const io::RawLogFile> log) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, log = std::move(log)] {
+            if (busy_ && !cancel_.load())
+                emit logRead(log);
+        },
+        Qt::QueuedConnection);
+}
+
 bool Processor::start(Job job) {
     if (busy_)
         return false;

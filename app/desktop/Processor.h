@@ -25,9 +25,14 @@ class Processor : public QObject {
     bool start(Job job);
     void cancel();
     [[nodiscard]] bool busy() const { return busy_; }
+    /// Called by a job on the worker once its log is read: logRead is emitted on the GUI thread
+    /// (unless the job was cancelled by then), so that the log is shown while it is processed.
+    void reportLogRead(std::shared_ptr<const io::RawLogFile> log);
 
   signals:
     void progress(double done);
+    /// The job's log, read and not yet processed (reportLogRead).
+    void logRead(std::shared_ptr<const apsida::io::RawLogFile> log);
     void finished(std::shared_ptr<apsida::app::RunOutcome> outcome);
     /// badInput: the file was refused (io::InputError); cancelled: the user stopped it.
     void failed(QString message, bool badInput, bool cancelled);

@@ -21,7 +21,8 @@ run::Overrides effective(const run::Overrides& overrides) {
 }  // namespace
 
 RunOutcome loadAndProcess(const QString& path, const io::ProjectSettings& logDefaults,
-                          const core::ProgressCallback& progress) {
+                          const core::ProgressCallback& progress,
+                          const std::function<void(std::shared_ptr<const io::RawLogFile>)>& read) {
     RunOutcome out;
     io::ProjectSettings settings = logDefaults;
     run::Overrides overrides;
@@ -39,11 +40,13 @@ RunOutcome loadAndProcess(const QString& path, const io::ProjectSettings& logDef
             overrides[index] = o.change;
     }
     constexpr double kReadShare = 0.4;  // of the bar: reading, then processing
-    run::ReadOptions read;
-    read.latitudeLater = true;
+    run::ReadOptions options;
+    options.latitudeLater = true;
     if (progress)
-        read.progress = [&progress](double done) { return progress(kReadShare * done); };
-    const auto log = run::readLog(logPath, settings, read);
+        options.progress = [&progress](double done) { return progress(kReadShare * done); };
+    const auto log = run::readLog(logPath, settings, options);
+    if (read)
+        read(log);
     if (!log->hasLatitude() && !settings.latitudeDeg) {
         out.needsLatitude = true;
         out.log = log;

@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -33,8 +34,12 @@ struct RunOutcome {
 /// from `logDefaults` (the company defaults), a project from its own settings. Throws
 /// io::InputError on a bad file, std::runtime_error when processing fails (run::Cancelled when
 /// cancelled). Progress: the read is the first 40 %, then the processing; both cancellable.
-RunOutcome loadAndProcess(const QString& path, const io::ProjectSettings& logDefaults,
-                          const core::ProgressCallback& progress);
+/// `read`, when given, gets the log as soon as it is read, before it is processed (the window
+/// shows it meanwhile).
+RunOutcome loadAndProcess(
+    const QString& path, const io::ProjectSettings& logDefaults,
+    const core::ProgressCallback& progress,
+    const std::function<void(std::shared_ptr<const io::RawLogFile>)>& read = {});
 
 /// Processes an open log again with other settings or overrides; the log is not read again (a
 /// latitude or any other override is the processing's).

@@ -5,6 +5,7 @@ add_executable(apsida_app_tests
   AllanDialogTest.cpp
   DataSafetyTest.cpp
   ExportIdentityTest.cpp
+  FirstViewTest.cpp
   HonestInteractionTest.cpp
   InteractionTest.cpp
   MainWindowTest.cpp
