@@ -15,3 +15,11 @@ apsida_target_options(apsida_bench)
 add_executable(apsida_rss_probe RssProbe.cpp)
 target_link_libraries(apsida_rss_probe PRIVATE apsida_io apsida_core)
 apsida_target_options(apsida_rss_probe)
+
+# The desktop's first view and the raw log's pan / zoom frame times, on the real main window under
+# an X server (docs/PERFORMANCE.md, "Desktop: first view and pan/zoom"; scripts/bench-desktop.sh).
+if(TARGET apsida_desktop)
+  add_executable(apsida_desktop_bench DesktopBench.cpp)
+  target_link_libraries(apsida_desktop_bench PRIVATE apsida_desktop)
+  apsida_target_options(apsida_desktop_bench)
+endif()
