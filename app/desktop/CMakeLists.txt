@@ -26,7 +26,7 @@ target_link_libraries(apsida_desktop PUBLIC apsida_run apsida_views apsida_repor
                       apsida_core Qt6::Widgets Qt6::PrintSupport)
 apsida_target_options(apsida_desktop)
 
-add_executable(apsida main.cpp)
+add_executable(apsida main.cpp ${PROJECT_SOURCE_DIR}/app/LargeBlocks.cpp)
 target_compile_definitions(apsida PRIVATE
   APSIDA_SOURCE_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
 target_link_libraries(apsida PRIVATE apsida_desktop)
