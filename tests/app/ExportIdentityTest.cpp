@@ -91,8 +91,10 @@ TEST(ExportIdentity, FileExportEverythingWritesWhatTheCliWrites) {
             auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
             if (dialog == nullptr)
                 return;
-            dialog->setDirectory(QString::fromStdString(root.string()));
-            dialog->selectFile(QString::fromStdString(guiDir.string()));
+            // The folder itself as the dialog's directory, nothing selected: what it gives back
+            // (selecting the folder inside its parent raced the dialog's file-system model,
+            // which may not have listed it yet, and then gave the parent).
+            dialog->setDirectory(QString::fromStdString(guiDir.string()));
             answered = true;
             QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
         });
