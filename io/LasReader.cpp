@@ -288,7 +288,9 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     };
 
     // The header, up to the end of the ~A line, and the first chunk of data after it.
-    std::string buffer;
+    std::string buffer;  // room for the header's piece and the first data's (no copy as it grows)
+    buffer.reserve(std::min<std::size_t>(chunk + std::max<std::size_t>(detectBytes, 1) + 4096,
+                                         std::size_t{8} << 20));
     std::optional<std::size_t> dataStart;
     bool atEnd = false;
     while (!dataStart && !atEnd) {
@@ -324,16 +326,17 @@ LasFile readLasChunked(const std::string& path, const LasReadOptions& options,
     std::vector<TextLine> first;
     std::size_t used = forEachLineBefore(buffer, number, atEnd, buffer.size(),
                                          [&](const TextLine& line) { first.push_back(line); });
-    parser.streamFirstLines(first);
+    // The columns reserved from the first lines' bytes per line before any row is read: a
+    // column that grows copies itself and faults its pages in again (a fifth of the read's page
+    // faults on a 1-hour log).
     double rowsPerByte = 0.0;
     if (!atEnd && used > 0 && fileSize && *fileSize > bufferAt + used) {
-        rowsPerByte = static_cast<double>(parser.rowsSoFar()) / static_cast<double>(used);
-        parser.reserveRows(
-            parser.rowsSoFar() +
-            static_cast<std::size_t>(rowsPerByte * 1.02 *
-                                     static_cast<double>(*fileSize - bufferAt - used)) +
-            16);
+        rowsPerByte = static_cast<double>(first.size()) / static_cast<double>(used);
+        parser.reserveRows(static_cast<std::size_t>(rowsPerByte * 1.02 *
+                                                    static_cast<double>(*fileSize - bufferAt)) +
+                           16);
     }
+    parser.streamFirstLines(first);
     buffer.erase(0, used);
     bufferAt += used;
 
