@@ -3,6 +3,10 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QVBoxLayout>
+#include <array>
+#include <cstdio>
+#include <string>
+#include <unordered_map>
 
 #include <vtkAbstractContextItem.h>
 #include <vtkContextActor.h>
@@ -14,10 +18,12 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLContextDevice2D.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkStdString.h>
+#include <vtkTextProperty.h>
 
 #include "VtkWidget.h"
 
@@ -54,11 +60,39 @@ class RecordingDevice : public vtkOpenGLContextDevice2D {
     }
 
   private:
+    using Bounds = std::array<float, 4>;
+    /// The string's justified bounds under the text property now in force, measured once per
+    /// string and property (the axes' labels are the same frame after frame: measuring them
+    /// again was a quarter of a pan frame's time, issue 17).
+    const Bounds& boundsOf(const std::string& text) {
+        vtkTextProperty* t = GetTextProp();
+        std::string key = text;
+        if (t != nullptr) {
+            char style[160];
+            std::snprintf(style, sizeof style, "\x1f%d|%d|%d|%d|%d|%d|%.6g|%.6g|%s",
+                          t->GetFontSize(), t->GetJustification(), t->GetVerticalJustification(),
+                          t->GetBold(), t->GetItalic(), t->GetFontFamily(), t->GetOrientation(),
+                          t->GetLineSpacing(), t->GetFontFile() ? t->GetFontFile() : "");
+            key += style;
+        }
+        if (vtkOpenGLRenderWindow* w = GetRenderWindow())
+            key.append(1, '|').append(std::to_string(w->GetDPI()));
+        auto it = measured_.find(key);
+        if (it != measured_.end())
+            return it->second;
+        if (measured_.size() > 4096)
+            measured_.clear();
+        Bounds b{0.0f, 0.0f, 0.0f, 0.0f};
+        ComputeJustifiedStringBounds(text.c_str(), b.data());
+        return measured_.emplace(std::move(key), b).first->second;
+    }
+    std::unordered_map<std::string, Bounds> measured_;
+
     void note(const float* point, const std::string& text) {
         if (text.empty())
             return;
-        float bounds[4] = {0, 0, 0, 0};
-        ComputeJustifiedStringBounds(text.c_str(), bounds);
+        const Bounds& b = boundsOf(text);
+        const float* bounds = b.data();
         if (bounds[2] <= 0.0f || bounds[3] <= 0.0f)
             return;
         vtkNew<vtkMatrix3x3> m;

@@ -182,6 +182,49 @@ TEST(RawLogView, TheLogShownBeforeItsRunDrawsWhatSetRunDraws) {
     EXPECT_EQ(early.stationSpans().size(), sample.processed.run.point.stations.size());
 }
 
+// The boxes of the text a view drew (textBoxes: the readability tests' evidence) are measured once
+// per string and text style: after frames at other zooms and sizes, a view reports for its frame
+// what a view drawing that frame first reports.
+TEST(RawLogView, TextBoxesAfterManyFramesAreThoseOfAFirstFrame) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    RawLogView seasoned;
+    seasoned.setRun(sample.processed, sample.simulation.log);
+    for (const auto& [t0, t1] : {std::pair{0.0, 900.0}, std::pair{100.0, 160.0},
+                                 std::pair{50.0, 5000.0}, std::pair{300.0, 301.0}}) {
+        seasoned.setTimeRange(t0, t1);
+        seasoned.renderImage(QSize(700, 500));
+    }
+    seasoned.setTimeRange(120.0, 480.0);
+    seasoned.renderImage(QSize(1000, 900));
+    const auto seen = seasoned.textBoxes();
+
+    RawLogView fresh;
+    fresh.setRun(sample.processed, sample.simulation.log);
+    fresh.setTimeRange(120.0, 480.0);
+    fresh.renderImage(QSize(1000, 900));
+    const auto first = fresh.textBoxes();
+    ASSERT_GT(first.size(), 10u);
+    ASSERT_EQ(seen.size(), first.size());
+    for (std::size_t i = 0; i < first.size(); ++i) {
+        EXPECT_EQ(seen[i].text, first[i].text) << i;
+        EXPECT_EQ(seen[i].rect, first[i].rect) << seen[i].text.toStdString();
+    }
+    // Each box is its own string's: of two labels of one height, the one of more characters is
+    // the wider (a measure kept under another string's name would break this).
+    std::size_t pairs = 0;
+    for (const auto& a : seen) {
+        for (const auto& b : seen) {
+            if (a.rect.height() == b.rect.height() && a.text.size() > b.text.size() + 1 &&
+                a.rect.width() > a.rect.height() && b.rect.width() > b.rect.height()) {
+                EXPECT_GT(a.rect.width(), b.rect.width())
+                    << a.text.toStdString() << " / " << b.text.toStdString();
+                ++pairs;
+            }
+        }
+    }
+    EXPECT_GT(pairs, 5u);
+}
+
 TEST(RawLogView, LeftAloneItDrawsNoMoreFrames) {
     const auto& sample = test::sampleRun("stations", 10.0);
     RawLogView view;
