@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/base/SignalFilter.h"
+#include "core/continuous/SmallAngle.h"
 
 namespace apsida::core {
 
@@ -19,27 +20,6 @@ struct Inputs {
     double time, inclination, toolface, inclinationRate, rate;
     double toolfaceRate = 0.0, temperature = 0.0;
 };
-
-/// sin and cos of an angle.
-struct SinCos {
-    double s, c;
-};
-
-SinCos sinCos(double x) {
-    return {std::sin(x), std::cos(x)};
-}
-
-/// sin and cos of `angle`, which lies `delta` from the angle of `base`: by the addition theorem
-/// with sin δ, cos δ from their series when |δ| ≤ 10⁻³ (truncation below 10⁻²⁰), else directly.
-SinCos sinCosNear(const SinCos& base, double angle, double delta) {
-    if (!(std::abs(delta) <= 1e-3))
-        return sinCos(angle);
-    constexpr double kSixth = 1.0 / 6.0, kTwelfth = 1.0 / 12.0;
-    const double d2 = delta * delta;
-    const double sd = delta - delta * d2 * kSixth;  // δ⁵/120 < 10⁻¹⁷
-    const double cd = 1.0 - d2 * (0.5 - d2 * (0.5 * kTwelfth));
-    return {base.s * cd + base.c * sd, base.c * cd - base.s * sd};
-}
 
 /// e^x for the tiny exponents of the per-step transition (|x| ≤ 10⁻³: the series to x⁴).
 double expSmall(double x) {

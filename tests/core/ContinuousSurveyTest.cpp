@@ -20,6 +20,7 @@
 #include "core/base/SignalFilter.h"
 #include "core/base/Units.h"
 #include "core/continuous/ContinuousSurvey.h"
+#include "core/continuous/SmallAngle.h"
 #include "core/simulation/ProbeSimulator.h"
 #include "core/simulation/SimulationScenarios.h"
 #include "core/simulation/WellProfile.h"
@@ -588,6 +589,32 @@ TEST(ContinuousSurvey, TheSecondThreadGivesTheSameRunBitForBit) {
         EXPECT_EQ(p.v, q.v) << i;
         EXPECT_EQ(p.toolSensitivity, q.toolSensitivity) << i;
     }
+}
+
+// The solver's next-sample trigonometry (core/continuous/SmallAngle.h): chains of sinCosNear over
+// steps of the size a sample moves θ, ψ or the azimuth (up to 10⁻³ rad, of either sign, and now
+// and then a larger one it takes directly), refreshed every 64 as the solver does, stay within
+// 3·10⁻¹⁵ of the C library's sin and cos of the same angle over a million steps (1.9·10⁻¹⁵ seen:
+// a few units in the last place a step; a series cut one term shorter is off by 4·10⁻¹⁴ a step).
+TEST(SmallAngle, ChainsOfTheAdditionTheoremStayWithinUlpsOfLibm) {
+    std::mt19937_64 rng(64);
+    std::uniform_real_distribution<double> small(-1e-3, 1e-3), start(-7.0, 7.0);
+    double worst = 0.0;
+    double angle = start(rng);
+    SinCos trig = sinCos(angle);
+    for (int i = 1; i <= 1000000; ++i) {
+        double delta = small(rng);
+        if (i % 997 == 0)
+            delta *= 50.0;  // beyond the series: taken directly
+        else if (i % 5 == 0)
+            delta *= 1e-6;  // a still frame
+        angle += delta;
+        trig = i % 64 != 0 ? sinCosNear(trig, angle, delta) : sinCos(angle);
+        worst = std::max(
+            {worst, std::abs(trig.s - std::sin(angle)), std::abs(trig.c - std::cos(angle))});
+        ASSERT_LE(worst, 3e-15) << "step " << i << ", angle " << angle;
+    }
+    EXPECT_GT(worst, 0.0) << "the chain should not be libm itself";
 }
 
 }  // namespace
