@@ -2,7 +2,6 @@
 
 #include <vtkAxis.h>
 #include <vtkBrush.h>
-#include <vtkCharArray.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
 #include <vtkNew.h>

@@ -66,4 +66,13 @@ const AzimuthErrorScene::Counts& AzimuthErrorView::counts() const {
     return impl_->scene.counts();
 }
 
+void AzimuthErrorView::setMdRange(double from, double to) {
+    for (vtkChartXY* chart : {impl_->sigma, impl_->difference}) {
+        vtkAxis* md = chart->GetAxis(vtkAxis::BOTTOM);
+        md->SetBehavior(vtkAxis::FIXED);
+        md->SetRange(from, to);
+    }
+    vtkWidget()->requestRender();
+}
+
 }  // namespace apsida::views

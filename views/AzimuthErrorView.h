@@ -27,6 +27,9 @@ class AzimuthErrorView : public RunView {
 
     [[nodiscard]] const AzimuthErrorScene::Counts& counts() const;
 
+    /// Shows MD from..to [m] in both charts (as a zoom does; the tests' and a script's way).
+    void setMdRange(double from, double to);
+
   private:
     void layOut(bool withComparison);
 

@@ -2,7 +2,6 @@
 
 #include <vtkAxis.h>
 #include <vtkBrush.h>
-#include <vtkCharArray.h>
 #include <vtkChartXY.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
@@ -100,24 +99,35 @@ vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vect
                            const std::vector<double>& lo, const char* name,
                            const std::vector<double>& hi, const std::vector<char>& valid,
                            const unsigned char (&rgba)[4]) {
-    vtkNew<vtkTable> table;
-    addColumn(table, xName, x);
-    addColumn(table, "lo", lo);
-    addColumn(table, name, hi);
-    vtkNew<vtkCharArray> mask;
-    mask->SetName("valid");
-    for (char v : valid)
-        mask->InsertNextValue(v);
-    table->AddColumn(mask);
-    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
-    area->SetInputData(table);
-    area->SetInputArray(0, xName);
-    area->SetInputArray(1, "lo");
-    area->SetInputArray(2, name);
-    area->SetValidPointMaskName("valid");
-    area->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
-    area->GetBrush()->SetColor(rgba[0], rgba[1], rgba[2], rgba[3]);
-    return area;
+    // No mask for VTK: vtkPlotArea 9.1 appends its masked points to a list it never clears
+    // whenever an axis moves and draws each segment once per entry (every zoom slower, a
+    // translucent band darker). A masked point is drawn at zero height instead, and a run of
+    // valid points rises and falls at its own ends (the same MD twice), so that nothing is drawn
+    // where the mask was.
+    std::vector<double> bx, blo, bhi;
+    bx.reserve(x.size() + 8);
+    blo.reserve(x.size() + 8);
+    bhi.reserve(x.size() + 8);
+    const auto push = [&](double at, double l, double h) {
+        bx.push_back(at);
+        blo.push_back(l);
+        bhi.push_back(h);
+    };
+    double floor = 0.0;  // where the zero-height stretches lie: the last valid point's lo
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const bool on = i < valid.size() && valid[i] != 0;
+        if (on) {
+            if (i > 0 && !(valid[i - 1] != 0))
+                push(x[i], lo[i], lo[i]);  // its run rises here
+            push(x[i], lo[i], hi[i]);
+            floor = lo[i];
+        } else {
+            if (i > 0 && valid[i - 1] != 0)
+                push(x[i - 1], floor, floor);  // the run before falls here
+            push(x[i], floor, floor);
+        }
+    }
+    return addArea(chart, xName, bx, blo, name, bhi, rgba);
 }
 
 }  // namespace apsida::views::chart

@@ -37,9 +37,9 @@ void setAreaData(vtkPlotArea* area, const char* xName, const std::vector<double>
                  const std::vector<double>& lo, const char* name, const std::vector<double>& hi);
 
 /// A filled band lo…hi along x, broken where `valid` is 0, in the colour given; its upper array
-/// is named `name` (its legend label). The caller styles the returned plot further. (VTK 9.1's
-/// vtkPlotArea draws each masked segment once more after every move of an axis: for charts that
-/// are zoomed and panned much, addArea.)
+/// is named `name` (its legend label). The caller styles the returned plot further. The breaks
+/// are drawn at zero height, not masked (VTK 9.1's vtkPlotArea draws each masked segment once
+/// more after every move of an axis).
 vtkPlotArea* addMaskedArea(vtkChartXY* chart, const char* xName, const std::vector<double>& x,
                            const std::vector<double>& lo, const char* name,
                            const std::vector<double>& hi, const std::vector<char>& valid,

@@ -139,5 +139,28 @@ TEST(AzimuthErrorView, InRunOutRunPairHasItsExpectedBand) {
     EXPECT_GT(test::countPixels(image, bandGreen), 3000) << "no expected band";
 }
 
+// A zoom changes nothing of what a range shows: after forty zooms back and forth the bands (the σ
+// envelope between spans, the comparisons' expected bands) draw what they drew first, no darker
+// (vtkPlotArea 9.1 drew each masked segment once more after every axis move).
+TEST(AzimuthErrorView, ZoomingBackAndForthDrawsTheSameBands) {
+    const auto& sample = test::sampleRun("inout", 10.0);
+    AzimuthErrorView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    const double top = sample.processed.trajectory.front().station.measuredDepth;
+    const double td = sample.processed.trajectory.back().station.measuredDepth;
+    view.setMdRange(top, td);
+    const QImage first = view.renderImage(QSize(900, 650));
+    for (int i = 0; i < 40; ++i) {
+        view.setMdRange(top + (td - top) * 0.3, top + (td - top) * (0.5 + 0.01 * i));
+        view.renderImage(QSize(900, 650));
+        view.setMdRange(top, td);
+        view.renderImage(QSize(900, 650));
+    }
+    const QImage again = view.renderImage(QSize(900, 650));
+    test::savePng(again, "azimuth-error-after-zooms");
+    EXPECT_GT(test::countPixels(first, orange), 500);
+    EXPECT_TRUE(again == first) << "the bands changed with the zooms";
+}
+
 }  // namespace
 }  // namespace apsida::views
