@@ -36,6 +36,7 @@ void MainWindow::buildMenus() {
                                     &MainWindow::openDialog);
     open->setObjectName(QStringLiteral("open"));
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    recentMenu_->setObjectName(QStringLiteral("recentMenu"));  // its entries are the user's paths
     rebuildRecentMenu();
     QAction* save = file->addAction(tr("&Save project"), QKeySequence::Save, this,
                                     [this] { saveInteractive(); });

@@ -61,8 +61,12 @@ QString plain(QString s) {
 /// Every string the window shows, outside its VTK views.
 QStringList windowStrings(MainWindow& w) {
     QStringList out{w.windowTitle()};
-    for (const QAction* a : w.findChildren<QAction*>())
+    for (const QAction* a : w.findChildren<QAction*>()) {
+        // File ▸ Open recent lists the user's own paths (of the other tests, run in one process)
+        if (a->parent() != nullptr && a->parent()->objectName() == QStringLiteral("recentMenu"))
+            continue;
         out << a->text() << a->toolTip() << a->statusTip();
+    }
     for (const QLabel* l : w.findChildren<QLabel*>())
         out << l->text() << l->toolTip();
     for (const QAbstractButton* b : w.findChildren<QAbstractButton*>())
