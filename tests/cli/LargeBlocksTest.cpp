@@ -75,6 +75,8 @@ TEST(LargeBlocks, EverySizeRoundTrips) {
 }
 
 TEST(LargeBlocks, ASizeThatCannotBeHadThrows) {
+    if (!kLargeBlocks)
+        GTEST_SKIP() << "a sanitizer's operator new (AddressSanitizer stops the program instead)";
     // the functions themselves: a new-expression whose block is unused may be left out
     const std::size_t absurd = std::size_t{1} << 62;
     EXPECT_THROW(::operator delete(::operator new(absurd)), std::bad_alloc);
