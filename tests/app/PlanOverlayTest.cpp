@@ -86,14 +86,16 @@ Views viewsOf(MainWindow& w) {
             qobject_cast<views::SectionView*>(w.viewByName(QStringLiteral("section")))};
 }
 
-PlanDialog* openPlanner(MainWindow& w) {
+/// Tools ▸ Plan a survey on `plan` (the deviated well at 60 N, 8 m, point survey by default).
+PlanDialog* openPlanner(MainWindow& w, const QString& plan = kPlan, double latitude = 60.0,
+                        double tolerance = 8.0, core::SurveyMode mode = core::SurveyMode::Point) {
     auto* action = w.findChild<QAction*>(QStringLiteral("planSurvey"));
     EXPECT_NE(action, nullptr);
     action->trigger();
     PlanDialog* dialog = w.planner();
     EXPECT_NE(dialog, nullptr);
     dialog->setProperty("quiet", true);
-    dialog->setInputs(kPlan, 60.0, 8.0, 0.0, core::SurveyMode::Point);
+    dialog->setInputs(plan, latitude, tolerance, 0.0, mode);
     EXPECT_TRUE(dialog->compute()) << dialog->errorText().toStdString();
     return dialog;
 }
@@ -171,15 +173,10 @@ TEST(PlanOverlay, AContinuousPlanInTheViews) {
     window.setProperty("quiet", true);
     window.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-    auto* action = window.findChild<QAction*>(QStringLiteral("planSurvey"));
-    ASSERT_NE(action, nullptr);
-    action->trigger();
-    PlanDialog* dialog = window.planner();
-    ASSERT_NE(dialog, nullptr);
-    dialog->setProperty("quiet", true);
-    dialog->setInputs(QStringLiteral(APSIDA_RESOURCES_DIR "/plans/bystrinskoye-690.csv"), 61.1, 1.1,
-                      0.0, core::SurveyMode::Continuous);
-    ASSERT_TRUE(dialog->compute()) << dialog->errorText().toStdString();
+    PlanDialog* dialog =
+        openPlanner(window, QStringLiteral(APSIDA_RESOURCES_DIR "/plans/bystrinskoye-690.csv"),
+                    61.1, 1.1, core::SurveyMode::Continuous);
+    ASSERT_TRUE(dialog != nullptr && dialog->plan());
     const core::SurveyPlan& plan = *dialog->plan();
     ASSERT_EQ(plan.mode, core::SurveyMode::Continuous);
     const auto& stops = plan.programme.stops;

@@ -81,30 +81,8 @@ void expectSameRead(const fs::path& p, std::size_t chunk) {
     // comma in the file the pieces are made small but the detection window kept.
     const std::size_t detect = bytes.find(',') == std::string::npos ? chunk : std::size_t{1} << 20;
     const auto whole = attempt([&] { return parseLas(bytes, path); });
-    const auto streamed = attempt([&] { return readLasChunked(path, {}, chunk, detect); });
-    ASSERT_EQ(whole.first.has_value(), streamed.first.has_value())
-        << path << " chunk " << chunk << ": " << whole.second << streamed.second;
-    if (!whole.first) {
-        EXPECT_EQ(whole.second, streamed.second) << chunk;
-        return;
-    }
-    const LasFile& a = *whole.first;
-    const LasFile& b = *streamed.first;
-    ASSERT_EQ(a.curves.size(), b.curves.size()) << path;
-    EXPECT_EQ(a.decimalMark, b.decimalMark) << path;
-    for (std::size_t k = 0; k < a.curves.size(); ++k) {
-        const auto& x = a.curves[k].values;
-        const auto& y = b.curves[k].values;
-        ASSERT_EQ(x.size(), y.size()) << path << " " << a.curves[k].info.mnemonic;
-        for (std::size_t i = 0; i < x.size(); ++i) {
-            EXPECT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i])))
-                << path << " row " << i;
-        }
-    }
-    for (std::size_t i = 0; i < a.rowCount(); ++i)
-        EXPECT_EQ(a.rowLines.lineOf(i), b.rowLines.lineOf(i)) << path << " row " << i;
-    EXPECT_EQ(a.warnings.size(), b.warnings.size()) << path;
-    EXPECT_EQ(a.otherSection.text, b.otherSection.text) << path;
+    expectSame(whole, attempt([&] { return readLasChunked(path, {}, chunk, detect); }),
+               path + " chunk " + std::to_string(chunk));
 }
 
 std::vector<fs::path> files() {
