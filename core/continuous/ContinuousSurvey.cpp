@@ -244,34 +244,57 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     Ring theta = ring(ringSize), psi = ring(ringSize), rate = ring(ringSize);
     MovingAverageStream depthBox1(n, window), depthBox2(n, window);
     MovingAverageStreams<2> angleBox1(n, window), angleBox2(n, window);  // θ and ψ together
-    const double scale = 1.0 + gyro.scaleFactor;
+    const double inverseScale = 1.0 / (1.0 + gyro.scaleFactor);
+    constexpr double kInverseGravity = 1.0 / units::kStandardGravity;
     std::size_t perSample = 0;  // samples with θ, ψ and the rate written
     double psiOffset = 0.0;     // unwrapAngles' offset
-    auto writeAngles = [&](std::size_t k) {
-        double axial = std::numeric_limits<double>::quiet_NaN();  // m̈d/g0 (NaN: none)
-        const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
-        const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
-        if (tb > tk && tk > ta) {
-            const double acc =
-                2.0 * ((depth2[b] - depth2[k]) / (tb - tk) - (depth2[k] - depth2[a]) / (tk - ta)) /
-                (tb - ta);
-            axial = acc / units::kStandardGravity;
+    // θ, ψ and the rate of the samples [from, to), at most kAnglesGroup: the axial correction,
+    // the biases and the rate sample by sample, then the group's angles by anglesNear (a
+    // sample's θ and ψ move little from the group's first: two libm atan2 a sample were a sixth
+    // of the solver's time, issue 17), then ψ unwrapped.
+    auto writeAngles = [&](std::size_t from, std::size_t to) {
+        std::array<double, kAnglesGroup> gx, gy, gz, gr, gTheta, gPsi;
+        const std::size_t count = to - from;
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t k = from + i;
+            double axial = std::numeric_limits<double>::quiet_NaN();  // m̈d/g0 (NaN: none)
+            const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
+            const double ta = s.time[lo + a], tk = s.time[lo + k], tb = s.time[lo + b];
+            if (tb > tk && tk > ta) {
+                // 2 ((d_b − d_k)/p − (d_k − d_a)/q) / (p + q), p = t_b − t_k, q = t_k − t_a: one
+                // division (a sample's divisions were a fifth of its time).
+                const double p = tb - tk, q = tk - ta;
+                const double acc = 2.0 *
+                                   ((depth2[b] - depth2[k]) * q - (depth2[k] - depth2[a]) * p) /
+                                   (p * q * (tb - ta));
+                axial = acc * kInverseGravity;
+            }
+            const double x = accX[k] - start.accelBiasX, y = accY[k] - start.accelBiasY;
+            const double z = std::isnan(axial) ? accZ[k] : accZ[k] + axial;
+            rate[k] = rawRate[k] * inverseScale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
+            gx[i] = x;
+            gy[i] = y;
+            gz[i] = z;
         }
-        const double x = accX[k] - start.accelBiasX, y = accY[k] - start.accelBiasY;
-        const double z = std::isnan(axial) ? accZ[k] : accZ[k] + axial;
-        rate[k] = rawRate[k] / scale - gyro.gSensitivity.dot(Eigen::Vector3d(x, y, z));
-        theta0[k] = std::atan2(std::hypot(x, y), z);
-        const double p = std::atan2(x, y);
-        if (k == 0) {
-            psi0[k] = p;
-            return;
+        for (std::size_t i = 0; i < count; ++i)
+            gr[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i]);
+        anglesNear(gr.data(), gz.data(), count, gTheta.data());  // θ = atan2(√(x² + y²), z)
+        anglesNear(gx.data(), gy.data(), count, gPsi.data());    // ψ = atan2(x, y)
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::size_t k = from + i;
+            theta0[k] = std::clamp(gTheta[i], 0.0, units::kPi);
+            const double p = gPsi[i];
+            if (k == 0) {
+                psi0[k] = p;
+                continue;
+            }
+            const double jump = (p + psiOffset) - psi0[k - 1];
+            if (jump > units::kPi)
+                psiOffset -= 2.0 * units::kPi * std::round(jump / (2.0 * units::kPi));
+            else if (jump < -units::kPi)
+                psiOffset += 2.0 * units::kPi * std::round(-jump / (2.0 * units::kPi));
+            psi0[k] = p + psiOffset;
         }
-        const double jump = (p + psiOffset) - psi0[k - 1];
-        if (jump > units::kPi)
-            psiOffset -= 2.0 * units::kPi * std::round(jump / (2.0 * units::kPi));
-        else if (jump < -units::kPi)
-            psiOffset += 2.0 * units::kPi * std::round(-jump / (2.0 * units::kPi));
-        psi0[k] = p + psiOffset;
     };
     std::size_t fed = 0;  // depth samples handed to the first stage
     auto from = [](const Ring& r) {
@@ -296,8 +319,11 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         const std::size_t smoothed =
             depthBox2.advance(depthBox1.produced(), from(depth1), into(depth2));
         const std::size_t upTo = smoothed == n ? n : (smoothed > half ? smoothed - half : 0);
-        for (; perSample < upTo; ++perSample)
-            writeAngles(perSample);
+        while (perSample < upTo) {
+            const std::size_t next = std::min(upTo, perSample + kAnglesGroup);
+            writeAngles(perSample, next);
+            perSample = next;
+        }
         angleBox1.advance(perSample, fromBoth(theta0, psi0), intoBoth(theta1, psi1));
         angleBox2.advance(angleBox1.produced(), fromBoth(theta1, psi1), intoBoth(theta, psi));
     };
@@ -361,9 +387,9 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         }
         const std::size_t a = k >= half ? k - half : 0, b = std::min(n - 1, k + half);
         const double tk = s.time[lo + k];
-        const double span_ = s.time[lo + b] - s.time[lo + a];
-        const double thetaRate = (theta[b] - theta[a]) / span_;
-        const double psiRate = (psi[b] - psi[a]) / span_;
+        const double perSpan = 1.0 / (s.time[lo + b] - s.time[lo + a]);
+        const double thetaRate = (theta[b] - theta[a]) * perSpan;
+        const double psiRate = (psi[b] - psi[a]) * perSpan;
         return Inputs{tk,
                       theta[k],
                       psi[k],
@@ -376,8 +402,9 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     const double omega = EarthModel::earthRate();
     const double cphi = std::cos(earth.latitude()), sphi = std::sin(earth.latitude());
     const double tStart = start.time, tEnd = end ? end->time : start.time;
+    const double perClosure = end && tEnd > tStart ? 1.0 / (tEnd - tStart) : 0.0;
     auto unit = [&](double t) {
-        return end && tEnd > tStart ? std::clamp((t - tStart) / (tEnd - tStart), 0.0, 1.0) : 0.0;
+        return end && tEnd > tStart ? std::clamp((t - tStart) * perClosure, 0.0, 1.0) : 0.0;
     };
     // Everything the step needs of one instant, taken once: with w = 1 / (sin θ sin ψ),
     //   Ȧ = c0 + α sin A + β cos A,   F = ∂Ȧ/∂A = α cos A − β sin A,
@@ -495,7 +522,12 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         return f;
     };
 
-    // Integrate by RK4 from sample to sample, the inputs linear in between.
+    // Integrate by RK4 over two samples a step, the middle one the step's midpoint, where the
+    // three are evenly spaced in time; else, and over a last odd sample, over one sample with
+    // the inputs linear in between. (The inputs are smoothed over the filter window, hundreds of
+    // samples: over 2·10⁻² s RK4 is exact to far below 10⁻¹² rad, and the step at the midpoint
+    // reads the data rather than an interpolation of them; one step in two halved the
+    // integration's work, issue 17.)
     const double sign = depth[span.end - 1 - lo] >= depth[span.begin - lo] ? 1.0 : -1.0;
     out.downward = sign > 0.0;
     double target =
@@ -515,10 +547,23 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
     double slopeA = slope(a, azTrig);  // of a, at `azimuth`
     std::array<double, kContinuousToolTerms> forceA = forcing(a, azTrig, azimuthRate(a, azTrig));
     bool bridgedSoFar = false;
-    for (std::size_t k = span.begin - lo; k + 1 < span.end - lo; ++k) {
-        const Node b = nextNode(a, inputs(k + 1));
+    const std::size_t last = span.end - 1 - lo;  // the span's last sample, in the slice
+    auto evenlySpaced = [&](std::size_t k) {
+        const double t0 = s.time[lo + k], t1 = s.time[lo + k + 1], t2 = s.time[lo + k + 2];
+        return std::abs(t1 - 0.5 * (t0 + t2)) <= 1e-6 * (t2 - t0);
+    };
+    std::size_t k = span.begin - lo;
+    while (k < last) {
+        const bool two = k + 2 <= last && evenlySpaced(k);
+        Node m{}, b{};
+        if (two) {
+            m = nextNode(a, inputs(k + 1));
+            b = nextNode(m, inputs(k + 2));
+        } else {
+            b = nextNode(a, inputs(k + 1));
+        }
         const double h = b.in.time - a.in.time;
-        const bool hold = singular(a) || singular(b);
+        const bool hold = singular(a) || singular(b) || (two && singular(m));
         double next = azimuth;
         SinCos nextTrig = azTrig;
         Integrals step = acc;
@@ -530,7 +575,18 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             // The stages' azimuths and the step's end lie within h·Ȧ of `azimuth`: their sines
             // by the addition theorem, the end's taken afresh every 64 steps so that no rounding
             // accumulates (it stays within ~10⁻¹⁴, times Ω w in Ȧ).
-            const Node m = midNode(a, b);
+            if (!two) {
+                m = midNode(a, b);
+            } else {
+                // The gyro rate, which no filter smooths, enters Ȧ linearly: at the midpoint
+                // stages it is (ω_a + 6 ω_m + ω_b) / 8, with which RK4's (1, 4, 1)/6 weights
+                // integrate it as the trapezoid over the two samples does (the one-sample steps'
+                // (½, 1, ½)); the middle sample alone would weigh its noise 4/3 against the
+                // ends' 2/3 and add a tenth to the random walk's variance.
+                const double midRate = 0.125 * (a.in.rate + 6.0 * m.in.rate + b.in.rate);
+                m.c0 -= (midRate - m.in.rate) * m.w;
+                m.in.rate = midRate;
+            }
             const double k1 = azimuthRate(a, azTrig);
             const double k2 = stageRate(m, azTrig, azimuth, 0.5 * h * k1);
             const double k3 = stageRate(m, azTrig, azimuth, 0.5 * h * k2);
@@ -569,26 +625,38 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
             inSingular = hold;
         }
         bridgedSoFar = bridgedSoFar || hold;
-        // Output points where the depth crosses a multiple of the step.
-        while (sign * (depth[k + 1] - target) >= 0.0 && sign * (target - depth[k]) > 0.0) {
-            const double f = (target - depth[k]) / (depth[k + 1] - depth[k]);
-            Raw r;
-            r.point.time = a.in.time + f * h;
-            r.point.measuredDepth = target;
-            r.point.inclination = a.in.inclination + f * (b.in.inclination - a.in.inclination);
-            r.point.frameToolface =
-                units::wrapTwoPi(a.in.toolface + f * (b.in.toolface - a.in.toolface));
-            r.point.azimuthOpen = azimuth + f * (next - azimuth);
-            r.point.bridged = hold || bridgedSoFar;
-            r.at = {acc.h0 + f * (step.h0 - acc.h0),
-                    acc.w0 + f * (step.w0 - acc.w0),
-                    acc.w1 + f * (step.w1 - acc.w1),
-                    acc.v + f * (step.v - acc.v),
-                    {}};
-            for (std::size_t j = 0; j < acc.s.size(); ++j)
-                r.at.s[j] = acc.s[j] + f * (step.s[j] - acc.s[j]);
-            raw.push_back(r);
-            target += sign * cfg.outputStep;
+        // Output points where the depth crosses a multiple of the step, between the samples j
+        // and j + 1 (nodes l and r): the inputs linear between the two, the azimuth and the
+        // sensitivities linear in time over the step.
+        auto outputs = [&](std::size_t j, const Node& l, const Node& r) {
+            while (sign * (depth[j + 1] - target) >= 0.0 && sign * (target - depth[j]) > 0.0) {
+                const double f = (target - depth[j]) / (depth[j + 1] - depth[j]);
+                const double g = two ? ((l.in.time - a.in.time) + f * (r.in.time - l.in.time)) / h
+                                     : f;  // of the step
+                Raw p;
+                p.point.time = l.in.time + f * (r.in.time - l.in.time);
+                p.point.measuredDepth = target;
+                p.point.inclination = l.in.inclination + f * (r.in.inclination - l.in.inclination);
+                p.point.frameToolface =
+                    units::wrapTwoPi(l.in.toolface + f * (r.in.toolface - l.in.toolface));
+                p.point.azimuthOpen = azimuth + g * (next - azimuth);
+                p.point.bridged = hold || bridgedSoFar;
+                p.at = {acc.h0 + g * (step.h0 - acc.h0),
+                        acc.w0 + g * (step.w0 - acc.w0),
+                        acc.w1 + g * (step.w1 - acc.w1),
+                        acc.v + g * (step.v - acc.v),
+                        {}};
+                for (std::size_t i = 0; i < acc.s.size(); ++i)
+                    p.at.s[i] = acc.s[i] + g * (step.s[i] - acc.s[i]);
+                raw.push_back(p);
+                target += sign * cfg.outputStep;
+            }
+        };
+        if (two) {
+            outputs(k, a, m);
+            outputs(k + 1, m, b);
+        } else {
+            outputs(k, a, b);
         }
         azimuth = next;
         azTrig = nextTrig;
@@ -596,6 +664,7 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
         a = b;
         slopeA = slopeB;
         forceA = forceB;
+        k += two ? 2 : 1;
     }
     finishProducer();
     if (inSingular) {

@@ -5,6 +5,8 @@
 // * BM_SolveContinuous: solveContinuous over the held span of the paper's well run at 0.1 m/s
 //   (10 → 680 m in 6700 s at 100 Hz: 0.67 M samples), closed on the station at 680 m, the fixes
 //   from the truth. Items = samples of the span.
+// * BM_SolveContinuousOneThread: the same on the calling thread alone (secondThread off), so that
+//   its CPU time is the whole work: samples per second per core.
 // * BM_ProcessLogSixHoursContinuous: processLog (segmentation, stations, continuous spans,
 //   trajectory, comparison, QC) of a 6-hour 100 Hz log of in-runs and out-runs on the same well,
 //   in memory. Items = samples of the log.
@@ -70,6 +72,24 @@ void BM_SolveContinuous(benchmark::State& state) {
     state.counters["samples"] = static_cast<double>(s.span.end - s.span.begin);
 }
 BENCHMARK(BM_SolveContinuous)->Unit(benchmark::kMillisecond);
+
+void BM_SolveContinuousOneThread(benchmark::State& state) {
+    const LongSpan& s = longSpan();
+    const core::EarthModel earth(s.sim.log.site.latitude,
+                                 s.sim.log.site.groundElevation.value_or(0.0));
+    core::ContinuousSettings cfg;
+    cfg.secondThread = false;
+    for (auto _ : state) {
+        auto r = core::solveContinuous(s.sim.log.samples, s.span, s.start, s.end, earth,
+                                       s.sim.log.probe.gyro, cfg);
+        if (!r)
+            state.SkipWithError(r.error().c_str());
+        benchmark::DoNotOptimize(r);
+    }
+    state.SetItemsProcessed(state.iterations() *
+                            static_cast<std::int64_t>(s.span.end - s.span.begin));
+}
+BENCHMARK(BM_SolveContinuousOneThread)->Unit(benchmark::kMillisecond);
 
 void BM_IsHeldSpan(benchmark::State& state) {
     const LongSpan& s = longSpan();

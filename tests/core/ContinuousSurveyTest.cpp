@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -591,6 +592,49 @@ TEST(ContinuousSurvey, TheSecondThreadGivesTheSameRunBitForBit) {
     }
 }
 
+// The solver steps over two samples at a time where three are evenly spaced (the middle one the
+// midpoint) and over one elsewhere. The same log with every other time moved by 10⁻⁷ s (no longer
+// evenly spaced, so every step is one sample long, the inputs linear in between) gives the same
+// run to far below its σ: the gyro rate enters both alike (the trapezoid over the samples), only
+// the smooth inputs are read at the sample instead of between two.
+TEST(ContinuousSurvey, StepsOfTwoSamplesAgreeWithStepsOfOne) {
+    ScenarioSettings settings = scenarioSettings("bystrinskoye").value();
+    Simulation sim = simulateBystrinskoye(settings);
+    const auto span = heldSpan(sim.log.samples);
+    ASSERT_TRUE(span.has_value());
+    RawSamples uneven = sim.log.samples;
+    for (std::size_t k = 0; k < uneven.size(); k += 2)
+        uneven.time[k] += 1e-7;
+    const EarthModel earth(sim.log.site.latitude, sim.log.site.groundElevation.value_or(0.0));
+    ContinuousSettings cfg;
+    cfg.latitudeSigma = 1e-4;
+    const StationFix start = truthFix(sim, 0, 0.0), end = truthFix(sim, 1, 0.0);
+    const auto two =
+        solveContinuous(sim.log.samples, *span, start, end, earth, sim.log.probe.gyro, cfg);
+    const auto one = solveContinuous(uneven, *span, start, end, earth, sim.log.probe.gyro, cfg);
+    ASSERT_TRUE(two.ok()) << two.error();
+    ASSERT_TRUE(one.ok()) << one.error();
+    ASSERT_EQ(two->points.size(), one->points.size());
+    ASSERT_GT(two->points.size(), 50u);
+    double worstAzimuth = 0.0, worstSigma = 0.0, worstTool = 0.0;
+    for (std::size_t i = 0; i < two->points.size(); ++i) {
+        const ContinuousPoint &p = two->points[i], &q = one->points[i];
+        EXPECT_EQ(p.measuredDepth, q.measuredDepth) << i;
+        worstAzimuth = std::max(worstAzimuth, std::abs(p.azimuth - q.azimuth));
+        worstSigma = std::max(worstSigma, std::abs(p.azimuthSigma / q.azimuthSigma - 1.0));
+        for (std::size_t j = 0; j < p.toolSensitivity.size(); ++j)
+            worstTool = std::max(worstTool, std::abs(p.toolSensitivity[j] - q.toolSensitivity[j]) /
+                                                std::max(1e-9, std::abs(q.toolSensitivity[j])));
+        EXPECT_LT(std::abs(p.azimuth - q.azimuth), 2e-5) << i;  // 0.001°
+    }
+    std::printf(
+        "two-sample against one-sample steps: azimuth %.2e rad, sigma %.2e, tool "
+        "sensitivities %.2e relative at worst\n",
+        worstAzimuth, worstSigma, worstTool);
+    EXPECT_LT(worstSigma, 1e-3);
+    EXPECT_GT(worstAzimuth, 0.0) << "the two runs should not be one";
+}
+
 // The solver's next-sample trigonometry (core/continuous/SmallAngle.h): chains of sinCosNear over
 // steps of the size a sample moves θ, ψ or the azimuth (up to 10⁻³ rad, of either sign, and now
 // and then a larger one it takes directly), refreshed every 64 as the solver does, stay within
@@ -615,6 +659,49 @@ TEST(SmallAngle, ChainsOfTheAdditionTheoremStayWithinUlpsOfLibm) {
         ASSERT_LE(worst, 3e-15) << "step " << i << ", angle " << angle;
     }
     EXPECT_GT(worst, 0.0) << "the chain should not be libm itself";
+}
+
+// The group's angles from the first one's (anglesNear, the solver's θ and ψ): within a few 10⁻¹⁶
+// rad of the C library's atan2 (modulo 2π, where a group crosses ±π) for vectors in every
+// quadrant, turning up to ±0.08 rad from the group's first (beyond the series' 0.05: taken
+// directly), of any length, with zero and non-finite vectors among them; and not libm itself.
+TEST(SmallAngle, AnglesNearAgreeWithTheCLibrarysAtan2) {
+    std::mt19937_64 rng(2026);
+    std::uniform_real_distribution<double> base(-3.2, 3.2), turn(-0.08, 0.08), length(0.01, 20.0);
+    double worst = 0.0;
+    int fromSeries = 0;
+    for (int group = 0; group < 20000; ++group) {
+        const std::size_t count = 1 + static_cast<std::size_t>(group) % kAnglesGroup;
+        const double a0 = base(rng);
+        std::array<double, kAnglesGroup> y{}, x{}, out{};
+        for (std::size_t i = 0; i < count; ++i) {
+            const double a = a0 + (i == 0 ? 0.0 : turn(rng)), r = length(rng);
+            y[i] = r * std::sin(a);
+            x[i] = r * std::cos(a);
+        }
+        if (group % 101 == 0 && count > 3) {
+            y[2] = x[2] = 0.0;  // a zero vector
+            y[3] = std::nan("");
+        }
+        if (group % 103 == 0 && count > 1)
+            x[0] = y[0] = 0.0;  // a zero first vector: every other one directly
+        anglesNear(y.data(), x.data(), count, out.data());
+        for (std::size_t i = 0; i < count; ++i) {
+            const double expected = std::atan2(y[i], x[i]);
+            if (std::isnan(expected)) {
+                EXPECT_TRUE(std::isnan(out[i])) << group << " " << i;
+                continue;
+            }
+            const double d = std::remainder(out[i] - expected, 2.0 * units::kPi);
+            worst = std::max(worst, std::abs(d));
+            fromSeries += out[i] != expected ? 1 : 0;
+            ASSERT_LE(std::abs(d), 1e-15) << "group " << group << ", vector " << i;
+        }
+    }
+    std::printf("anglesNear: %.2e rad from atan2 at worst, %d of the angles not libm's own\n",
+                worst, fromSeries);
+    EXPECT_LE(worst, 9e-16);
+    EXPECT_GT(fromSeries, 10000);
 }
 
 }  // namespace
