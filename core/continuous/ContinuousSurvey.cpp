@@ -524,10 +524,11 @@ Result<ContinuousResult> solveContinuous(const RawSamples& s, const SampleSpan& 
 
     // Integrate by RK4 over two samples a step, the middle one the step's midpoint, where the
     // three are evenly spaced in time; else, and over a last odd sample, over one sample with
-    // the inputs linear in between. (The inputs are smoothed over the filter window, hundreds of
-    // samples: over 2·10⁻² s RK4 is exact to far below 10⁻¹² rad, and the step at the midpoint
-    // reads the data rather than an interpolation of them; one step in two halved the
-    // integration's work, issue 17.)
+    // the inputs linear in between. θ and ψ are smoothed (twice over the filter window), so the
+    // midpoint read at the sample or between two differs little: the same log solved with every
+    // step one sample long stays within 2·10⁻⁶ rad of the azimuth and 10⁻³ of σ
+    // (ContinuousSurvey.StepsOfTwoSamplesAgreeWithStepsOfOne). One step in two halved the
+    // integration's work (issue 17).
     const double sign = depth[span.end - 1 - lo] >= depth[span.begin - lo] ? 1.0 : -1.0;
     out.downward = sign > 0.0;
     double target =
