@@ -301,6 +301,8 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
     doc["settings"]["grid"] = context.description.grid;
     doc["settings"]["gridName"] = context.description.gridName;
     doc["settings"]["doglegPer_m"] = context.description.doglegPer;
+    // The project's vertical-section azimuth; null: none given (the bottom's direction).
+    doc["settings"]["sectionAzimuth_deg"] = deg(context.description.sectionAzimuth);
     doc["settings"]["toolModel"] = toolModelJson(settings.tool);
 
     json stations = json::array();

@@ -81,8 +81,14 @@ std::string exportText(const Run& run, ExportFormat format, io::CsvLocale csvLoc
         }
         case ExportFormat::Las:
             return io::processedLas(run.result, context);
-        case ExportFormat::Witsml:
-            return io::witsmlTrajectory(run.result, context);
+        case ExportFormat::Witsml: {
+            // The project's vertical-section azimuth (true north, as the trajectory is written):
+            // aziVertSect and each station's vertSect. Without one the file states none and a
+            // reader takes its own (the passport's is the bottom's direction).
+            io::WitsmlOptions options;
+            options.verticalSectionAzimuth = run.description.sectionAzimuth;
+            return io::witsmlTrajectory(run.result, context, options);
+        }
         case ExportFormat::Json:
             return io::resultJson(run.result, processingSettings(run.settings, run.overrides),
                                   context);

@@ -9,7 +9,10 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFile>
 #include <QInputDialog>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
@@ -30,6 +33,11 @@ namespace {
 namespace fs = std::filesystem;
 using test::Opened;
 using test::waitProcessed;
+
+QString fileText(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
 
 QString pdfText(const QString& pdf) {
     QProcess p;
@@ -70,14 +78,45 @@ TEST(WellData, IsUndoableInTheDescriptionThePassportAndTheProject) {
     const QString pdf = QString::fromStdString((dir / "passport.pdf").string());
     ASSERT_TRUE(o.window.exportPassport(pdf, QStringLiteral("en")));
     const QString text = pdfText(pdf);
-    for (const char* expected : {"Pad 7", "Ivanov, Petrov", "2026-03-14", "187.40"})
-        EXPECT_TRUE(text.contains(QString::fromLatin1(expected))) << expected;
+    for (const char* expected :
+         {"Pad 7", "Ivanov, Petrov", "2026-03-14", "187.40", "azimuth 35.0°"})
+        EXPECT_TRUE(text.contains(QString::fromUtf8(expected))) << expected;
+
+    // The vertical-section azimuth reaches the exports that have one: WITSML's aziVertSect and
+    // every station's vertSect (the bottom's along 35°), result.json's settings.
+    const QString xml = QString::fromStdString((dir / "trajectory.xml").string());
+    const QString json = QString::fromStdString((dir / "result.json").string());
+    ASSERT_TRUE(o.window.exportData(xml, QStringLiteral("witsml")));
+    ASSERT_TRUE(o.window.exportData(json, QStringLiteral("json")));
+    const auto& trajectory = o.window.document().run().trajectory;
+    ASSERT_FALSE(trajectory.empty());
+    const auto& bottom = trajectory.back();
+    const double az = 35.0 * core::units::kDegree;
+    const double bottomSection = bottom.north * std::cos(az) + bottom.east * std::sin(az);
+    const QString witsml = fileText(xml);
+    EXPECT_TRUE(witsml.contains(QStringLiteral("<aziVertSect uom=\"dega\">35.0000</aziVertSect>")))
+        << witsml.left(2000).toStdString();
+    EXPECT_EQ(witsml.count(QStringLiteral("<vertSect uom=\"m\">")),
+              static_cast<qsizetype>(trajectory.size()));
+    EXPECT_TRUE(witsml.contains(
+        QStringLiteral("<vertSect uom=\"m\">%1</vertSect>").arg(bottomSection, 0, 'f', 3)))
+        << bottomSection;
+    const QJsonObject result = QJsonDocument::fromJson(fileText(json).toUtf8()).object();
+    EXPECT_NEAR(result[QStringLiteral("settings")][QStringLiteral("sectionAzimuth_deg")].toDouble(),
+                35.0, 1e-9);
 
     const QString project = QString::fromStdString((dir / "well.apsida").string());
     ASSERT_TRUE(o.window.saveProject(project));
     o.window.undoStack().undo();
     ASSERT_TRUE(waitProcessed(o.window));
     EXPECT_TRUE(o.window.document().settings() == before);
+    // Without one the exports state none.
+    ASSERT_TRUE(o.window.exportData(xml, QStringLiteral("witsml")));
+    ASSERT_TRUE(o.window.exportData(json, QStringLiteral("json")));
+    EXPECT_FALSE(fileText(xml).contains(QStringLiteral("aziVertSect")));
+    EXPECT_TRUE(QJsonDocument::fromJson(fileText(json).toUtf8())
+                    .object()[QStringLiteral("settings")][QStringLiteral("sectionAzimuth_deg")]
+                    .isNull());
     EXPECT_EQ(o.window.document().processed().description.pad,
               o.window.document().log().header.strings.location);
 
