@@ -133,6 +133,11 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
                               const core::ProcessedRun& run,
                               std::span<const io::TruthPoint> truth) {
     counts_ = {};
+    stations_.clear();
+    continuous_.clear();
+    comparison_.clear();
+    truth_.clear();
+    highlight_ = {};
     sigmaChart->ClearPlots();
     differenceChart->ClearPlots();
 
@@ -153,13 +158,16 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
             clo.push_back(0.0);
             chi.push_back(radToDeg(p.azimuthSigma));
             cvalid.push_back(1);
+            continuous_.push_back(
+                {p.measuredDepth, radToDeg(p.azimuthSigma), radToDeg(p.azimuthSigma)});
             ++counts_.continuousPoints;
         }
     }
     addBand(sigmaChart, Words::tr("continuous σ"), cx, clo, chi, cvalid, {255, 150, 40}, 110);
 
     std::array<std::vector<double>, 4> sx, sy;  // by AzimuthFormula
-    for (const auto& station : run.run.point.stations) {
+    for (std::size_t i = 0; i < run.run.point.stations.size(); ++i) {
+        const auto& station = run.run.point.stations[i];
         if (!station.ok || !station.result)
             continue;
         const auto& r = *station.result;
@@ -169,6 +177,8 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
             continue;
         sx[f].push_back(station.segment.depth);
         sy[f].push_back(radToDeg(sigma));
+        stations_.push_back(
+            {static_cast<int>(i), station.segment.depth, radToDeg(sigma), r.formula});
     }
     using F = core::AzimuthFormula;
     addPoints(sigmaChart, Words::tr("sin"), sx[static_cast<std::size_t>(F::Sin)],
@@ -215,6 +225,10 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         counts_.insideExpected += row.expectedStated && inside ? 1 : 0;
         (inside ? ax : rx).push_back(row.measuredDepth);
         (inside ? ay : ry).push_back(radToDeg(row.azimuthDifference));
+        comparison_.push_back(
+            {row.measuredDepth, radToDeg(row.azimuthDifference),
+             row.expectedStated ? radToDeg(core::kExpectedBand * row.azimuthDifferenceSigma) : tol,
+             row.expectedStated});
         ++counts_.comparisonRows;
     }
     addBand(differenceChart, Words::tr("expected ±2σ (both runs, shared tool constants once)"), bx,
@@ -238,6 +252,7 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
         tvalid.push_back(1);
         ex.push_back(p.station.measuredDepth);
         ey.push_back(radToDeg(core::units::wrapPi(p.station.azimuth - *t)));
+        truth_.push_back({ex.back(), ey.back(), sigma});
         ++counts_.truthRows;
     }
     addBand(differenceChart, Words::tr("±σ predicted"), tx, tlo, thi, tvalid, {80, 140, 220}, 70);
@@ -255,6 +270,32 @@ void AzimuthErrorScene::build(vtkChartXY* sigmaChart, vtkChartXY* differenceChar
     differenceChart->SetTitle(run.comparison.empty() && counts_.truthRows == 0
                                   ? Words::tr("No second pass to compare").toStdString()
                                   : "");
+}
+
+void AzimuthErrorScene::setHighlight(vtkChartXY* sigmaChart, vtkChartXY* differenceChart,
+                                     const std::optional<std::array<double, 2>>& sigmaAt,
+                                     const std::optional<std::array<double, 2>>& differenceAt) {
+    vtkChartXY* charts[2] = {sigmaChart, differenceChart};
+    const std::optional<std::array<double, 2>>* at[2] = {&sigmaAt, &differenceAt};
+    for (int k = 0; k < 2; ++k) {
+        if (highlight_[k]) {
+            charts[k]->RemovePlotInstance(highlight_[k]);
+            highlight_[k] = nullptr;
+        }
+        if (!*at[k])
+            continue;
+        vtkNew<vtkTable> table;
+        chart::addColumn(table, "md", {(**at[k])[0]});
+        chart::addColumn(table, "selected", {(**at[k])[1]});
+        auto* plot = vtkPlotPoints::SafeDownCast(charts[k]->AddPlot(vtkChart::POINTS));
+        plot->SetInputData(table, 0, 1);
+        plot->SetColor(255, 191, 0, 255);
+        plot->SetMarkerStyle(vtkPlotPoints::DIAMOND);
+        plot->SetMarkerSize(18.0f);
+        plot->SetWidth(3.0f);
+        plot->SetLegendVisibility(false);
+        highlight_[k] = plot;
+    }
 }
 
 }  // namespace apsida::views

@@ -71,6 +71,38 @@ void WhipstockView::setHighlight(const Highlight& h) {
     vtkWidget()->requestRender();
 }
 
+QString WhipstockView::toolTipAt(QPoint at) const {
+    const Impl& d = *impl_;
+    if (!d.run)
+        return {};
+    const RoseMarker* best = nullptr;
+    double bestDistance = 16.0;
+    for (const auto& m : d.scene.markers()) {
+        const QPointF p = markerPosition(m.station);
+        const double distance = std::hypot(p.x() - at.x(), p.y() - at.y());
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = &m;
+        }
+    }
+    const auto& stations = d.run->run.point.stations;
+    if (!best || best->station < 0 || static_cast<std::size_t>(best->station) >= stations.size())
+        return {};
+    const auto& station = stations[static_cast<std::size_t>(best->station)];
+    const auto deg = [](double rad, int decimals) {
+        return QString::number(core::units::radToDeg(rad), 'f', decimals);
+    };
+    const QString inclination =
+        station.result ? deg(station.result->inclination.value, 2) : QStringLiteral("—");
+    const double angle = std::fmod(core::units::radToDeg(best->angle) + 360.0, 360.0);
+    return (d.scene.resolvedMode() == RoseMode::Toolface
+                ? tr("Station %1\nMD %2 m, inclination %3°\ntoolface %4° ± %5°")
+                : tr("Station %1\nMD %2 m, inclination %3°\nheading %4° ± %5°"))
+        .arg(best->station + 1)
+        .arg(QString::number(station.segment.depth, 'f', 2), inclination,
+             QString::number(angle, 'f', 1), deg(best->sigma, 1));
+}
+
 RoseMode WhipstockView::mode() const {
     return impl_->mode;
 }

@@ -21,6 +21,9 @@ class WhipstockView : public RunView {
     void clear() override;
     /// A ring round the selected station's marker.
     void setHighlight(const Highlight& highlight) override;
+    /// The station whose marker is under the mouse (within a few pixels): its MD, inclination and
+    /// the rose's angle (heading or toolface) with its σ.
+    [[nodiscard]] QString toolTipAt(QPoint at) const override;
 
     void setMode(RoseMode mode);
     [[nodiscard]] RoseMode mode() const;

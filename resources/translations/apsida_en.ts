@@ -4,7 +4,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../app/desktop/RunDocument.cpp" line="35"/>
+        <location filename="../../app/desktop/RunDocument.cpp" line="36"/>
         <source>The raw log changed since the project was saved; the station overrides may no longer fit it.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -12,192 +12,192 @@
 <context>
     <name>apsida::app::AllanDialog</name>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="44"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="270"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="275"/>
         <source>Allan deviation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="53"/>
         <source>a raw log (LAS) of the probe standing still</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="54"/>
         <source>Browse…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="61"/>
         <source>GYRO (°/h)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="62"/>
         <source>ACCX (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="63"/>
         <source>ACCY (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="64"/>
         <source>ACCZ (mg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="66"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="284"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="289"/>
         <source> s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="77"/>
         <source>Static record</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="78"/>
         <source>Curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="79"/>
         <source>Shortest dwell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
         <source>Longest dwell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="76"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
         <source>&amp;Compute</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="86"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="285"/>
         <source>Angle random walk</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="89"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
         <source>Read off the curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="97"/>
         <source>Bias instability</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="98"/>
         <source>Advised dwell per position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="99"/>
         <source>σ of one position mean</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="95"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="100"/>
         <source>Station time, %1 positions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="102"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="107"/>
         <source>Use the longest static stretch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="142"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="147"/>
         <source>Open a static record</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="143"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="148"/>
         <source>Raw logs (*.las *.LAS);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="214"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="219"/>
         <source>Computed on the longest static stretch, %1–%2 s (%3 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="233"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="238"/>
         <source>This record is not static: the frame turned %1 time(s) and the depth moved by %2 m. A bias instability read from it means nothing; the longest static stretch is %3–%4 s (%5 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="254"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="259"/>
         <source>The Allan deviation failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="271"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="276"/>
         <source>The record was refused:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="283"/>
         <source>°/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="283"/>
         <source>mg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="285"/>
         <source>Velocity random walk</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="287"/>
         <source>°/√h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="287"/>
         <source>mg·√h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="286"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
         <source>%1 s plus the turns</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="296"/>
         <source>%1 missing %2 samples interpolated linearly.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="295"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="300"/>
         <source>No −1/2 slope region: the random walk is read at the first point.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="297"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="302"/>
         <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="301"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="306"/>
         <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="303"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="308"/>
         <source>%1 samples at %2 Hz.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -311,88 +311,88 @@
 <context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="433"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="206"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="65"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="67"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="103"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="116"/>
         <source>Stations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="104"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="117"/>
         <source>Continuous points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="105"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="118"/>
         <source>Messages</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
         <source>Run summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Vertical section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="236"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="324"/>
         <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Apsida[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Apsida — %1[*]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="333"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="427"/>
         <source>The file was refused:
 
 %1
@@ -401,312 +401,312 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="365"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="463"/>
         <source>Messages (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="464"/>
         <source>Continuous points (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="33"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="35"/>
         <source>&amp;Open log or project…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="37"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="38"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="39"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="41"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="42"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="44"/>
         <source>Save project &amp;as…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="45"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="47"/>
         <source>Re&amp;process (read the log again)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="52"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="52"/>
         <source>Ctrl+Shift+P</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>Export the well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>passport.pdf</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>PDF (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="59"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="61"/>
         <source>Pr&amp;int the passport…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="62"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="64"/>
         <source>E&amp;xport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="63"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="65"/>
         <source>&amp;Everything to a folder…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="67"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="69"/>
         <source>Export the run&apos;s tables, exports and passport into</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="73"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="75"/>
         <source>Ctrl+E</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
         <source>Survey table (CSV)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="77"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
         <source>Processed LAS 2.0…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="80"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="81"/>
         <source>The whole result (JSON)…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="94"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="96"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="97"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="99"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="98"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
         <source>&amp;Undo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="102"/>
         <source>&amp;Redo</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="324"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="108"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="338"/>
         <source>&amp;Copy the selected rows</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="117"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="119"/>
         <source>&amp;Well</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="120"/>
         <source>&amp;Well and run data…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="120"/>
         <source>Ctrl+D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="121"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="123"/>
         <source>&amp;Station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="124"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>&amp;Trajectory 3D</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>&amp;Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>Vertical &amp;section</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Azimuth error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Whipstock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="341"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
         <source>Reset the &amp;zoom</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="141"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="143"/>
         <source>Error &amp;ellipses (95 %)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="160"/>
         <source>Colour the path by &amp;dogleg severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="161"/>
         <source>Colour the path by azimuth &amp;σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="167"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="175"/>
         <source>S&amp;ettings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="168"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
         <source>&amp;Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
         <source>&amp;Company defaults…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="173"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
         <source>&amp;Tools</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="174"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
         <source>&amp;Allan deviation…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
         <source>&amp;Plan a survey…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="193"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="180"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="194"/>
         <source>&amp;About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="197"/>
         <source>About Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="198"/>
         <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
 
 Qt %2, VTK %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="192"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
         <source>Main</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Open</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Save</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Reprocess</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Print</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="210"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="224"/>
         <source>Well data</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="315"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="329"/>
         <source>Copied %n row(s).</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -714,161 +714,161 @@ Qt %2, VTK %3.</source>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="328"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="357"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="342"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="371"/>
         <source>Station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="332"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
         <source>Show in the raw log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="360"/>
         <source>&amp;Copy the image</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="362"/>
         <source>&amp;Save the image…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="350"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="364"/>
         <source>Save the image</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="351"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="365"/>
         <source>PNG (*.png)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="245"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
         <source>&amp;Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
         <source>As the run (no override)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="251"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="265"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="252"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="266"/>
         <source>rule: the paper&apos;s rule</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="255"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
         <source>ml: maximum likelihood</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="256"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="270"/>
         <source>&amp;Quadrant</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="275"/>
         <source>As the run (the neighbouring stations decide)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="276"/>
         <source>The formulas&apos; branch A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="277"/>
         <source>The mirror 180° − A</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
         <source>&amp;Exclude station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="271"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="285"/>
         <source>Exclude &amp;position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="280"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="294"/>
         <source>Position %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="43"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="48"/>
         <source>Opening %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="303"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="396"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="329"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="423"/>
         <source>Cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="431"/>
         <source>Processing failed:
 
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="41"/>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="43"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="57"/>
         <source>Processing…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="78"/>
         <source>solved again</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="78"/>
         <source>now rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="83"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
         <source>azimuth %1 → %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
         <source>inclination %1 → %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="88"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="90"/>
         <source>formula changed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="94"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="96"/>
         <source>station %1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="100"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
         <source>%1 also changed %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="104"/>
         <source> and %n more station(s)</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -876,143 +876,145 @@ Qt %2, VTK %3.</source>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="112"/>
         <source>Formula of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="122"/>
         <source>Exclude station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="121"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="123"/>
         <source>Include station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="134"/>
         <source>Quadrant of station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="146"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="148"/>
         <source>Position %1 of station %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="157"/>
         <source>Processing settings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="172"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="174"/>
         <source>Well and run data</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="180"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="182"/>
         <source>Company defaults saved: they apply to the next log opened.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="190"/>
         <source>Latitude of the wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="189"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="191"/>
         <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="197"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="199"/>
         <source>%1 not opened: it needs a latitude.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="215"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="217"/>
         <source>Processing %1…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="83"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="90"/>
         <source>Could not export: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="77"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="84"/>
         <source>Wrote %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="65"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="72"/>
         <source>Reading %1 again…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="123"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="130"/>
         <source>The passport went to %1.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="137"/>
         <source>Could not print: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="139"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="146"/>
         <source>Well passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="166"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="173"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="172"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="179"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="200"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="207"/>
         <source>The run has changes that are not saved in a project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="203"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="210"/>
         <source>Save them before going on?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="224"/>
         <source>Open a raw log or a project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="218"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="225"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="237"/>
         <source>Save the project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="231"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="238"/>
         <source>Apsida projects (*.apsida)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
         <source>P&amp;lanned survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="186"/>
         <source>&amp;Close the plan</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1020,254 +1022,276 @@ Qt %2, VTK %3.</source>
 <context>
     <name>apsida::app::PlanDialog</name>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="33"/>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="141"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="35"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="179"/>
         <source>Plan a survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="36"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="38"/>
         <source>Browse…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="51"/>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
         <source>not bounded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="60"/>
         <source>Point survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="61"/>
         <source>Continuous survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="62"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
         <source>Planned path (CSV):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="63"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
         <source>Latitude:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
         <source>Tolerance, 95 % horizontal at TD:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="67"/>
         <source>Tolerance, 95 % TVD at TD:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
         <source>Mode:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="70"/>
         <source>Plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Positions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Dwell, s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>Formula</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>σ azimuth, °</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="136"/>
         <source>Open a planned path</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="107"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="137"/>
         <source>Survey CSV (*.csv);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="166"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="292"/>
         <source>initial station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="169"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="295"/>
         <source>closing station at TD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="172"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="298"/>
         <source>quadrant-weak: add a sixth position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="175"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="301"/>
         <source>quadrant-weak: survey a firm station nearer</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="178"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="304"/>
         <source>intermediate station: bounds the drift</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="307"/>
         <source>after the near-vertical stretch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="187"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="312"/>
         <source>station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="195"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="319"/>
         <source>span</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="197"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="321"/>
         <source>continuous to %1 m at %2 m/s at most</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="203"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="327"/>
         <source>Predicted at TD %1 m (relative to the first station): 95 % ellipse %2 × %3 m, TVD ± %4 m; minimum curvature&apos;s error %5 m. Rig time %6 h %7 min.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="211"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="335"/>
         <source>The programme meets the tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="212"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="336"/>
         <source>No programme within the tool&apos;s limits meets the tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="215"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="339"/>
         <source>Binding: the TVD tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="340"/>
         <source>Binding: the horizontal tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="345"/>
         <source>Chance within the horizontal tolerance: %1 %.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="349"/>
         <source>Chance within the TVD tolerance: %1 %.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="86"/>
         <source>Predicted against achieved (the open run)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
         <source>Semi-major
 95 %, m
 predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="92"/>
         <source>achieved</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
         <source>Semi-minor
 95 %, m
 predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
         <source>TVD
 95 %, m
 predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="92"/>
         <source>σ azimuth,
 °
 predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
         <source>Close the plan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="213"/>
         <source>Open and process a run to see its achieved accuracy beside the plan&apos;s prediction.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="222"/>
         <source>The run states no accuracy over the plan&apos;s depths: nothing to compare.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="245"/>
         <source>TD %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="252"/>
         <source>The plan was made without a tolerance: no verdict.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="256"/>
         <source>At the run&apos;s TD the achieved accuracy is within the plan&apos;s tolerance: the run met the plan&apos;s tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="261"/>
         <source>At the run&apos;s TD the achieved TVD 95 % exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="263"/>
         <source>At the run&apos;s TD the achieved 95 % semi-major axis exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="269"/>
         <source>The run stops short of the plan&apos;s TD (%1 m).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="52"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="57"/>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1544,49 +1568,49 @@ predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="115"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="120"/>
         <source>Load…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="116"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="121"/>
         <source>Save as…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="117"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="122"/>
         <source>Data sheet defaults</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="147"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="152"/>
         <source>Load a tool model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="148"/>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="160"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="153"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="165"/>
         <source>Tool models (*.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="171"/>
         <source>Apsida</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
         <source>Could not load: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="164"/>
         <source>Save the tool model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="171"/>
         <source>Could not save: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1594,127 +1618,128 @@ predicted</source>
 <context>
     <name>apsida::app::WellDataDialog</name>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="46"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="48"/>
         <source>Well and run data</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="49"/>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="55"/>
         <source>Wellhead and map grid</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="58"/>
         <source>instead of the log&apos;s LATI (%1°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="59"/>
         <source>the log has no LATI: required</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="67"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="69"/>
         <source>Latitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="68"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="70"/>
         <source>Longitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="75"/>
         <source>Map grid</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="76"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
         <source>Tie-on (where the survey joins a known path)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="80"/>
         <source>tie the first station on to</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="84"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="86"/>
         <source>with its direction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="89"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
         <source>MD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
         <source>TVD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
         <source>North</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="97"/>
         <source>East</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="98"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
         <source>Inclination</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="102"/>
         <source>Azimuth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="113"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="115"/>
         <source>For the passport</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="116"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
         <source>instead of the log&apos;s EKB (%1 m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="120"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="151"/>
         <source>the log has none</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="127"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="129"/>
         <source>Rotary table / KB elevation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="128"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="130"/>
         <source>instead of the bottom&apos;s direction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="136"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="138"/>
         <source>Vertical section azimuth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="140"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="142"/>
         <source>Pad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="144"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="146"/>
         <source>Crew</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1724,12 +1749,12 @@ predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="149"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="169"/>
         <source>Calibration date</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="150"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="170"/>
         <source>Empty fields keep the log&apos;s values (shown greyed).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1800,100 +1825,141 @@ predicted</source>
 <context>
     <name>apsida::views::AzimuthErrorScene</name>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="233"/>
         <source>expected ±2σ (both runs, shared tool constants once)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="235"/>
         <source>acceptance of the trade (±1°, ±5° below 10°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="261"/>
         <source>out − in, inside ±2σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="264"/>
         <source>out − in, outside ±2σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="77"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="96"/>
         <source>MD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="140"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="165"/>
         <source>continuous σ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="155"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="183"/>
         <source>sin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="185"/>
         <source>tg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="159"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="187"/>
         <source>ml</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="161"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="189"/>
         <source>vertical (heading σ)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="168"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="196"/>
         <source>Azimuth σ, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="183"/>
-        <source>tolerance</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="205"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="261"/>
         <source>out − in, accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="207"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="264"/>
         <source>out − in, outside</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="209"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="266"/>
         <source>Azimuth out − in, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="213"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="270"/>
         <source>No second pass to compare</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="202"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="257"/>
         <source>±σ predicted</source>
         <translation>±σ predicted</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="203"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="258"/>
         <source>error against the truth file</source>
         <translation>error against the truth file</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="210"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="267"/>
         <source>Azimuth error, deg</source>
         <translation>Azimuth error, deg</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="211"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="268"/>
         <source>Azimuth error, out − in, deg</source>
         <translation>Azimuth error, out − in, deg</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::AzimuthErrorView</name>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="170"/>
+        <source>Continuous point
+MD %1 m
+azimuth σ %2°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="176"/>
+        <source>Station %1
+MD %2 m
+vertical: heading σ %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="179"/>
+        <source>Station %1
+MD %2 m
+azimuth σ %3°, formula %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="187"/>
+        <source>MD %1 m
+azimuth out − in %2°, expected ±%3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="188"/>
+        <source>MD %1 m
+azimuth out − in %2°, tolerance ±%3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="193"/>
+        <source>MD %1 m
+azimuth error against the truth %2°, σ %3°</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1975,67 +2041,67 @@ predicted</source>
 <context>
     <name>apsida::views::RawLogScene</name>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
         <source>gyro, deg/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
         <source>frame angle, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
         <source>depth, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <location filename="../../views/RawLogScene.cpp" line="54"/>
         <source>accel X, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="54"/>
+        <location filename="../../views/RawLogScene.cpp" line="55"/>
         <source>accel Y, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="55"/>
+        <location filename="../../views/RawLogScene.cpp" line="56"/>
         <source>accel Z, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="56"/>
+        <location filename="../../views/RawLogScene.cpp" line="57"/>
         <source>temperature, C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <location filename="../../views/RawLogScene.cpp" line="135"/>
         <source>Gyro rate, deg/h</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="114"/>
+        <location filename="../../views/RawLogScene.cpp" line="136"/>
         <source>Frame angle, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <location filename="../../views/RawLogScene.cpp" line="137"/>
         <source>Depth, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="116"/>
+        <location filename="../../views/RawLogScene.cpp" line="138"/>
         <source>Accelerometers, g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="118"/>
+        <location filename="../../views/RawLogScene.cpp" line="140"/>
         <source>Temperature, C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="208"/>
+        <location filename="../../views/RawLogScene.cpp" line="222"/>
         <source>Time, s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2043,20 +2109,20 @@ predicted</source>
 <context>
     <name>apsida::views::RawLogView</name>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="128"/>
+        <location filename="../../views/RawLogView.cpp" line="155"/>
         <source>t %1 s, MD %2 m
 gyro %3 °/h, frame %4°
 accel %5, %6, %7 g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="134"/>
+        <location filename="../../views/RawLogView.cpp" line="161"/>
         <source>
 temperature %1 °C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="137"/>
+        <location filename="../../views/RawLogView.cpp" line="164"/>
         <source>
 station %1</source>
         <translation type="unfinished"></translation>
@@ -2065,7 +2131,8 @@ station %1</source>
 <context>
     <name>apsida::views::RunSummaryPanel</name>
     <message>
-        <source>%1 of %2 within the expected ±2σ of both runs (the tool's constants counted once)</source>
+        <location filename="../../views/RunSummaryPanel.cpp" line="112"/>
+        <source>%1 of %2 within the expected ±2σ of both runs (the tool&apos;s constants counted once)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2159,47 +2226,47 @@ station %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
         <source>%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="106"/>
         <source>accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="106"/>
         <source>NOT accepted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="117"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="125"/>
         <source>%1 station(s) flagged, %2 span flag(s), %3 run flag(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="134"/>
         <source>not stated</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="127"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="135"/>
         <source>not stated: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="134"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="142"/>
         <source>MD %1 m: %2 × %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="139"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="147"/>
         <source>, major axis at %1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="141"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="149"/>
         <source>%1 ± %2 m (95 %)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2320,74 +2387,77 @@ station %1</source>
 <context>
     <name>apsida::views::TrajectoryScene</name>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="301"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="417"/>
         <source>Azimuth σ, deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="302"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="418"/>
         <source>DLS, deg/30 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="303"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="419"/>
         <source>DLS, deg/10 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="310"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="426"/>
         <source>colour scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="338"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="453"/>
         <source>95 % uncertainty x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="339"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
         <source>95 % uncertainty</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="386"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="501"/>
         <source>wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="401"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="516"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="414"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="529"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="452"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="567"/>
         <source>%1 m TVD</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="460"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="575"/>
         <source>East, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="462"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="577"/>
         <source>North, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="377"/>
         <source>planned path (dashed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="379"/>
         <source>planned (dashed), predicted 95 % x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="380"/>
         <source>planned (dashed), predicted 95 %</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2395,14 +2465,14 @@ station %1</source>
 <context>
     <name>apsida::views::TrajectoryView</name>
     <message>
-        <location filename="../../views/TrajectoryView.cpp" line="151"/>
+        <location filename="../../views/TrajectoryView.cpp" line="162"/>
         <source>MD %1 m
 inclination %2°, azimuth %3°
 TVD %4 m, N %5 m, E %6 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryView.cpp" line="158"/>
+        <location filename="../../views/TrajectoryView.cpp" line="169"/>
         <source>Station %1
 </source>
         <translation type="unfinished"></translation>
@@ -2411,74 +2481,78 @@ TVD %4 m, N %5 m, E %6 m</source>
 <context>
     <name>apsida::views::WellPlotScene</name>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="88"/>
+        <location filename="../../views/WellPlotScene.cpp" line="92"/>
         <source>selected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <location filename="../../views/WellPlotScene.cpp" line="230"/>
         <source>95 % ellipse x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="151"/>
+        <location filename="../../views/WellPlotScene.cpp" line="231"/>
         <source>95 % ellipse</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="159"/>
+        <location filename="../../views/WellPlotScene.cpp" line="234"/>
         <source>path</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>flagged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="186"/>
+        <location filename="../../views/WellPlotScene.cpp" line="217"/>
+        <location filename="../../views/WellPlotScene.cpp" line="259"/>
         <source>wellhead</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="192"/>
+        <location filename="../../views/WellPlotScene.cpp" line="266"/>
         <source>East, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="193"/>
+        <location filename="../../views/WellPlotScene.cpp" line="267"/>
         <source>North, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="196"/>
+        <location filename="../../views/WellPlotScene.cpp" line="270"/>
         <source>Displacement along %1 deg, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="199"/>
+        <location filename="../../views/WellPlotScene.cpp" line="273"/>
         <source>TVD, m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="204"/>
         <source>planned, predicted 95 % x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="205"/>
         <source>planned, predicted 95 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="211"/>
         <source>planned path</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2486,14 +2560,14 @@ TVD %4 m, N %5 m, E %6 m</source>
 <context>
     <name>apsida::views::WellPlotView</name>
     <message>
-        <location filename="../../views/WellPlotView.cpp" line="149"/>
+        <location filename="../../views/WellPlotView.cpp" line="151"/>
         <source>MD %1 m
 inclination %2°, azimuth %3°
 TVD %4 m, N %5 m, E %6 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotView.cpp" line="156"/>
+        <location filename="../../views/WellPlotView.cpp" line="158"/>
         <source>Station %1
 </source>
         <translation type="unfinished"></translation>
@@ -2554,6 +2628,23 @@ TVD %4 m, N %5 m, E %6 m</source>
     <message>
         <location filename="../../views/WhipstockScene.cpp" line="146"/>
         <source>Housing-mark heading: north up, clockwise</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WhipstockView</name>
+    <message>
+        <location filename="../../views/WhipstockView.cpp" line="99"/>
+        <source>Station %1
+MD %2 m, inclination %3°
+toolface %4° ± %5°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockView.cpp" line="100"/>
+        <source>Station %1
+MD %2 m, inclination %3°
+heading %4° ± %5°</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -4,7 +4,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../../app/desktop/RunDocument.cpp" line="35"/>
+        <location filename="../../app/desktop/RunDocument.cpp" line="36"/>
         <source>The raw log changed since the project was saved; the station overrides may no longer fit it.</source>
         <translation>Исходный файл замера изменился после сохранения проекта; правки по точкам могут ему уже не соответствовать.</translation>
     </message>
@@ -12,135 +12,135 @@
 <context>
     <name>apsida::app::AllanDialog</name>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="44"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="270"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="275"/>
         <source>Allan deviation</source>
         <translation>Девиация Аллана</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="48"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="53"/>
         <source>a raw log (LAS) of the probe standing still</source>
         <translation>исходный файл (LAS) неподвижного прибора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="49"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="54"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="61"/>
         <source>GYRO (°/h)</source>
         <translation>GYRO, ДУС (°/ч)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="62"/>
         <source>ACCX (mg)</source>
         <translation>ACCX (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="63"/>
         <source>ACCY (mg)</source>
         <translation>ACCY (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="64"/>
         <source>ACCZ (mg)</source>
         <translation>ACCZ (мg)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="66"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="284"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="71"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="289"/>
         <source> s</source>
         <translation> с</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="72"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="77"/>
         <source>Static record</source>
         <translation>Статическая запись</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="78"/>
         <source>Curve</source>
         <translation>Кривая</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="79"/>
         <source>Shortest dwell</source>
         <translation>Наименьшая выдержка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="80"/>
         <source>Longest dwell</source>
         <translation>Наибольшая выдержка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="76"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
         <source>&amp;Compute</source>
         <translation>&amp;Рассчитать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="81"/>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="86"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="285"/>
         <source>Angle random walk</source>
         <translation>Случайное блуждание угла</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="89"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
         <source>Read off the curve</source>
         <translation>По кривой</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="92"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="97"/>
         <source>Bias instability</source>
         <translation>Нестабильность смещения нуля</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="98"/>
         <source>Advised dwell per position</source>
         <translation>Рекомендуемая выдержка в положении</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="94"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="99"/>
         <source>σ of one position mean</source>
         <translation>σ среднего в одном положении</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="95"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="100"/>
         <source>Station time, %1 positions</source>
         <translation>Время на точке, положений: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="102"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="107"/>
         <source>Use the longest static stretch</source>
         <translation>Взять самый длинный статический участок</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="142"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="147"/>
         <source>Open a static record</source>
         <translation>Открыть статическую запись</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="143"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="148"/>
         <source>Raw logs (*.las *.LAS);;All files (*)</source>
         <translation>Исходные файлы (*.las *.LAS);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="214"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="219"/>
         <source>Computed on the longest static stretch, %1–%2 s (%3 s).</source>
         <translation>Рассчитано по самому длинному статическому участку, %1–%2 с (%3 с).</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="233"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="238"/>
         <source>This record is not static: the frame turned %1 time(s) and the depth moved by %2 m. A bias instability read from it means nothing; the longest static stretch is %3–%4 s (%5 s).</source>
         <translation>Запись не статическая: рамка поворачивалась %1 раз, глубина изменилась на %2 м. Нестабильность дрейфа по ней не имеет смысла; самый длинный статический участок — %3–%4 с (%5 с).</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="254"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="259"/>
         <source>The Allan deviation failed: %1</source>
         <translation>Расчёт девиации Аллана не удался: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="271"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="276"/>
         <source>The record was refused:
 
 %1</source>
@@ -149,57 +149,57 @@
 %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="283"/>
         <source>°/h</source>
         <translation>°/ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="278"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="283"/>
         <source>mg</source>
         <translation>мg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="280"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="285"/>
         <source>Velocity random walk</source>
         <translation>Случайное блуждание скорости</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="287"/>
         <source>°/√h</source>
         <translation>°/√ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="282"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="287"/>
         <source>mg·√h</source>
         <translation>мg·√ч</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="286"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
         <source>%1 s plus the turns</source>
         <translation>%1 с плюс повороты рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="291"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="296"/>
         <source>%1 missing %2 samples interpolated linearly.</source>
         <translation>Пропущенные отсчёты %2 (%1) заполнены линейной интерполяцией.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="295"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="300"/>
         <source>No −1/2 slope region: the random walk is read at the first point.</source>
         <translation>Нет участка с наклоном −1/2: случайное блуждание взято по первой точке.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="297"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="302"/>
         <source>The deviation still falls at the longest trusted τ (%1 s): the bias instability is an upper bound; record longer.</source>
         <translation>Девиация ещё убывает на наибольшем надёжном τ (%1 с): нестабильность смещения нуля — лишь оценка сверху; нужна более длинная запись.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="301"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="306"/>
         <source>The minimum lies at %1 s; the dwell is held to %2…%3 s.</source>
         <translation>Минимум при %1 с; выдержка ограничена пределами %2…%3 с.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/AllanDialog.cpp" line="303"/>
+        <location filename="../../app/desktop/AllanDialog.cpp" line="308"/>
         <source>%1 samples at %2 Hz.</source>
         <translation>%1 отсчётов с частотой %2 Гц.</translation>
     </message>
@@ -313,88 +313,88 @@
 <context>
     <name>apsida::app::MainWindow</name>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="53"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="317"/>
-        <location filename="../../app/desktop/MainWindow.cpp" line="339"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="199"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="410"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="433"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="206"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="65"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="67"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="103"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="116"/>
         <source>Stations</source>
         <translation>Точки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="104"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="117"/>
         <source>Continuous points</source>
         <translation>Непрерывная съёмка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="105"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="118"/>
         <source>Messages</source>
         <translation>Сообщения</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="143"/>
         <source>Run summary</source>
         <translation>Сводка по замеру</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Trajectory 3D</source>
         <translation>Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Plan</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="185"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="198"/>
         <source>Vertical section</source>
         <translation>Вертикальный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Azimuth error</source>
         <translation>Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Whipstock</source>
         <translation>Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="186"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="199"/>
         <source>Raw log</source>
         <translation>Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="236"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="324"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Apsida[*]</source>
         <translation>Apsida[*]</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="238"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="326"/>
         <source>Apsida — %1[*]</source>
         <translation>Apsida — %1[*]</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="333"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="427"/>
         <source>The file was refused:
 
 %1
@@ -407,270 +407,270 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W).</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="365"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="463"/>
         <source>Messages (%1)</source>
         <translation>Сообщения (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="366"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="464"/>
         <source>Continuous points (%1)</source>
         <translation>Непрерывная съёмка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="33"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="34"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="35"/>
         <source>&amp;Open log or project…</source>
         <translation>&amp;Открыть замер или проект…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="37"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="38"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавние</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="39"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="41"/>
         <source>&amp;Save project</source>
         <translation>&amp;Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="42"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="44"/>
         <source>Save project &amp;as…</source>
         <translation>Сохранить проект &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="45"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="47"/>
         <source>Re&amp;process (read the log again)</source>
         <translation>Пере&amp;считать (прочитать замер заново)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="52"/>
         <source>Export the well &amp;passport (PDF)…</source>
         <translation>Экспорт &amp;паспорта скважины (PDF)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="50"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="52"/>
         <source>Ctrl+Shift+P</source>
         <translation>Ctrl+Shift+P</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>Export the well passport</source>
         <translation>Экспорт паспорта скважины</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>passport.pdf</source>
         <translation>паспорт.pdf</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="54"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="56"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="59"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="61"/>
         <source>Pr&amp;int the passport…</source>
         <translation>Пе&amp;чать паспорта…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="62"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="64"/>
         <source>E&amp;xport</source>
         <translation>Э&amp;кспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="63"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="65"/>
         <source>&amp;Everything to a folder…</source>
         <translation>&amp;Всё в папку…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="67"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="69"/>
         <source>Export the run&apos;s tables, exports and passport into</source>
         <translation>Таблицы, экспорт и паспорт замера — в папку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="73"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="75"/>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
         <source>Survey table (CSV)…</source>
         <translation>Таблица инклинометрии (CSV)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="77"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
         <source>Processed LAS 2.0…</source>
         <translation>Обработанный LAS 2.0…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="78"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="80"/>
         <source>WITSML 1.4.1.1 trajectory…</source>
         <translation>Траектория WITSML 1.4.1.1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="79"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="81"/>
         <source>The whole result (JSON)…</source>
         <translation>Весь результат (JSON)…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="87"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="94"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="96"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="97"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="99"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="98"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
         <source>&amp;Undo</source>
         <translation>&amp;Отменить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="100"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="102"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="106"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="324"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="108"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="338"/>
         <source>&amp;Copy the selected rows</source>
         <translation>&amp;Копировать выбранные строки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="117"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="119"/>
         <source>&amp;Well</source>
         <translation>&amp;Скважина</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="120"/>
         <source>&amp;Well and run data…</source>
         <translation>&amp;Данные скважины и замера…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="118"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="120"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="121"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="123"/>
         <source>&amp;Station</source>
         <translation>&amp;Точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="124"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
         <source>&amp;View</source>
         <translation>&amp;Вид</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>&amp;Trajectory 3D</source>
         <translation>&amp;Траектория 3D</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>&amp;Plan</source>
         <translation>&amp;План</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="125"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="127"/>
         <source>Vertical &amp;section</source>
         <translation>Вертикальный &amp;профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Azimuth error</source>
         <translation>&amp;Погрешность азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Whipstock</source>
         <translation>&amp;Отклонитель</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="126"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="128"/>
         <source>&amp;Raw log</source>
         <translation>&amp;Исходные данные</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="130"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="341"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="355"/>
         <source>Reset the &amp;zoom</source>
         <translation>Сбросить &amp;масштаб</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="141"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="143"/>
         <source>Error &amp;ellipses (95 %)</source>
         <translation>&amp;Эллипсы погрешностей (95 %)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="160"/>
         <source>Colour the path by &amp;dogleg severity</source>
         <translation>Цвет ствола по &amp;интенсивности искривления</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="153"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="161"/>
         <source>Colour the path by azimuth &amp;σ</source>
         <translation>Цвет ствола по σ &amp;азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="167"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="175"/>
         <source>S&amp;ettings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="168"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
         <source>&amp;Processing…</source>
         <translation>&amp;Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="170"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="178"/>
         <source>&amp;Company defaults…</source>
         <translation>Умолчания &amp;предприятия…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="173"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="181"/>
         <source>&amp;Tools</source>
         <translation>С&amp;ервис</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="174"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="182"/>
         <source>&amp;Allan deviation…</source>
         <translation>&amp;Девиация Аллана…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="176"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
         <source>&amp;Plan a survey…</source>
         <translation>&amp;Программа инклинометрии…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="179"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="193"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="180"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="194"/>
         <source>&amp;About Apsida</source>
         <translation>&amp;О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="183"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="197"/>
         <source>About Apsida</source>
         <translation>О программе Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="184"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="198"/>
         <source>Apsida %1: post-processing of one-axis gyroscopic inclinometer logs.
 
 Qt %2, VTK %3.</source>
@@ -679,42 +679,42 @@ Qt %2, VTK %3.</source>
 Qt %2, VTK %3.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="192"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="206"/>
         <source>Main</source>
         <translation>Основная</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Save</source>
         <translation>Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="208"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="222"/>
         <source>Reprocess</source>
         <translation>Пересчитать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Passport</source>
         <translation>Паспорт</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="209"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="223"/>
         <source>Print</source>
         <translation>Печать</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="210"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="224"/>
         <source>Well data</source>
         <translation>Данные скважины</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="315"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="329"/>
         <source>Copied %n row(s).</source>
         <translation>
             <numerusform>Скопирована %n строка.</numerusform>
@@ -723,33 +723,33 @@ Qt %2, VTK %3.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="328"/>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="357"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="342"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="371"/>
         <source>Station %1</source>
         <translation>Точка %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="332"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
         <source>Show in the raw log</source>
         <translation>Показать в исходных данных</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="346"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="360"/>
         <source>&amp;Copy the image</source>
         <translation>&amp;Копировать изображение</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="348"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="362"/>
         <source>&amp;Save the image…</source>
         <translation>&amp;Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="350"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="364"/>
         <source>Save the image</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="351"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="365"/>
         <source>PNG (*.png)</source>
         <translation>PNG (*.png)</translation>
     </message>
@@ -758,77 +758,77 @@ Qt %2, VTK %3.</translation>
         <translation type="vanished">Apsida: камеральная обработка данных гироинклинометра с одноосным ДУС.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="245"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="259"/>
         <source>&amp;Formula</source>
         <translation>&amp;Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="250"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
         <source>As the run (no override)</source>
         <translation>Как для всего замера (без правки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="251"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="265"/>
         <source>auto: smaller σ of sin and tg</source>
         <translation>авто: меньшая σ из sin и tg</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="252"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="266"/>
         <source>rule: the paper&apos;s rule</source>
         <translation>правило: критерий статьи</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="255"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="269"/>
         <source>ml: maximum likelihood</source>
         <translation>ML: максимальное правдоподобие</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="256"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="270"/>
         <source>&amp;Quadrant</source>
         <translation>&amp;Четверть азимута</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="261"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="275"/>
         <source>As the run (the neighbouring stations decide)</source>
         <translation>Как в обработке (решают соседние точки)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="262"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="276"/>
         <source>The formulas&apos; branch A</source>
         <translation>Ветвь формул A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="263"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="277"/>
         <source>The mirror 180° − A</source>
         <translation>Зеркальная 180° − A</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="264"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="278"/>
         <source>&amp;Exclude station</source>
         <translation>&amp;Исключить точку</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="271"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="285"/>
         <source>Exclude &amp;position</source>
         <translation>Исключить &amp;положение рамки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowActions.cpp" line="280"/>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="294"/>
         <source>Position %1</source>
         <translation>Положение %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="43"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="48"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="303"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="396"/>
         <source>%1: %2 stations, %3 solved, %4 continuous spans</source>
         <translation>%1: точек %2, обработано %3, участков непрерывной съёмки %4</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="329"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="423"/>
         <source>Cancelled.</source>
         <translation>Отменено.</translation>
     </message>
@@ -845,7 +845,7 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
 Проверьте его по профилю исходного файла (разделы ~V ~W ~C ~A; кривые TIME, DEPT, GYRO, ACCX, ACCY, ACCZ, FRAM с их единицами; LATI и LONG в ~W). Файл без LATI откроется, если задать широту в «Настройки ▸ Обработка».</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindow.cpp" line="337"/>
+        <location filename="../../app/desktop/MainWindow.cpp" line="431"/>
         <source>Processing failed:
 
 %1</source>
@@ -858,48 +858,48 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         <translation type="vanished">Apsida — %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="41"/>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="55"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="43"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="57"/>
         <source>Processing…</source>
         <translation>Обработка…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="78"/>
         <source>solved again</source>
         <translation>снова обработана</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="76"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="78"/>
         <source>now rejected</source>
         <translation>теперь отбракована</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="83"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
         <source>azimuth %1 → %2</source>
         <translation>азимут %1 → %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="85"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="87"/>
         <source>inclination %1 → %2</source>
         <translation>зенитный угол %1 → %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="88"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="90"/>
         <source>formula changed</source>
         <translation>сменилась формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="94"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="96"/>
         <source>station %1 (%2)</source>
         <translation>точку %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="100"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
         <source>%1 also changed %2</source>
         <translation>%1 изменила также %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="102"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="104"/>
         <source> and %n more station(s)</source>
         <translation>
             <numerusform> и ещё %n точку</numerusform>
@@ -908,73 +908,73 @@ Check it against the raw-log profile (sections ~V ~W ~C ~A; curves TIME, DEPT, G
         </translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="110"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="112"/>
         <source>Formula of station %1</source>
         <translation>Формула точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="120"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="122"/>
         <source>Exclude station %1</source>
         <translation>Исключить точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="121"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="123"/>
         <source>Include station %1</source>
         <translation>Вернуть точку %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="132"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="134"/>
         <source>Quadrant of station %1</source>
         <translation>Четверть азимута точки %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="146"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="148"/>
         <source>Position %1 of station %2</source>
         <translation>Положение %1 точки %2</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="155"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="157"/>
         <source>Processing settings</source>
         <translation>Параметры обработки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="172"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="174"/>
         <source>Well and run data</source>
         <translation>Данные скважины и замера</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="180"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="182"/>
         <source>Company defaults saved: they apply to the next log opened.</source>
         <translation>Умолчания предприятия сохранены: они действуют для следующего открытого замера.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="188"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="190"/>
         <source>Latitude of the wellhead</source>
         <translation>Широта устья</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="189"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="191"/>
         <source>%1 gives no latitude (~W LATI). The wellhead&apos;s latitude, which the Earth&apos;s rate needs, in degrees (north positive):</source>
         <translation>В %1 нет широты (~W LATI). Широта устья, нужная для угловой скорости Земли, в градусах (северная — положительная):</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="197"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="199"/>
         <source>%1 not opened: it needs a latitude.</source>
         <translation>%1 не открыт: нужна широта.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowEdits.cpp" line="215"/>
+        <location filename="../../app/desktop/MainWindowEdits.cpp" line="217"/>
         <source>Processing %1…</source>
         <translation>Обработка %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="82"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="83"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="89"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="90"/>
         <source>Could not export: %1</source>
         <translation>Не удалось экспортировать: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="77"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="84"/>
         <source>Wrote %1</source>
         <translation>Записано: %1</translation>
     </message>
@@ -991,72 +991,74 @@ grid %4
 %5</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="65"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="72"/>
         <source>Reading %1 again…</source>
         <translation>Повторное чтение %1…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="123"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="130"/>
         <source>The passport went to %1.</source>
         <translation>Паспорт отправлен на %1.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="129"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="130"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="136"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="137"/>
         <source>Could not print: %1</source>
         <translation>Не удалось напечатать: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="139"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="146"/>
         <source>Well passport</source>
         <translation>Паспорт скважины</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="166"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="173"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="171"/>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="172"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="178"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="179"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="200"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="207"/>
         <source>The run has changes that are not saved in a project.</source>
         <translation>В замере есть изменения, не сохранённые в проекте.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="203"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="210"/>
         <source>Save them before going on?</source>
         <translation>Сохранить их, прежде чем продолжить?</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="217"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="224"/>
         <source>Open a raw log or a project</source>
         <translation>Открыть замер или проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="218"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="225"/>
         <source>Raw logs and projects (*.las *.LAS *.apsida);;All files (*)</source>
         <translation>Замеры и проекты (*.las *.LAS *.apsida);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="230"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="237"/>
         <source>Save the project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/MainWindowFiles.cpp" line="231"/>
+        <location filename="../../app/desktop/MainWindowFiles.cpp" line="238"/>
         <source>Apsida projects (*.apsida)</source>
         <translation>Проекты Apsida (*.apsida)</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="152"/>
         <source>P&amp;lanned survey</source>
         <translation>&amp;Программа инклинометрии</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/MainWindowActions.cpp" line="186"/>
         <source>&amp;Close the plan</source>
         <translation>&amp;Закрыть программу</translation>
     </message>
@@ -1064,190 +1066,195 @@ grid %4
 <context>
     <name>apsida::app::PlanDialog</name>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="33"/>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="141"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="35"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="179"/>
         <source>Plan a survey</source>
         <translation>Программа инклинометрии</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="36"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="38"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="51"/>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
         <source>not bounded</source>
         <translation>не задан</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="58"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="60"/>
         <source>Point survey</source>
         <translation>Точечный замер</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="59"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="61"/>
         <source>Continuous survey</source>
         <translation>Непрерывный замер</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="62"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
         <source>Planned path (CSV):</source>
         <translation>Проектный профиль (CSV):</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="63"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
         <source>Latitude:</source>
         <translation>Широта:</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="64"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
         <source>Tolerance, 95 % horizontal at TD:</source>
         <translation>Допуск на забое, 95 %, по горизонтали:</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="65"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="67"/>
         <source>Tolerance, 95 % TVD at TD:</source>
         <translation>Допуск на забое, 95 %, по вертикали:</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="66"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
         <source>Mode:</source>
         <translation>Режим:</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="68"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="70"/>
         <source>Plan</source>
         <translation>Рассчитать программу</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
         <source>MD, m</source>
         <translation>Глубина, м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Positions</source>
         <translation>Положений</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="75"/>
         <source>Dwell, s</source>
         <translation>Выдержка, с</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>Formula</source>
         <translation>Формула</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>σ azimuth, °</source>
         <translation>σ азимута, °</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="74"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="76"/>
         <source>Note</source>
         <translation>Примечание</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="136"/>
         <source>Open a planned path</source>
         <translation>Открыть проектный профиль</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="107"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="137"/>
         <source>Survey CSV (*.csv);;All files (*)</source>
         <translation>Таблица инклинометрии CSV (*.csv);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="166"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="292"/>
         <source>initial station</source>
         <translation>начальная точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="169"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="295"/>
         <source>closing station at TD</source>
         <translation>замыкающая точка на забое</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="172"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="298"/>
         <source>quadrant-weak: add a sixth position</source>
         <translation>слабый квадрант: добавить шестое положение</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="175"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="301"/>
         <source>quadrant-weak: survey a firm station nearer</source>
         <translation>слабый квадрант: ближе надёжная соседняя точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="178"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="304"/>
         <source>intermediate station: bounds the drift</source>
         <translation>промежуточная точка: ограничивает дрейф</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="181"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="307"/>
         <source>after the near-vertical stretch</source>
         <translation>после почти вертикального участка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="187"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="312"/>
         <source>station</source>
         <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="195"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="319"/>
         <source>span</source>
         <translation>интервал</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="197"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="321"/>
         <source>continuous to %1 m at %2 m/s at most</source>
         <translation>непрерывно до %1 м, не быстрее %2 м/с</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="203"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="327"/>
         <source>Predicted at TD %1 m (relative to the first station): 95 % ellipse %2 × %3 m, TVD ± %4 m; minimum curvature&apos;s error %5 m. Rig time %6 h %7 min.</source>
         <translation>Прогноз на забое %1 м (относительно первой точки): эллипс 95 % %2 × %3 м, по вертикали ± %4 м; погрешность метода минимальной кривизны %5 м. Время на скважине %6 ч %7 мин.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="211"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="335"/>
         <source>The programme meets the tolerance.</source>
         <translation>Программа обеспечивает допуск.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="212"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="336"/>
         <source>No programme within the tool&apos;s limits meets the tolerance.</source>
         <translation>Ни одна программа в пределах возможностей прибора не обеспечивает допуск.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="215"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="339"/>
         <source>Binding: the TVD tolerance.</source>
         <translation>Определяющее ограничение: допуск по вертикали.</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/PlanDialog.cpp" line="216"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="340"/>
         <source>Binding: the horizontal tolerance.</source>
         <translation>Определяющее ограничение: допуск по горизонтали.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="345"/>
         <source>Chance within the horizontal tolerance: %1 %.</source>
-        <translation>Вероятность попасть в допуск по горизонтали: %1 %.</translation>
+        <translation>Вероятность попасть в допуск по горизонтали: %1&#xa0;%.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="349"/>
         <source>Chance within the TVD tolerance: %1 %.</source>
-        <translation>Вероятность попасть в допуск по вертикали: %1 %.</translation>
+        <translation>Вероятность попасть в допуск по вертикали: %1&#xa0;%.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="86"/>
         <source>Predicted against achieved (the open run)</source>
         <translation>Прогноз и фактическая точность (открытый замер)</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
         <source>Semi-major
 95 %, m
 predicted</source>
@@ -1256,10 +1263,14 @@ predicted</source>
 прогноз</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="90"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="92"/>
         <source>achieved</source>
         <translation>факт</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
         <source>Semi-minor
 95 %, m
 predicted</source>
@@ -1268,6 +1279,7 @@ predicted</source>
 прогноз</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="91"/>
         <source>TVD
 95 %, m
 predicted</source>
@@ -1276,6 +1288,7 @@ predicted</source>
 прогноз</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="92"/>
         <source>σ azimuth,
 °
 predicted</source>
@@ -1284,42 +1297,53 @@ predicted</source>
 прогноз</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="106"/>
         <source>Close the plan</source>
         <translation>Закрыть программу</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="213"/>
         <source>Open and process a run to see its achieved accuracy beside the plan&apos;s prediction.</source>
         <translation>Откройте и обработайте замер, чтобы сравнить его точность с прогнозом программы.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="222"/>
         <source>The run states no accuracy over the plan&apos;s depths: nothing to compare.</source>
         <translation>Для глубин программы точность замера не оценена: сравнивать нечего.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="245"/>
         <source>TD %1</source>
         <translation>забой %1</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="252"/>
         <source>The plan was made without a tolerance: no verdict.</source>
         <translation>Программа рассчитана без допуска: заключения нет.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="256"/>
         <source>At the run&apos;s TD the achieved accuracy is within the plan&apos;s tolerance: the run met the plan&apos;s tolerance.</source>
         <translation>На забое замера фактическая точность в пределах допуска программы: замер выполнен с заданной точностью.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="261"/>
         <source>At the run&apos;s TD the achieved TVD 95 % exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
         <translation>На забое замера фактическая погрешность по вертикали (95 %) больше допуска программы: заданная точность не достигнута.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="263"/>
         <source>At the run&apos;s TD the achieved 95 % semi-major axis exceeds the plan&apos;s tolerance: the run did not meet the plan&apos;s tolerance.</source>
         <translation>На забое замера фактическая большая полуось эллипса 95 % больше допуска программы: заданная точность не достигнута.</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="269"/>
         <source>The run stops short of the plan&apos;s TD (%1 m).</source>
         <translation>Замер не доходит до проектного забоя (%1 м).</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="52"/>
+        <location filename="../../app/desktop/PlanDialog.cpp" line="57"/>
         <source> m</source>
         <translation> м</translation>
     </message>
@@ -1612,49 +1636,49 @@ predicted</source>
         <translation>Название</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="115"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="120"/>
         <source>Load…</source>
         <translation>Загрузить…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="116"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="121"/>
         <source>Save as…</source>
         <translation>Сохранить как…</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="117"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="122"/>
         <source>Data sheet defaults</source>
         <translation>Значения паспорта прибора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="147"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="152"/>
         <source>Load a tool model</source>
         <translation>Загрузить модель прибора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="148"/>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="160"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="153"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="165"/>
         <source>Tool models (*.json)</source>
         <translation>Модели прибора (*.json)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="171"/>
         <source>Apsida</source>
         <translation>Apsida</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="154"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
         <source>Could not load: %1</source>
         <translation>Не удалось загрузить: %1</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="159"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="164"/>
         <source>Save the tool model</source>
         <translation>Сохранить модель прибора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/ToolModelEditor.cpp" line="166"/>
+        <location filename="../../app/desktop/ToolModelEditor.cpp" line="171"/>
         <source>Could not save: %1</source>
         <translation>Не удалось сохранить: %1</translation>
     </message>
@@ -1662,142 +1686,142 @@ predicted</source>
 <context>
     <name>apsida::app::WellDataDialog</name>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="46"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="48"/>
         <source>Well and run data</source>
         <translation>Данные скважины и замера</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="47"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="49"/>
         <source> m</source>
         <translation> м</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="53"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="55"/>
         <source>Wellhead and map grid</source>
         <translation>Устье и картографическая проекция</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="56"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="58"/>
         <source>instead of the log&apos;s LATI (%1°)</source>
         <translation>вместо LATI замера (%1°)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="57"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="59"/>
         <source>the log has no LATI: required</source>
         <translation>в замере нет LATI: обязательно</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="67"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="69"/>
         <source>Latitude</source>
         <translation>Широта</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="68"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="70"/>
         <source>Longitude</source>
         <translation>Долгота</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="73"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="75"/>
         <source>Map grid</source>
         <translation>Картографическая проекция</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="76"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
         <source>Tie-on (where the survey joins a known path)</source>
         <translation>Привязка (где съёмка продолжает известный ствол)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="78"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="80"/>
         <source>tie the first station on to</source>
         <translation>привязать первую точку к</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="84"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="86"/>
         <source>with its direction</source>
         <translation>с направлением ствола</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="89"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
         <source>MD</source>
         <translation>L</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="91"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
         <source>TVD</source>
         <translation>H</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="93"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
         <source>North</source>
         <translation>Север</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="95"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="97"/>
         <source>East</source>
         <translation>Восток</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="98"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
         <source>Inclination</source>
         <translation>Зенитный угол</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="100"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="102"/>
         <source>Azimuth</source>
         <translation>Азимут</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="113"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="115"/>
         <source>For the passport</source>
         <translation>Для паспорта</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="116"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
         <source>instead of the log&apos;s EKB (%1 m)</source>
         <translation>вместо EKB замера (%1 м)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="118"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="120"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="151"/>
         <source>the log has none</source>
         <translation>в замере нет</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="127"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="129"/>
         <source>Rotary table / KB elevation</source>
         <translation>Альтитуда стола ротора</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="128"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="130"/>
         <source>instead of the bottom&apos;s direction</source>
         <translation>вместо направления на забой</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="136"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="138"/>
         <source>Vertical section azimuth</source>
         <translation>Азимут вертикального профиля</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="140"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="142"/>
         <source>Pad</source>
         <translation>Куст</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="144"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="146"/>
         <source>Crew</source>
         <translation>Партия (исполнители)</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="147"/>
         <source>yyyy-mm-dd</source>
         <translation>гггг-мм-дд</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="149"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="169"/>
         <source>Calibration date</source>
         <translation>Дата поверки</translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="150"/>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="170"/>
         <source>Empty fields keep the log&apos;s values (shown greyed).</source>
         <translation>Пустые поля оставляют значения замера (показаны серым).</translation>
     </message>
@@ -1868,100 +1892,154 @@ predicted</source>
 <context>
     <name>apsida::views::AzimuthErrorScene</name>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="233"/>
         <source>expected ±2σ (both runs, shared tool constants once)</source>
         <translation>ожидаемые ±2σ (оба рейса, общие постоянные прибора один раз)</translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="235"/>
         <source>acceptance of the trade (±1°, ±5° below 10°)</source>
         <translation>допуск по нормам (±1°, ±5° при зенитном угле меньше 10°)</translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="261"/>
         <source>out − in, inside ±2σ</source>
         <translation>подъём − спуск, в пределах ±2σ</translation>
     </message>
     <message>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="264"/>
         <source>out − in, outside ±2σ</source>
         <translation>подъём − спуск, вне ±2σ</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="77"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="96"/>
         <source>MD, m</source>
         <translation>Глубина по стволу, м</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="140"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="165"/>
         <source>continuous σ</source>
         <translation>σ непрерывной съёмки</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="155"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="183"/>
         <source>sin</source>
         <translation>sin</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="157"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="185"/>
         <source>tg</source>
         <translation>tg</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="159"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="187"/>
         <source>ml</source>
         <translation>ML</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="161"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="189"/>
         <source>vertical (heading σ)</source>
         <translation>вертикаль (σ азимута метки)</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="168"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="196"/>
         <source>Azimuth σ, deg</source>
         <translation>σ азимута, °</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="183"/>
         <source>tolerance</source>
-        <translation>допуск</translation>
+        <translation type="vanished">допуск</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="205"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="261"/>
         <source>out − in, accepted</source>
         <translation>подъём − спуск, в допуске</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="207"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="264"/>
         <source>out − in, outside</source>
         <translation>подъём − спуск, вне допуска</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="209"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="266"/>
         <source>Azimuth out − in, deg</source>
         <translation>Азимут: подъём − спуск, °</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="213"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="270"/>
         <source>No second pass to compare</source>
         <translation>Нет второго прохода для сравнения</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="202"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="257"/>
         <source>±σ predicted</source>
         <translation>±σ расчётная</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="203"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="258"/>
         <source>error against the truth file</source>
         <translation>погрешность по файлу истинных значений</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="210"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="267"/>
         <source>Azimuth error, deg</source>
         <translation>Погрешность азимута, °</translation>
     </message>
     <message>
-        <location filename="../../views/AzimuthErrorScene.cpp" line="211"/>
+        <location filename="../../views/AzimuthErrorScene.cpp" line="268"/>
         <source>Azimuth error, out − in, deg</source>
         <translation>Погрешность азимута, подъём − спуск, °</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::AzimuthErrorView</name>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="170"/>
+        <source>Continuous point
+MD %1 m
+azimuth σ %2°</source>
+        <translation>Точка непрерывной съёмки
+L %1 м
+σ азимута %2°</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="176"/>
+        <source>Station %1
+MD %2 m
+vertical: heading σ %3°</source>
+        <translation>Точка %1
+L %2 м
+вертикаль: σ азимута метки %3°</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="179"/>
+        <source>Station %1
+MD %2 m
+azimuth σ %3°, formula %4</source>
+        <translation>Точка %1
+L %2 м
+σ азимута %3°, формула %4</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="187"/>
+        <source>MD %1 m
+azimuth out − in %2°, expected ±%3°</source>
+        <translation>L %1 м
+азимут, подъём − спуск %2°, ожидается ±%3°</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="188"/>
+        <source>MD %1 m
+azimuth out − in %2°, tolerance ±%3°</source>
+        <translation>L %1 м
+азимут, подъём − спуск %2°, допуск ±%3°</translation>
+    </message>
+    <message>
+        <location filename="../../views/AzimuthErrorView.cpp" line="193"/>
+        <source>MD %1 m
+azimuth error against the truth %2°, σ %3°</source>
+        <translation>L %1 м
+погрешность азимута по истинным значениям %2°, σ %3°</translation>
     </message>
 </context>
 <context>
@@ -2043,67 +2121,66 @@ predicted</source>
 <context>
     <name>apsida::views::RawLogScene</name>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="50"/>
+        <location filename="../../views/RawLogScene.cpp" line="51"/>
         <source>gyro, deg/h</source>
         <translation>ДУС, °/ч</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="51"/>
+        <location filename="../../views/RawLogScene.cpp" line="52"/>
         <source>frame angle, deg</source>
         <translation>угол рамки, °</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="52"/>
+        <location filename="../../views/RawLogScene.cpp" line="53"/>
         <source>depth, m</source>
         <translation>глубина, м</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="53"/>
+        <location filename="../../views/RawLogScene.cpp" line="54"/>
         <source>accel X, g</source>
         <translation>акселерометр X, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="54"/>
+        <location filename="../../views/RawLogScene.cpp" line="55"/>
         <source>accel Y, g</source>
         <translation>акселерометр Y, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="55"/>
+        <location filename="../../views/RawLogScene.cpp" line="56"/>
         <source>accel Z, g</source>
         <translation>акселерометр Z, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="56"/>
+        <location filename="../../views/RawLogScene.cpp" line="57"/>
         <source>temperature, C</source>
         <translation>температура, °C</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="113"/>
+        <location filename="../../views/RawLogScene.cpp" line="135"/>
         <source>Gyro rate, deg/h</source>
         <translation>ДУС, °/ч</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="114"/>
+        <location filename="../../views/RawLogScene.cpp" line="136"/>
         <source>Frame angle, deg</source>
         <translation>Рамка, °</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="115"/>
+        <location filename="../../views/RawLogScene.cpp" line="137"/>
         <source>Depth, m</source>
         <translation>Глубина, м</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="116"/>
+        <location filename="../../views/RawLogScene.cpp" line="138"/>
         <source>Accelerometers, g</source>
         <translation>ИУТ, g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="118"/>
         <source>Temperature, C</source>
         <translation>T, °C</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogScene.cpp" line="208"/>
+        <location filename="../../views/RawLogScene.cpp" line="222"/>
         <source>Time, s</source>
         <translation>Время, с</translation>
     </message>
@@ -2111,7 +2188,7 @@ predicted</source>
 <context>
     <name>apsida::views::RawLogView</name>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="128"/>
+        <location filename="../../views/RawLogView.cpp" line="155"/>
         <source>t %1 s, MD %2 m
 gyro %3 °/h, frame %4°
 accel %5, %6, %7 g</source>
@@ -2120,14 +2197,14 @@ accel %5, %6, %7 g</source>
 акселерометры %5, %6, %7 g</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="134"/>
+        <location filename="../../views/RawLogView.cpp" line="161"/>
         <source>
 temperature %1 °C</source>
         <translation>
 температура %1 °C</translation>
     </message>
     <message>
-        <location filename="../../views/RawLogView.cpp" line="137"/>
+        <location filename="../../views/RawLogView.cpp" line="164"/>
         <source>
 station %1</source>
         <translation>
@@ -2137,7 +2214,8 @@ station %1</source>
 <context>
     <name>apsida::views::RunSummaryPanel</name>
     <message>
-        <source>%1 of %2 within the expected ±2σ of both runs (the tool's constants counted once)</source>
+        <location filename="../../views/RunSummaryPanel.cpp" line="112"/>
+        <source>%1 of %2 within the expected ±2σ of both runs (the tool&apos;s constants counted once)</source>
         <translation>%1 из %2 в пределах ожидаемых ±2σ обоих рейсов (постоянные прибора учтены один раз)</translation>
     </message>
     <message>
@@ -2231,47 +2309,47 @@ station %1</source>
         <translation>повторного прохода нет</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="104"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
         <source>%1: %2 of %3 depths within the acceptance; largest ΔInc %4°, ΔAz %5°</source>
         <translation>%1: %2 из %3 глубин в допуске; наибольшие ΔЗУ %4°, ΔАз %5°</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="106"/>
         <source>accepted</source>
         <translation>принято</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="105"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="106"/>
         <source>NOT accepted</source>
         <translation>НЕ принято</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="117"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="125"/>
         <source>%1 station(s) flagged, %2 span flag(s), %3 run flag(s)</source>
         <translation>точек с замечаниями: %1, замечаний по участкам: %2, по замеру: %3</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="126"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="134"/>
         <source>not stated</source>
         <translation>не указана</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="127"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="135"/>
         <source>not stated: %1</source>
         <translation>не указана: %1</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="134"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="142"/>
         <source>MD %1 m: %2 × %3 m</source>
         <translation>L %1 м: %2 × %3 м</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="139"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="147"/>
         <source>, major axis at %1°</source>
         <translation>, большая ось %1°</translation>
     </message>
     <message>
-        <location filename="../../views/RunSummaryPanel.cpp" line="141"/>
+        <location filename="../../views/RunSummaryPanel.cpp" line="149"/>
         <source>%1 ± %2 m (95 %)</source>
         <translation>%1 ± %2 м (95 %)</translation>
     </message>
@@ -2392,76 +2470,79 @@ station %1</source>
 <context>
     <name>apsida::views::TrajectoryScene</name>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="301"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="417"/>
         <source>Azimuth σ, deg</source>
         <translation>σ азимута, °</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="302"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="418"/>
         <source>DLS, deg/30 m</source>
         <translation>Интенсивность,
 °/30 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="303"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="419"/>
         <source>DLS, deg/10 m</source>
         <translation>Интенсивность,
 °/10 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="310"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="426"/>
         <source>colour scale</source>
         <translation>шкала цвета</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="338"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="453"/>
         <source>95 % uncertainty x%1</source>
         <translation>погрешность 95 % ×%1</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="339"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="454"/>
         <source>95 % uncertainty</source>
         <translation>погрешность 95 %</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="386"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="501"/>
         <source>wellhead</source>
         <translation>устье</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="401"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="516"/>
         <source>N</source>
         <translation>С</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="414"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="529"/>
         <source>%1 m</source>
         <translation>%1 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="452"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="567"/>
         <source>%1 m TVD</source>
         <translation>%1 м по вертикали</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="460"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="575"/>
         <source>East, m</source>
         <translation>Восток, м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryScene.cpp" line="462"/>
+        <location filename="../../views/TrajectoryScene.cpp" line="577"/>
         <source>North, m</source>
         <translation>Север, м</translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="377"/>
         <source>planned path (dashed)</source>
         <translation>проектный профиль (штрихи)</translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="379"/>
         <source>planned (dashed), predicted 95 % x%1</source>
         <translation>программа (штрихи), прогноз 95 % ×%1</translation>
     </message>
     <message>
+        <location filename="../../views/TrajectoryScene.cpp" line="380"/>
         <source>planned (dashed), predicted 95 %</source>
         <translation>программа (штрихи), прогноз 95 %</translation>
     </message>
@@ -2469,7 +2550,7 @@ station %1</source>
 <context>
     <name>apsida::views::TrajectoryView</name>
     <message>
-        <location filename="../../views/TrajectoryView.cpp" line="151"/>
+        <location filename="../../views/TrajectoryView.cpp" line="162"/>
         <source>MD %1 m
 inclination %2°, azimuth %3°
 TVD %4 m, N %5 m, E %6 m</source>
@@ -2478,7 +2559,7 @@ TVD %4 m, N %5 m, E %6 m</source>
 H %4 м, С %5 м, В %6 м</translation>
     </message>
     <message>
-        <location filename="../../views/TrajectoryView.cpp" line="158"/>
+        <location filename="../../views/TrajectoryView.cpp" line="169"/>
         <source>Station %1
 </source>
         <translation>Точка %1
@@ -2488,74 +2569,78 @@ H %4 м, С %5 м, В %6 м</translation>
 <context>
     <name>apsida::views::WellPlotScene</name>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="88"/>
+        <location filename="../../views/WellPlotScene.cpp" line="92"/>
         <source>selected</source>
         <translation>выбрана</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="150"/>
+        <location filename="../../views/WellPlotScene.cpp" line="230"/>
         <source>95 % ellipse x%1</source>
         <translation>эллипс 95 % ×%1</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="151"/>
+        <location filename="../../views/WellPlotScene.cpp" line="231"/>
         <source>95 % ellipse</source>
         <translation>эллипс 95 %</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="159"/>
+        <location filename="../../views/WellPlotScene.cpp" line="234"/>
         <source>path</source>
         <translation>ствол</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>station</source>
         <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>flagged</source>
         <translation>с замечанием</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="172"/>
+        <location filename="../../views/WellPlotScene.cpp" line="247"/>
         <source>rejected</source>
         <translation>отбракована</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="186"/>
+        <location filename="../../views/WellPlotScene.cpp" line="217"/>
+        <location filename="../../views/WellPlotScene.cpp" line="259"/>
         <source>wellhead</source>
         <translation>устье</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="192"/>
+        <location filename="../../views/WellPlotScene.cpp" line="266"/>
         <source>East, m</source>
         <translation>Восток, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="193"/>
+        <location filename="../../views/WellPlotScene.cpp" line="267"/>
         <source>North, m</source>
         <translation>Север, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="196"/>
+        <location filename="../../views/WellPlotScene.cpp" line="270"/>
         <source>Displacement along %1 deg, m</source>
         <translation>Смещение по азимуту %1°, м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotScene.cpp" line="199"/>
+        <location filename="../../views/WellPlotScene.cpp" line="273"/>
         <source>TVD, m</source>
         <translation>Вертикальная глубина, м</translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="204"/>
         <source>planned, predicted 95 % x%1</source>
         <translation>программа, прогноз 95 % ×%1</translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="205"/>
         <source>planned, predicted 95 %</source>
         <translation>программа, прогноз 95 %</translation>
     </message>
     <message>
+        <location filename="../../views/WellPlotScene.cpp" line="211"/>
         <source>planned path</source>
         <translation>проектный профиль</translation>
     </message>
@@ -2563,7 +2648,7 @@ H %4 м, С %5 м, В %6 м</translation>
 <context>
     <name>apsida::views::WellPlotView</name>
     <message>
-        <location filename="../../views/WellPlotView.cpp" line="149"/>
+        <location filename="../../views/WellPlotView.cpp" line="151"/>
         <source>MD %1 m
 inclination %2°, azimuth %3°
 TVD %4 m, N %5 m, E %6 m</source>
@@ -2572,7 +2657,7 @@ TVD %4 m, N %5 m, E %6 m</source>
 H %4 м, С %5 м, В %6 м</translation>
     </message>
     <message>
-        <location filename="../../views/WellPlotView.cpp" line="156"/>
+        <location filename="../../views/WellPlotView.cpp" line="158"/>
         <source>Station %1
 </source>
         <translation>Точка %1
@@ -2635,6 +2720,27 @@ H %4 м, С %5 м, В %6 м</translation>
         <location filename="../../views/WhipstockScene.cpp" line="146"/>
         <source>Housing-mark heading: north up, clockwise</source>
         <translation>Азимут метки: север вверху, по часовой стрелке</translation>
+    </message>
+</context>
+<context>
+    <name>apsida::views::WhipstockView</name>
+    <message>
+        <location filename="../../views/WhipstockView.cpp" line="99"/>
+        <source>Station %1
+MD %2 m, inclination %3°
+toolface %4° ± %5°</source>
+        <translation>Точка %1
+L %2 м, зенитный угол %3°
+угол установки %4° ± %5°</translation>
+    </message>
+    <message>
+        <location filename="../../views/WhipstockView.cpp" line="100"/>
+        <source>Station %1
+MD %2 m, inclination %3°
+heading %4° ± %5°</source>
+        <translation>Точка %1
+L %2 м, зенитный угол %3°
+азимут метки %4° ± %5°</translation>
     </message>
 </context>
 </TS>

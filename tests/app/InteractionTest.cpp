@@ -29,6 +29,7 @@
 #include <cmath>
 
 #include "AppTestSupport.h"
+#include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
 #include "views/RunSummaryPanel.h"
@@ -181,6 +182,36 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     QApplication::sendEvent(gl, &release);
     EXPECT_EQ(o.window.stationTable().currentIndex().row(), 9);
     EXPECT_EQ(trajectory->highlight().station, 9);
+
+    // The azimuth-error view: the row shown there, a station clicked there selected in the table.
+    auto* azimuth = qobject_cast<views::AzimuthErrorView*>(o.window.viewByName("azimuth-error"));
+    ASSERT_NE(azimuth, nullptr);
+    EXPECT_EQ(azimuth->highlight().station, 9);
+    EXPECT_TRUE(azimuth->highlightShown());
+    o.window.viewTabs().setCurrentWidget(azimuth);
+    azimuth->renderImage();
+    azimuth->renderImage();
+    const auto clickAt = [](QWidget* w, QPointF p) {
+        QMouseEvent down(QEvent::MouseButtonPress, p, w->mapToGlobal(p), Qt::LeftButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(w, &down);
+        QMouseEvent up(QEvent::MouseButtonRelease, p, w->mapToGlobal(p), Qt::LeftButton,
+                       Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(w, &up);
+    };
+    clickAt(azimuth->vtkWidget(), azimuth->stationPosition(3));
+    EXPECT_EQ(o.window.stationTable().currentIndex().row(), 3);
+    EXPECT_EQ(azimuth->highlight().station, 3);
+    EXPECT_EQ(trajectory->highlight().station, 3);
+
+    // The rose: a marker clicked selects its station.
+    o.window.viewTabs().setCurrentWidget(rose);
+    rose->renderImage();
+    rose->renderImage();
+    const int marked = rose->scene().markers().back().station;
+    clickAt(rose->vtkWidget(), rose->markerPosition(marked));
+    EXPECT_EQ(o.window.stationTable().currentIndex().row(), marked);
+    EXPECT_EQ(azimuth->highlight().station, marked);
 }
 
 TEST(Interaction, HomeAndADoubleClickResetTheZoom) {
@@ -239,6 +270,39 @@ TEST(Interaction, TooltipsGiveThePointsValues) {
     const QString rawTip = raw->toolTipAt(QPoint(raw->width() / 2, 60));
     EXPECT_TRUE(rawTip.startsWith(QStringLiteral("t "))) << rawTip.toStdString();
     EXPECT_TRUE(rawTip.contains(QStringLiteral("gyro"))) << rawTip.toStdString();
+
+    // The azimuth-error view: station 7 (MD 1200 m) with its σ; Qt's tooltip event shows it.
+    auto* azimuth = qobject_cast<views::AzimuthErrorView*>(o.window.viewByName("azimuth-error"));
+    ASSERT_NE(azimuth, nullptr);
+    o.window.viewTabs().setCurrentWidget(azimuth);
+    azimuth->renderImage();
+    const QPoint onStation = azimuth->stationPosition(6).toPoint();
+    const QString azimuthTip = azimuth->toolTipAt(onStation);
+    EXPECT_TRUE(azimuthTip.startsWith(QStringLiteral("Station 7\nMD 1200.00 m")))
+        << azimuthTip.toStdString();
+    EXPECT_TRUE(azimuthTip.contains(QStringLiteral("azimuth σ"))) << azimuthTip.toStdString();
+    EXPECT_TRUE(azimuth->toolTipAt(QPoint(3, 3)).isEmpty());
+    QHelpEvent azimuthHelp(QEvent::ToolTip, onStation,
+                           azimuth->vtkWidget()->mapToGlobal(onStation));
+    QApplication::sendEvent(azimuth->vtkWidget(), &azimuthHelp);
+    EXPECT_EQ(QToolTip::text(), azimuthTip);
+    QToolTip::hideText();
+
+    // The rose: the marker's station, its MD and its angle.
+    auto* rose = qobject_cast<views::WhipstockView*>(o.window.viewByName("whipstock"));
+    ASSERT_NE(rose, nullptr);
+    o.window.viewTabs().setCurrentWidget(rose);
+    rose->renderImage();
+    const views::RoseMarker& m = rose->scene().markers().front();
+    const QPoint onMarker = rose->markerPosition(m.station).toPoint();
+    const QString roseTip = rose->toolTipAt(onMarker);
+    EXPECT_TRUE(roseTip.startsWith(QStringLiteral("Station %1\nMD ").arg(m.station + 1)))
+        << roseTip.toStdString();
+    EXPECT_TRUE(roseTip.contains(QStringLiteral("° ± "))) << roseTip.toStdString();
+    QHelpEvent roseHelp(QEvent::ToolTip, onMarker, rose->vtkWidget()->mapToGlobal(onMarker));
+    QApplication::sendEvent(rose->vtkWidget(), &roseHelp);
+    EXPECT_EQ(QToolTip::text(), roseTip);
+    QToolTip::hideText();
 }
 
 TEST(Interaction, ContextMenusAndTheCopyOfRows) {

@@ -6,10 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSignalSpy>
+
 #include "ViewTestSupport.h"
 #include "core/base/Units.h"
 #include "io/TruthTable.h"
 #include "views/AzimuthErrorView.h"
+#include "views/VtkWidget.h"
 
 #include <cmath>
 #include <filesystem>
@@ -137,6 +142,87 @@ TEST(AzimuthErrorView, InRunOutRunPairHasItsExpectedBand) {
         return qGreen(c) > 200 && qRed(c) > 170 && qRed(c) < 215 && qBlue(c) < qGreen(c) - 15;
     };
     EXPECT_GT(test::countPixels(image, bandGreen), 3000) << "no expected band";
+}
+
+/// The selection's amber (255, 191, 0), nothing else the view draws.
+bool selectedAmber(QRgb c) {
+    return qRed(c) > 235 && qGreen(c) > 165 && qGreen(c) < 215 && qBlue(c) < 60;
+}
+
+void click(QWidget* gl, QPointF at) {
+    QMouseEvent press(QEvent::MouseButtonPress, at, gl->mapToGlobal(at), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(gl, &press);
+    QMouseEvent release(QEvent::MouseButtonRelease, at, gl->mapToGlobal(at), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(gl, &release);
+}
+
+// A station selected is drawn as an amber diamond on its own σ marker (and nowhere else); the
+// tooltip there names it with its MD and σ; a click on it picks it; the selection outlives a new
+// run and moves no axis; a continuous point selected by its MD is drawn too.
+TEST(AzimuthErrorView, TheSelectionIsDrawnToldAndPicked) {
+    const auto& sample = test::sampleRun("stations", 10.0);
+    AzimuthErrorView view;
+    view.setRun(sample.processed, sample.simulation.log);
+    const auto points = view.scene().stationPoints();
+    ASSERT_GE(points.size(), 4U);
+    const AzimuthErrorScene::StationPoint p = points[2];
+    const QSize size(900, 650);
+    EXPECT_EQ(test::countPixels(view.renderImage(size), selectedAmber), 0);
+    const QPointF at = view.stationPosition(p.station);
+    ASSERT_GE(at.x(), 0.0);
+
+    Highlight h;
+    h.station = p.station;
+    view.setHighlight(h);
+    EXPECT_TRUE(view.highlightShown());
+    const QImage image = view.renderImage(size).convertToFormat(QImage::Format_RGB32);
+    test::savePng(image, "azimuth-error-selected");
+    EXPECT_LT(QLineF(view.stationPosition(p.station), at).length(), 0.5) << "an axis moved";
+    int near = 0, far = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (selectedAmber(image.pixel(x, y)))
+                ++(QLineF(QPointF(x, y), at).length() < 14.0 ? near : far);
+    EXPECT_GT(near, 40) << "no diamond on the station's marker";
+    EXPECT_EQ(far, 0) << "amber elsewhere";
+
+    const QString tip = view.toolTipAt(at.toPoint());
+    EXPECT_TRUE(tip.startsWith(QStringLiteral("Station %1\n").arg(p.station + 1)))
+        << tip.toStdString();
+    EXPECT_TRUE(tip.contains(QStringLiteral("MD %1 m").arg(p.measuredDepth, 0, 'f', 2)))
+        << tip.toStdString();
+    EXPECT_TRUE(tip.contains(QStringLiteral("azimuth σ %1°").arg(p.sigma, 0, 'f', 3)))
+        << tip.toStdString();
+    EXPECT_TRUE(view.toolTipAt(QPoint(3, 3)).isEmpty()) << "nothing in the corner";
+
+    QSignalSpy picked(&view, &RunView::stationPicked);
+    const AzimuthErrorScene::StationPoint other = points[3];
+    click(view.vtkWidget(), view.stationPosition(other.station));
+    ASSERT_EQ(picked.count(), 1);
+    EXPECT_EQ(picked.takeFirst().at(0).toInt(), other.station);
+    click(view.vtkWidget(), QPointF(3, 3));
+    EXPECT_EQ(picked.count(), 0) << "a click on nothing picks nothing";
+
+    view.setRun(sample.processed, sample.simulation.log);
+    EXPECT_TRUE(view.highlightShown()) << "the selection outlives the rebuild";
+    view.setHighlight(Highlight{});
+    EXPECT_FALSE(view.highlightShown());
+    EXPECT_EQ(test::countPixels(view.renderImage(size), selectedAmber), 0);
+
+    // A continuous point by its MD: the diamond on the envelope's edge there.
+    const auto& continuous = test::sampleRun("bystrinskoye", 25.0);
+    AzimuthErrorView envelope;
+    envelope.setRun(continuous.processed, continuous.simulation.log);
+    const auto& cps = envelope.scene().continuousPoints();
+    ASSERT_GT(cps.size(), 10U);
+    Highlight point;
+    point.measuredDepth = cps[cps.size() / 2].measuredDepth;
+    envelope.setHighlight(point);
+    EXPECT_TRUE(envelope.highlightShown());
+    EXPECT_GT(test::countPixels(envelope.renderImage(size), selectedAmber), 40);
+    EXPECT_TRUE(envelope.toolTipAt(QPoint(3, 3)).isEmpty());
 }
 
 // A zoom changes nothing of what a range shows: after forty zooms back and forth the bands (the σ

@@ -76,5 +76,30 @@ TEST(WhipstockView, AHeadingOf90DegreesIsRightOfCentre) {
     EXPECT_GT(south.y(), centre.y() + 50.0);  // below the centre on screen
 }
 
+// The tooltip on a marker names the station with its MD, inclination and the rose's angle ± σ;
+// off the markers there is none.
+TEST(WhipstockView, TheTooltipGivesTheStationsValues) {
+    const auto& sample = test::sampleRun("whipstock", 10.0);
+    WhipstockView view;
+    view.setMode(RoseMode::Heading);
+    view.setRun(withHeading(90.0), sample.simulation.log);
+    view.renderImage(QSize(600, 600));
+    ASSERT_FALSE(view.scene().markers().empty());
+    const RoseMarker m = view.scene().markers().front();
+    const auto& station = sample.processed.run.point.stations[static_cast<std::size_t>(m.station)];
+    const QString tip = view.toolTipAt(view.markerPosition(m.station).toPoint());
+    EXPECT_TRUE(tip.startsWith(QStringLiteral("Station %1\n").arg(m.station + 1)))
+        << tip.toStdString();
+    EXPECT_TRUE(tip.contains(QStringLiteral("MD %1 m").arg(station.segment.depth, 0, 'f', 2)))
+        << tip.toStdString();
+    EXPECT_TRUE(tip.contains(QStringLiteral("heading 90.0° ± "))) << tip.toStdString();
+    EXPECT_TRUE(view.toolTipAt(QPoint(3, 3)).isEmpty());
+    view.setMode(RoseMode::Toolface);
+    view.renderImage(QSize(600, 600));
+    const RoseMarker t = view.scene().markers().front();
+    EXPECT_TRUE(view.toolTipAt(view.markerPosition(t.station).toPoint())
+                    .contains(QStringLiteral("toolface ")));
+}
+
 }  // namespace
 }  // namespace apsida::views
