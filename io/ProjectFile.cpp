@@ -123,6 +123,26 @@ void writeProject(const std::string& path, const Project& project) {
     writeFileAtomically(path, formatProject(path, project));
 }
 
+bool isIsoDate(std::string_view t) {
+    if (t.size() != 10 || t[4] != '-' || t[7] != '-')
+        return false;
+    const auto digits = [&](std::size_t from, std::size_t count) {
+        int v = 0;
+        for (std::size_t i = from; i < from + count; ++i) {
+            if (t[i] < '0' || t[i] > '9')
+                return -1;
+            v = 10 * v + (t[i] - '0');
+        }
+        return v;
+    };
+    const int year = digits(0, 4), month = digits(5, 2), day = digits(8, 2);
+    if (year < 1000 || month < 1 || month > 12 || day < 1)
+        return false;
+    const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+    constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    return day <= kDays[month - 1] + (month == 2 && leap ? 1 : 0);
+}
+
 Project readProject(const std::string& path) {
     const std::string text = readFileBytes(path);
     if (text.empty())
@@ -209,6 +229,10 @@ Project readProject(const std::string& path) {
             p.settings.well.pad = w.value("pad", "");
             p.settings.well.crew = w.value("crew", "");
             p.settings.well.calibrationDate = w.value("calibration_date", "");
+            if (!p.settings.well.calibrationDate.empty() &&
+                !isIsoDate(p.settings.well.calibrationDate))
+                fail("calibration_date", "calibration_date \"" + p.settings.well.calibrationDate +
+                                             "\" is not a date yyyy-mm-dd");
         }
         if (s.contains("tool") && !s["tool"].is_null())
             p.settings.tool = toolModelFromJson(s["tool"], path, text);

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/base/RawLog.h"
 #include "core/processing/PointSurvey.h"
@@ -24,7 +25,9 @@ struct WellData {
     std::optional<double> sectionAzimuthDeg;     ///< of the vertical section [°, 0…360)
     std::string pad;                             ///< куст (the log's ~W LOC otherwise)
     std::string crew;                            ///< the log's ~P CREW otherwise
-    std::string calibrationDate;                 ///< the log's ~P CALD otherwise, as written
+    /// ISO 8601 yyyy-mm-dd (a real date: readProject refuses any other); empty: the log's ~P CALD,
+    /// as the log writes it.
+    std::string calibrationDate;
 
     bool operator==(const WellData&) const = default;
 };
@@ -68,6 +71,9 @@ std::string fileChecksum(const std::string& path);
 /// Version 2 adds "well" (WellData); version 1 files are read as they are (no well data).
 /// Throws InputError (FILE:LINE: what) on a file that is not a project of a known version.
 Project readProject(const std::string& path);
+/// Whether `text` is a calendar date written yyyy-mm-dd (ISO 8601, years 1000–9999, the month's
+/// own number of days, 29 February in leap years only).
+bool isIsoDate(std::string_view text);
 
 /// Writes atomically; the log's path is stored relative to the project's folder where it can be.
 void writeProject(const std::string& path, const Project& project);

@@ -1,6 +1,8 @@
 #include "WellDataDialog.h"
 
 #include <QCheckBox>
+#include <QDate>
+#include <QDateEdit>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -142,11 +144,29 @@ WellDataDialog::WellDataDialog(const io::ProjectSettings& s, const io::RawLogFil
     crew_->setObjectName(QStringLiteral("crew"));
     crew_->setPlaceholderText(parameterOf(log, "CREW"));
     passportForm->addRow(tr("Crew"), crew_);
-    calibration_ = new QLineEdit(QString::fromStdString(s.well.calibrationDate));
+    // The calibration date: a date edit (yyyy-mm-dd, nothing else can be typed) and whether it is
+    // set at all; unset, the passport states the log's CALD as the log writes it.
+    const QString logDate = parameterOf(log, "CALD");
+    calibrationOn_ =
+        new QCheckBox(logDate.isEmpty() ? tr("the log has none")
+                                        : tr("instead of the log's CALD (%1)").arg(logDate));
+    calibrationOn_->setObjectName(QStringLiteral("calibrationOn"));
+    calibration_ = new QDateEdit;
     calibration_->setObjectName(QStringLiteral("calibrationDate"));
-    calibration_->setPlaceholderText(parameterOf(log, "CALD").isEmpty() ? tr("yyyy-mm-dd")
-                                                                        : parameterOf(log, "CALD"));
-    passportForm->addRow(tr("Calibration date"), calibration_);
+    calibration_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+    calibration_->setCalendarPopup(true);
+    calibration_->setDateRange(QDate(1900, 1, 1), QDate(2199, 12, 31));
+    const QDate projectDate =
+        QDate::fromString(QString::fromStdString(s.well.calibrationDate), Qt::ISODate);
+    const QDate logIso = QDate::fromString(logDate.trimmed(), Qt::ISODate);
+    calibrationOn_->setChecked(projectDate.isValid());
+    calibration_->setDate(projectDate.isValid() ? projectDate
+                          : logIso.isValid()    ? logIso
+                                                : QDate::currentDate());
+    auto* calibrationRow = new QHBoxLayout;
+    calibrationRow->addWidget(calibration_);
+    calibrationRow->addWidget(calibrationOn_, 1);
+    passportForm->addRow(tr("Calibration date"), calibrationRow);
     auto* note = new QLabel(tr("Empty fields keep the log's values (shown greyed)."));
     note->setWordWrap(true);
     passportForm->addRow(note);
@@ -170,8 +190,10 @@ WellDataDialog::WellDataDialog(const io::ProjectSettings& s, const io::RawLogFil
         tieAzimuth_->setEnabled(tieOn_->isChecked() && tieDirection_->isChecked());
         elevation_->setEnabled(elevationOn_->isChecked());
         section_->setEnabled(sectionOn_->isChecked());
+        calibration_->setEnabled(calibrationOn_->isChecked());
     };
-    for (QCheckBox* c : {latitudeOn_, tieOn_, tieDirection_, elevationOn_, sectionOn_})
+    for (QCheckBox* c :
+         {latitudeOn_, tieOn_, tieDirection_, elevationOn_, sectionOn_, calibrationOn_})
         connect(c, &QCheckBox::toggled, this, enable);
     enable();
     connect(latitude_, &QDoubleSpinBox::valueChanged, this, [this] { revalidate(); });
@@ -210,7 +232,9 @@ io::ProjectSettings WellDataDialog::settings() const {
         sectionOn_->isChecked() ? std::optional<double>(section_->value()) : std::nullopt;
     s.well.pad = pad_->text().trimmed().toStdString();
     s.well.crew = crew_->text().trimmed().toStdString();
-    s.well.calibrationDate = calibration_->text().trimmed().toStdString();
+    s.well.calibrationDate = calibrationOn_->isChecked() && calibration_->date().isValid()
+                                 ? calibration_->date().toString(Qt::ISODate).toStdString()
+                                 : std::string();
     return s;
 }
 

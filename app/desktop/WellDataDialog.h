@@ -3,8 +3,9 @@
 // wellhead's latitude (required when the log has no LATI), the map grid (a validated choice,
 // GridChooser), the tie-on (MD, TVD, north, east and optionally the inclination and azimuth
 // there), the rotary-table/KB elevation, the vertical section's azimuth, the pad, the crew and the
-// calibration date. The log's own values are shown as placeholders; what is entered here is kept
-// in the project (io::ProjectSettings, io::WellData) and wins over them.
+// calibration date (a date, yyyy-mm-dd, never free text; unticked: the log's CALD). The log's own
+// values are shown as placeholders; what is entered here is kept in the project
+// (io::ProjectSettings, io::WellData) and wins over them.
 
 #include <QDialog>
 
@@ -12,6 +13,7 @@
 #include "io/RawLogFile.h"
 
 class QCheckBox;
+class QDateEdit;
 class QDialogButtonBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -47,7 +49,9 @@ class WellDataDialog : public QDialog {
     QDoubleSpinBox* elevation_;
     QCheckBox* sectionOn_;
     QDoubleSpinBox* section_;
-    QLineEdit *pad_, *crew_, *calibration_;
+    QLineEdit *pad_, *crew_;
+    QCheckBox* calibrationOn_;
+    QDateEdit* calibration_;
     QDialogButtonBox* buttons_;
 };
 

@@ -1744,8 +1744,8 @@ predicted</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../app/desktop/WellDataDialog.cpp" line="147"/>
-        <source>yyyy-mm-dd</source>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="152"/>
+        <source>instead of the log&apos;s CALD (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -1812,8 +1812,13 @@ predicted</source>
         <translation>Партия (исполнители)</translation>
     </message>
     <message>
+        <location filename="../../app/desktop/WellDataDialog.cpp" line="152"/>
+        <source>instead of the log&apos;s CALD (%1)</source>
+        <translation>вместо даты поверки в замере (%1)</translation>
+    </message>
+    <message>
         <source>yyyy-mm-dd</source>
-        <translation>гггг-мм-дд</translation>
+        <translation type="vanished">гггг-мм-дд</translation>
     </message>
     <message>
         <location filename="../../app/desktop/WellDataDialog.cpp" line="169"/>

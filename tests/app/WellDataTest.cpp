@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDateEdit>
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QInputDialog>
@@ -126,6 +129,66 @@ TEST(WellData, IsUndoableInTheDescriptionThePassportAndTheProject) {
     ASSERT_TRUE(again.openFile(project));
     ASSERT_TRUE(waitProcessed(again));
     EXPECT_TRUE(again.document().settings() == withWellData(before));
+}
+
+// The calibration date is a date, never free text ("foo" used to reach the passport): unset by
+// default (the log's CALD), a date edit in yyyy-mm-dd that takes no letters once set; the date
+// chosen in the dialog reaches the run, the passport and the project as ISO yyyy-mm-dd.
+TEST(WellData, TheCalibrationDateIsADateAndReachesThePassportAndTheProject) {
+    if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
+        GTEST_SKIP() << "poppler-utils not installed";
+    Opened o;
+    {
+        WellDataDialog dialog(o.window.document().settings(), o.window.document().log());
+        auto* on = dialog.findChild<QCheckBox*>(QStringLiteral("calibrationOn"));
+        auto* date = dialog.findChild<QDateEdit*>(QStringLiteral("calibrationDate"));
+        ASSERT_TRUE(on && date);
+        EXPECT_EQ(date->displayFormat(), QStringLiteral("yyyy-MM-dd"));
+        EXPECT_FALSE(on->isChecked()) << "not set: the log's";
+        EXPECT_FALSE(date->isEnabled());
+        EXPECT_EQ(dialog.settings().well.calibrationDate, "");
+        on->setChecked(true);
+        EXPECT_TRUE(date->isEnabled());
+        date->setDate(QDate(2026, 3, 14));
+        dialog.show();
+        date->setFocus();
+        date->setSelectedSection(QDateTimeEdit::YearSection);
+        QTest::keyClicks(date, QStringLiteral("foo"));
+        date->interpretText();
+        EXPECT_TRUE(date->date().isValid());
+        EXPECT_EQ(date->date(), QDate(2026, 3, 14)) << "letters are not taken";
+        EXPECT_EQ(dialog.settings().well.calibrationDate, "2026-03-14");
+        on->setChecked(false);
+        EXPECT_EQ(dialog.settings().well.calibrationDate, "") << "unset again: the log's";
+    }
+
+    // Through Well ▸ Well and run data: the date chosen, OK.
+    test::ModalAnswer<WellDataDialog> answer(
+        [](WellDataDialog* d) {
+            d->findChild<QCheckBox*>(QStringLiteral("calibrationOn"))->setChecked(true);
+            d->findChild<QDateEdit*>(QStringLiteral("calibrationDate"))
+                ->setDate(QDate(2025, 11, 3));
+            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        },
+        QStringLiteral("wellDataDialog"));
+    auto* action = o.window.findChild<QAction*>(QStringLiteral("wellData"));
+    ASSERT_NE(action, nullptr);
+    action->trigger();
+    ASSERT_TRUE(answer.seen());
+    ASSERT_TRUE(waitProcessed(o.window));
+    EXPECT_EQ(o.window.document().settings().well.calibrationDate, "2025-11-03");
+    EXPECT_EQ(o.window.document().processed().description.calibrationDate, "2025-11-03");
+    EXPECT_TRUE(o.window.document().processed().description.calibrationFromProject);
+
+    const fs::path dir = fs::temp_directory_path() / "apsida-gui-calibration";
+    fs::create_directories(dir);
+    const QString pdf = QString::fromStdString((dir / "passport.pdf").string());
+    ASSERT_TRUE(o.window.exportPassport(pdf, QStringLiteral("en")));
+    EXPECT_TRUE(pdfText(pdf).contains(QStringLiteral("2025-11-03")));
+    const QString project = QString::fromStdString((dir / "calibration.apsida").string());
+    ASSERT_TRUE(o.window.saveProject(project));
+    EXPECT_TRUE(fileText(project).contains(QStringLiteral("\"calibration_date\": \"2025-11-03\"")))
+        << fileText(project).toStdString();
 }
 
 TEST(WellData, TheTieOnStartsTheTrajectory) {

@@ -130,6 +130,15 @@ TEST(ProjectFile, ChecksumSeesAChange) {
     EXPECT_NE(fileChecksum((dir / "a.las").string()), before);
 }
 
+TEST(ProjectFile, TheCalibrationDateIsAnIsoDate) {
+    for (const char* good : {"2026-03-14", "2024-02-29", "2000-02-29", "1999-12-31"})
+        EXPECT_TRUE(isIsoDate(good)) << good;
+    for (const char* bad :
+         {"foo", "", "2026-3-14", "14.03.2026", "2026-13-01", "2026-00-10", "2026-04-31",
+          "2025-02-29", "1900-02-29", "2026-03-1x", "2026/03/14", "2026-03-14 "})
+        EXPECT_FALSE(isIsoDate(bad)) << bad;
+}
+
 TEST(ProjectFile, BrokenFilesSayWhereAndWhat) {
     const fs::path dir = freshDir("apsida-project-bad");
     const std::string f = (dir / "bad.apsida").string();
@@ -147,6 +156,12 @@ TEST(ProjectFile, BrokenFilesSayWhereAndWhat) {
         "{\n\"format\": \"apsida-project\",\n\"version\": 1,\n\"log\": {\"path\": \"x.las\"},"
         "\n\"settings\": {},\n\"overrides\": [{\"station\": 2, \"quadrant\": \"sideways\"}]\n}\n");
     EXPECT_NE(test::inputErrorOf([&] { readProject(f); }).find("quadrant"), std::string::npos);
+    // A calibration date that is no date yyyy-mm-dd (what the old free-text field let through).
+    writeText(f,
+              "{\n\"format\": \"apsida-project\",\n\"version\": 2,\n\"log\": {\"path\": \"x.las\"},"
+              "\n\"settings\": {},\n\"well\": {\n\"calibration_date\": \"foo\"\n}\n}\n");
+    EXPECT_EQ(test::inputErrorLineOf([&] { readProject(f); }), 7U);
+    EXPECT_NE(test::inputErrorOf([&] { readProject(f); }).find("yyyy-mm-dd"), std::string::npos);
     writeText(f, "");
     EXPECT_NE(test::inputErrorOf([&] { readProject(f); }).find("empty"), std::string::npos);
     EXPECT_NE(test::inputErrorOf([&] { readProject((dir / "none.apsida").string()); }), "");
