@@ -137,7 +137,7 @@ void RawLogScene::setLog(vtkChartMatrix* matrix, std::shared_ptr<const core::Raw
         {Words::tr("Depth, m"), {RawCurve::Depth}},
         {Words::tr("Accelerometers, g"), {RawCurve::AccelX, RawCurve::AccelY, RawCurve::AccelZ}}};
     if (!d.values[6].empty())
-        specs.push_back({Words::tr("Temperature, C"), {RawCurve::Temperature}});
+        specs.push_back({Words::tr("Temperature, °C"), {RawCurve::Temperature}});
 
     const int n = static_cast<int>(specs.size());
     matrix->SetSize(vtkVector2i(1, n));
@@ -281,24 +281,27 @@ void RawLogScene::labelValueAxes() {
             d.ticks[k] = std::move(ticks);
             return true;
         };
-        if (d.charts[k] == d.depth) {
-            const int h = d.charts[k]->GetPoint2()[1] - d.charts[k]->GetPoint1()[1];
-            const int count = h > 10 ? std::clamp(h / 32, 2, 5) : 4;
-            if (changed(chart::niceTicks(left->GetMinimum(), left->GetMaximum(), count)))
-                chart::labelDownward(left, count);
-            continue;
-        }
         // The range shown (a wheel zooms the values too), a few round ticks of it: about one per
-        // 32 pixels of the track's height, 2 to 5 (before the first layout, 4).
+        // 32 pixels of the track's height, 2 to 5 (before the first layout, 4) — and never fewer
+        // than three, so that a track of the window's (about 70 px) reads as a scale, not as two
+        // ends (a round step can leave two: the count goes up until it gives three).
         const int* p1 = d.charts[k]->GetPoint1();
         const int* p2 = d.charts[k]->GetPoint2();
         const int height = p2[1] - p1[1];
-        const int count = height > 10 ? std::clamp(height / 32, 2, 5) : 4;
-        // At least two ticks (three on a track of 90 px or more): a round step can leave one.
-        const std::size_t least = height >= 90 || height <= 10 ? 3 : 2;
+        const int first = height > 10 ? std::clamp(height / 32, 2, 5) : 4;
         std::vector<double> ticks;
-        for (int c = count; c <= 10 && ticks.size() < least; ++c)
+        int count = first;
+        for (int c = first; c <= 10; ++c) {
+            count = c;
             ticks = chart::niceTicks(left->GetMinimum(), left->GetMaximum(), c);
+            if (ticks.size() >= 3)
+                break;
+        }
+        if (d.charts[k] == d.depth) {
+            if (changed(ticks))
+                chart::labelDownward(left, count);
+            continue;
+        }
         if (!changed(ticks))
             continue;
         vtkNew<vtkDoubleArray> positions;
@@ -311,6 +314,19 @@ void RawLogScene::labelValueAxes() {
         }
         left->SetCustomTickPositions(positions, labels);
     }
+}
+
+std::vector<std::string> RawLogScene::valueLabels(std::size_t k) const {
+    const Impl& d = *impl_;
+    std::vector<std::string> out;
+    if (k >= d.ticks.size() || k >= d.charts.size())
+        return out;
+    for (double t : d.ticks[k]) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", d.charts[k] == d.depth && t != 0.0 ? -t : t);
+        out.emplace_back(text);
+    }
+    return out;
 }
 
 std::optional<std::size_t> RawLogScene::sampleAt(double t) const {

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 class vtkChartMatrix;
 class vtkChartXY;
@@ -62,6 +64,9 @@ class RawLogScene {
     /// Sets each chart's value axis to a few round ticks of its range (the depth's positive
     /// downward); at least three per track.
     void labelValueAxes();
+    /// The labels labelValueAxes gave chart `topFirst`'s value axis (the depth's positive), in
+    /// the order of their ticks; empty before the first frame.
+    [[nodiscard]] std::vector<std::string> valueLabels(std::size_t topFirst) const;
     /// The sample nearest time t, none without samples; a curve's value there in display units
     /// (NaN where missing or not logged).
     [[nodiscard]] std::optional<std::size_t> sampleAt(double t) const;

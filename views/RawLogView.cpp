@@ -173,6 +173,17 @@ const RawLogScene& RawLogView::scene() const {
     return impl_->scene;
 }
 
+QRectF RawLogView::trackRect(std::size_t k) const {
+    if (k >= impl_->scene.chartCount())
+        return {};
+    const int* p1 = impl_->scene.chart(k)->GetPoint1();
+    const int* p2 = impl_->scene.chart(k)->GetPoint2();
+    const qreal ratio = vtkWidget()->devicePixelRatioF();
+    const double h = vtkWidget()->height();
+    return QRectF(QPointF(p1[0] / ratio, h - p2[1] / ratio),
+                  QPointF(p2[0] / ratio, h - p1[1] / ratio));
+}
+
 const std::vector<std::array<double, 2>>& RawLogView::stationSpans() const {
     return impl_->stations;
 }

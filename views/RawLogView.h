@@ -4,6 +4,7 @@
 // and pan (drag) work on any chart; the others follow in time, and every curve is re-decimated
 // for the visible range before the frame is drawn.
 
+#include <QRectF>
 #include <array>
 #include <memory>
 #include <optional>
@@ -43,6 +44,8 @@ class RawLogView : public RunView {
     /// The time range on display [s].
     [[nodiscard]] std::array<double, 2> timeRange() const;
     [[nodiscard]] const RawLogScene& scene() const;
+    /// Track `topFirst`'s plot area in widget pixels (y down), as last laid out.
+    [[nodiscard]] QRectF trackRect(std::size_t topFirst) const;
     /// Each station's time span [s] as shaded and clickable (none before the log is processed).
     [[nodiscard]] const std::vector<std::array<double, 2>>& stationSpans() const;
 

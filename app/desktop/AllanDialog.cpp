@@ -20,6 +20,7 @@
 
 #include "io/InputError.h"
 #include "io/RawLogReader.h"
+#include "text/Wording.h"
 #include "views/AllanView.h"
 
 namespace apsida::app {
@@ -34,8 +35,12 @@ QLabel* valueLabel(const char* name) {
     return label;
 }
 
+/// In the UI language's locale (not the system's: an English UI on a Russian system writes
+/// "2550.00", a Russian one "2550,00"), without group separators, as the rest of the UI writes.
 QString number(double v, int decimals) {
-    return QLocale().toString(v, 'f', decimals);
+    QLocale locale(text::uiLanguage());
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(v, 'f', decimals);
 }
 
 }  // namespace

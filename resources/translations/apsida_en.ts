@@ -2097,7 +2097,7 @@ azimuth error against the truth %2°, σ %3°</source>
     </message>
     <message>
         <location filename="../../views/RawLogScene.cpp" line="140"/>
-        <source>Temperature, C</source>
+        <source>Temperature, °C</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

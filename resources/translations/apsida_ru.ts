@@ -2181,8 +2181,13 @@ azimuth error against the truth %2°, σ %3°</source>
         <translation>ИУТ, g</translation>
     </message>
     <message>
-        <source>Temperature, C</source>
+        <location filename="../../views/RawLogScene.cpp" line="140"/>
+        <source>Temperature, °C</source>
         <translation>T, °C</translation>
+    </message>
+    <message>
+        <source>Temperature, C</source>
+        <translation type="vanished">T, °C</translation>
     </message>
     <message>
         <location filename="../../views/RawLogScene.cpp" line="222"/>

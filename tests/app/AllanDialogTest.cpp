@@ -17,6 +17,7 @@
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
 #include "tests/support/StaticRecord.h"
+#include "text/Wording.h"
 #include "views/AllanView.h"
 
 namespace apsida::app {
@@ -27,8 +28,11 @@ QString label(const AllanDialog& d, const char* name) {
     return l ? l->text() : QStringLiteral("<no label %1>").arg(QString::fromLatin1(name));
 }
 
+/// As the dialog writes its numbers: the UI language's locale, no group separator.
 QString number(double v, int decimals) {
-    return QLocale().toString(v, 'f', decimals);
+    QLocale locale(text::uiLanguage());
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(v, 'f', decimals);
 }
 
 struct Shown {
@@ -139,6 +143,33 @@ TEST(AllanDialog, TheToolsMenuOpensIt) {
     EXPECT_TRUE(dialog->isVisible());
     EXPECT_TRUE(dialog->property("quiet").toBool());
     dialog->close();
+}
+
+// The not-static warning writes its numbers in the UI language's locale, not the system's: on a
+// Russian system an English UI says "moved by 2550.00 m" (not "2 550,00"), a Russian UI
+// "2550,00" (its decimal comma, no group separator: the rest of the UI groups no digits).
+TEST(AllanDialog, TheWarningWritesNumbersInTheUiLanguagesLocale) {
+    const QLocale system;
+    QLocale::setDefault(QLocale(QLocale::Russian, QLocale::Russia));
+    for (const QString& lang : {QStringLiteral("en"), QStringLiteral("ru")}) {
+        text::setUiLanguage(lang);
+        Shown s;
+        s.dialog.setInputs(QStringLiteral(APSIDA_RESOURCES_DIR "/samples/sample-stations.las"),
+                           io::StaticCurve::Gyro, 10.0, 600.0);
+        s.dialog.compute();
+        ASSERT_FALSE(s.dialog.staticCheck().isStatic);
+        const double moved = s.dialog.staticCheck().depthMove;
+        ASSERT_GT(moved, 1000.0) << "a number with thousands";
+        QString expected = QString::number(moved, 'f', 2);
+        if (lang == QStringLiteral("ru"))
+            expected.replace(QLatin1Char('.'), QLatin1Char(','));
+        const QString warning = label(s.dialog, "staticWarning");
+        EXPECT_TRUE(warning.contains(QLatin1Char(' ') + expected + QLatin1Char(' ')))
+            << lang.toStdString() << ": " << warning.toStdString() << " lacks "
+            << expected.toStdString();
+    }
+    text::setUiLanguage(QString());
+    QLocale::setDefault(system);
 }
 
 }  // namespace

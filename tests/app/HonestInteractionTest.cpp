@@ -159,12 +159,14 @@ TEST(HonestInteraction, CancelStopsReadingABigLogWithinHalfASecond) {
     EXPECT_LT(clickedAt, 40) << "clicked while reading";
     const qint64 ms = stop.elapsed();
     EXPECT_FALSE(done.takeFirst().at(0).toBool());
-    // The target is half a second; an idle machine stops in a few tens of milliseconds (one
-    // piece of 1 MiB). The bound leaves a generous margin for a CI machine whose two cores are
-    // busy with another test (the worker may wait for a core): three times the target.
+    // The bound is the target itself, half a second. Measured on the 2-core build machine with
+    // other builds running (load average 8 to 12, four to six jobs per core): 41 to 199 ms over
+    // seven runs, 86 ms typical — the reader stops at its next 1 MiB piece, the rest is the wait
+    // for a core and the queued signal. 500 ms is 2.5 times the worst seen, so a busy machine
+    // does not fail it, and a reader that checks less often than the target asks does.
     ::testing::Test::RecordProperty("cancel_ms", static_cast<int>(ms));
     std::printf("cancel took %lld ms\n", static_cast<long long>(ms));
-    EXPECT_LT(ms, 1500) << "Cancel took " << ms << " ms";
+    EXPECT_LT(ms, 500) << "Cancel took " << ms << " ms";
     EXPECT_EQ(o.window.statusText(), QStringLiteral("Cancelled."));
     EXPECT_EQ(o.window.stationModel().rowCount(), 14) << "the open run stays";
     EXPECT_EQ(o.window.document().log().path, test::kSample.toStdString());

@@ -26,6 +26,7 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QToolTip>
+#include <algorithm>
 #include <cmath>
 
 #include "AppTestSupport.h"
@@ -98,6 +99,34 @@ void expectNoOverlapInAnyView(MainWindow& w, const QString& tag) {
     }
 }
 
+/// In the window, every raw-log track carries at least three ticks whose labels are drawn beside
+/// the track (a text box with the label's text whose centre lies in the track's height, left of
+/// its plot area).
+void expectRawLogTicks(MainWindow& w, const QString& tag) {
+    auto* raw = qobject_cast<views::RawLogView*>(w.viewByName(QStringLiteral("raw-log")));
+    ASSERT_NE(raw, nullptr);
+    w.viewTabs().setCurrentWidget(raw);
+    raw->renderImage();
+    raw->renderImage();  // the ticks set for this layout drawn
+    const std::vector<views::TextBox> boxes = raw->textBoxes();
+    ASSERT_GE(raw->scene().chartCount(), 5U);
+    for (std::size_t k = 0; k < raw->scene().chartCount(); ++k) {
+        const QRectF track = raw->trackRect(k);
+        const std::vector<std::string> labels = raw->scene().valueLabels(k);
+        EXPECT_GE(labels.size(), 3U)
+            << tag.toStdString() << " track " << k << " (" << track.height() << " px high)";
+        for (const std::string& label : labels) {
+            const bool drawn = std::any_of(boxes.begin(), boxes.end(), [&](const auto& b) {
+                const QPointF c = b.rect.center();
+                return b.text == QString::fromStdString(label) && c.x() < track.left() &&
+                       c.y() >= track.top() - 2.0 && c.y() <= track.bottom() + 2.0;
+            });
+            EXPECT_TRUE(drawn) << tag.toStdString() << " track " << k << ": tick " << label
+                               << " not labelled";
+        }
+    }
+}
+
 void expectFirstScreen(MainWindow& w, const QString& tag) {
     test::settle(300);
     const QImage shot = w.grab().toImage();
@@ -112,6 +141,7 @@ void expectFirstScreen(MainWindow& w, const QString& tag) {
     if (const auto pair = views::firstOverlap(boxes))
         ADD_FAILURE() << tag.toStdString() << " widgets: " << describe(boxes, *pair);
     expectNoOverlapInAnyView(w, tag);
+    expectRawLogTicks(w, tag);
 }
 
 TEST(Interaction, TheFirstScreenGivesTheViewsTheHeightAndNoTextOverlaps) {
