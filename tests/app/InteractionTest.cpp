@@ -26,9 +26,11 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QToolTip>
+#include <algorithm>
 #include <cmath>
 
 #include "AppTestSupport.h"
+#include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
 #include "views/RunSummaryPanel.h"
@@ -97,6 +99,34 @@ void expectNoOverlapInAnyView(MainWindow& w, const QString& tag) {
     }
 }
 
+/// In the window, every raw-log track carries at least three ticks whose labels are drawn beside
+/// the track (a text box with the label's text whose centre lies in the track's height, left of
+/// its plot area).
+void expectRawLogTicks(MainWindow& w, const QString& tag) {
+    auto* raw = qobject_cast<views::RawLogView*>(w.viewByName(QStringLiteral("raw-log")));
+    ASSERT_NE(raw, nullptr);
+    w.viewTabs().setCurrentWidget(raw);
+    raw->renderImage();
+    raw->renderImage();  // the ticks set for this layout drawn
+    const std::vector<views::TextBox> boxes = raw->textBoxes();
+    ASSERT_GE(raw->scene().chartCount(), 5U);
+    for (std::size_t k = 0; k < raw->scene().chartCount(); ++k) {
+        const QRectF track = raw->trackRect(k);
+        const std::vector<std::string> labels = raw->scene().valueLabels(k);
+        EXPECT_GE(labels.size(), 3U)
+            << tag.toStdString() << " track " << k << " (" << track.height() << " px high)";
+        for (const std::string& label : labels) {
+            const bool drawn = std::any_of(boxes.begin(), boxes.end(), [&](const auto& b) {
+                const QPointF c = b.rect.center();
+                return b.text == QString::fromStdString(label) && c.x() < track.left() &&
+                       c.y() >= track.top() - 2.0 && c.y() <= track.bottom() + 2.0;
+            });
+            EXPECT_TRUE(drawn) << tag.toStdString() << " track " << k << ": tick " << label
+                               << " not labelled";
+        }
+    }
+}
+
 void expectFirstScreen(MainWindow& w, const QString& tag) {
     test::settle(300);
     const QImage shot = w.grab().toImage();
@@ -111,6 +141,7 @@ void expectFirstScreen(MainWindow& w, const QString& tag) {
     if (const auto pair = views::firstOverlap(boxes))
         ADD_FAILURE() << tag.toStdString() << " widgets: " << describe(boxes, *pair);
     expectNoOverlapInAnyView(w, tag);
+    expectRawLogTicks(w, tag);
 }
 
 TEST(Interaction, TheFirstScreenGivesTheViewsTheHeightAndNoTextOverlaps) {
@@ -181,6 +212,36 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     QApplication::sendEvent(gl, &release);
     EXPECT_EQ(o.window.stationTable().currentIndex().row(), 9);
     EXPECT_EQ(trajectory->highlight().station, 9);
+
+    // The azimuth-error view: the row shown there, a station clicked there selected in the table.
+    auto* azimuth = qobject_cast<views::AzimuthErrorView*>(o.window.viewByName("azimuth-error"));
+    ASSERT_NE(azimuth, nullptr);
+    EXPECT_EQ(azimuth->highlight().station, 9);
+    EXPECT_TRUE(azimuth->highlightShown());
+    o.window.viewTabs().setCurrentWidget(azimuth);
+    azimuth->renderImage();
+    azimuth->renderImage();
+    const auto clickAt = [](QWidget* w, QPointF p) {
+        QMouseEvent down(QEvent::MouseButtonPress, p, w->mapToGlobal(p), Qt::LeftButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(w, &down);
+        QMouseEvent up(QEvent::MouseButtonRelease, p, w->mapToGlobal(p), Qt::LeftButton,
+                       Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(w, &up);
+    };
+    clickAt(azimuth->vtkWidget(), azimuth->stationPosition(3));
+    EXPECT_EQ(o.window.stationTable().currentIndex().row(), 3);
+    EXPECT_EQ(azimuth->highlight().station, 3);
+    EXPECT_EQ(trajectory->highlight().station, 3);
+
+    // The rose: a marker clicked selects its station.
+    o.window.viewTabs().setCurrentWidget(rose);
+    rose->renderImage();
+    rose->renderImage();
+    const int marked = rose->scene().markers().back().station;
+    clickAt(rose->vtkWidget(), rose->markerPosition(marked));
+    EXPECT_EQ(o.window.stationTable().currentIndex().row(), marked);
+    EXPECT_EQ(azimuth->highlight().station, marked);
 }
 
 TEST(Interaction, HomeAndADoubleClickResetTheZoom) {
@@ -239,6 +300,39 @@ TEST(Interaction, TooltipsGiveThePointsValues) {
     const QString rawTip = raw->toolTipAt(QPoint(raw->width() / 2, 60));
     EXPECT_TRUE(rawTip.startsWith(QStringLiteral("t "))) << rawTip.toStdString();
     EXPECT_TRUE(rawTip.contains(QStringLiteral("gyro"))) << rawTip.toStdString();
+
+    // The azimuth-error view: station 7 (MD 1200 m) with its σ; Qt's tooltip event shows it.
+    auto* azimuth = qobject_cast<views::AzimuthErrorView*>(o.window.viewByName("azimuth-error"));
+    ASSERT_NE(azimuth, nullptr);
+    o.window.viewTabs().setCurrentWidget(azimuth);
+    azimuth->renderImage();
+    const QPoint onStation = azimuth->stationPosition(6).toPoint();
+    const QString azimuthTip = azimuth->toolTipAt(onStation);
+    EXPECT_TRUE(azimuthTip.startsWith(QStringLiteral("Station 7\nMD 1200.00 m")))
+        << azimuthTip.toStdString();
+    EXPECT_TRUE(azimuthTip.contains(QStringLiteral("azimuth σ"))) << azimuthTip.toStdString();
+    EXPECT_TRUE(azimuth->toolTipAt(QPoint(3, 3)).isEmpty());
+    QHelpEvent azimuthHelp(QEvent::ToolTip, onStation,
+                           azimuth->vtkWidget()->mapToGlobal(onStation));
+    QApplication::sendEvent(azimuth->vtkWidget(), &azimuthHelp);
+    EXPECT_EQ(QToolTip::text(), azimuthTip);
+    QToolTip::hideText();
+
+    // The rose: the marker's station, its MD and its angle.
+    auto* rose = qobject_cast<views::WhipstockView*>(o.window.viewByName("whipstock"));
+    ASSERT_NE(rose, nullptr);
+    o.window.viewTabs().setCurrentWidget(rose);
+    rose->renderImage();
+    const views::RoseMarker& m = rose->scene().markers().front();
+    const QPoint onMarker = rose->markerPosition(m.station).toPoint();
+    const QString roseTip = rose->toolTipAt(onMarker);
+    EXPECT_TRUE(roseTip.startsWith(QStringLiteral("Station %1\nMD ").arg(m.station + 1)))
+        << roseTip.toStdString();
+    EXPECT_TRUE(roseTip.contains(QStringLiteral("° ± "))) << roseTip.toStdString();
+    QHelpEvent roseHelp(QEvent::ToolTip, onMarker, rose->vtkWidget()->mapToGlobal(onMarker));
+    QApplication::sendEvent(rose->vtkWidget(), &roseHelp);
+    EXPECT_EQ(QToolTip::text(), roseTip);
+    QToolTip::hideText();
 }
 
 TEST(Interaction, ContextMenusAndTheCopyOfRows) {
