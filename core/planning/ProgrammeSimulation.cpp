@@ -7,6 +7,15 @@
 
 namespace apsida::core {
 
+Result<WellProfile> planWellProfile(const std::vector<SurveyStation>& plan) {
+    std::vector<ProfilePoint> points;
+    for (const SurveyStation& s : plan)
+        points.push_back({s.measuredDepth, s.inclination, s.azimuth});
+    ProfileOptions options;
+    options.interpolation = ProfileInterpolation::Monotone;
+    return WellProfile::fromPoints(points, options);
+}
+
 namespace {
 
 Result<Scenario> programmeScenario(const std::vector<SurveyStation>& plan,
@@ -14,10 +23,7 @@ Result<Scenario> programmeScenario(const std::vector<SurveyStation>& plan,
                                    const StationProgramme& programme, double runSpeed,
                                    const ToolModel& tool, double latitude, std::uint64_t seed) {
     const bool continuous = runSpeed > 0.0;
-    std::vector<ProfilePoint> points;
-    for (const SurveyStation& s : plan)
-        points.push_back({s.measuredDepth, s.inclination, s.azimuth});
-    Result<WellProfile> profile = WellProfile::fromPoints(points);
+    Result<WellProfile> profile = planWellProfile(plan);
     if (!profile)
         return profile.failure();
     if (depths.empty())

@@ -14,9 +14,16 @@
 
 namespace apsida::core {
 
-/// The scenario of a point-survey programme on a planned path (natural spline through its rows,
-/// as the planner interpolates it). `seed` draws the tool (SensorErrors::draw of the tool model's
-/// magnitudes), the frame's first angles, the housing and the noise.
+/// The planned path as the true well, as the planner and its simulated runs take it: a
+/// shape-preserving interpolation through the plan's rows (monotone cubic Hermite, Fritsch–Carlson:
+/// between two rows the inclination and the azimuth stay within those rows' values; a natural
+/// spline would dip below a slowly building top, e.g. to 0.25° between 0.8° and 1.5°). Errors:
+/// those of WellProfile::fromPoints.
+Result<WellProfile> planWellProfile(const std::vector<SurveyStation>& plan);
+
+/// The scenario of a point-survey programme on a planned path (planWellProfile). `seed` draws the
+/// tool (SensorErrors::draw of the tool model's magnitudes), the frame's first angles, the housing
+/// and the noise.
 Result<Scenario> pointProgrammeScenario(const std::vector<SurveyStation>& plan,
                                         const std::vector<double>& depths,
                                         const StationProgramme& programme, const ToolModel& tool,

@@ -19,10 +19,7 @@ namespace {
 Result<WellProfile> planProfile(const std::vector<SurveyStation>& plan) {
     if (plan.size() < 2)
         return Error{"a plan needs at least 2 rows", {MessageKind::PlanTooFewRows}};
-    std::vector<ProfilePoint> points;
-    for (const SurveyStation& s : plan)
-        points.push_back({s.measuredDepth, s.inclination, s.azimuth});
-    return WellProfile::fromPoints(points);
+    return planWellProfile(plan);
 }
 
 /// Does one station of this programme at `at` have a firm quadrant with one more position?

@@ -9,7 +9,8 @@
 // propagateOneAxis) to the 95 % horizontal ellipse and TVD interval at every station, relative to
 // the first. To the instrument's error the planner adds what no instrument states but the truth
 // holds: the error of minimum curvature between the stations against the planned path (the plan
-// taken as the true well, interpolated as the simulator interpolates a profile), as a bias at TD.
+// taken as the true well, interpolated shape-preserving as its simulated runs take it:
+// planWellProfile), as a bias at TD.
 //
 // Point survey: stations at the user's spacing, or at the spacing of the cheapest programme that
 // meets the tolerance; the dwell per position from the tool's Allan parameters (no longer than

@@ -16,6 +16,7 @@
 #include "core/planning/StationPrediction.h"
 #include "core/planning/SurveyPlanner.h"
 #include "core/processing/Processing.h"
+#include "core/simulation/WellProfile.h"
 
 namespace apsida::core {
 namespace {
@@ -321,6 +322,45 @@ TEST(SurveyPlanner, ChanceWithinVertical) {
     EXPECT_NEAR(
         chanceWithinVertical(evaluationWith(1, 1, 0, kNormalScale95, {0, 0, 0}), kNormalScale95),
         0.95, 1e-6);
+}
+
+// The bundled vertical-top-build-60 plan (resources/plans): 0.8° at 500 m, 1.5° at 800 m. The
+// planned path between two rows stays within their values (a natural spline fell to 0.25° at
+// 600–700 m, and the planner called the stations there vertical where the plan says about 1°).
+const std::vector<SurveyStation> kBuildPlan = {
+    {0, degToRad(0.3), degToRad(200)},   {500, degToRad(0.8), degToRad(210)},
+    {800, degToRad(1.5), degToRad(215)}, {1000, degToRad(10), degToRad(220)},
+    {1300, degToRad(35), degToRad(222)}, {1600, degToRad(60), degToRad(224)},
+    {2200, degToRad(60), degToRad(225)}};
+
+TEST(SurveyPlanner, ThePlannedPathStaysWithinItsRows) {
+    Result<WellProfile> path = planWellProfile(kBuildPlan);
+    ASSERT_TRUE(path) << path.error();
+    for (std::size_t i = 0; i + 1 < kBuildPlan.size(); ++i) {
+        const SurveyStation &a = kBuildPlan[i], &b = kBuildPlan[i + 1];
+        const double lo = std::min(a.inclination, b.inclination) - 1e-12;
+        const double hi = std::max(a.inclination, b.inclination) + 1e-12;
+        const double azLo = std::min(a.azimuth, b.azimuth) - 1e-12;
+        const double azHi = std::max(a.azimuth, b.azimuth) + 1e-12;
+        for (double md = a.measuredDepth; md <= b.measuredDepth; md += 5.0) {
+            const ProfileAttitude at = path->attitude(md);
+            EXPECT_GE(at.inclination, lo) << md << " m";
+            EXPECT_LE(at.inclination, hi) << md << " m";
+            EXPECT_GE(at.azimuth, azLo) << md << " m";
+            EXPECT_LE(at.azimuth, azHi) << md << " m";
+        }
+    }
+    // The stations at 600 and 700 m take the plan's inclination there, not a vertical one.
+    PlanSettings s;
+    s.latitude = degToRad(58.0);
+    Result<ProgrammeEvaluation> e = evaluatePointProgramme(
+        kBuildPlan, stationDepths(0.0, 2200.0, 100.0), {5, 120.0}, defaultToolModel(), s);
+    ASSERT_TRUE(e) << e.error();
+    for (const PlannedStop& stop : e->stops) {
+        if (stop.measuredDepth > 450.0 && stop.measuredDepth < 850.0) {
+            EXPECT_NE(stop.formula, AzimuthFormula::Vertical) << stop.measuredDepth << " m";
+        }
+    }
 }
 
 }  // namespace
