@@ -25,7 +25,7 @@ struct PlanWords {
         method, rigTime, hours, minutes, verdict, meets, fails, binding, bindingH, bindingV,
         cheaper, shorterDwell, fewerStations, initial, closing, quadrantExtra, quadrantNeighbour,
         intermediate, afterBridge, spanNote, more, sigmaA, allan, relative, chance, metre, second,
-        depth;
+        depth, azimuthTolerance, bindingA, worstAzimuth;
 };
 
 PlanWords planWords(const QString& language) {
@@ -81,7 +81,10 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("Вероятность, что истинная погрешность на забое в пределах допуска"),
             QStringLiteral("м"),
             QStringLiteral("с"),
-            QStringLiteral("Глубина")};
+            QStringLiteral("Глубина"),
+            QStringLiteral("σ азимута каждой точки"),
+            QStringLiteral("допуск по азимуту"),
+            QStringLiteral("наибольшая σ азимута точки")};
     return {QStringLiteral("Survey programme"),
             QStringLiteral("Planned path"),
             QStringLiteral("Latitude"),
@@ -132,7 +135,10 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("Chance that the true error at TD is within the tolerance"),
             QStringLiteral("m"),
             QStringLiteral("s"),
-            QStringLiteral("MD")};
+            QStringLiteral("MD"),
+            QStringLiteral("σ azimuth of every station"),
+            QStringLiteral("the azimuth tolerance"),
+            QStringLiteral("largest station σ azimuth")};
 }
 
 QString num(double v, int decimals) {
@@ -176,6 +182,10 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                   in.toleranceVertical
                       ? num(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
                       : w.none);
+    if (in.toleranceAzimuth)  // after the tolerances' sentence, before its full stop
+        h.insert(h.lastIndexOf(QStringLiteral(".</p>")),
+                 QStringLiteral(", %1 %2°")
+                     .arg(w.azimuthTolerance, num(core::units::radToDeg(*in.toleranceAzimuth), 3)));
     const long seconds = std::lround(e.rigTime);
     h += QStringLiteral("<p><b>%1</b>: %2 %3 %4 %5; %6 %7 %8.</p>")
              .arg(w.rigTime)
@@ -227,10 +237,19 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                   num(td.accuracy.horizontal.semiMinor, 3), w.tvd, num(td.accuracy.vertical95, 3),
                   w.method, num(e.methodError.head<2>().norm(), 3))
              .arg(num(std::abs(e.methodError.z()), 3));
-    h += QStringLiteral("<h3>%1</h3><p><b>%2</b>; %3 %4 %9, %5 %6 %9; %7: %8.</p>")
+    QString worst;
+    if (in.toleranceAzimuth)
+        worst = QStringLiteral(", %1 %2° (%3 %4 %5)")
+                    .arg(w.worstAzimuth, num(core::units::radToDeg(e.worstSigmaAzimuth), 3),
+                         w.depth, num(e.worstSigmaAzimuthDepth, 1), w.metre);
+    h += QStringLiteral("<h3>%1</h3><p><b>%2</b>; %3 %4 %9, %5 %6 %9%10; %7: %8.</p>")
              .arg(w.verdict, p.meets ? w.meets : w.fails, w.horizontal, num(e.horizontal95, 3),
                   w.tvd, num(e.vertical95, 3), w.binding,
-                  e.binding == core::Binding::Vertical ? w.bindingV : w.bindingH, w.metre);
+                  e.binding == core::Binding::Vertical  ? w.bindingV
+                  : e.binding == core::Binding::Azimuth ? w.bindingA
+                                                        : w.bindingH,
+                  w.metre)
+             .arg(worst);
     if (in.toleranceHorizontal || in.toleranceVertical) {
         QStringList parts;
         if (in.toleranceHorizontal)

@@ -20,6 +20,7 @@ struct PlanReportInput {
     QString toolName;                                              ///< the tool model's name
     double latitude = 0.0;                                         ///< [rad]
     std::optional<double> toleranceHorizontal, toleranceVertical;  ///< [m]
+    std::optional<double> toleranceAzimuth;  ///< every station's predicted 1σ azimuth [rad]
     QString softwareVersion;
     QString language = QStringLiteral("en");  ///< "en" or "ru"
 };

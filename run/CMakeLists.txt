@@ -8,6 +8,7 @@ configure_file(Version.h.in ${PROJECT_BINARY_DIR}/generated/run/Version.h @ONLY)
 add_library(apsida_run STATIC
   Run.cpp
   Outputs.cpp
+  PlanOutputs.cpp
   PassportModule.cpp
 )
 target_include_directories(apsida_run PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)

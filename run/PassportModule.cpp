@@ -158,7 +158,8 @@ void paintPassport(const Run& run, const std::string& language, std::int64_t pro
 std::string renderPlanReport(const core::SurveyPlan& plan, const std::string& planName,
                              const std::string& toolName, double latitude,
                              std::optional<double> toleranceHorizontal,
-                             std::optional<double> toleranceVertical, const std::string& language) {
+                             std::optional<double> toleranceVertical,
+                             std::optional<double> toleranceAzimuth, const std::string& language) {
     const Module& m = module();
     if (m.entry == nullptr)
         throw std::runtime_error(m.error);
@@ -171,6 +172,7 @@ std::string renderPlanReport(const core::SurveyPlan& plan, const std::string& pl
     in.latitude = latitude;
     in.toleranceHorizontal = toleranceHorizontal;
     in.toleranceVertical = toleranceVertical;
+    in.toleranceAzimuth = toleranceAzimuth;
     in.softwareVersion = QString::fromUtf8(apsida::kVersion);
     in.language = QString::fromStdString(language);
     QByteArray pdf;

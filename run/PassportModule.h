@@ -25,12 +25,14 @@ std::string renderPassport(const Run& run, const std::string& language, std::int
 void paintPassport(const Run& run, const std::string& language, std::int64_t processedAt,
                    QPagedPaintDevice* device);
 
-/// The survey programme's one-page PDF (report/PlanReport.h) from the same module, in `language`.
+/// The survey programme's one-page PDF (report/PlanReport.h) from the same module, in `language`;
+/// latitude and the azimuth tolerance in radians, the others in metres.
 /// Throws std::runtime_error as renderPassport does.
 std::string renderPlanReport(const core::SurveyPlan& plan, const std::string& planName,
                              const std::string& toolName, double latitude,
                              std::optional<double> toleranceHorizontal,
-                             std::optional<double> toleranceVertical, const std::string& language);
+                             std::optional<double> toleranceVertical,
+                             std::optional<double> toleranceAzimuth, const std::string& language);
 
 /// Where the module is looked for, in order: $APSIDA_PASSPORT_MODULE, beside the installed
 /// program (<bindir>/../lib/apsida/libapsida_passport.so), the build tree's.

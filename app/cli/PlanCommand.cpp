@@ -12,7 +12,7 @@
 #include "io/CsvFormat.h"
 #include "io/InputError.h"
 #include "io/TrajectoryTable.h"
-#include "run/PassportModule.h"
+#include "run/PlanOutputs.h"
 
 namespace apsida::cli {
 
@@ -24,61 +24,6 @@ namespace {
 
 std::string formulaName(const core::PlannedStop& s) {
     return std::string(core::toString(s.formula));
-}
-
-/// The note of a stop in programme.csv (English words: the file is the contract's, not a page).
-std::string noteOf(const core::PlannedStop& s) {
-    switch (s.note) {
-        case core::StopNote::Initial:
-            return "initial station";
-        case core::StopNote::Closing:
-            return "closing station at TD";
-        case core::StopNote::QuadrantExtra:
-            return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
-                   " sigma): add a sixth position";
-        case core::StopNote::QuadrantNeighbour:
-            return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
-                   " sigma): survey a firm station nearer, the processing takes the branch from it";
-        case core::StopNote::Intermediate:
-            return "intermediate station: bounds the drift";
-        case core::StopNote::AfterBridge:
-            return "after the near-vertical stretch the run bridges";
-        case core::StopNote::None:
-            break;
-    }
-    return "";
-}
-
-std::string programmeCsv(const core::ProgrammeEvaluation& p) {
-    std::string csv = "kind,md_m,positions,dwell_s,formula,note\n";
-    for (std::size_t i = 0; i < p.stops.size(); ++i) {
-        const core::PlannedStop& s = p.stops[i];
-        csv += "station," + formatFixed(s.measuredDepth) + ',' +
-               std::to_string(s.programme.positions) + ',' + formatFixed(s.programme.dwell) + ',' +
-               formulaName(s) + ',' + io::csvField(noteOf(s)) + '\n';
-        if (i < p.spans.size()) {
-            const core::PlannedSpan& span = p.spans[i];
-            csv += "span," + formatFixed(span.fromDepth) + ",,,," +
-                   io::csvField("continuous to " + formatFixed(span.toDepth, 1) + " m at " +
-                                formatFixed(span.speed, 2) +
-                                " m/s at most, the frame held near the apsidal plane") +
-                   '\n';
-        }
-    }
-    return csv;
-}
-
-std::string accuracyCsv(const core::ProgrammeEvaluation& p) {
-    std::string csv =
-        "md_m,ellipse95_major_m,ellipse95_minor_m,ellipse95_major_azimuth_deg,tvd95_m\n";
-    for (const core::PredictedPoint& a : p.accuracy) {
-        const core::PointAccuracy& x = a.accuracy;
-        csv += formatFixed(a.measuredDepth) + ',' + formatFixed(x.horizontal.semiMajor) + ',' +
-               formatFixed(x.horizontal.semiMinor) + ',' +
-               (x.orientationDefined ? formatDegrees(x.horizontal.orientation) : std::string()) +
-               ',' + formatFixed(x.vertical95) + '\n';
-    }
-    return csv;
 }
 
 std::string duration(double seconds) {
@@ -117,13 +62,15 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
     const io::SurveyTable table = io::readSurveyTable(options.planPath);
     if (table.rows.size() < 2)
         throw io::InputError(options.planPath, "a plan needs at least 2 rows (MD, inc, az)");
-    core::PlanSettings settings;
-    settings.latitude = core::units::degToRad(options.latitudeDeg);
-    settings.mode =
+    run::PlanInputs inputs;
+    inputs.latitudeDeg = options.latitudeDeg;
+    inputs.mode =
         options.mode == "continuous" ? core::SurveyMode::Continuous : core::SurveyMode::Point;
-    settings.toleranceHorizontal = options.toleranceHorizontal;
-    settings.toleranceVertical = options.toleranceVertical;
-    settings.spacing = options.spacing;
+    inputs.toleranceHorizontal = options.toleranceHorizontal;
+    inputs.toleranceVertical = options.toleranceVertical;
+    inputs.toleranceAzimuthDeg = options.toleranceAzimuthDeg;
+    inputs.spacing = options.spacing;
+    const core::PlanSettings settings = run::planSettings(inputs);
     const std::vector<core::SurveyStation> plan = table.stations();
     const core::Result<core::SurveyPlan> result = core::planSurvey(plan, options.tool, settings);
     if (!result) {
@@ -157,7 +104,7 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
             << (s.formula == core::AzimuthFormula::Vertical ? std::string("-")
                                                             : formatDegrees(s.sigmaAzimuth, 3))
             << " deg";
-        const std::string note = noteOf(s);
+        const std::string note = run::programmeNote(s);
         if (!note.empty())
             out << "  " << note;
         out << '\n';
@@ -171,7 +118,9 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
         << formatFixed(e.methodError.head<2>().norm(), 3) << " m in plan, "
         << formatFixed(std::abs(e.methodError.z()), 3) << " m in TVD\n";
     out << "verdict: ";
-    if (!options.toleranceHorizontal && !options.toleranceVertical) {
+    const bool bounded =
+        options.toleranceHorizontal || options.toleranceVertical || options.toleranceAzimuthDeg;
+    if (!bounded) {
         out << "no tolerance given: the cheapest programme\n";
     } else {
         out << (p.meets ? "meets the tolerance"
@@ -184,23 +133,34 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
             out << "; TVD " << formatFixed(e.vertical95, 3)
                 << (e.vertical95 <= *options.toleranceVertical ? " <= " : " > ")
                 << formatFixed(*options.toleranceVertical, 3) << " m";
+        if (options.toleranceAzimuthDeg) {
+            const double worst = core::units::radToDeg(e.worstSigmaAzimuth);
+            out << "; station sigma A " << formatFixed(worst, 3)
+                << (worst <= *options.toleranceAzimuthDeg ? " <= " : " > ")
+                << formatFixed(*options.toleranceAzimuthDeg, 3) << " deg (the largest, at "
+                << formatFixed(e.worstSigmaAzimuthDepth, 2) << " m)";
+        }
         out << "; binding: "
-            << (e.binding == core::Binding::Vertical ? "the TVD tolerance"
-                                                     : "the horizontal tolerance");
+            << (e.binding == core::Binding::Vertical  ? "the TVD tolerance"
+                : e.binding == core::Binding::Azimuth ? "the azimuth tolerance"
+                                                      : "the horizontal tolerance");
         if (!p.meets)
             out << " (" << limitText(p.limit, p, options.tool) << ")";
         out << '\n';
-        out << "  chance that the true error at TD is within the tolerance:";
-        if (options.toleranceHorizontal)
-            out << " horizontal "
-                << formatFixed(
-                       100.0 * core::chanceWithinHorizontal(e, *options.toleranceHorizontal), 1)
-                << " %";
-        if (options.toleranceVertical)
-            out << (options.toleranceHorizontal ? "," : "") << " TVD "
-                << formatFixed(100.0 * core::chanceWithinVertical(e, *options.toleranceVertical), 1)
-                << " %";
-        out << '\n';
+        if (options.toleranceHorizontal || options.toleranceVertical) {
+            out << "  chance that the true error at TD is within the tolerance:";
+            if (options.toleranceHorizontal)
+                out << " horizontal "
+                    << formatFixed(
+                           100.0 * core::chanceWithinHorizontal(e, *options.toleranceHorizontal), 1)
+                    << " %";
+            if (options.toleranceVertical)
+                out << (options.toleranceHorizontal ? "," : "") << " TVD "
+                    << formatFixed(
+                           100.0 * core::chanceWithinVertical(e, *options.toleranceVertical), 1)
+                    << " %";
+            out << '\n';
+        }
         if (p.meets && p.shorterDwell)
             out << "  one notch cheaper, " << formatFixed(p.shorterDwellValue, 0)
                 << " s dwell: horizontal " << formatFixed(p.shorterDwell->horizontal95, 3)
@@ -211,24 +171,22 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
                 << formatFixed(p.fewerStations->vertical95, 3) << " m\n";
     }
 
-    const fs::path dir = outputFolder(options);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) {
-        err << "apsida-cli: plan: cannot create " << dir.string() << ": " << ec.message() << '\n';
+    run::PlanOutputRequest request;
+    request.folder = outputFolder(options).string();
+    request.reportPath = options.reportPath;
+    request.language = options.language;
+    request.planName = fs::path(options.planPath).filename().string();
+    request.toolName = options.tool.name;
+    try {
+        run::writePlanOutputs(p, inputs, request);
+    } catch (const std::exception& ex) {
+        err << "apsida-cli: plan: " << ex.what() << '\n';
         return 1;
     }
-    io::writeFileAtomically((dir / "programme.csv").string(), programmeCsv(e));
-    io::writeFileAtomically((dir / "predicted-accuracy.csv").string(), accuracyCsv(e));
-    err << "plan: programme.csv and predicted-accuracy.csv written to " << dir.string() << '\n';
-    if (!options.reportPath.empty()) {
-        const std::string pdf = run::renderPlanReport(
-            p, fs::path(options.planPath).filename().string(), options.tool.name, settings.latitude,
-            options.toleranceHorizontal, options.toleranceVertical, options.language);
-        io::writeFileAtomically(options.reportPath, pdf);
+    err << "plan: programme.csv and predicted-accuracy.csv written to " << request.folder << '\n';
+    if (!options.reportPath.empty())
         err << "plan: the programme (PDF, " << options.language << ") written to "
             << options.reportPath << '\n';
-    }
     return p.meets ? 0 : kExitNoProgramme;
 }
 

@@ -169,6 +169,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     planCmd->add_option("--tolerance-tvd", plan.toleranceVertical, "95 % TVD half-width at TD [m]")
         ->check(CLI::PositiveNumber);
+    planCmd
+        ->add_option("--tolerance-azimuth", plan.toleranceAzimuthDeg,
+                     "every station's predicted 1-sigma azimuth [deg] (stations solved as vertical "
+                     "have none)")
+        ->check(CLI::PositiveNumber);
     planCmd->add_option("--mode", plan.mode, "point (default) or continuous")
         ->check(CLI::IsMember({"point", "continuous"}));
     planCmd

@@ -51,21 +51,36 @@ Result<Eigen::Vector3d> methodError(const WellProfile& profile, const std::vecto
                            (profile.position(depths.back()) - profile.position(depths.front())));
 }
 
-/// The verdict of an evaluation whose accuracy and method error are set.
+/// The verdict of an evaluation whose stops, accuracy and method error are set.
 void judge(ProgrammeEvaluation& out, const PlanSettings& settings) {
     const PointAccuracy& td = out.accuracy.back().accuracy;
     out.horizontal95 = td.horizontal.semiMajor + out.methodError.head<2>().norm();
     out.vertical95 = td.vertical95 + std::abs(out.methodError.z());
-    double rh = 0.0, rv = 0.0;
-    if (settings.toleranceHorizontal)
-        rh = out.horizontal95 / *settings.toleranceHorizontal;
-    if (settings.toleranceVertical)
-        rv = out.vertical95 / *settings.toleranceVertical;
-    out.ratio = std::max(rh, rv);
+    out.worstSigmaAzimuth = 0.0;
+    out.worstSigmaAzimuthDepth = 0.0;
+    for (const PlannedStop& s : out.stops)
+        if (s.formula != AzimuthFormula::Vertical && s.sigmaAzimuth > out.worstSigmaAzimuth) {
+            out.worstSigmaAzimuth = s.sigmaAzimuth;
+            out.worstSigmaAzimuthDepth = s.measuredDepth;
+        }
+    // Each tolerance given as predicted / tolerance; the binding one is the nearest to (or the
+    // farthest over) its tolerance, the first of horizontal, TVD, azimuth on a tie.
+    out.ratio = 0.0;
+    out.binding = Binding::None;
+    const auto consider = [&out](const std::optional<double>& tolerance, double predicted,
+                                 Binding which) {
+        if (!tolerance)
+            return;
+        const double r = predicted / *tolerance;
+        if (out.binding == Binding::None || r > out.ratio) {
+            out.ratio = r;
+            out.binding = which;
+        }
+    };
+    consider(settings.toleranceHorizontal, out.horizontal95, Binding::Horizontal);
+    consider(settings.toleranceVertical, out.vertical95, Binding::Vertical);
+    consider(settings.toleranceAzimuth, out.worstSigmaAzimuth, Binding::Azimuth);
     out.meets = out.ratio <= 1.0;
-    out.binding = !settings.toleranceHorizontal && !settings.toleranceVertical ? Binding::None
-                  : rh >= rv                                                   ? Binding::Horizontal
-                                                                               : Binding::Vertical;
 }
 
 /// Φ of the standard normal.
@@ -493,8 +508,9 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
     if (!out.meets) {
         // Which limit stops it: at the closest spacing the method's error alone, or the dwell.
         const double methodH = chosen.eval.methodError.head<2>().norm();
-        const bool methodOver =
-            settings.toleranceHorizontal && methodH > 0.5 * *settings.toleranceHorizontal;
+        const bool methodOver = chosen.eval.binding != Binding::Azimuth &&
+                                settings.toleranceHorizontal &&
+                                methodH > 0.5 * *settings.toleranceHorizontal;
         out.limit = methodOver ? Limit::Spacing : Limit::Dwell;
     }
     // One notch cheaper.

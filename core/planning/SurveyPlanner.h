@@ -39,6 +39,9 @@ struct PlanSettings {
     /// 95 % horizontal semi-major axis and 95 % TVD half-width at TD [m]; none: not bounded.
     std::optional<double> toleranceHorizontal;
     std::optional<double> toleranceVertical;
+    /// The predicted 1σ azimuth of every station that has one (not those solved as vertical)
+    /// [rad]; none: not bounded.
+    std::optional<double> toleranceAzimuth;
     /// Station spacing along MD [m]; none: the planner's choice (the fewest stations that meet).
     std::optional<double> spacing;
     /// The spacings the planner tries, widest first [m].
@@ -94,12 +97,14 @@ enum class Binding {
     None,        ///< no tolerance given
     Horizontal,  ///< the 95 % horizontal semi-major axis is the nearer to its tolerance
     Vertical,    ///< the 95 % TVD half-width
+    Azimuth,     ///< a station's predicted σ azimuth (PlanSettings::toleranceAzimuth)
 };
 
 /// Why no programme within the limits meets the tolerance.
 enum class Limit {
     None,
     Dwell,    ///< the longest useful dwell (the tool's maxDwell or the Allan dwell) is not enough
+              ///< (for the azimuth tolerance: at the worst station)
     Spacing,  ///< the closest spacing tried leaves minimum curvature's error over the tolerance
 };
 
@@ -111,7 +116,10 @@ struct ProgrammeEvaluation {
     Eigen::Vector3d methodError = Eigen::Vector3d::Zero();
     double horizontal95 = 0.0;  ///< at TD: the ellipse's semi-major axis + |method error in plan|
     double vertical95 = 0.0;    ///< at TD: the TVD half-width + |method error in TVD|
-    double rigTime = 0.0;       ///< stations and travel [s]
+    /// The largest predicted 1σ azimuth of the stations that have one [rad] (0: none has) and the
+    /// MD of that station [m].
+    double worstSigmaAzimuth = 0.0, worstSigmaAzimuthDepth = 0.0;
+    double rigTime = 0.0;  ///< stations and travel [s]
     bool meets = false;
     Binding binding = Binding::None;
     /// max over the tolerances given of predicted / tolerance (≤ 1 meets); 0 without tolerance.

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "CliRunner.h"
 #include "support/LatinWords.h"
@@ -232,6 +234,75 @@ TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
                                 << list;
     }
     EXPECT_GT(words("en").size(), 10U);
+}
+
+// --tolerance-azimuth: every station's predicted 1σ azimuth bounded; the largest is printed against
+// it, a tighter one asks for a longer dwell and binds, one beyond any dwell exits 3 naming it; the
+// PDF states it (Russian too).
+TEST(PlanCommand, TheAzimuthToleranceBindsAndIsStated) {
+    const auto plan = [](const std::string& tolerance, const std::string& name) {
+        const fs::path dir = freshDir("apsida-plan-azimuth-" + name);
+        return std::pair(
+            dir, runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "61", "--tolerance-h",
+                         "100", "--tolerance-azimuth", tolerance, "--out", dir.string()}));
+    };
+    const auto [looseDir, loose] = plan("90", "loose");
+    ASSERT_EQ(loose.exitCode, 0) << loose.err << loose.out;
+    const std::string said = "station sigma A ";
+    const auto at = loose.out.find(said);
+    ASSERT_NE(at, std::string::npos) << loose.out;
+    const double worst = std::stod(loose.out.substr(at + said.size()));
+    EXPECT_GT(worst, 0.0);
+    EXPECT_NE(loose.out.find(" <= 90.000 deg (the largest, at "), std::string::npos) << loose.out;
+    EXPECT_NE(loose.out.find("binding: the horizontal tolerance"), std::string::npos) << loose.out;
+
+    const auto [tightDir, tight] = plan(std::to_string(0.8 * worst), "tight");
+    ASSERT_EQ(tight.exitCode, 0) << tight.err << tight.out;
+    EXPECT_NE(tight.out.find("binding: the azimuth tolerance"), std::string::npos) << tight.out;
+    const auto l = readCsvRows(readText((looseDir / "programme.csv").string()));
+    const auto t = readCsvRows(readText((tightDir / "programme.csv").string()));
+    ASSERT_FALSE(l.empty() || t.empty());
+    EXPECT_GT(std::stod(t.front().at("dwell_s")), std::stod(l.front().at("dwell_s")));
+
+    const auto [noneDir, none] = plan("0.0001", "none");
+    EXPECT_EQ(none.exitCode, 3) << none.err << none.out;
+    EXPECT_NE(none.out.find("binding: the azimuth tolerance (the longest useful dwell"),
+              std::string::npos)
+        << none.out;
+
+    EXPECT_EQ(runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "60",
+                      "--tolerance-azimuth", "-0.1"})
+                  .exitCode,
+              2);
+    EXPECT_EQ(runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "60",
+                      "--tolerance-azimuth", "abc"})
+                  .exitCode,
+              2);
+
+    if (std::system("command -v pdftotext >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "poppler-utils not installed";
+    for (const std::string lang : {"en", "ru"}) {
+        const fs::path dir = freshDir("apsida-plan-azimuth-pdf-" + lang);
+        const std::string pdf = (dir / "plan.pdf").string();
+        const CliRun run = runCli({"plan", kPlans + "deviated-2700.csv", "--latitude", "61",
+                                   "--tolerance-h", "100", "--tolerance-azimuth", "0.5", "--out",
+                                   dir.string(), "--report", pdf, "--lang", lang});
+        ASSERT_TRUE(run.exitCode == 0 || run.exitCode == 3) << run.err;
+        const std::string txt = (dir / "plan.txt").string();
+        ASSERT_EQ(std::system(("pdftotext '" + pdf + "' '" + txt + "'").c_str()), 0);
+        std::string text;  // one space between words: a line may break anywhere
+        for (const char c : readText(txt))
+            if (!(std::isspace(static_cast<unsigned char>(c)) && !text.empty() &&
+                  text.back() == ' '))
+                text += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+        EXPECT_NE(text.find(lang == "ru" ? "σ азимута каждой точки 0.500°"
+                                         : "σ azimuth of every station 0.500°"),
+                  std::string::npos)
+            << text;
+        EXPECT_NE(text.find(lang == "ru" ? "наибольшая σ азимута точки" : "largest station σ"),
+                  std::string::npos)
+            << text;
+    }
 }
 
 }  // namespace

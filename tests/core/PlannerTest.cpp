@@ -363,5 +363,42 @@ TEST(SurveyPlanner, ThePlannedPathStaysWithinItsRows) {
     }
 }
 
+// The azimuth tolerance: a programme whose largest predicted station σ azimuth exceeds it fails,
+// the azimuth named as the binding constraint; a loose one binds nothing more than before.
+TEST(SurveyPlanner, TheAzimuthToleranceBoundsEveryStation) {
+    const ToolModel tool = defaultToolModel();
+    const auto plan = straightPlan(30.0, 120.0);
+    PlanSettings s;
+    s.latitude = degToRad(60.0);
+    s.toleranceHorizontal = 1000.0;
+    Result<SurveyPlan> loose = planSurvey(plan, tool, s);
+    ASSERT_TRUE(loose) << loose.error();
+    ASSERT_TRUE(loose->meets);
+    const ProgrammeEvaluation& cheap = loose->programme;
+    ASSERT_GT(cheap.worstSigmaAzimuth, 0.0);
+    for (const PlannedStop& stop : cheap.stops)
+        EXPECT_LE(stop.sigmaAzimuth, cheap.worstSigmaAzimuth);
+
+    // 0.7 of the cheapest programme's worst σ: a longer dwell is needed, and the azimuth binds.
+    s.toleranceAzimuth = 0.7 * cheap.worstSigmaAzimuth;
+    Result<SurveyPlan> tight = planSurvey(plan, tool, s);
+    ASSERT_TRUE(tight) << tight.error();
+    ASSERT_TRUE(tight->meets);
+    EXPECT_LE(tight->programme.worstSigmaAzimuth, *s.toleranceAzimuth);
+    EXPECT_GT(tight->programme.stops.front().programme.dwell, cheap.stops.front().programme.dwell);
+    EXPECT_EQ(tight->programme.binding, Binding::Azimuth);
+    ASSERT_TRUE(tight->shorterDwell);
+    EXPECT_GT(tight->shorterDwell->worstSigmaAzimuth, *s.toleranceAzimuth);
+    EXPECT_FALSE(tight->shorterDwell->meets);
+    // Beyond any dwell: no programme meets, the azimuth binding, the dwell the limit.
+    s.toleranceAzimuth = 1e-4 * cheap.worstSigmaAzimuth;
+    Result<SurveyPlan> none = planSurvey(plan, tool, s);
+    ASSERT_TRUE(none) << none.error();
+    EXPECT_FALSE(none->meets);
+    EXPECT_EQ(none->programme.binding, Binding::Azimuth);
+    EXPECT_EQ(none->limit, Limit::Dwell);
+    EXPECT_GT(none->programme.ratio, 1.0);
+}
+
 }  // namespace
 }  // namespace apsida::core
