@@ -15,8 +15,11 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
+#include <filesystem>
 
 #include "core/base/Units.h"
+#include "io/InputError.h"
+#include "io/ToolModelFile.h"
 #include "io/TrajectoryTable.h"
 #include "run/Run.h"
 #include "text/Wording.h"
@@ -56,16 +59,48 @@ PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
     toleranceV_->setDecimals(2);
     toleranceV_->setSuffix(tr(" m"));
     toleranceV_->setSpecialValueText(tr("not bounded"));
+    toleranceA_ = new QDoubleSpinBox(this);
+    toleranceA_->setObjectName(QStringLiteral("toleranceAzimuth"));
+    toleranceA_->setRange(0.0, 90.0);
+    toleranceA_->setDecimals(3);
+    toleranceA_->setSingleStep(0.05);
+    toleranceA_->setSuffix(QStringLiteral(" °"));
+    toleranceA_->setSpecialValueText(tr("not bounded"));
+    toleranceA_->setToolTip(
+        tr("The predicted 1σ azimuth of every station that has one (stations "
+           "solved as vertical have none)."));
     mode_ = new QComboBox(this);
     mode_->addItem(tr("Point survey"));
     mode_->addItem(tr("Continuous survey"));
+
+    // The tool model: a file as `apsida-cli plan --tool` reads it; none: the project's.
+    toolPath_ = new QLineEdit(this);
+    toolPath_->setObjectName(QStringLiteral("planToolPath"));
+    toolPath_->setPlaceholderText(tr("the project's tool model"));
+    connect(toolPath_, &QLineEdit::editingFinished, this, [this] {
+        if (toolPath_->isModified()) {
+            toolPath_->setModified(false);
+            setToolPath(toolPath_->text());
+        }
+    });
+    auto* toolButton = new QPushButton(tr("Browse…"), this);
+    toolButton->setObjectName(QStringLiteral("planToolBrowse"));
+    connect(toolButton, &QPushButton::clicked, this, &PlanDialog::browseTool);
+    toolName_ = new QLabel(this);
+    toolName_->setObjectName(QStringLiteral("planToolName"));
+    auto* toolRow = new QHBoxLayout;
+    toolRow->addWidget(toolPath_);
+    toolRow->addWidget(toolButton);
+    toolRow->addWidget(toolName_);
 
     auto* form = new QFormLayout;
     form->addRow(tr("Planned path (CSV):"), pathRow);
     form->addRow(tr("Latitude:"), latitude_);
     form->addRow(tr("Tolerance, 95 % horizontal at TD:"), toleranceH_);
     form->addRow(tr("Tolerance, 95 % TVD at TD:"), toleranceV_);
+    form->addRow(tr("Tolerance, σ azimuth per station:"), toleranceA_);
     form->addRow(tr("Mode:"), mode_);
+    form->addRow(tr("Tool model (JSON):"), toolRow);
 
     auto* planButton = new QPushButton(tr("Plan"), this);
     planButton->setObjectName(QStringLiteral("planButton"));
@@ -106,6 +141,13 @@ PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
         buttons->addButton(tr("Close the plan"), QDialogButtonBox::ResetRole);
     closePlanButton->setObjectName(QStringLiteral("closePlan"));
     connect(closePlanButton, &QPushButton::clicked, this, &PlanDialog::closePlan);
+    save_ = buttons->addButton(tr("Save programme…"), QDialogButtonBox::ActionRole);
+    save_->setObjectName(QStringLiteral("savePlan"));
+    save_->setToolTip(
+        tr("programme.csv, predicted-accuracy.csv and programme.pdf into a folder, "
+           "as apsida-cli plan writes them"));
+    save_->setEnabled(false);
+    connect(save_, &QPushButton::clicked, this, &PlanDialog::saveDialog);
 
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
@@ -115,8 +157,76 @@ PlanDialog::PlanDialog(QWidget* parent) : QDialog(parent) {
     layout->addWidget(verdict_);
     layout->addWidget(compare, 2);
     layout->addWidget(buttons);
-    resize(860, 780);
+    resize(860, 820);
+    setTool(tool_);
     showComparison();
+}
+
+void PlanDialog::setTool(const core::ToolModel& tool) {
+    tool_ = tool;
+    if (!fileTool_)
+        toolName_->setText(QString::fromStdString(tool_.name));
+}
+
+const core::ToolModel& PlanDialog::tool() const {
+    return fileTool_ ? *fileTool_ : tool_;
+}
+
+void PlanDialog::fail(const QString& message) {
+    error_ = message;
+    if (!property("quiet").toBool())
+        QMessageBox::warning(this, tr("Plan a survey"), error_);
+}
+
+bool PlanDialog::setToolPath(const QString& path) {
+    toolPath_->setText(path);
+    toolPath_->setModified(false);
+    fileTool_.reset();
+    error_.clear();
+    bool ok = true;
+    if (!path.isEmpty()) {
+        try {
+            fileTool_ = io::readToolModel(path.toStdString());  // the CLI's reader and words
+        } catch (const std::exception& e) {
+            fail(QString::fromStdString(e.what()));
+            ok = false;
+        }
+    }
+    toolName_->setText(ok ? QString::fromStdString(tool().name) : tr("not read"));
+    return ok;
+}
+
+void PlanDialog::browseTool() {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Choose a tool model"), QString(),
+                                                      tr("Tool models (*.json);;All files (*)"));
+    if (!file.isEmpty())
+        setToolPath(file);
+}
+
+void PlanDialog::saveDialog() {
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Save the programme into"), {},
+        QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog);
+    if (!folder.isEmpty())
+        savePlan(folder);
+}
+
+bool PlanDialog::savePlan(const QString& folder, const QString& language) {
+    if (!plan_)
+        return false;
+    run::PlanOutputRequest request;
+    request.folder = folder.toStdString();
+    request.reportPath = (std::filesystem::path(request.folder) / "programme.pdf").string();
+    request.language = (language.isEmpty() ? text::uiLanguage() : language).toStdString();
+    request.planName = planName_.toStdString();
+    request.toolName = planTool_.name;
+    try {
+        run::writePlanOutputs(*plan_, inputs_, request);
+    } catch (const std::exception& e) {
+        fail(tr("Could not save: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    return true;
 }
 
 void PlanDialog::setLatitude(double degrees) {
@@ -124,11 +234,13 @@ void PlanDialog::setLatitude(double degrees) {
 }
 
 void PlanDialog::setInputs(const QString& planPath, double latitudeDeg, double toleranceHorizontal,
-                           double toleranceVertical, core::SurveyMode mode) {
+                           double toleranceVertical, core::SurveyMode mode,
+                           double toleranceAzimuthDeg) {
     path_->setText(planPath);
     latitude_->setValue(latitudeDeg);
     toleranceH_->setValue(toleranceHorizontal);
     toleranceV_->setValue(toleranceVertical);
+    toleranceA_->setValue(toleranceAzimuthDeg);
     mode_->setCurrentIndex(mode == core::SurveyMode::Point ? 0 : 1);
 }
 
@@ -143,31 +255,46 @@ bool PlanDialog::compute() {
     const bool had = plan_.has_value();
     plan_.reset();
     rows_.clear();
-    toleranceHorizontal_.reset();
-    toleranceVertical_.reset();
     error_.clear();
-    try {
-        const io::SurveyTable table = io::readSurveyTable(path_->text().toStdString());
-        core::PlanSettings s;
-        s.latitude = core::units::degToRad(latitude_->value());
-        s.mode =
-            mode_->currentIndex() == 0 ? core::SurveyMode::Point : core::SurveyMode::Continuous;
-        if (toleranceH_->value() > 0.0)
-            s.toleranceHorizontal = toleranceH_->value();
-        if (toleranceV_->value() > 0.0)
-            s.toleranceVertical = toleranceV_->value();
-        core::Result<core::SurveyPlan> result = core::planSurvey(table.stations(), tool_, s);
-        if (!result) {
-            error_ = text::Wording().message(result.errorMessage());  // in the user's language
-        } else {
-            plan_ = std::move(result).value();
-            rows_ = table.stations();
-            toleranceHorizontal_ = s.toleranceHorizontal;
-            toleranceVertical_ = s.toleranceVertical;
-        }
-    } catch (const std::exception& e) {
-        error_ = QString::fromStdString(e.what());
+    // The tool model file is read again (it may have changed since it was chosen): a bad one
+    // stops the plan with the CLI's words.
+    bool toolOk = true;
+    if (!toolPath_->text().isEmpty()) {
+        const bool quiet = property("quiet").toBool();
+        setProperty("quiet", true);
+        toolOk = setToolPath(toolPath_->text());
+        setProperty("quiet", quiet);
     }
+    if (toolOk) {
+        try {
+            const io::SurveyTable table = io::readSurveyTable(path_->text().toStdString());
+            run::PlanInputs in;  // as apsida-cli plan maps its options
+            in.latitudeDeg = latitude_->value();
+            in.mode =
+                mode_->currentIndex() == 0 ? core::SurveyMode::Point : core::SurveyMode::Continuous;
+            if (toleranceH_->value() > 0.0)
+                in.toleranceHorizontal = toleranceH_->value();
+            if (toleranceV_->value() > 0.0)
+                in.toleranceVertical = toleranceV_->value();
+            if (toleranceA_->value() > 0.0)
+                in.toleranceAzimuthDeg = toleranceA_->value();
+            core::Result<core::SurveyPlan> result =
+                core::planSurvey(table.stations(), tool(), run::planSettings(in));
+            if (!result) {
+                error_ = text::Wording().message(result.errorMessage());  // in the user's language
+            } else {
+                plan_ = std::move(result).value();
+                rows_ = table.stations();
+                inputs_ = in;
+                planTool_ = tool();
+                planName_ = QString::fromStdString(
+                    std::filesystem::path(path_->text().toStdString()).filename().string());
+            }
+        } catch (const std::exception& e) {
+            error_ = QString::fromStdString(e.what());
+        }
+    }
+    save_->setEnabled(plan_.has_value());
     if (!plan_) {
         table_->setRowCount(0);
         summary_->clear();
@@ -189,6 +316,7 @@ void PlanDialog::closePlan() {
     const bool had = plan_.has_value();
     plan_.reset();
     rows_.clear();
+    save_->setEnabled(false);
     table_->setRowCount(0);
     summary_->clear();
     verdict_->clear();
@@ -215,8 +343,8 @@ void PlanDialog::showComparison() {
                                           : QString());
         return;
     }
-    core::Result<core::PlanComparison> c =
-        core::comparePlanWithRun(*plan_, run_->result, toleranceHorizontal_, toleranceVertical_);
+    core::Result<core::PlanComparison> c = core::comparePlanWithRun(
+        *plan_, run_->result, inputs_.toleranceHorizontal, inputs_.toleranceVertical);
     if (!c) {
         comparisonVerdict_->setText(
             tr("The run states no accuracy over the plan's depths: nothing to compare."));
@@ -334,10 +462,25 @@ void PlanDialog::showResult() {
     QString verdict = plan_->meets
                           ? tr("The programme meets the tolerance.")
                           : tr("No programme within the tool's limits meets the tolerance.");
-    if (toleranceH_->value() > 0.0 || toleranceV_->value() > 0.0)
-        verdict += QLatin1Char(' ') + (e.binding == core::Binding::Vertical
-                                           ? tr("Binding: the TVD tolerance.")
-                                           : tr("Binding: the horizontal tolerance."));
+    if (inputs_.toleranceAzimuthDeg)
+        verdict +=
+            QLatin1Char(' ') + tr("Largest station σ azimuth %1° (at %2 m) against %3°.")
+                                   .arg(number(core::units::radToDeg(e.worstSigmaAzimuth), 3),
+                                        number(e.worstSigmaAzimuthDepth, 1),
+                                        number(*inputs_.toleranceAzimuthDeg, 3));
+    switch (e.binding) {
+        case core::Binding::Horizontal:
+            verdict += QLatin1Char(' ') + tr("Binding: the horizontal tolerance.");
+            break;
+        case core::Binding::Vertical:
+            verdict += QLatin1Char(' ') + tr("Binding: the TVD tolerance.");
+            break;
+        case core::Binding::Azimuth:
+            verdict += QLatin1Char(' ') + tr("Binding: the azimuth tolerance.");
+            break;
+        case core::Binding::None:
+            break;
+    }
     // The chance that the true error at TD lies within each tolerance given (SurveyPlanner.h).
     if (toleranceH_->value() > 0.0)
         verdict +=

@@ -1,9 +1,13 @@
 #pragma once
 // Tools ▸ Plan a survey: a planned path (the survey CSV `apsida-cli plan` reads), the latitude, the
-// tolerances, the mode and optionally a tool model in; the programme as a table (stations and
+// tolerances (horizontal and TVD at TD, each station's σ azimuth), the mode and the tool model (a
+// file, as `plan --tool` reads it; none: the project's) in; the programme as a table (stations and
 // spans, positions, dwell, formula, predicted σ_A, notes), the predicted accuracy at TD, the rig
-// time and the verdict out. The computation is core::planSurvey, the very code of
-// `apsida-cli plan`; a refused plan shows the CLI's FILE:LINE message.
+// time and the verdict out. The computation is core::planSurvey with run::planSettings, the very
+// code of `apsida-cli plan`; a refused plan or tool model shows the CLI's FILE:LINE message. Save
+// programme… writes programme.csv, predicted-accuracy.csv and programme.pdf (in the interface's
+// language) into a folder through run::writePlanOutputs, the CLI's writer: the same files, all or
+// none.
 //
 // The plan stays after the dialog is closed (the main window shows it in the 3D, plan and section
 // views) until "Close the plan" or a new plan replaces it; planChanged says when. With a processed
@@ -19,6 +23,7 @@
 #include "core/planning/SurveyPlanner.h"
 #include "core/sensor/ToolModel.h"
 #include "core/trajectory/SurveyStation.h"
+#include "run/PlanOutputs.h"
 
 namespace apsida::run {
 struct Run;
@@ -28,6 +33,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QTableWidget;
 
 namespace apsida::app {
@@ -39,9 +45,16 @@ class PlanDialog : public QDialog {
 
     /// Fills the inputs as the user would; a tolerance of 0 is "not bounded".
     void setInputs(const QString& planPath, double latitudeDeg, double toleranceHorizontal,
-                   double toleranceVertical, core::SurveyMode mode);
-    /// The tool model planned with (the open project's, or the data sheet).
-    void setTool(const core::ToolModel& tool) { tool_ = tool; }
+                   double toleranceVertical, core::SurveyMode mode,
+                   double toleranceAzimuthDeg = 0.0);
+    /// The tool model planned with when no file is chosen (the open project's, or the data sheet).
+    void setTool(const core::ToolModel& tool);
+    /// Chooses a tool model file (empty: the project's) and reads it as `plan --tool` does. False
+    /// when it cannot be read: the message (the CLI's FILE:LINE words) is shown in a box unless
+    /// "quiet" is set, kept in errorText(), and the project's model stays in use.
+    bool setToolPath(const QString& path);
+    /// The tool model the next plan uses.
+    [[nodiscard]] const core::ToolModel& tool() const;
     void setLatitude(double degrees);
     /// Plans with the inputs shown, on the calling thread. False on bad input: the message is
     /// shown in a box (unless the "quiet" property is set) and kept in errorText().
@@ -65,29 +78,44 @@ class PlanDialog : public QDialog {
     [[nodiscard]] QTableWidget& comparisonTable() { return *comparisonTable_; }
     [[nodiscard]] QString comparisonText() const;
 
+    /// Writes the plan's programme.csv, predicted-accuracy.csv and programme.pdf (in `language`,
+    /// "en" or "ru"; empty: the interface's) into `folder`, together. False without a plan or when
+    /// a file cannot be written (the message in a box unless "quiet", and in errorText()).
+    bool savePlan(const QString& folder, const QString& language = QString());
+
   signals:
     /// A plan was computed, replaced or closed.
     void planChanged();
 
   private:
     void browse();
+    void browseTool();
+    void saveDialog();
     void showResult();
+    void fail(const QString& message);
     void showComparison();
 
     QLineEdit* path_;
     QDoubleSpinBox* latitude_;
     QDoubleSpinBox* toleranceH_;
     QDoubleSpinBox* toleranceV_;
+    QDoubleSpinBox* toleranceA_;
     QComboBox* mode_;
+    QLineEdit* toolPath_;
+    QLabel* toolName_;
+    QPushButton* save_;
     QTableWidget* table_;
     QLabel* summary_;
     QLabel* verdict_;
     QTableWidget* comparisonTable_;
     QLabel* comparisonVerdict_;
-    core::ToolModel tool_ = core::defaultToolModel();
+    core::ToolModel tool_ = core::defaultToolModel();  ///< the project's
+    std::optional<core::ToolModel> fileTool_;          ///< read from toolPath_
     std::optional<core::SurveyPlan> plan_;
+    run::PlanInputs inputs_;    ///< the plan's
+    core::ToolModel planTool_;  ///< the plan's
+    QString planName_;          ///< the plan file's name
     std::vector<core::SurveyStation> rows_;
-    std::optional<double> toleranceHorizontal_, toleranceVertical_;
     std::shared_ptr<const run::Run> run_;
     std::optional<core::PlanComparison> comparison_;
     QString error_;

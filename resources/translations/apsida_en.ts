@@ -1271,6 +1271,58 @@ predicted</source>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The predicted 1σ azimuth of every station that has one (stations solved as vertical have none).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the project&apos;s tool model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tolerance, σ azimuth per station:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tool model (JSON):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save programme…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>programme.csv, predicted-accuracy.csv and programme.pdf into a folder, as apsida-cli plan writes them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a tool model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tool models (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the programme into</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Could not save: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest station σ azimuth %1° (at %2 m) against %3°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Binding: the azimuth tolerance.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>apsida::app::RunMessages</name>

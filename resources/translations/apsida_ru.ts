@@ -1323,6 +1323,58 @@ predicted</source>
         <source> m</source>
         <translation> м</translation>
     </message>
+    <message>
+        <source>The predicted 1σ azimuth of every station that has one (stations solved as vertical have none).</source>
+        <translation>Прогнозная σ азимута (1σ) каждой точки, где азимут определён (у точек, решённых как вертикальные, его нет).</translation>
+    </message>
+    <message>
+        <source>the project&apos;s tool model</source>
+        <translation>модель прибора проекта</translation>
+    </message>
+    <message>
+        <source>Tolerance, σ azimuth per station:</source>
+        <translation>Допуск, σ азимута каждой точки:</translation>
+    </message>
+    <message>
+        <source>Tool model (JSON):</source>
+        <translation>Модель прибора (JSON):</translation>
+    </message>
+    <message>
+        <source>Save programme…</source>
+        <translation>Сохранить программу…</translation>
+    </message>
+    <message>
+        <source>programme.csv, predicted-accuracy.csv and programme.pdf into a folder, as apsida-cli plan writes them</source>
+        <translation>programme.csv, predicted-accuracy.csv и programme.pdf в папку — те же файлы, что пишет apsida-cli plan</translation>
+    </message>
+    <message>
+        <source>not read</source>
+        <translation>не прочитана</translation>
+    </message>
+    <message>
+        <source>Choose a tool model</source>
+        <translation>Выбор модели прибора</translation>
+    </message>
+    <message>
+        <source>Tool models (*.json);;All files (*)</source>
+        <translation>Модели прибора (*.json);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <source>Save the programme into</source>
+        <translation>Сохранить программу в папку</translation>
+    </message>
+    <message>
+        <source>Could not save: %1</source>
+        <translation>Не удалось сохранить: %1</translation>
+    </message>
+    <message>
+        <source>Largest station σ azimuth %1° (at %2 m) against %3°.</source>
+        <translation>Наибольшая σ азимута точки %1° (на глубине %2 м) при допуске %3°.</translation>
+    </message>
+    <message>
+        <source>Binding: the azimuth tolerance.</source>
+        <translation>Определяющее ограничение: допуск по азимуту.</translation>
+    </message>
 </context>
 <context>
     <name>apsida::app::RunMessages</name>
