@@ -200,7 +200,8 @@ TEST(PlanCommand, BadInputExitsTwoWithTheLine) {
 TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
     if (std::system("command -v pdftotext >/dev/null 2>&1") != 0)
         GTEST_SKIP() << "poppler-utils not installed";
-    // The deviated well's programme has vertical stations (their formula is worded, not coded).
+    // The build's programme has vertical stations at its top (0.3-0.5 deg: their formula is
+    // worded, not coded).
     const auto words = [](const std::string& lang, const std::string& plan = "bystrinskoye-690") {
         const fs::path dir = freshDir("apsida-plan-lang-" + lang + "-" + plan);
         const std::string pdf = (dir / "plan.pdf").string();
@@ -209,7 +210,7 @@ TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
                 ? runCli({"plan", kPlans + plan + ".csv", "--latitude", "61.1", "--tolerance-h",
                           "1.1", "--tolerance-tvd", "1", "--out", dir.string(), "--report", pdf,
                           "--lang", lang})
-                : runCli({"plan", kPlans + plan + ".csv", "--latitude", "61", "--tolerance-h", "8",
+                : runCli({"plan", kPlans + plan + ".csv", "--latitude", "58", "--tolerance-h", "5",
                           "--out", dir.string(), "--report", pdf, "--lang", lang});
         EXPECT_EQ(run.exitCode, 0) << run.err;
         const std::string txt = (dir / "plan.txt").string();
@@ -225,7 +226,7 @@ TEST(PlanCommand, TheRussianProgrammeHasNoLatinWordOutsideTheAllowList) {
         return apsida::test::latinWordsOutside(
             text, apsida::test::latinWordsOf(plan + ".csv programme.csv"));
     };
-    for (const std::string plan : {"bystrinskoye-690", "deviated-2700"}) {
+    for (const std::string plan : {"bystrinskoye-690", "vertical-top-build-60"}) {
         const std::set<std::string> ru = words("ru", plan);
         std::string list;
         for (const std::string& w : ru)
