@@ -158,6 +158,11 @@ double bridgeResponse(const ContinuousResult& c, const BridgedStretch& b, double
     return kappa * length * (b.h0AtEnd != 0.0 ? h0 / b.h0AtEnd : 1.0);
 }
 
+/// The name of station k's own azimuth source (0-based k; the alignment split finds it by it).
+std::string stationAzimuthSource(std::size_t k) {
+    return "station " + std::to_string(k + 1) + " azimuth";
+}
+
 OneAxisErrorSource zeroSource(std::string name, std::size_t n) {
     return {std::move(name), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0, false};
 }
@@ -311,7 +316,7 @@ Result<OneAxisBudget> budgetAt(const RunSurvey& runSurvey, const ToolModel& tool
         if (!info[k])
             continue;
         if (info[k]->azimuthDefined && info[k]->azimuthOwn > 0.0) {
-            OneAxisErrorSource src = zeroSource("station " + std::to_string(k + 1) + " azimuth", n);
+            OneAxisErrorSource src = zeroSource(stationAzimuthSource(k), n);
             respond(
                 src, [&](std::size_t j) { return j == k ? info[k]->azimuthOwn : 0.0; }, noSpan);
             b.shared.push_back(std::move(src));
@@ -429,6 +434,34 @@ std::vector<PointSigma> pointSigmas(const OneAxisBudget& b) {
         out.push_back({std::sqrt(va), std::sqrt(vi), std::sqrt(ta), std::sqrt(ti)});
     }
     return out;
+}
+
+Result<OneAxisAlignmentSplit> oneAxisAlignmentSplit(const ProcessedRun& run,
+                                                    const ToolModel& tool) {
+    Result<OneAxisBudget> budget = oneAxisBudget(run, tool);
+    if (!budget)
+        return budget.failure();
+    const std::size_t stations = run.run.point.stations.size();
+    const auto isAlignment = [stations](const OneAxisErrorSource& src) {
+        for (std::size_t k = 0; k < stations; ++k)
+            if (src.name == stationAzimuthSource(k))
+                return true;
+        return false;
+    };
+    OneAxisBudget alignment = *budget, rest = *budget;
+    std::fill(alignment.randomAzimuth.begin(), alignment.randomAzimuth.end(), 0.0);
+    std::fill(alignment.randomInclination.begin(), alignment.randomInclination.end(), 0.0);
+    alignment.shared.clear();
+    rest.shared.clear();
+    for (const OneAxisErrorSource& src : budget->shared)
+        (isAlignment(src) ? alignment : rest).shared.push_back(src);
+    Result<OneAxisUncertainty> a = propagateOneAxis(alignment);
+    if (!a)
+        return a.failure();
+    Result<OneAxisUncertainty> r = propagateOneAxis(rest);
+    if (!r)
+        return r.failure();
+    return OneAxisAlignmentSplit{std::move(a->covariance), std::move(r->covariance)};
 }
 
 Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run, const ToolModel& tool,

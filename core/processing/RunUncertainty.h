@@ -50,6 +50,17 @@ Result<OneAxisBudget> oneAxisBudgetAtPoints(const RunSurvey& run, const ToolMode
 Result<OneAxisUncertainty> oneAxisUncertainty(const ProcessedRun& run, const ToolModel& tool,
                                               const OneAxisSettings& settings = {});
 
+/// The run's covariance split into two independent parts that sum to it (relative to the first
+/// point, per survey point): the stations' own azimuth errors — the alignment: each station's
+/// noise of its position means, accelerometers' fit and frame reading, carried along the spans it
+/// bounds as the closure weights it — and every other source (the tool's shared errors, which move
+/// the stations' azimuths and the integration alike, the drift estimates, the random walk, the
+/// bridges, the inclinations, the depth). Errors: those of oneAxisBudget.
+struct OneAxisAlignmentSplit {
+    std::vector<Eigen::Matrix3d> alignment, rest;
+};
+Result<OneAxisAlignmentSplit> oneAxisAlignmentSplit(const ProcessedRun& run, const ToolModel& tool);
+
 /// A survey point's 1σ under the budget [rad] (the root sum of squares of its independent and
 /// shared parts): what a run states per point; and the parts of it that are the tool's errors.
 struct PointSigma {

@@ -37,6 +37,7 @@
 #include "core/planning/ProgrammeSimulation.h"
 #include "core/planning/SurveyPlanner.h"
 #include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
 
 namespace {
 
@@ -174,52 +175,86 @@ Programme programmeOf(const std::string& name, const ProgrammeEvaluation& e, dou
 
 int paperCase(const Options& o) {
     // The paper's well (resources/plans/bystrinskoye-690.csv) and programme: an initial station
-    // at 10 m, continuous at 1 m/s to 680 m, a closing station there; five positions of 40 s.
+    // at 10 m, continuous at 1 m/s to 690 m (the paper's depth), a closing station there; five
+    // positions of 40 s.
     const std::vector<SurveyStation> plan = {
         {0, degToRad(5), degToRad(135)},    {60, degToRad(6), degToRad(137)},
         {150, degToRad(9), degToRad(142)},  {250, degToRad(14), degToRad(148)},
         {350, degToRad(19), degToRad(153)}, {450, degToRad(23), degToRad(156)},
         {550, degToRad(26), degToRad(158)}, {690, degToRad(27), degToRad(159)}};
+    const std::vector<double> depths{10.0, 690.0};
+    const StationProgramme programme{5, 40.0};
     ToolModel tool = defaultToolModel();
     if (o.rate > 0.0)
         tool.limits.sampleRate = o.rate;
     PlanSettings s;
     s.latitude = degToRad(61.1);
     Result<ProgrammeEvaluation> e =
-        evaluateContinuousProgramme(plan, {10.0, 680.0}, {5, 40.0}, 1.0, tool, s);
+        evaluateContinuousProgramme(plan, depths, programme, 1.0, tool, s);
     if (!e) {
         std::fprintf(stderr, "apsida_plan_check: %s\n", e.error().c_str());
         return 1;
     }
+    // The same simulated run the prediction is (its seed), its budget split: the stations' own
+    // azimuth errors (the alignment) and every other source.
+    Result<Scenario> sc = continuousProgrammeScenario(plan, depths, programme, 1.0, tool,
+                                                      s.latitude, s.predictionSeed);
+    Result<Simulation> sim = sc ? sc->simulate() : Result<Simulation>(Error{sc.error()});
+    if (!sim) {
+        std::fprintf(stderr, "apsida_plan_check: %s\n", sim.error().c_str());
+        return 1;
+    }
+    ProcessingSettings ps;
+    ps.tool = tool;
+    ps.run.latitude = s.latitude;
+    Result<ProcessedRun> run = processLog(sim->log, ps);
+    Result<OneAxisAlignmentSplit> split =
+        run ? oneAxisAlignmentSplit(*run, tool) : Result<OneAxisAlignmentSplit>(Error{run.error()});
+    if (!split || split->alignment.empty()) {
+        std::fprintf(stderr, "apsida_plan_check: the paper's run: %s\n",
+                     split ? "no survey" : split.error().c_str());
+        return 1;
+    }
+    const SurveyStation& last = run->trajectory.back().station;
+    const PointAccuracy total = e->accuracy.back().accuracy;
+    const PointAccuracy without = pointAccuracy(split->rest.back(), last.inclination, last.azimuth);
+    const PointAccuracy alignment =
+        pointAccuracy(split->alignment.back(), last.inclination, last.azimuth);
+    const double sumCheck =
+        (split->rest.back() + split->alignment.back() - run->positionCovariance.back()).norm();
+
     const PlannedStop& initial = e->stops.front();
-    Result<WellProfile> profile =
-        WellProfile::fromPoints(std::vector<ProfilePoint>{{0, degToRad(5), degToRad(135)},
-                                                          {60, degToRad(6), degToRad(137)},
-                                                          {150, degToRad(9), degToRad(142)},
-                                                          {250, degToRad(14), degToRad(148)},
-                                                          {350, degToRad(19), degToRad(153)},
-                                                          {450, degToRad(23), degToRad(156)},
-                                                          {550, degToRad(26), degToRad(158)},
-                                                          {690, degToRad(27), degToRad(159)}});
+    Result<WellProfile> profile = planWellProfile(plan);
     if (!profile)
         return 1;
-    const double reach = (profile->position(680.0) - profile->position(10.0)).head<2>().norm();
-    const PointAccuracy& td = e->accuracy.back().accuracy;
+    const double reach = (profile->position(690.0) - profile->position(10.0)).head<2>().norm();
     std::printf(
-        "paper's well, paper's programme (station at 10 m, 1 m/s to 680 m, closing station; "
+        "paper's well, paper's programme (station at 10 m, 1 m/s to 690 m, closing station; "
         "5 x 40 s), %g Hz:\n",
         tool.limits.sampleRate);
     std::printf(
-        "  predicted 95 %% horizontal at %.1f m: %.3f m x %.3f m (semi-axes), TVD +-%.3f m; "
-        "the paper: <= 1.1 m\n",
-        e->accuracy.back().measuredDepth, td.horizontal.semiMajor, td.horizontal.semiMinor,
-        td.vertical95);
+        "  predicted 95 %% horizontal at %.1f m: %.3f m x %.3f m (semi-axes), TVD +-%.3f m\n",
+        e->accuracy.back().measuredDepth, total.horizontal.semiMajor, total.horizontal.semiMinor,
+        total.vertical95);
     std::printf(
-        "  the initial alignment apart: sigma A of the initial station %.3f deg over a "
-        "horizontal reach of %.1f m: %.3f m at 95 %% if it stood alone\n",
+        "  without the stations' alignment (their own azimuth errors): %.3f m x %.3f m, TVD "
+        "+-%.3f m; the paper: <= 1.1 m\n",
+        without.horizontal.semiMajor, without.horizontal.semiMinor, without.vertical95);
+    std::printf(
+        "  the alignment alone (initial and closing stations' own azimuth errors, as the closure "
+        "weights them): %.3f m x %.3f m\n",
+        alignment.horizontal.semiMajor, alignment.horizontal.semiMinor);
+    std::printf(
+        "  sqrt(without^2 + alignment^2) of the semi-major axes: %.3f m against the total %.3f m "
+        "(the covariances add exactly: |rest + alignment - stated| = %.2e m^2)\n",
+        std::hypot(without.horizontal.semiMajor, alignment.horizontal.semiMajor),
+        total.horizontal.semiMajor, sumCheck);
+    std::printf(
+        "  open-ended, for comparison: sigma A of the initial station %.3f deg turning the whole "
+        "horizontal reach of %.1f m with nothing to close it: %.3f m at 95 %%\n",
         units::radToDeg(initial.sigmaAzimuth), reach,
         kEllipseScale95 * initial.sigmaAzimuth * reach);
-    return 0;
+    return sumCheck <= 1e-9 * std::max(1.0, run->positionCovariance.back().norm()) ? 0 : 1;
 }
 
 int usage() {

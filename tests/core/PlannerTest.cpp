@@ -16,6 +16,7 @@
 #include "core/planning/StationPrediction.h"
 #include "core/planning/SurveyPlanner.h"
 #include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
 #include "core/simulation/WellProfile.h"
 
 namespace apsida::core {
@@ -398,6 +399,49 @@ TEST(SurveyPlanner, TheAzimuthToleranceBoundsEveryStation) {
     EXPECT_EQ(none->programme.binding, Binding::Azimuth);
     EXPECT_EQ(none->limit, Limit::Dwell);
     EXPECT_GT(none->programme.ratio, 1.0);
+}
+
+// The run's covariance split into the stations' own azimuth errors (the alignment) and the rest:
+// the two add up to the stated covariance at every point, and neither exceeds the whole.
+TEST(SurveyPlanner, TheAlignmentSplitAddsUpToTheStatedCovariance) {
+    const ToolModel tool = defaultToolModel();
+    const std::vector<SurveyStation> plan = {{0.0, degToRad(5.0), degToRad(135.0)},
+                                             {350.0, degToRad(19.0), degToRad(153.0)},
+                                             {690.0, degToRad(27.0), degToRad(159.0)}};
+    for (const bool continuous : {false, true}) {
+        const std::vector<double> depths =
+            continuous ? std::vector<double>{10.0, 690.0} : std::vector<double>{10.0, 350.0, 690.0};
+        Result<Scenario> sc =
+            continuous
+                ? continuousProgrammeScenario(plan, depths, {5, 40.0}, 1.0, tool, degToRad(61.1), 1)
+                : pointProgrammeScenario(plan, depths, {5, 40.0}, tool, degToRad(61.1), 1);
+        ASSERT_TRUE(sc) << sc.error();
+        Result<Simulation> sim = sc->simulate();
+        ASSERT_TRUE(sim) << sim.error();
+        ProcessingSettings settings;
+        settings.tool = tool;
+        settings.run.latitude = degToRad(61.1);
+        Result<ProcessedRun> run = processLog(sim->log, settings);
+        ASSERT_TRUE(run) << run.error();
+        Result<OneAxisAlignmentSplit> split = oneAxisAlignmentSplit(*run, tool);
+        ASSERT_TRUE(split) << split.error();
+        ASSERT_EQ(split->alignment.size(), run->positionCovariance.size());
+        ASSERT_EQ(split->rest.size(), run->positionCovariance.size());
+        for (std::size_t i = 0; i < split->alignment.size(); ++i) {
+            const Eigen::Matrix3d& stated = run->positionCovariance[i];
+            EXPECT_LE((split->alignment[i] + split->rest[i] - stated).norm(),
+                      1e-9 * std::max(1.0, stated.norm()))
+                << (continuous ? "continuous" : "point") << " point " << i;
+        }
+        const Eigen::Matrix3d& a = split->alignment.back();
+        const Eigen::Matrix3d& r = split->rest.back();
+        const Eigen::Matrix3d& t = run->positionCovariance.back();
+        const double ha = a(0, 0) + a(1, 1), hr = r(0, 0) + r(1, 1), ht = t(0, 0) + t(1, 1);
+        EXPECT_GT(ha, 0.0);
+        EXPECT_GT(hr, 0.0);
+        EXPECT_LT(ha, ht);
+        EXPECT_LT(hr, ht);
+    }
 }
 
 }  // namespace
