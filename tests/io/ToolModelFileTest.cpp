@@ -74,6 +74,24 @@ TEST(ToolModelFile, TheShippedDataSheetIsTheDefault) {
             << e.section << "/" << e.key;
 }
 
+// The tool the planner's Monte Carlo evidence ran (docs/ACCURACY.md, `apsida_plan_check --rate
+// 10`): the data sheet at 10 Hz, key by key, so that `apsida-cli plan --tool` with it prints the
+// very programmes that evidence checked.
+TEST(ToolModelFile, TheShippedTenHertzToolIsTheDataSheetAtTenHertz) {
+    const core::ToolModel shipped =
+        readToolModel(std::string(APSIDA_RESOURCES_DIR) + "/tools/datasheet-1ax-10hz.json");
+    core::ToolModel expected = core::defaultToolModel();
+    expected.limits.sampleRate = 10.0;
+    EXPECT_EQ(shipped.limits.sampleRate, 10.0);
+    const auto a = toolModelEntries(shipped);
+    const auto b = toolModelEntries(expected);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_NEAR(a[i].value, b[i].value, 1e-12 * std::max(1.0, std::abs(b[i].value)))
+            << a[i].section << "/" << a[i].key;
+    EXPECT_EQ(shipped.name, "apsida-1ax-10hz");
+}
+
 TEST(ToolModelFile, KeysLeftOutTakeTheDataSheet) {
     const std::string path = writeTemp(
         "apsida-tool-partial.json",
