@@ -16,6 +16,8 @@
 #include "core/planning/StationPrediction.h"
 #include "core/planning/SurveyPlanner.h"
 #include "core/processing/Processing.h"
+#include "core/processing/RunUncertainty.h"
+#include "core/simulation/WellProfile.h"
 
 namespace apsida::core {
 namespace {
@@ -321,6 +323,125 @@ TEST(SurveyPlanner, ChanceWithinVertical) {
     EXPECT_NEAR(
         chanceWithinVertical(evaluationWith(1, 1, 0, kNormalScale95, {0, 0, 0}), kNormalScale95),
         0.95, 1e-6);
+}
+
+// The bundled vertical-top-build-60 plan (resources/plans): 0.8° at 500 m, 1.5° at 800 m. The
+// planned path between two rows stays within their values (a natural spline fell to 0.25° at
+// 600–700 m, and the planner called the stations there vertical where the plan says about 1°).
+const std::vector<SurveyStation> kBuildPlan = {
+    {0, degToRad(0.3), degToRad(200)},   {500, degToRad(0.8), degToRad(210)},
+    {800, degToRad(1.5), degToRad(215)}, {1000, degToRad(10), degToRad(220)},
+    {1300, degToRad(35), degToRad(222)}, {1600, degToRad(60), degToRad(224)},
+    {2200, degToRad(60), degToRad(225)}};
+
+TEST(SurveyPlanner, ThePlannedPathStaysWithinItsRows) {
+    Result<WellProfile> path = planWellProfile(kBuildPlan);
+    ASSERT_TRUE(path) << path.error();
+    for (std::size_t i = 0; i + 1 < kBuildPlan.size(); ++i) {
+        const SurveyStation &a = kBuildPlan[i], &b = kBuildPlan[i + 1];
+        const double lo = std::min(a.inclination, b.inclination) - 1e-12;
+        const double hi = std::max(a.inclination, b.inclination) + 1e-12;
+        const double azLo = std::min(a.azimuth, b.azimuth) - 1e-12;
+        const double azHi = std::max(a.azimuth, b.azimuth) + 1e-12;
+        for (double md = a.measuredDepth; md <= b.measuredDepth; md += 5.0) {
+            const ProfileAttitude at = path->attitude(md);
+            EXPECT_GE(at.inclination, lo) << md << " m";
+            EXPECT_LE(at.inclination, hi) << md << " m";
+            EXPECT_GE(at.azimuth, azLo) << md << " m";
+            EXPECT_LE(at.azimuth, azHi) << md << " m";
+        }
+    }
+    // The stations at 600 and 700 m take the plan's inclination there, not a vertical one.
+    PlanSettings s;
+    s.latitude = degToRad(58.0);
+    Result<ProgrammeEvaluation> e = evaluatePointProgramme(
+        kBuildPlan, stationDepths(0.0, 2200.0, 100.0), {5, 120.0}, defaultToolModel(), s);
+    ASSERT_TRUE(e) << e.error();
+    for (const PlannedStop& stop : e->stops) {
+        if (stop.measuredDepth > 450.0 && stop.measuredDepth < 850.0) {
+            EXPECT_NE(stop.formula, AzimuthFormula::Vertical) << stop.measuredDepth << " m";
+        }
+    }
+}
+
+// The azimuth tolerance: a programme whose largest predicted station σ azimuth exceeds it fails,
+// the azimuth named as the binding constraint; a loose one binds nothing more than before.
+TEST(SurveyPlanner, TheAzimuthToleranceBoundsEveryStation) {
+    const ToolModel tool = defaultToolModel();
+    const auto plan = straightPlan(30.0, 120.0);
+    PlanSettings s;
+    s.latitude = degToRad(60.0);
+    s.toleranceHorizontal = 1000.0;
+    Result<SurveyPlan> loose = planSurvey(plan, tool, s);
+    ASSERT_TRUE(loose) << loose.error();
+    ASSERT_TRUE(loose->meets);
+    const ProgrammeEvaluation& cheap = loose->programme;
+    ASSERT_GT(cheap.worstSigmaAzimuth, 0.0);
+    for (const PlannedStop& stop : cheap.stops)
+        EXPECT_LE(stop.sigmaAzimuth, cheap.worstSigmaAzimuth);
+
+    // 0.7 of the cheapest programme's worst σ: a longer dwell is needed, and the azimuth binds.
+    s.toleranceAzimuth = 0.7 * cheap.worstSigmaAzimuth;
+    Result<SurveyPlan> tight = planSurvey(plan, tool, s);
+    ASSERT_TRUE(tight) << tight.error();
+    ASSERT_TRUE(tight->meets);
+    EXPECT_LE(tight->programme.worstSigmaAzimuth, *s.toleranceAzimuth);
+    EXPECT_GT(tight->programme.stops.front().programme.dwell, cheap.stops.front().programme.dwell);
+    EXPECT_EQ(tight->programme.binding, Binding::Azimuth);
+    ASSERT_TRUE(tight->shorterDwell);
+    EXPECT_GT(tight->shorterDwell->worstSigmaAzimuth, *s.toleranceAzimuth);
+    EXPECT_FALSE(tight->shorterDwell->meets);
+    // Beyond any dwell: no programme meets, the azimuth binding, the dwell the limit.
+    s.toleranceAzimuth = 1e-4 * cheap.worstSigmaAzimuth;
+    Result<SurveyPlan> none = planSurvey(plan, tool, s);
+    ASSERT_TRUE(none) << none.error();
+    EXPECT_FALSE(none->meets);
+    EXPECT_EQ(none->programme.binding, Binding::Azimuth);
+    EXPECT_EQ(none->limit, Limit::Dwell);
+    EXPECT_GT(none->programme.ratio, 1.0);
+}
+
+// The run's covariance split into the stations' own azimuth errors (the alignment) and the rest:
+// the two add up to the stated covariance at every point, and neither exceeds the whole.
+TEST(SurveyPlanner, TheAlignmentSplitAddsUpToTheStatedCovariance) {
+    const ToolModel tool = defaultToolModel();
+    const std::vector<SurveyStation> plan = {{0.0, degToRad(5.0), degToRad(135.0)},
+                                             {350.0, degToRad(19.0), degToRad(153.0)},
+                                             {690.0, degToRad(27.0), degToRad(159.0)}};
+    for (const bool continuous : {false, true}) {
+        const std::vector<double> depths =
+            continuous ? std::vector<double>{10.0, 690.0} : std::vector<double>{10.0, 350.0, 690.0};
+        Result<Scenario> sc =
+            continuous
+                ? continuousProgrammeScenario(plan, depths, {5, 40.0}, 1.0, tool, degToRad(61.1), 1)
+                : pointProgrammeScenario(plan, depths, {5, 40.0}, tool, degToRad(61.1), 1);
+        ASSERT_TRUE(sc) << sc.error();
+        Result<Simulation> sim = sc->simulate();
+        ASSERT_TRUE(sim) << sim.error();
+        ProcessingSettings settings;
+        settings.tool = tool;
+        settings.run.latitude = degToRad(61.1);
+        Result<ProcessedRun> run = processLog(sim->log, settings);
+        ASSERT_TRUE(run) << run.error();
+        Result<OneAxisAlignmentSplit> split = oneAxisAlignmentSplit(*run, tool);
+        ASSERT_TRUE(split) << split.error();
+        ASSERT_EQ(split->alignment.size(), run->positionCovariance.size());
+        ASSERT_EQ(split->rest.size(), run->positionCovariance.size());
+        for (std::size_t i = 0; i < split->alignment.size(); ++i) {
+            const Eigen::Matrix3d& stated = run->positionCovariance[i];
+            EXPECT_LE((split->alignment[i] + split->rest[i] - stated).norm(),
+                      1e-9 * std::max(1.0, stated.norm()))
+                << (continuous ? "continuous" : "point") << " point " << i;
+        }
+        const Eigen::Matrix3d& a = split->alignment.back();
+        const Eigen::Matrix3d& r = split->rest.back();
+        const Eigen::Matrix3d& t = run->positionCovariance.back();
+        const double ha = a(0, 0) + a(1, 1), hr = r(0, 0) + r(1, 1), ht = t(0, 0) + t(1, 1);
+        EXPECT_GT(ha, 0.0);
+        EXPECT_GT(hr, 0.0);
+        EXPECT_LT(ha, ht);
+        EXPECT_LT(hr, ht);
+    }
 }
 
 }  // namespace
