@@ -37,35 +37,41 @@ double SensorErrors::unitDraw(bool heavyTails, std::mt19937_64& rng) {
 }
 
 SensorErrors SensorErrors::draw(const SensorErrorMagnitudes& m, std::mt19937_64& rng) {
-    std::normal_distribution<double> gauss(0.0, 1.0);
     SensorErrors e;
     e.calibration = m.calibration;
-    e.gyroBias = m.gyroBiasSigma * gauss(rng);
-    e.gyroTrend = m.gyroTrendSigma * gauss(rng);
-    e.gyroScale = m.gyroScaleSigma * gauss(rng);
-    for (int i = 0; i < 3; ++i) {
-        e.accelBias(i) = m.accelBiasSigma * gauss(rng);
-        e.accelScale(i) = m.accelScaleSigma * gauss(rng);
-    }
-    e.gyroRandomWalk = m.gyroRandomWalk;
-    e.accelNoise = m.accelNoise;
-    e.frameQuantum = m.frameQuantum;
-    e.referenceTemperature = m.referenceTemperature;
-    e.gyroInstabilityTime = m.gyroInstabilityTime;
     e.heavyTails = m.heavyTails;
-    // The real tool's sources, after the idealised ones so that those draw as before. Each has
-    // its σ spread by a factor of its own; a source of σ 0 takes nothing from rng.
+    // Every source of the data sheet is drawn the same way: its σ times a spread factor of its own
+    // (uniform in [spreadMin, spreadMax] per run), times a unit draw from the normal law or from
+    // t(5) at unit variance. The idealised tool's sources take their unit draws first, in their
+    // old order, and their spread factors last, after the real tool's sources: with no spread and
+    // normal draws the sequence taken from rng is the one it always was.
     const bool spread = m.spreadMax > m.spreadMin;
     std::uniform_real_distribution<double> factor(m.spreadMin, m.spreadMax);
-    const auto sigmaOf = [&](double sigma) {
+    const auto factorOf = [&](double sigma) {
         if (sigma == 0.0)
             return 0.0;
-        return spread ? sigma * factor(rng) : sigma * m.spreadMin;
+        return spread ? factor(rng) : m.spreadMin;
     };
+    const auto sigmaOf = [&](double sigma) { return sigma * factorOf(sigma); };
     const auto value = [&](double sigma) {
         const double s = sigmaOf(sigma);
         return s == 0.0 ? 0.0 : s * unitDraw(m.heavyTails, rng);
     };
+    // One normal distribution for these (it keeps the second of each pair it makes), as before.
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const auto unit = [&] { return m.heavyTails ? unitDraw(true, rng) : gauss(rng); };
+    const double uBias = unit();
+    const double uTrend = unit();
+    const double uScale = unit();
+    Eigen::Vector3d uAccelBias, uAccelScale;
+    for (int i = 0; i < 3; ++i) {
+        uAccelBias(i) = unit();
+        uAccelScale(i) = unit();
+    }
+    e.frameQuantum = m.frameQuantum;
+    e.referenceTemperature = m.referenceTemperature;
+    e.gyroInstabilityTime = m.gyroInstabilityTime;
+    // The real tool's sources; a source of σ 0 takes nothing from rng.
     e.gyroInstabilitySigma = sigmaOf(m.gyroInstabilitySigma);
     e.gyroTemperatureCoefficient = value(m.gyroTemperatureCoefficient);
     for (int i = 0; i < 3; ++i)
@@ -76,6 +82,17 @@ SensorErrors SensorErrors::draw(const SensorErrorMagnitudes& m, std::mt19937_64&
     e.depthScale = value(m.depthScaleSigma);
     e.depthOffset = value(m.depthOffsetSigma);
     e.gyroScaleTemperature = value(m.gyroScaleTemperatureSigma);
+    // The idealised tool's sources' spread factors (the white noises' σ too: the ARW and the
+    // accelerometers' noise per sample, whose draws SensorModel makes from the same law).
+    e.gyroBias = sigmaOf(m.gyroBiasSigma) * uBias;
+    e.gyroTrend = sigmaOf(m.gyroTrendSigma) * uTrend;
+    e.gyroScale = sigmaOf(m.gyroScaleSigma) * uScale;
+    for (int i = 0; i < 3; ++i) {
+        e.accelBias(i) = sigmaOf(m.accelBiasSigma) * uAccelBias(i);
+        e.accelScale(i) = sigmaOf(m.accelScaleSigma) * uAccelScale(i);
+    }
+    e.gyroRandomWalk = sigmaOf(m.gyroRandomWalk);
+    e.accelNoise = sigmaOf(m.accelNoise);
     return e;
 }
 
@@ -86,6 +103,11 @@ SensorModel::SensorModel(const SensorErrors& errors, double sampleInterval, std:
         instabilityDrive_ =
             errors_.gyroInstabilitySigma * std::sqrt(1.0 - instabilityDecay_ * instabilityDecay_);
     }
+}
+
+double SensorModel::unit() {
+    // t(5) at unit variance for a heavy-tailed tool (SensorErrors::unitDraw), else the normal law.
+    return errors_.heavyTails ? student_(rng_) * kStudentScale : gauss_(rng_);
 }
 
 double SensorModel::gyro(const Eigen::Vector3d& rate, const Eigen::Vector3d& trueForce, double time,
@@ -99,13 +121,13 @@ double SensorModel::gyro(const Eigen::Vector3d& rate, const Eigen::Vector3d& tru
     if (e.gyroInstabilitySigma > 0.0) {
         // Stationary from the start: the first sample draws from the steady state.
         instability_ = started_
-                           ? instabilityDecay_ * instability_ + instabilityDrive_ * gauss_(rng_)
-                           : e.gyroInstabilitySigma * gauss_(rng_);
+                           ? instabilityDecay_ * instability_ + instabilityDrive_ * unit()
+                           : e.gyroInstabilitySigma * unit();
         started_ = true;
         w += instability_;
     }
     if (gyroSigma_ > 0.0)
-        w += gyroSigma_ * gauss_(rng_);
+        w += gyroSigma_ * unit();
     return (1.0 + e.calibration.scaleFactor) * w;
 }
 
@@ -114,7 +136,7 @@ Eigen::Vector3d SensorModel::accel(const Eigen::Vector3d& trueForce) {
         trueForce.cwiseProduct(Eigen::Vector3d::Ones() + errors_.accelScale) + errors_.accelBias;
     if (errors_.accelNoise > 0.0) {
         for (int i = 0; i < 3; ++i)
-            n(i) += errors_.accelNoise * gauss_(rng_);
+            n(i) += errors_.accelNoise * unit();
     }
     return n;
 }

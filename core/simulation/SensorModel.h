@@ -65,10 +65,12 @@ struct SensorErrorMagnitudes {
     double gyroScaleTemperatureSigma = 0.0;
 
     // How a tool is drawn.
-    /// Each source's σ is multiplied by a factor drawn uniformly in [spreadMin, spreadMax] per run
-    /// (1, 1: the σ as given).
+    /// Each source's σ — every one above, the white noises' (ARW, accelerometer noise) and the
+    /// instability's included — is multiplied by a factor of its own drawn uniformly in
+    /// [spreadMin, spreadMax] per run (1, 1: the σ as given; 2, 2: every σ doubled).
     double spreadMin = 1.0, spreadMax = 1.0;
-    /// Draw from Student's t with 5 degrees of freedom scaled to the same σ (heavier tails)
+    /// Draw every source — the per-run values, the per-position indexing and the per-sample white
+    /// noises — from Student's t with 5 degrees of freedom scaled to the same σ (heavier tails)
     /// instead of the normal law.
     bool heavyTails = false;
 
@@ -97,7 +99,10 @@ struct SensorErrors {
     double misalignmentY = 0.0;                                      ///< m_y [rad]
     double misalignmentZ = 0.0;                                      ///< m_z [rad]
     double frameIndexingSigma = 0.0;    ///< this tool's σ per position [rad] (spread applied)
-    bool heavyTails = false;            ///< the per-position indexing errors drawn from t(5)
+    /// Heavy tails: the per-position indexing errors and the per-sample white noises (ARW,
+    /// accelerometer noise, the instability's drive) drawn from t(5) at their σ, as the per-run
+    /// values were.
+    bool heavyTails = false;
     double depthScale = 0.0;            ///< s_d [1]
     double depthOffset = 0.0;           ///< d0 [m]
     double gyroScaleTemperature = 0.0;  ///< k_ST [1/°C]
@@ -105,9 +110,9 @@ struct SensorErrors {
     /// A perfect probe: no error at all, no calibration.
     static SensorErrors none() { return {}; }
     /// Draws the random errors (zero mean, the σ given, each spread and drawn as the magnitudes
-    /// say) from rng; the ARW, the accelerometer noise, the quantisation step and the calibration
-    /// are copied. A source of σ 0 takes nothing from rng, so that the idealised tool draws as it
-    /// always did.
+    /// say) from rng; the ARW's and the accelerometer noise's σ are spread likewise, the
+    /// quantisation step and the calibration copied. A source of σ 0 takes nothing from rng, and
+    /// with no spread and normal draws the idealised tool draws as it always did.
     static SensorErrors draw(const SensorErrorMagnitudes& magnitudes, std::mt19937_64& rng);
 
     /// A unit-variance draw: normal, or Student's t(5) scaled by √(3/5).
@@ -142,6 +147,11 @@ class SensorModel {
     bool started_ = false;
     std::mt19937_64 rng_;
     std::normal_distribution<double> gauss_{0.0, 1.0};
+    std::student_t_distribution<double> student_{5.0};
+    static constexpr double kStudentScale = 0.7745966692414834;  ///< √(3/5)
+
+    /// A unit-variance draw per sample (white noises, the instability's drive).
+    double unit();
 };
 
 }  // namespace apsida::core
