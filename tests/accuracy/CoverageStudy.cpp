@@ -21,7 +21,9 @@
 // The coverage: the share of truths inside the stated 95 % horizontal ellipse (d² ≤ χ²₂(0.95)),
 // inside ± 1.96σ of TVD and of azimuth, and the rms of the normalised distances (Mahalanobis/√2 in
 // plan, error/σ in TVD and azimuth). Variants: each source's σ spread 0.7…1.3× per run
-// (--spread), Student-t(5) draws (--heavy), a source the budget does not model (--unmodelled, a
+// (--spread), Student-t(5) draws (--heavy) — every source of the data sheet, the per-run values,
+// the indexing per position and the white noises per sample (SensorErrors::draw) — a source the
+// budget does not model (--unmodelled, a
 // temperature-dependent gyro scale factor in ppm/°C), only some sources (--only).
 //
 // It prints one summary line per kind and, with --csv, one row per scored quantity. Exit code 0;
