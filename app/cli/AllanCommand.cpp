@@ -1,6 +1,7 @@
 #include "AllanCommand.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <string>
 
@@ -64,10 +65,13 @@ int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream
             << " s; the dwell is held to " << formatFixed(options.minDwell, 0) << "..."
             << formatFixed(options.maxDwell, 0) << " s\n";
     if (!options.saveToolPath.empty()) {
-        const core::ToolModel tool =
+        core::ToolModel tool =
             toolFromAllan(options.base, a.randomWalk(), c.biasInstability, c.tauAtMinimum);
+        tool.name = options.saveToolName.empty()
+                        ? std::filesystem::path(options.logPath).stem().string()
+                        : options.saveToolName;
         io::writeToolModel(options.saveToolPath, tool);
-        log << "allan: tool model written to " << options.saveToolPath << ": ARW "
+        log << "allan: tool model " << tool.name << " written to " << options.saveToolPath << ": ARW "
             << formatFixed(a.randomWalk(), 6) << " deg/sqrt(h), Gauss-Markov sigma "
             << formatFixed(c.biasInstability / 0.62, 6) << " deg/h (B / 0.62) at tau "
             << formatFixed(c.tauAtMinimum / 1.9, 1) << " s (tau_A / 1.9)\n";

@@ -36,6 +36,10 @@ struct AllanCommandOptions {
     /// σ = B / 0.62 at τ = τ_A / 1.9, τ_A the τ of the minimum), written for `plan --tool`,
     /// `process --tool` and `uncertainty --tool`.
     std::string saveToolPath;
+    /// `--name NAME`: the saved tool model's name; empty: the record's file name without its
+    /// extension (a measured tool is named after its record, never after the data sheet it
+    /// started from).
+    std::string saveToolName;
     core::ToolModel base;  ///< `--tool FILE.json`, or the data sheet
 };
 

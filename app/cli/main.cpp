@@ -147,6 +147,9 @@ int main(int argc, char** argv) {
     allanCmd->add_option("--save-tool", allan.saveToolPath,
                          "write a tool model JSON with this record's ARW and bias instability "
                          "(Gauss-Markov sigma = B/0.62, tau = tau_A/1.9; GYRO only)");
+    allanCmd->add_option("--name", allan.saveToolName,
+                         "the name of the tool model --save-tool writes (default: the record's "
+                         "file name without its extension)");
     std::string allanTool;
     allanCmd->add_option("--tool", allanTool, "the tool model --save-tool starts from");
 

@@ -5,7 +5,9 @@
 // share nothing else: the simulator draws a tool from it and makes the raw signals
 // (core/simulation), the error budget propagates its magnitudes to the stated σ, ellipses and
 // TVD intervals (core/station, core/continuous, core/processing/RunUncertainty). The propagating
-// model is `apsida-1ax`; this is its input.
+// model is `apsida-1ax`; this is its input, and its name is never that one's: the shipped data
+// sheet is `datasheet-1ax`, a tool measured by `apsida-cli allan --save-tool` is named after its
+// record.
 //
 // Units are SI inside (rad, rad/s, m, s); io/ToolModelFile reads and writes it as JSON in the
 // trade's units (°/h, °/√h, ppm, degrees, metres).
@@ -69,8 +71,9 @@ struct OperationalLimits {
 
 struct ToolModel {
     /// An identifier the passport and result.json print (a file's "name"); the defaults are codes,
-    /// not sentences, so they read the same in every language.
-    std::string name = "apsida-1ax";
+    /// not sentences, so they read the same in every language. The data sheet's is
+    /// `datasheet-1ax` (not `apsida-1ax`: that is the error model that propagates it).
+    std::string name = "datasheet-1ax";
     GyroDataSheet gyro;
     AccelerometerDataSheet accelerometers;
     FrameDataSheet frame;

@@ -141,6 +141,14 @@ TEST(AllanCommand, SaveToolWritesTheRecordsGyroIntoAToolModel) {
     EXPECT_GT(jsonNumber(text, "instability_tau_s"), 0.0);
     // The rest is the data sheet's.
     EXPECT_NEAR(jsonNumber(text, "bias_deg_per_h"), 0.033, 1e-9);
+    // A measured tool is named after its record, not after the data sheet (datasheet-1ax) nor the
+    // error model (apsida-1ax); --name names it otherwise.
+    EXPECT_NE(text.find("\"name\": \"apsida-allan-save-tool\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("1ax"), std::string::npos) << text;
+    const CliRun named =
+        runCli({"allan", log, "--save-tool", json.string(), "--name", "gyro-b 17 bench"});
+    ASSERT_EQ(named.exitCode, 0) << named.err;
+    EXPECT_NE(readText(json.string()).find("\"name\": \"gyro-b 17 bench\""), std::string::npos);
 
     const fs::path out = fs::temp_directory_path() / "apsida-allan-plan";
     fs::remove_all(out);

@@ -66,6 +66,8 @@ TEST(ToolModelFile, TheShippedDataSheetIsTheDefault) {
         EXPECT_NEAR(a[i].value, b[i].value, 1e-12 * std::max(1.0, std::abs(b[i].value)))
             << a[i].section << "/" << a[i].key;
     EXPECT_EQ(shipped.name, core::defaultToolModel().name);
+    // The data sheet is named apart from the error model that propagates it (apsida-1ax).
+    EXPECT_EQ(shipped.name, "datasheet-1ax");
     // ... and it names every key the reader knows.
     const nlohmann::json j = nlohmann::json::parse(
         std::ifstream(std::string(APSIDA_RESOURCES_DIR) + "/tools/datasheet-1ax.json"));
