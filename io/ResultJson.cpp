@@ -200,9 +200,12 @@ json continuous(const core::ContinuousSpanReport& c) {
 }
 
 json settingsJson(const core::ProcessingSettings& s) {
-    const core::PointSurveySettings& p = s.run.point;
+    // The settings the processing used: the error budget is the tool model's (processLog), not the
+    // one settings.run carried in.
+    const core::RunSettings used = core::effectiveRunSettings(s);
+    const core::PointSurveySettings& p = used.point;
     const core::SegmentationSettings& g = p.segmentation;
-    const core::ContinuousSettings& c = s.run.continuous;
+    const core::ContinuousSettings& c = used.continuous;
     json overrides = json::array();
     for (const auto& [i, o] : p.overrides) {
         overrides.push_back(

@@ -6,13 +6,18 @@ namespace apsida::core {
 
 ProcessingSettings::ProcessingSettings() = default;
 
-Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings) {
+RunSettings effectiveRunSettings(const ProcessingSettings& settings) {
     // The tool model's data sheet is the stations' budget (and the continuous spans', and the
-    // position uncertainty's below).
+    // position uncertainty's in processLog).
     RunSettings runSettings = settings.run;
     runSettings.point.station.budget = ErrorBudget::fromToolModel(settings.tool);
     runSettings.continuous.gyroErrors = settings.tool.gyro;
     runSettings.continuous.latitudeSigma = settings.tool.latitudeSigma;
+    return runSettings;
+}
+
+Result<ProcessedRun> processLog(const RawLog& log, const ProcessingSettings& settings) {
+    const RunSettings runSettings = effectiveRunSettings(settings);
     Result<RunSurvey> run = processRun(log, runSettings);
     if (!run)
         return run.failure();

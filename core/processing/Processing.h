@@ -56,6 +56,11 @@ struct ProcessedRun {
     Messages uncertaintyNote;
 };
 
+/// The run settings processLog processes with: settings.run with the stations' error budget and
+/// the continuous spans' gyro errors taken from settings.tool (ErrorBudget::fromToolModel). What
+/// the run's outputs report as the budget used (result.json's settings.errorBudget).
+RunSettings effectiveRunSettings(const ProcessingSettings& settings);
+
 /// Processes the run, then its trajectory, comparison, QC and position uncertainty. A run whose
 /// uncertainty cannot be propagated is still returned (positionCovariance empty, the reason in
 /// uncertaintyNote): the passport then says the accuracy is not stated, never a zero.

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -135,6 +137,47 @@ TEST(ProcessCommand, TrajectoryCarriesTheOneAxisEllipses) {
         run.out.find("uncertainty apsida-1ax at MD 2600.0 m: 95 % horizontal ellipse " + last),
         std::string::npos)
         << run.out;
+}
+
+// result.json records the budget the processing used: the --tool file's magnitudes (every one
+// unlike the data sheet's), not the run settings' budget before the tool model was applied; it
+// names the tool model.
+TEST(ProcessCommand, ResultJsonRecordsTheToolModelsBudget) {
+    const fs::path out = freshDir("apsida-process-tool-budget");
+    const fs::path tool = out / "tool-x.json";
+    std::ofstream(tool) << R"({"format": "apsida-tool-model", "version": 1, "name": "tool-x",
+  "gyro": {"instability_deg_per_h": 0.07, "instability_tau_s": 450,
+           "g_sensitivity_deg_per_h_per_g": 0.009, "scale_factor_ppm": 350,
+           "misalignment_y_deg": 0.12},
+  "accelerometers": {"bias_g": 0.0004, "scale_factor_ppm": 650},
+  "frame": {"quantum_deg": 0.1},
+  "latitude_sigma_deg": 0.002})";
+    const CliRun run = runCli({"process", kSample + ".las", "--tool", tool.string(), "--out",
+                               (out / "run").string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const nlohmann::json doc =
+        nlohmann::json::parse(readText((out / "run" / "result.json").string()));
+    const nlohmann::json& b = doc["settings"]["errorBudget"];
+    EXPECT_NEAR(b["instability_deg_per_h"].get<double>(), 0.07, 1e-9);
+    EXPECT_NEAR(b["instabilityTime_s"].get<double>(), 450.0, 1e-9);
+    EXPECT_NEAR(b["gSensitivity_deg_per_h_per_g"].get<double>(), 0.009, 1e-9);
+    EXPECT_NEAR(b["gyroScaleSigma"].get<double>(), 350e-6, 1e-12);
+    EXPECT_NEAR(b["misalignmentY_deg"].get<double>(), 0.12, 1e-9);
+    EXPECT_NEAR(b["accelBiasSigma_g"].get<double>(), 0.0004, 1e-12);
+    EXPECT_NEAR(b["accelScaleSigma"].get<double>(), 650e-6, 1e-12);
+    EXPECT_NEAR(b["latitudeSigma_deg"].get<double>(), 0.002, 1e-12);
+    EXPECT_NEAR(b["frameAngleSigma_deg"].get<double>(), 0.1 / std::sqrt(12.0), 1e-9);
+    EXPECT_EQ(doc["settings"]["toolModel"]["name"], "tool-x");
+    EXPECT_EQ(doc["uncertainty"]["model"], "apsida-1ax");
+
+    // Without --tool: the data sheet, named apart from the error model.
+    const CliRun plain = runCli({"process", kSample + ".las", "--out", (out / "plain").string()});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    const nlohmann::json d =
+        nlohmann::json::parse(readText((out / "plain" / "result.json").string()));
+    EXPECT_EQ(d["settings"]["toolModel"]["name"], "datasheet-1ax");
+    EXPECT_NEAR(d["settings"]["errorBudget"]["instability_deg_per_h"].get<double>(), 0.05, 1e-9);
+    EXPECT_NEAR(d["settings"]["errorBudget"]["misalignmentY_deg"].get<double>(), 0.05, 1e-9);
 }
 
 TEST(ProcessCommand, ResultDoesNotDependOnTheOrderOfOptions) {
