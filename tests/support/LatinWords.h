@@ -15,8 +15,9 @@ namespace apsida::test {
 
 inline const std::set<std::string>& fixedLatinAllowList() {
     static const std::set<std::string> words = {
-        // the program and its tool model (apsida-1ax)
-        "Apsida", "APSIDA", "apsida", "ax", "json", "csv",
+        // the program, its error model (apsida-1ax) and the shipped tool model's name
+        // (datasheet-1ax: a code, printed as the file gives it)
+        "Apsida", "APSIDA", "apsida", "ax", "datasheet", "json", "csv",
         // the formulas and estimators
         "sin", "tg", "ML", "LSQ",
         // unit symbols (°C, g0 and mg, m/s in the raw log's curves)
