@@ -363,6 +363,15 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                            "1 sigma, north/east/vertical down, relative to the "
                            "first survey point"},
                           {"stated", !run.positionCovariance.empty()},
+                          // What the stated accuracy covers: the survey points themselves, at the
+                          // depth the log read (conventions §8); the departure of the true hole
+                          // from the minimum-curvature path between them is not in it.
+                          {"scope",
+                           "the survey points: a point's error is its computed position at the "
+                           "logged depth against where the probe truly was when the log read "
+                           "that depth; the path between survey points (minimum curvature) is "
+                           "not included"},
+                          {"excludes", json::array({"interpolation-between-survey-points"})},
                           {"note", englishText(run.uncertaintyNote)},
                           {"noteKinds", kinds(run.uncertaintyNote)}};
     doc["tieOn"] = {{"source", std::string(tieSourceCode(run.tieSource))},

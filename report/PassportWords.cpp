@@ -94,7 +94,11 @@ PassportWords passportWords(const QString& lang) {
                 "съёмки общая для интервала и двух его точек; распространены по интервалам "
                 "метода минимальной кривизны. Погрешность точки — отклонение вычисленного "
                 "положения на глубине по кабелю от того места, где прибор действительно был, "
-                "когда кабель показывал эту глубину."),
+                "когда кабель показывал эту глубину. Точность указана для самих точек замера: "
+                "между ними траектория принята по методу минимальной кривизны, и отклонение "
+                "истинного ствола от неё (оно растёт с длиной интервала и изменением кривизны; "
+                "при точках через 200 м может достигать метров по вертикали) в указанную "
+                "точность не входит."),
             QString::fromUtf8(
                 "Доверительная вероятность: эллипсы погрешностей — 95 % на плоскости (полуоси — "
                 "2.45 σ); вертикальная глубина — ± 95 % по одной координате (1.96 σ). "
@@ -229,7 +233,11 @@ PassportWords passportWords(const QString& lang) {
                            "span and its two stations; propagated through the minimum-curvature "
                            "courses. A point's error is that of its computed position at the "
                            "depth the cable read against where the probe truly was when the cable "
-                           "read that depth."),
+                           "read that depth. The accuracy stated is that of the survey points: "
+                           "between them the path is taken as minimum curvature, and how far the "
+                           "true hole departs from it (it grows with the course length and the "
+                           "change of curvature; with points 200 m apart it can reach metres in "
+                           "TVD) is not included."),
             QStringLiteral("Confidence: the error ellipses 95 % in 2D (semi-axes k = 2.45 σ); TVD "
                            "± 95 % in 1D (1.96 σ). Relative to the first survey point (MD %1 m): "
                            "the course above it (from the tie-on or the wellhead) is not "

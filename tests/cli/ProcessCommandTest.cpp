@@ -141,7 +141,7 @@ TEST(ProcessCommand, TrajectoryCarriesTheOneAxisEllipses) {
 
 // result.json records the budget the processing used: the --tool file's magnitudes (every one
 // unlike the data sheet's), not the run settings' budget before the tool model was applied; it
-// names the tool model.
+// names the tool model, and says what the stated accuracy leaves out.
 TEST(ProcessCommand, ResultJsonRecordsTheToolModelsBudget) {
     const fs::path out = freshDir("apsida-process-tool-budget");
     const fs::path tool = out / "tool-x.json";
@@ -169,6 +169,8 @@ TEST(ProcessCommand, ResultJsonRecordsTheToolModelsBudget) {
     EXPECT_NEAR(b["frameAngleSigma_deg"].get<double>(), 0.1 / std::sqrt(12.0), 1e-9);
     EXPECT_EQ(doc["settings"]["toolModel"]["name"], "tool-x");
     EXPECT_EQ(doc["uncertainty"]["model"], "apsida-1ax");
+    EXPECT_EQ(doc["uncertainty"]["excludes"],
+              nlohmann::json::array({"interpolation-between-survey-points"}));
 
     // Without --tool: the data sheet, named apart from the error model.
     const CliRun plain = runCli({"process", kSample + ".las", "--out", (out / "plain").string()});

@@ -146,8 +146,13 @@ TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
     const std::string flat = squeezed(section);
     for (const char* s : {"Model: apsida-1ax", "95 % in 2D", "k = 2.45", "1.96 σ",
                           "Relative to the first survey point (MD 50.00 m)", "Semi-minor, m",
-                          "Major-axis azimuth", "High side", "Lateral", "TVD ± 95 %"})
+                          "Major-axis azimuth", "High side", "Lateral", "TVD ± 95 %",
+                          // what the statement leaves out: the path between the survey points
+                          "between them the path is taken as minimum curvature",
+                          "is not included."})
         EXPECT_NE(flat.find(s), std::string::npos) << s;
+    // The tool model is named apart from the error model (issue 13).
+    EXPECT_NE(squeezed(rep.text).find("datasheet-1ax"), std::string::npos) << "tool model's name";
     EXPECT_NE(rep.text.find("95 % ellipses (apsida-1ax)"), std::string::npos) << "plan caption";
 
     const auto rows = readCsvRows(readText((rep.dir / "trajectory.csv").string()));
@@ -205,6 +210,8 @@ TEST(Report, RussianPassportIsCyrillicWithEmbeddedFonts) {
           "Сближение меридианов", "Контроль качества по точкам", "Параметры обработки",
           "Оценка точности", "Эллипсы погрешностей 95 % (apsida-1ax)", "положение забоя"})
         EXPECT_NE(rep.text.find(s), std::string::npos) << s;
+    EXPECT_NE(squeezed(rep.text).find("в указанную точность не входит"), std::string::npos)
+        << "the path between the survey points left out";
     const std::string fonts = run("pdffonts '" + (rep.dir / "passport.pdf").string() + "'");
     const auto lines = splitLines(fonts);
     ASSERT_GT(lines.size(), 2U) << fonts;
