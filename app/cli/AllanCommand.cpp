@@ -71,8 +71,8 @@ int runAllan(const AllanCommandOptions& options, std::ostream& out, std::ostream
                         ? std::filesystem::path(options.logPath).stem().string()
                         : options.saveToolName;
         io::writeToolModel(options.saveToolPath, tool);
-        log << "allan: tool model " << tool.name << " written to " << options.saveToolPath << ": ARW "
-            << formatFixed(a.randomWalk(), 6) << " deg/sqrt(h), Gauss-Markov sigma "
+        log << "allan: tool model " << tool.name << " written to " << options.saveToolPath
+            << ": ARW " << formatFixed(a.randomWalk(), 6) << " deg/sqrt(h), Gauss-Markov sigma "
             << formatFixed(c.biasInstability / 0.62, 6) << " deg/h (B / 0.62) at tau "
             << formatFixed(c.tauAtMinimum / 1.9, 1) << " s (tau_A / 1.9)\n";
     }

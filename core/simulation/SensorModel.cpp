@@ -120,9 +120,8 @@ double SensorModel::gyro(const Eigen::Vector3d& rate, const Eigen::Vector3d& tru
                (e.calibration.gSensitivity + e.gSensitivityResidual).dot(trueForce);
     if (e.gyroInstabilitySigma > 0.0) {
         // Stationary from the start: the first sample draws from the steady state.
-        instability_ = started_
-                           ? instabilityDecay_ * instability_ + instabilityDrive_ * unit()
-                           : e.gyroInstabilitySigma * unit();
+        instability_ = started_ ? instabilityDecay_ * instability_ + instabilityDrive_ * unit()
+                                : e.gyroInstabilitySigma * unit();
         started_ = true;
         w += instability_;
     }

@@ -98,7 +98,7 @@ struct SensorErrors {
     Eigen::Vector3d gSensitivityResidual = Eigen::Vector3d::Zero();  ///< δK [rad/s per g0]
     double misalignmentY = 0.0;                                      ///< m_y [rad]
     double misalignmentZ = 0.0;                                      ///< m_z [rad]
-    double frameIndexingSigma = 0.0;    ///< this tool's σ per position [rad] (spread applied)
+    double frameIndexingSigma = 0.0;  ///< this tool's σ per position [rad] (spread applied)
     /// Heavy tails: the per-position indexing errors and the per-sample white noises (ARW,
     /// accelerometer noise, the instability's drive) drawn from t(5) at their σ, as the per-run
     /// values were.

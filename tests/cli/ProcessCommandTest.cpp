@@ -152,8 +152,8 @@ TEST(ProcessCommand, ResultJsonRecordsTheToolModelsBudget) {
   "accelerometers": {"bias_g": 0.0004, "scale_factor_ppm": 650},
   "frame": {"quantum_deg": 0.1},
   "latitude_sigma_deg": 0.002})";
-    const CliRun run = runCli({"process", kSample + ".las", "--tool", tool.string(), "--out",
-                               (out / "run").string()});
+    const CliRun run = runCli(
+        {"process", kSample + ".las", "--tool", tool.string(), "--out", (out / "run").string()});
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const nlohmann::json doc =
         nlohmann::json::parse(readText((out / "run" / "result.json").string()));

@@ -144,12 +144,12 @@ TEST(Report, AccuracyStatementHasTheTrajectoryCsvEllipses) {
     ASSERT_NE(title, std::string::npos) << rep.text;
     const std::string section = rep.text.substr(title);
     const std::string flat = squeezed(section);
-    for (const char* s : {"Model: apsida-1ax", "95 % in 2D", "k = 2.45", "1.96 σ",
-                          "Relative to the first survey point (MD 50.00 m)", "Semi-minor, m",
-                          "Major-axis azimuth", "High side", "Lateral", "TVD ± 95 %",
-                          // what the statement leaves out: the path between the survey points
-                          "between them the path is taken as minimum curvature",
-                          "is not included."})
+    for (const char* s :
+         {"Model: apsida-1ax", "95 % in 2D", "k = 2.45", "1.96 σ",
+          "Relative to the first survey point (MD 50.00 m)", "Semi-minor, m", "Major-axis azimuth",
+          "High side", "Lateral", "TVD ± 95 %",
+          // what the statement leaves out: the path between the survey points
+          "between them the path is taken as minimum curvature", "is not included."})
         EXPECT_NE(flat.find(s), std::string::npos) << s;
     // The tool model is named apart from the error model (issue 13).
     EXPECT_NE(squeezed(rep.text).find("datasheet-1ax"), std::string::npos) << "tool model's name";
