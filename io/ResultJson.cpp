@@ -200,9 +200,12 @@ json continuous(const core::ContinuousSpanReport& c) {
 }
 
 json settingsJson(const core::ProcessingSettings& s) {
-    const core::PointSurveySettings& p = s.run.point;
+    // The settings the processing used: the error budget is the tool model's (processLog), not the
+    // one settings.run carried in.
+    const core::RunSettings used = core::effectiveRunSettings(s);
+    const core::PointSurveySettings& p = used.point;
     const core::SegmentationSettings& g = p.segmentation;
-    const core::ContinuousSettings& c = s.run.continuous;
+    const core::ContinuousSettings& c = used.continuous;
     json overrides = json::array();
     for (const auto& [i, o] : p.overrides) {
         overrides.push_back(
@@ -362,6 +365,15 @@ std::string resultJson(const core::ProcessedRun& run, const core::ProcessingSett
                            "1 sigma, north/east/vertical down, relative to the "
                            "first survey point"},
                           {"stated", !run.positionCovariance.empty()},
+                          // What the stated accuracy covers: the survey points themselves, at the
+                          // depth the log read (conventions §8); the departure of the true hole
+                          // from the minimum-curvature path between them is not in it.
+                          {"scope",
+                           "the survey points: a point's error is its computed position at the "
+                           "logged depth against where the probe truly was when the log read "
+                           "that depth; the path between survey points (minimum curvature) is "
+                           "not included"},
+                          {"excludes", json::array({"interpolation-between-survey-points"})},
                           {"note", englishText(run.uncertaintyNote)},
                           {"noteKinds", kinds(run.uncertaintyNote)}};
     doc["tieOn"] = {{"source", std::string(tieSourceCode(run.tieSource))},
