@@ -130,8 +130,7 @@ std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
     rows.emplace_back(w.grid, d.gridName.empty() ? w.gridNone : QString::fromStdString(d.gridName));
     rows.emplace_back(w.latitude, deg(d.latitudeUsed, 6) + QStringLiteral(" °, ") +
                                       (d.latitudeFromSettings ? w.fromSettings : w.fromLog));
-    // TieSource: User, Log, VerticalAbove (core/processing/Processing.h), in that order.
-    QString start = w.tieSource[static_cast<int>(d.tieSource)];
+    QString start = text::Wording(in.language).tieSource(d.tieSource);
     if (d.tieOn && d.tieSource != core::TieSource::VerticalAbove)
         start += QStringLiteral(": ") +
                  w.tieValues.arg(num(d.tieOn->measuredDepth, 2), num(d.tieOn->verticalDepth, 2),

@@ -291,10 +291,6 @@ ParameterWords parameterWords(const QString& lang) {
             QString::fromUtf8("из файла замера"),
             QString::fromUtf8("задана пользователем"),
             QString::fromUtf8("Начало траектории"),
-            {QString::fromUtf8("точка привязки, заданная пользователем"),
-             QString::fromUtf8("точка привязки из файла замера (TIE*)"),
-             QString::fromUtf8("точки привязки нет: ствол выше первой точки принят "
-                               "вертикальным от устья")},
             QString::fromUtf8("глубина %1 м, вертикальная глубина %2 м, север %3 м, восток %4 м"),
             QString::fromUtf8("Интенсивность искривления на"),
             QString::fromUtf8("Файл замера"),
@@ -326,9 +322,6 @@ ParameterWords parameterWords(const QString& lang) {
             QStringLiteral("the log's"),
             QStringLiteral("set by the user"),
             QStringLiteral("Trajectory start"),
-            {QStringLiteral("the user's tie-on"), QStringLiteral("the log's tie-on (TIE*)"),
-             QStringLiteral("no tie-on: the path above the first point is taken as vertical from "
-                            "the wellhead")},
             QStringLiteral("MD %1 m, TVD %2 m, north %3 m, east %4 m"),
             QStringLiteral("Dogleg severity per"),
             QStringLiteral("Raw log"),

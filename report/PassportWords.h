@@ -28,12 +28,12 @@ struct PassportWords {
         sectionFromProject, roseHeading, roseToolface, roseHS, roseR, roseLS, roseL;
 };
 
-/// The words of the processing parameters' table.
+/// The words of the processing parameters' table (where the trajectory starts is
+/// text::Wording::tieSource's, the CLI's words).
 struct ParameterWords {
     QString estimator, estimatorName[3], formula, formulaName[5], step, spans, spansClosed,
-        spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieSource[3], tieValues,
-        doglegPer, log, logValue, software, processedAt, logChecksum, toolModel, toolGyro,
-        toolOther;
+        spansOpen, grid, gridNone, latitude, fromLog, fromSettings, start, tieValues, doglegPer,
+        log, logValue, software, processedAt, logChecksum, toolModel, toolGyro, toolOther;
 };
 
 /// "en" or "ru" (anything else: English).

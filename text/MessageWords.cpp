@@ -165,6 +165,13 @@ constexpr std::array<WarningPattern, 31> kWarnings{{
     {WarningKind::TruthUnreadable, W("the truth file beside the log is not read: %1")},
 }};
 
+// Where the trajectory starts (core::TieSource: User, Log, VerticalAbove, in that order): the CLI's
+// summary and the passport's "Trajectory start" word it from here; the English is io's
+// tieSourceSentence (the exchange files' comments) word for word.
+constexpr std::array<const char*, 3> kTieSources{
+    W("tie-on given by the user"), W("tie-on from the log's TIE*"),
+    W("no tie-on: the path is taken as vertical from MD 0 to the first station")};
+
 #undef W
 
 }  // namespace
@@ -191,6 +198,11 @@ const WarningPattern* warningPattern(io::WarningKind kind) {
         if (p.kind == kind)
             return &p;
     return nullptr;
+}
+
+const char* tieSourcePattern(core::TieSource source) {
+    const auto i = static_cast<std::size_t>(source);
+    return i < kTieSources.size() ? kTieSources[i] : kTieSources.back();
 }
 
 }  // namespace apsida::text

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "core/base/Message.h"
+#include "core/processing/Processing.h"
 #include "io/Warning.h"
 
 namespace apsida::text {
@@ -28,5 +29,7 @@ std::span<const WarningPattern> warningPatterns();
 /// The pattern of a kind; null for None and Unworded.
 const MessagePattern* messagePattern(core::MessageKind kind);
 const WarningPattern* warningPattern(io::WarningKind kind);
+/// The English source of where the trajectory starts (io::tieSourceSentence's words).
+const char* tieSourcePattern(core::TieSource source);
 
 }  // namespace apsida::text

@@ -139,6 +139,10 @@ QString Wording::formula(core::AzimuthFormula formula) const {
     return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
 }
 
+QString Wording::tieSource(core::TieSource source) const {
+    return translate(kContext, tieSourcePattern(source));
+}
+
 QString uiLanguage() {
     QString lang;
     {

@@ -11,6 +11,7 @@
 #include <span>
 
 #include "core/base/Message.h"
+#include "core/processing/Processing.h"
 #include "core/station/StationSettings.h"
 #include "io/Warning.h"
 
@@ -46,6 +47,9 @@ class Wording {
     /// A station's azimuth formula as a table prints it: sin, tg and ml stay as they are (the
     /// trade's symbols, in every language); a vertical station's "vertical" is translated.
     [[nodiscard]] QString formula(core::AzimuthFormula formula) const;
+    /// Where the trajectory starts ("no tie-on: the path is taken as vertical from MD 0 to the
+    /// first station"): the one wording of the CLI's summary and the passport's parameters.
+    [[nodiscard]] QString tieSource(core::TieSource source) const;
 
     /// A source string of the context "apsida::text" in this language (the source itself when
     /// the catalogue has none).

@@ -70,19 +70,6 @@ std::string code(const Words& t, std::string_view value) {
     return std::string(value);
 }
 
-/// io::tieSourceSentence, worded.
-std::string tieSentence(const Words& t, core::TieSource source) {
-    switch (source) {
-        case core::TieSource::User:
-            return t(T("tie-on given by the user"));
-        case core::TieSource::Log:
-            return t(T("tie-on from the log's TIE*"));
-        case core::TieSource::VerticalAbove:
-            break;
-    }
-    return t(T("no tie-on: the path is taken as vertical from MD 0 to the first station"));
-}
-
 /// The folder the results go to: the option, else `<stem>-apsida/` beside the log, else the same
 /// name in the current folder when the log's folder is not writable. Nothing is created here:
 /// run::writeOutputs creates it with the files.
@@ -279,7 +266,7 @@ int runProcess(const ProcessRequest& request, std::ostream& out, std::ostream& e
         out << t(T("QC run: %1"), say(wording.message(flag))) << '\n';
     if (!result.trajectory.empty())
         out << t(T("trajectory: %1 points; %2"), std::to_string(result.trajectory.size()),
-                 tieSentence(t, result.tieSource))
+                 say(wording.tieSource(result.tieSource)))
             << '\n';
     printUncertainty(result, t, out);
     if (processed.grid) {

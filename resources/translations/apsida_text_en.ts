@@ -419,6 +419,18 @@
         <source>the truth file beside the log is not read: %1</source>
         <translation>the truth file beside the log is not read: %1</translation>
     </message>
+    <message>
+        <source>tie-on given by the user</source>
+        <translation>tie-on given by the user</translation>
+    </message>
+    <message>
+        <source>tie-on from the log's TIE*</source>
+        <translation>tie-on from the log's TIE*</translation>
+    </message>
+    <message>
+        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
+        <translation>no tie-on: the path is taken as vertical from MD 0 to the first station</translation>
+    </message>
 </context>
 <context>
     <name>apsida::cli</name>
@@ -457,18 +469,6 @@
     <message>
         <source>vertical</source>
         <translation>vertical</translation>
-    </message>
-    <message>
-        <source>tie-on given by the user</source>
-        <translation>tie-on given by the user</translation>
-    </message>
-    <message>
-        <source>tie-on from the log's TIE*</source>
-        <translation>tie-on from the log's TIE*</translation>
-    </message>
-    <message>
-        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
-        <translation>no tie-on: the path is taken as vertical from MD 0 to the first station</translation>
     </message>
     <message>
         <source>%1: %2 samples, %3 to %4 s; latitude %5 deg (%6</source>

@@ -419,6 +419,18 @@
         <source>the truth file beside the log is not read: %1</source>
         <translation>файл истинных значений рядом с записью не прочитан: %1</translation>
     </message>
+    <message>
+        <source>tie-on given by the user</source>
+        <translation>привязка задана пользователем</translation>
+    </message>
+    <message>
+        <source>tie-on from the log's TIE*</source>
+        <translation>привязка из параметров TIE* записи</translation>
+    </message>
+    <message>
+        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
+        <translation>привязки нет: ствол принят вертикальным от глубины 0 до первой станции</translation>
+    </message>
 </context>
 <context>
     <name>apsida::cli</name>
@@ -457,18 +469,6 @@
     <message>
         <source>vertical</source>
         <translation>вертикаль</translation>
-    </message>
-    <message>
-        <source>tie-on given by the user</source>
-        <translation>привязка задана пользователем</translation>
-    </message>
-    <message>
-        <source>tie-on from the log's TIE*</source>
-        <translation>привязка из параметров TIE* записи</translation>
-    </message>
-    <message>
-        <source>no tie-on: the path is taken as vertical from MD 0 to the first station</source>
-        <translation>привязки нет: ствол принят вертикальным от глубины 0 до первой станции</translation>
     </message>
     <message>
         <source>%1: %2 samples, %3 to %4 s; latitude %5 deg (%6</source>

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "CliRunner.h"
 #include "support/LatinWords.h"
@@ -140,6 +141,58 @@ TEST(Language, ThePassportNamesTheLogByItsFileAndChecksumNeverItsPath) {
     const std::string digest = readText(sum.string()).substr(0, 64);
     EXPECT_NE(en.text.find(digest), std::string::npos) << digest;
     EXPECT_NE(en.text.find("SHA-256"), std::string::npos);
+}
+
+/// `text` with every run of white space (a line break of pdftotext -layout, a table's padding)
+/// as one space.
+std::string collapsed(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f';
+        if (space && (out.empty() || out.back() == ' '))
+            continue;
+        out += space ? ' ' : c;
+    }
+    return out;
+}
+
+// Where the trajectory starts is worded once (text::Wording::tieSource): the CLI's summary line
+// "trajectory: N points; <sentence>" and the passport's "Trajectory start" row say the same, in
+// English and Russian, with and without a tie-on (the passport said "the path above the first
+// point is taken as vertical from the wellhead" where the CLI said "from MD 0 to the first
+// station").
+TEST(Language, TheSummaryAndThePassportWordTheTieOnAlike) {
+    if (!have("pdftotext"))
+        GTEST_SKIP() << "poppler-utils not installed";
+    struct Case {
+        std::string lang, tag;
+        std::vector<std::string> extra;
+    };
+    for (const Case& c : {Case{"en", "tie-en", {}}, Case{"ru", "tie-ru", {}},
+                          Case{"ru", "tie-user", {"--tie-on", "0,0,0,0"}}}) {
+        SCOPED_TRACE(c.tag);
+        const fs::path dir =
+            fs::temp_directory_path() / ("apsida-lang-" + c.tag + "-" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        const std::string pdf = (dir / "passport.pdf").string();
+        std::vector<std::string> args{"process",  kSample, "--out",  dir.string(),
+                                      "--report", pdf,     "--lang", c.lang};
+        args.insert(args.end(), c.extra.begin(), c.extra.end());
+        const CliRun r = runCli(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::string sentence;
+        for (const std::string& line : splitLines(r.out))
+            if (line.rfind("trajectory: ", 0) == 0 || line.rfind("траектория: ", 0) == 0)
+                sentence = line.substr(line.find("; ") + 2);
+        ASSERT_FALSE(sentence.empty()) << r.out;
+        EXPECT_NE(sentence.find(c.lang == "en" ? "tie-on" : "привяз"), std::string::npos)
+            << sentence;
+        const std::string txt = (dir / "passport.txt").string();
+        ASSERT_EQ(std::system(("pdftotext -layout '" + pdf + "' '" + txt + "'").c_str()), 0);
+        EXPECT_NE(collapsed(readText(txt)).find(sentence), std::string::npos)
+            << "the summary's \"" << sentence << "\" is not in the passport";
+    }
 }
 
 TEST(Language, TheWarningTokenAndKindStayInRussian) {
