@@ -24,6 +24,7 @@
 #include "PlotMapping.h"
 #include "core/base/Units.h"
 #include "core/uncertainty/OneAxisUncertainty.h"
+#include "text/Numbers.h"
 #include "text/Wording.h"
 
 namespace apsida::report {
@@ -35,17 +36,8 @@ using core::units::kDegree;
 QString esc(const QString& s) {
     return s.toHtmlEscaped();
 }
-QString num(double v, int decimals) {
-    if (!std::isfinite(v))
-        return {};
-    QString t = QString::number(v, 'f', decimals);
-    if (t.startsWith('-') && t.count('0') + 2 == t.size())  // "-0.00" reads "0.00"
-        t.remove(0, 1);
-    return t;
-}
-QString deg(double rad, int decimals = 2) {
-    return num(rad / kDegree, decimals);
-}
+using text::degrees;
+using text::fixed;
 
 /// A header item: an absent one is shown as a visible blank line, never left out.
 QString item(const QString& name, const QString& value) {
@@ -85,31 +77,31 @@ QString accuracyHtml(const AccuracyStatement& acc, const PassportWords& w,
         return h + QStringLiteral("<p>%1</p>").arg(esc(w.accNotStated.arg(say.messages(acc.note))));
     h += QStringLiteral("<p>%1</p><p>%2</p>")
              .arg(esc(w.accModel.arg(QLatin1String(core::kOneAxisModelName))),
-                  esc(w.accConfidence.arg(num(acc.referenceDepth, 2))));
+                  esc(w.accConfidence.arg(fixed(acc.referenceDepth, 2))));
     h += tableStart();
     h += headerRow({w.md, w.accSource, w.accMajor, w.accMinor, w.accMajorAz, w.accHighSide,
                     w.accLateral, w.accSigmaTvd, w.accTvd95});
     // A circle (the reference point) has no major axis: its azimuth is left blank, not 0.
     const auto axis = [](const core::PointAccuracy& a) {
-        return a.orientationDefined ? deg(a.horizontal.orientation, 1) : QStringLiteral("—");
+        return a.orientationDefined ? degrees(a.horizontal.orientation, 1) : QStringLiteral("—");
     };
     for (const AccuracyRow& r : acc.rows) {
         const core::PointAccuracy& a = r.accuracy;
-        h += row({num(r.measuredDepth, 2),
+        h += row({fixed(r.measuredDepth, 2),
                   r.source == core::SurveySource::Station ? w.accStation : w.accContinuous,
-                  num(a.horizontal.semiMajor, 2), num(a.horizontal.semiMinor, 2), axis(a),
-                  num(a.highSide, 2), num(a.lateral, 2), num(a.sigmaVertical, 2),
-                  num(a.vertical95, 2)});
+                  fixed(a.horizontal.semiMajor, 2), fixed(a.horizontal.semiMinor, 2), axis(a),
+                  fixed(a.highSide, 2), fixed(a.lateral, 2), fixed(a.sigmaVertical, 2),
+                  fixed(a.vertical95, 2)});
     }
     h += QStringLiteral("</table><p>%1").arg(esc(w.accAxes));
     if (acc.continuousInterval > 0.0)
-        h += QStringLiteral(" ") + esc(w.accRows.arg(num(acc.continuousInterval, 1)));
+        h += QStringLiteral(" ") + esc(w.accRows.arg(fixed(acc.continuousInterval, 1)));
     const AccuracyRow& b = acc.rows.back();
     h += QStringLiteral("</p><p><b>%1</b></p>")
-             .arg(esc(w.accBottom.arg(num(b.measuredDepth, 2),
-                                      num(b.accuracy.horizontal.semiMajor, 2),
-                                      num(b.accuracy.horizontal.semiMinor, 2), axis(b.accuracy),
-                                      num(b.accuracy.vertical95, 2))));
+             .arg(esc(w.accBottom.arg(fixed(b.measuredDepth, 2),
+                                      fixed(b.accuracy.horizontal.semiMajor, 2),
+                                      fixed(b.accuracy.horizontal.semiMinor, 2), axis(b.accuracy),
+                                      fixed(b.accuracy.vertical95, 2))));
     return h;
 }
 
@@ -125,37 +117,37 @@ std::vector<std::pair<QString, QString>> parameterRows(const PassportInput& in,
     rows.emplace_back(w.estimator, w.estimatorName[estimator]);
     // FormulaPolicy: Auto, Rule, Sin, Tg, Ml (core/station/StationSettings.h), in that order.
     rows.emplace_back(w.formula, w.formulaName[static_cast<int>(d.formula)]);
-    rows.emplace_back(w.step, num(d.outputStep, 2) + metre);
+    rows.emplace_back(w.step, fixed(d.outputStep, 2) + metre);
     rows.emplace_back(w.spans, d.spansClosed ? w.spansClosed : w.spansOpen);
     rows.emplace_back(w.grid, d.gridName.empty() ? w.gridNone : QString::fromStdString(d.gridName));
-    rows.emplace_back(w.latitude, deg(d.latitudeUsed, 6) + QStringLiteral(" °, ") +
+    rows.emplace_back(w.latitude, degrees(d.latitudeUsed, 6) + QStringLiteral(" °, ") +
                                       (d.latitudeFromSettings ? w.fromSettings : w.fromLog));
     QString start = text::Wording(in.language).tieSource(d.tieSource);
     if (d.tieOn && d.tieSource != core::TieSource::VerticalAbove)
         start += QStringLiteral(": ") +
-                 w.tieValues.arg(num(d.tieOn->measuredDepth, 2), num(d.tieOn->verticalDepth, 2),
-                                 num(d.tieOn->north, 2), num(d.tieOn->east, 2));
+                 w.tieValues.arg(fixed(d.tieOn->measuredDepth, 2), fixed(d.tieOn->verticalDepth, 2),
+                                 fixed(d.tieOn->north, 2), fixed(d.tieOn->east, 2));
     rows.emplace_back(w.start, start);
     rows.emplace_back(w.doglegPer, QString::number(d.doglegPer) + metre);
     const core::ToolModel& t = d.tool;
     const double degph = core::units::kDegreePerHour;
     rows.emplace_back(w.toolModel, w.toolGyro.arg(QString::fromStdString(t.name))
-                                           .arg(num(t.gyro.angleRandomWalk / (kDegree / 60.0), 3))
-                                           .arg(num(t.gyro.biasSigma / degph, 3))
-                                           .arg(num(t.gyro.trendSigma / (degph / 3600.0), 3))
-                                           .arg(num(t.gyro.instabilitySigma / degph, 3))
-                                           .arg(num(t.gyro.instabilityTime, 0))
-                                           .arg(num(t.gyro.temperatureCoefficient / degph, 4))
-                                           .arg(num(t.gyro.gSensitivitySigma / degph, 4))
-                                           .arg(num(t.gyro.scaleFactorSigma * 1e6, 0))
-                                           .arg(num(t.gyro.misalignmentYSigma / kDegree, 3))
-                                           .arg(num(t.gyro.misalignmentZSigma / kDegree, 3)) +
+                                           .arg(fixed(t.gyro.angleRandomWalk / (kDegree / 60.0), 3))
+                                           .arg(fixed(t.gyro.biasSigma / degph, 3))
+                                           .arg(fixed(t.gyro.trendSigma / (degph / 3600.0), 3))
+                                           .arg(fixed(t.gyro.instabilitySigma / degph, 3))
+                                           .arg(fixed(t.gyro.instabilityTime, 0))
+                                           .arg(fixed(t.gyro.temperatureCoefficient / degph, 4))
+                                           .arg(fixed(t.gyro.gSensitivitySigma / degph, 4))
+                                           .arg(fixed(t.gyro.scaleFactorSigma * 1e6, 0))
+                                           .arg(fixed(t.gyro.misalignmentYSigma / kDegree, 3))
+                                           .arg(fixed(t.gyro.misalignmentZSigma / kDegree, 3)) +
                                        QStringLiteral("; ") +
-                                       w.toolOther.arg(num(t.accelerometers.biasSigma, 5))
-                                           .arg(num(t.accelerometers.scaleFactorSigma * 1e6, 0))
-                                           .arg(num(t.frame.indexingSigma / kDegree, 3))
-                                           .arg(num(t.depth.scaleFactorSigma * 1e6, 0))
-                                           .arg(num(t.depth.offsetSigma, 2)));
+                                       w.toolOther.arg(fixed(t.accelerometers.biasSigma, 5))
+                                           .arg(fixed(t.accelerometers.scaleFactorSigma * 1e6, 0))
+                                           .arg(fixed(t.frame.indexingSigma / kDegree, 3))
+                                           .arg(fixed(t.depth.scaleFactorSigma * 1e6, 0))
+                                           .arg(fixed(t.depth.offsetSigma, 2)));
     rows.emplace_back(
         w.log,
         w.logValue.arg(QString::fromStdString(d.logName)).arg(static_cast<qulonglong>(d.logSize)));
@@ -213,25 +205,26 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
     h += item(w.interval,
               run.trajectory.empty()
                   ? QString()
-                  : QStringLiteral("%1 – %2 %3").arg(num(mdMin, 2), num(mdMax, 2), w.metre));
+                  : QStringLiteral("%1 – %2 %3").arg(fixed(mdMin, 2), fixed(mdMax, 2), w.metre));
     h += item(w.crew, QString::fromStdString(d.crew));
     const ParameterWords pw = parameterWords(in.language);
     // The log's own LATI here (blank when it has none); the latitude the processing took, and
     // where it came from, among the processing parameters below.
-    h += item(w.lat, d.latitudeOfLog ? deg(*d.latitudeOfLog, 6) + QStringLiteral(" °") : QString());
-    h += item(w.lon, deg(site.longitude, 6) + QStringLiteral(" °"));
+    h += item(w.lat,
+              d.latitudeOfLog ? degrees(*d.latitudeOfLog, 6) + QStringLiteral(" °") : QString());
+    h += item(w.lon, degrees(site.longitude, 6) + QStringLiteral(" °"));
     h += item(w.grid, in.gridName);
-    h += item(w.wellheadGrid, in.wellheadGrid
-                                  ? QStringLiteral("%1, %2").arg(num(in.wellheadGrid->northing, 2),
-                                                                 num(in.wellheadGrid->easting, 2))
-                                  : QString());
+    h += item(w.wellheadGrid,
+              in.wellheadGrid ? QStringLiteral("%1, %2").arg(fixed(in.wellheadGrid->northing, 2),
+                                                             fixed(in.wellheadGrid->easting, 2))
+                              : QString());
     h += item(w.convergence,
-              in.convergence ? deg(*in.convergence, 4) + QStringLiteral(" °") : QString());
+              in.convergence ? degrees(*in.convergence, 4) + QStringLiteral(" °") : QString());
     h += item(w.ekb, site.rotaryTableElevation
-                         ? num(*site.rotaryTableElevation, 2) + QStringLiteral(" ") + w.metre
+                         ? fixed(*site.rotaryTableElevation, 2) + QStringLiteral(" ") + w.metre
                          : QString());
     h += item(w.ground, site.groundElevation
-                            ? num(*site.groundElevation, 2) + QStringLiteral(" ") + w.metre
+                            ? fixed(*site.groundElevation, 2) + QStringLiteral(" ") + w.metre
                             : QString());
     h += QStringLiteral("</table>");
 
@@ -241,15 +234,15 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
                     w.disp, w.dispAz, w.dls});
     for (std::size_t i = 0; i < run.trajectory.size(); ++i) {
         const core::TrajectoryPoint& p = run.trajectory[i];
-        const QString grid = i < in.grid.size() ? deg(in.grid[i].gridAzimuth) : QString();
+        const QString grid = i < in.grid.size() ? degrees(in.grid[i].gridAzimuth) : QString();
         const QString absDepth = site.rotaryTableElevation
-                                     ? num(*site.rotaryTableElevation - p.verticalDepth, 2)
+                                     ? fixed(*site.rotaryTableElevation - p.verticalDepth, 2)
                                      : QString();
-        h += row({num(p.station.measuredDepth, 2), deg(p.station.inclination),
-                  deg(p.station.azimuth), grid, num(p.verticalDepth, 2),
-                  num(p.station.measuredDepth - p.verticalDepth, 2), absDepth, num(p.north, 2),
-                  num(p.east, 2), num(p.displacement(), 2), deg(p.displacementAzimuth()),
-                  deg(p.doglegPer(10.0), 2)});
+        h += row({fixed(p.station.measuredDepth, 2), degrees(p.station.inclination),
+                  degrees(p.station.azimuth), grid, fixed(p.verticalDepth, 2),
+                  fixed(p.station.measuredDepth - p.verticalDepth, 2), absDepth, fixed(p.north, 2),
+                  fixed(p.east, 2), fixed(p.displacement(), 2), degrees(p.displacementAzimuth()),
+                  degrees(p.doglegPer(10.0), 2)});
     }
     h += QStringLiteral("</table>");
     h += accuracyHtml(acc, w, say);
@@ -265,11 +258,11 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
         QString flags;
         for (const core::Message& fl : st.flags)
             flags += (flags.isEmpty() ? QString() : QStringLiteral("; ")) + say.message(fl);
-        h += row({QString::number(n), num(st.segment.depth, 2), st.ok ? w.ok : w.rejected,
+        h += row({QString::number(n), fixed(st.segment.depth, 2), st.ok ? w.ok : w.rejected,
                   QString::number(st.segment.positions.size()),
                   r ? say.formula(r->formula) : QString(),
-                  r && r->azimuthDefined ? deg(r->azimuth.sigma) : QString(),
-                  r ? num(core::units::radpsToDegph(r->earthRateCheck), 3) : QString(),
+                  r && r->azimuthDefined ? degrees(r->azimuth.sigma) : QString(),
+                  r ? fixed(core::units::radpsToDegph(r->earthRateCheck), 3) : QString(),
                   say.messages(st.reason), flags});
         anyWhipstock = anyWhipstock || (r && r->inclination.value < 5.0 * kDegree);
     }
@@ -281,9 +274,9 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
         // The trade's acceptance and the band the run's own budget expects (RunComparison.h).
         h += headerRow({w.md, w.dInc, w.dAz, w.accepted, w.sigmaDAz, w.withinExpected});
         for (const core::ComparisonRow& c : run.comparison)
-            h += row({num(c.measuredDepth, 2), deg(c.inclinationDifference, 3),
-                      deg(c.azimuthDifference, 3), c.accepted ? w.yes : w.no,
-                      c.expectedStated ? deg(c.azimuthDifferenceSigma, 3) : w.none,
+            h += row({fixed(c.measuredDepth, 2), degrees(c.inclinationDifference, 3),
+                      degrees(c.azimuthDifference, 3), c.accepted ? w.yes : w.no,
+                      c.expectedStated ? degrees(c.azimuthDifferenceSigma, 3) : w.none,
                       c.expectedStated ? (c.withinExpected ? w.yes : w.no) : w.none});
         h += QStringLiteral("</table>");
     }
@@ -296,10 +289,10 @@ QString html(const PassportInput& in, const PassportWords& w, const AccuracyStat
             if (!st.ok || !st.result || st.result->inclination.value >= 5.0 * kDegree)
                 continue;
             const core::StationResult& r = *st.result;
-            h += row({QString::number(n), num(st.segment.depth, 2), deg(r.inclination.value),
-                      deg(r.housingHeading.value), deg(r.housingHeading.sigma),
-                      r.toolfaceDefined ? deg(r.housingToolface.value) : QString(),
-                      r.toolfaceDefined ? deg(r.housingToolface.sigma) : QString()});
+            h += row({QString::number(n), fixed(st.segment.depth, 2), degrees(r.inclination.value),
+                      degrees(r.housingHeading.value), degrees(r.housingHeading.sigma),
+                      r.toolfaceDefined ? degrees(r.housingToolface.value) : QString(),
+                      r.toolfaceDefined ? degrees(r.housingToolface.sigma) : QString()});
         }
         h += QStringLiteral("</table>");
     }

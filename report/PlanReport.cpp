@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "core/base/Units.h"
+#include "text/Numbers.h"
 #include "text/Wording.h"
 
 namespace apsida::report {
@@ -135,9 +136,7 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("MD")};
 }
 
-QString num(double v, int decimals) {
-    return QString::number(v, 'f', decimals);
-}
+using text::fixed;
 
 QString noteOf(const core::PlannedStop& s, const PlanWords& w) {
     switch (s.note) {
@@ -165,16 +164,16 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
     QString h;
     h += QStringLiteral("<h2>%1</h2>").arg(w.title);
     h += QStringLiteral("<p>%1: <b>%2</b>; %3 %4°; %5: %6; %7: %8.<br/>%9: %10 %11, %12 %13.</p>")
-             .arg(w.well, in.planName.toHtmlEscaped(), w.latitude,
-                  num(core::units::radToDeg(in.latitude), 4), w.tool, in.toolName.toHtmlEscaped(),
-                  w.mode, p.mode == core::SurveyMode::Point ? w.point : w.continuous, w.tolerance,
+             .arg(w.well, in.planName.toHtmlEscaped(), w.latitude, text::degrees(in.latitude, 4),
+                  w.tool, in.toolName.toHtmlEscaped(), w.mode,
+                  p.mode == core::SurveyMode::Point ? w.point : w.continuous, w.tolerance,
                   w.horizontal,
                   in.toleranceHorizontal
-                      ? num(*in.toleranceHorizontal, 2) + QStringLiteral(" ") + w.metre
+                      ? fixed(*in.toleranceHorizontal, 2) + QStringLiteral(" ") + w.metre
                       : w.none,
                   w.tvd,
                   in.toleranceVertical
-                      ? num(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
+                      ? fixed(*in.toleranceVertical, 2) + QStringLiteral(" ") + w.metre
                       : w.none);
     const long seconds = std::lround(e.rigTime);
     h += QStringLiteral("<p><b>%1</b>: %2 %3 %4 %5; %6 %7 %8.</p>")
@@ -182,7 +181,7 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
              .arg(seconds / 3600)
              .arg(w.hours)
              .arg((seconds % 3600) / 60)
-             .arg(w.minutes, w.allan, num(p.allanDwell, 0), w.second);
+             .arg(w.minutes, w.allan, fixed(p.allanDwell, 0), w.second);
     h += QStringLiteral("<h3>%1</h3>").arg(w.programme);
     h += QStringLiteral(
              "<table border='1' cellspacing='0' cellpadding='2' width='100%'><tr><th>%1</th>"
@@ -201,45 +200,47 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
             continue;
         }
         ++shown;
-        h += QStringLiteral(
-                 "<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td>"
-                 "<td align='right'>%4</td><td>%5</td><td align='right'>%6</td>"
-                 "<td>%7</td></tr>")
-                 .arg(w.station, num(s.measuredDepth, 1), QString::number(s.programme.positions),
-                      num(s.programme.dwell, 0), text::Wording(in.language).formula(s.formula),
-                      s.formula == core::AzimuthFormula::Vertical
-                          ? QStringLiteral("—")
-                          : num(core::units::radToDeg(s.sigmaAzimuth), 3),
-                      noteOf(s, w));
+        h +=
+            QStringLiteral(
+                "<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td>"
+                "<td align='right'>%4</td><td>%5</td><td align='right'>%6</td>"
+                "<td>%7</td></tr>")
+                .arg(w.station, fixed(s.measuredDepth, 1), QString::number(s.programme.positions),
+                     fixed(s.programme.dwell, 0), text::Wording(in.language).formula(s.formula),
+                     s.formula == core::AzimuthFormula::Vertical ? QStringLiteral("—")
+                                                                 : text::degrees(s.sigmaAzimuth, 3),
+                     noteOf(s, w));
         if (i < e.spans.size() && shown <= kRows)
             h += QStringLiteral(
                      "<tr><td>%1</td><td align='right'>%2</td><td colspan='5'>%3</td>"
                      "</tr>")
-                     .arg(w.span, num(e.spans[i].fromDepth, 1),
-                          w.spanNote.arg(num(e.spans[i].toDepth, 1), num(e.spans[i].speed, 2)));
+                     .arg(w.span, fixed(e.spans[i].fromDepth, 1),
+                          w.spanNote.arg(fixed(e.spans[i].toDepth, 1), fixed(e.spans[i].speed, 2)));
     }
     h += QStringLiteral("</table>");
     const core::PredictedPoint& td = e.accuracy.back();
     h += QStringLiteral("<h3>%1</h3>").arg(w.predicted);
     h += QStringLiteral("<p>%1 %2 %3: %4 %5 × %6 %3; %7 ± %8 %3; %9 %10 %3 / %11 %3.</p>")
-             .arg(w.depth, num(td.measuredDepth, 1), w.metre, w.ellipse,
-                  num(td.accuracy.horizontal.semiMajor, 3),
-                  num(td.accuracy.horizontal.semiMinor, 3), w.tvd, num(td.accuracy.vertical95, 3),
-                  w.method, num(e.methodError.head<2>().norm(), 3))
-             .arg(num(std::abs(e.methodError.z()), 3));
+             .arg(w.depth, fixed(td.measuredDepth, 1), w.metre, w.ellipse,
+                  fixed(td.accuracy.horizontal.semiMajor, 3),
+                  fixed(td.accuracy.horizontal.semiMinor, 3), w.tvd,
+                  fixed(td.accuracy.vertical95, 3), w.method,
+                  fixed(e.methodError.head<2>().norm(), 3))
+             .arg(fixed(std::abs(e.methodError.z()), 3));
     h += QStringLiteral("<h3>%1</h3><p><b>%2</b>; %3 %4 %9, %5 %6 %9; %7: %8.</p>")
-             .arg(w.verdict, p.meets ? w.meets : w.fails, w.horizontal, num(e.horizontal95, 3),
-                  w.tvd, num(e.vertical95, 3), w.binding,
+             .arg(w.verdict, p.meets ? w.meets : w.fails, w.horizontal, fixed(e.horizontal95, 3),
+                  w.tvd, fixed(e.vertical95, 3), w.binding,
                   e.binding == core::Binding::Vertical ? w.bindingV : w.bindingH, w.metre);
     if (in.toleranceHorizontal || in.toleranceVertical) {
         QStringList parts;
         if (in.toleranceHorizontal)
             parts << w.horizontal + QStringLiteral(" ") +
-                         num(100.0 * core::chanceWithinHorizontal(e, *in.toleranceHorizontal), 1) +
+                         fixed(100.0 * core::chanceWithinHorizontal(e, *in.toleranceHorizontal),
+                               1) +
                          QStringLiteral(" %");
         if (in.toleranceVertical)
             parts << w.tvd + QStringLiteral(" ") +
-                         num(100.0 * core::chanceWithinVertical(e, *in.toleranceVertical), 1) +
+                         fixed(100.0 * core::chanceWithinVertical(e, *in.toleranceVertical), 1) +
                          QStringLiteral(" %");
         h += QStringLiteral("<p>%1: %2.</p>").arg(w.chance, parts.join(QStringLiteral(", ")));
     }
@@ -247,11 +248,11 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
         h += QStringLiteral("<p>%1:").arg(w.cheaper);
         if (p.shorterDwell)
             h += QStringLiteral(" %1 (%2 %5) — %3 %4 %6;")
-                     .arg(w.shorterDwell, num(p.shorterDwellValue, 0), w.horizontal,
-                          num(p.shorterDwell->horizontal95, 3), w.second, w.metre);
+                     .arg(w.shorterDwell, fixed(p.shorterDwellValue, 0), w.horizontal,
+                          fixed(p.shorterDwell->horizontal95, 3), w.second, w.metre);
         if (p.fewerStations)
             h += QStringLiteral(" %1 — %2 %3 %4.")
-                     .arg(w.fewerStations, w.horizontal, num(p.fewerStations->horizontal95, 3),
+                     .arg(w.fewerStations, w.horizontal, fixed(p.fewerStations->horizontal95, 3),
                           w.metre);
         h += QStringLiteral("</p>");
     }

@@ -4,6 +4,7 @@
 # :/i18n/text; `apsida_text_lupdate` refreshes them from the sources.
 add_library(apsida_text STATIC
   MessageWords.cpp
+  Numbers.cpp
   Wording.cpp
 )
 target_include_directories(apsida_text PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,15 +7,15 @@
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
+#include "text/Numbers.h"
 #include "text/Wording.h"
 
 namespace apsida::views {
 
 namespace {
 
-QString degrees(double rad, int decimals = 2) {
-    return QString::number(rad / core::units::kDegree, 'f', decimals);
-}
+using text::degrees;
+using text::fixed;
 
 }  // namespace
 
@@ -86,7 +86,7 @@ QVariant ContinuousTableModel::data(const QModelIndex& index, int role) const {
                 .arg(row.span + 1)
                 .arg(span.result->downward ? tr("in") : tr("out"));
         case Depth:
-            return QString::number(p.measuredDepth, 'f', 2);
+            return fixed(p.measuredDepth, 2);
         case Inclination:
             return degrees(p.inclination);
         case Azimuth:

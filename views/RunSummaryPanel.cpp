@@ -7,15 +7,14 @@
 
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
+#include "text/Numbers.h"
 #include "text/Wording.h"
 
 namespace apsida::views {
 
 namespace {
 
-QString deg(double rad, int decimals) {
-    return QString::number(core::units::radToDeg(rad), 'f', decimals);
-}
+using text::degrees;
 
 }  // namespace
 
@@ -79,12 +78,12 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
                     .arg(r.points.size());
         if (r.closure.closed)
             line += tr("; misfit %1 ± %2°, initial azimuth corrected by %3°")
-                        .arg(deg(r.closure.misfit, 3), deg(r.closure.misfitSigma, 3),
-                             deg(-r.closure.initialAzimuthCorrection, 3));
+                        .arg(degrees(r.closure.misfit, 3), degrees(r.closure.misfitSigma, 3),
+                             degrees(-r.closure.initialAzimuthCorrection, 3));
         else
             line += tr("; not closed");
         if (!r.points.empty())
-            line += tr("; σA at the end %1°").arg(deg(r.points.back().azimuthSigma, 3));
+            line += tr("; σA at the end %1°").arg(degrees(r.points.back().azimuthSigma, 3));
         spans << line;
     }
     value("spans")->setText(spans.isEmpty() ? tr("none (a point survey)") : spans.join('\n'));
@@ -106,7 +105,7 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
                            .arg(all ? tr("accepted") : tr("NOT accepted"))
                            .arg(accepted)
                            .arg(run.comparison.size())
-                           .arg(deg(worstInc, 3), deg(worstAz, 3));
+                           .arg(degrees(worstInc, 3), degrees(worstAz, 3));
         // The band the run's own budget expects (core::expectComparison).
         if (stated > 0)
             text += '\n' + tr("%1 of %2 within the expected ±2σ of both runs (the tool's "
@@ -144,7 +143,7 @@ void RunSummaryPanel::setRun(const core::ProcessedRun& run, std::size_t warnings
                           .arg(a.horizontal.semiMajor, 0, 'f', 2)
                           .arg(a.horizontal.semiMinor, 0, 'f', 2);
     if (a.orientationDefined)
-        ellipse += tr(", major axis at %1°").arg(deg(a.horizontal.orientation, 1));
+        ellipse += tr(", major axis at %1°").arg(degrees(a.horizontal.orientation, 1));
     value("ellipse")->setText(ellipse);
     value("tvd")->setText(tr("%1 ± %2 m (95 %)")
                               .arg(run.trajectory.back().verticalDepth, 0, 'f', 2)

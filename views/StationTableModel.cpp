@@ -6,15 +6,15 @@
 #include <cmath>
 
 #include "core/base/Units.h"
+#include "text/Numbers.h"
 #include "text/Wording.h"
 
 namespace apsida::views {
 
 namespace {
 
-QString degrees(double rad, int decimals = 2) {
-    return QString::number(rad / core::units::kDegree, 'f', decimals);
-}
+using text::degrees;
+using text::fixed;
 
 QString formulaName(core::AzimuthFormula f) {
     switch (f) {
@@ -123,7 +123,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
         case Status:
             return s.ok ? tr("ok") : tr("rejected");
         case Depth:
-            return QString::number(s.segment.depth, 'f', 2);
+            return fixed(s.segment.depth, 2);
         case Inclination:
             return r ? degrees(r->inclination.value) : QString();
         case Azimuth:
@@ -142,8 +142,7 @@ QVariant StationTableModel::data(const QModelIndex& index, int role) const {
         case Heading:
             return r ? degrees(r->housingHeading.value) : QString();
         case EarthRateCheck:
-            return r ? QString::number(core::units::radpsToDegph(r->earthRateCheck), 'f', 3)
-                     : QString();
+            return r ? fixed(core::units::radpsToDegph(r->earthRateCheck), 3) : QString();
         case Flags: {
             // Each flag by its first words ("quadrant", "Earth rate"), the whole in the tooltip;
             // one mention of each.

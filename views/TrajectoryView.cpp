@@ -13,6 +13,7 @@
 #include "WellPath.h"
 #include "core/base/Units.h"
 #include "core/processing/Processing.h"
+#include "text/Numbers.h"
 
 namespace apsida::views {
 
@@ -157,7 +158,7 @@ QString TrajectoryView::toolTipAt(QPoint at) const {
         return {};
     const core::ProcessedRun& run = *impl_->run;
     const core::TrajectoryPoint& p = run.trajectory[static_cast<std::size_t>(best)];
-    const auto deg = [](double rad) { return QString::number(core::units::radToDeg(rad), 'f', 2); };
+    const auto deg = [](double rad) { return text::degrees(rad, 2); };
     QString text =
         tr("MD %1 m\ninclination %2°, azimuth %3°\nTVD %4 m, N %5 m, E %6 m")
             .arg(QString::number(p.station.measuredDepth, 'f', 2), deg(p.station.inclination),

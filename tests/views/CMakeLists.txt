@@ -12,6 +12,7 @@ add_executable(apsida_views_tests
   UncertaintyGeometryTest.cpp
   AllanViewTest.cpp
   ReadableViewsTest.cpp
+  TableCellsTest.cpp
 )
 target_link_libraries(apsida_views_tests PRIVATE apsida_views GTest::gtest Qt6::Test ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS apsida_views_tests MODULES ${VTK_LIBRARIES})
