@@ -1,6 +1,6 @@
 # apsida_io: files in and out: CSV and LAS tables, raw logs, project files (JSON), error models, and
-# the exports of a run (survey CSV, processed LAS, WITSML 1.4.1.1, result JSON). Plain C++: no Qt,
-# no VTK.
+# the exports of a run (survey CSV, processed LAS, WITSML 1.4.1.1, result JSON), each reader beside
+# its writer (result.json: ResultJsonReader; the truth table: TruthTable). Plain C++: no Qt, no VTK.
 add_library(apsida_io STATIC
   AtomicFileWriter.cpp
   BenchTableReader.cpp
@@ -22,6 +22,7 @@ add_library(apsida_io STATIC
   ToolModelFile.cpp
   ProcessedLasWriter.cpp
   ResultJson.cpp
+  ResultJsonReader.cpp
   RunDescription.cpp
   SurveyCsvExport.cpp
   WitsmlTrajectoryWriter.cpp

@@ -19,8 +19,10 @@ struct TruthPoint {
     double measuredDepth = 0.0, inclination = 0.0, azimuth = 0.0;
 };
 
-/// Reads a truth file (columns md_m, inclination_deg, azimuth_deg among others, MD ascending).
-/// Throws InputError (FILE:LINE: what) on a file that is not one.
+/// Reads a truth file (columns md_m, inclination_deg, azimuth_deg among others, MD ascending) as
+/// every CSV table is read (io::CsvTable: '#' comments, quotes, CRLF, the FileBytes messages).
+/// Throws InputError (FILE:LINE: what) on a file that is not one: a missing column, a cell that is
+/// empty or not a finite number, MD going back.
 std::vector<TruthPoint> readTruthTable(const std::string& path);
 
 /// The truth file the simulator writes beside a log: <folder>/<stem>.truth.csv.

@@ -8,6 +8,8 @@ add_executable(apsida_io_tests
   InputFileTest.cpp
   ProcessedLasWriterTest.cpp
   ResultJsonTest.cpp
+  ResultJsonReaderTest.cpp
+  TruthTableTest.cpp
   SurveyCsvExportTest.cpp
   WitsmlTrajectoryWriterTest.cpp
   LasReaderTest.cpp

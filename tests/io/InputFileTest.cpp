@@ -1,7 +1,8 @@
 // Every reader of io starts at io/FileBytes.h (InputFile, readFileBytes): a directory, a file that
 // does not exist and one that cannot be read give the same "FILE: what" everywhere — the LAS and
-// raw-log readers, the static-record analysis, the CSV tables (bench, survey), the project file
-// and an error-model JSON. And readFileBytes returns the bytes as they are.
+// raw-log readers, the static-record analysis, the CSV tables (bench, survey), the project file,
+// an error-model JSON, the
+// simulator's truth table and result.json. And readFileBytes returns the bytes as they are.
 
 #include "io/FileBytes.h"
 
@@ -22,8 +23,10 @@
 #include "io/LasReader.h"
 #include "io/ProjectFile.h"
 #include "io/RawLogReader.h"
+#include "io/ResultJsonReader.h"
 #include "io/StaticRecordAnalysis.h"
 #include "io/TrajectoryTable.h"
+#include "io/TruthTable.h"
 
 namespace apsida::io {
 namespace {
@@ -45,6 +48,8 @@ const std::vector<Reader>& readers() {
         {"readSurveyTable", [](const std::string& p) { readSurveyTable(p); }},
         {"readProject", [](const std::string& p) { readProject(p); }},
         {"loadErrorModel", [](const std::string& p) { loadErrorModel(p); }, true},
+        {"readTruthTable", [](const std::string& p) { readTruthTable(p); }},
+        {"readRunSummary", [](const std::string& p) { readRunSummary(p); }},
         {"readFileBytes", [](const std::string& p) { readFileBytes(p); }},
     };
     return all;

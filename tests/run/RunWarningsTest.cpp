@@ -69,8 +69,10 @@ TEST(RunTruth, TheTruthBesideTheLogIsReadAndABadOneIsAWarning) {
     ASSERT_EQ(odd.warnings.size(), 1u);
     EXPECT_EQ(odd.warnings[0].kind, io::WarningKind::TruthUnreadable);
     EXPECT_EQ(odd.warnings[0].file, (dir / "odd.truth.csv").string());
-    EXPECT_NE(odd.warnings[0].text.find("odd.truth.csv:2: a value is not a finite number"),
-              std::string::npos)
+    // Read as every CSV table (io::CsvTable): the cell's own complaint, with its line.
+    EXPECT_NE(
+        odd.warnings[0].text.find("odd.truth.csv:2: column 'azimuth_deg': 'x' is not a number"),
+        std::string::npos)
         << odd.warnings[0].text;
 }
 
