@@ -48,11 +48,15 @@ QString item(const QString& name, const QString& value) {
         .arg(esc(name), shown);
 }
 
+/// A data table's column header, the first thing after its tableStart(): in <thead>, so that Qt's
+/// HTML import makes it the table's header row (QTextTableFormat::headerRowCount), the one row
+/// repeated at the top of each page the table breaks onto. A key/value table (the well data, the
+/// processing parameters) has none and repeats nothing.
 QString headerRow(const QStringList& cells) {
-    QString row = QStringLiteral("<tr>");
+    QString row = QStringLiteral("<thead><tr>");
     for (const QString& c : cells)
         row += QStringLiteral("<th bgcolor='#dde3ea'>%1</th>").arg(esc(c));
-    return row + QStringLiteral("</tr>");
+    return row + QStringLiteral("</tr></thead>");
 }
 
 QString row(const QStringList& cells) {
@@ -338,20 +342,8 @@ bool paintPassport(const PassportInput& in, QPagedPaintDevice* device, QString* 
         doc.setDefaultFont(font);
         doc.setPageSize(QSizeF(page.width(), page.height() - footer));
         doc.setHtml(html(in, w, acc));
-        // The data tables (every table but the well data) repeat their header row on each page.
-        std::vector<QTextTable*> tables;
-        for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
-            QTextTable* t = QTextCursor(b).currentTable();
-            if (t && std::find(tables.begin(), tables.end(), t) == tables.end())
-                tables.push_back(t);
-        }
-        for (std::size_t k = 1; k < tables.size(); ++k) {
-            QTextTableFormat f = tables[k]->format();
-            f.setHeaderRowCount(1);
-            tables[k]->setFormat(f);
-        }
-        // Lay everything out again: without it the blocks after a changed table keep stale
-        // positions and are not painted (Qt 6.4).
+        // Lay everything out again: without it the blocks after a table with a header row keep
+        // stale positions and are not painted (Qt 6.4).
         doc.markContentsDirty(0, doc.characterCount());
         const double pageHeight = doc.pageSize().height();
         // No heading alone at a page's foot: one with less room below it than a few rows of what
@@ -367,8 +359,13 @@ bool paintPassport(const PassportInput& in, QPagedPaintDevice* device, QString* 
             QTextBlockFormat f = b.blockFormat();
             f.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
             QTextCursor(b).setBlockFormat(f);
+            // Again after each move: Qt 6.4 relays out from the changed block only, and the blocks
+            // after a table with a header row (<thead>) keep stale positions, so the headings
+            // checked next and the blocks painted would be read where they no longer are (the
+            // Russian sample's last three headings were not painted at all).
+            doc.markContentsDirty(0, doc.characterCount());
         }
-        // The laid-out height, not pageCount(): the header rows set above re-layout the tables.
+        // The laid-out height, not pageCount(): the tables' header rows re-layout them.
         const int pages = std::max(
             doc.pageCount(), static_cast<int>(std::ceil(doc.size().height() / pageHeight - 1e-9)));
         for (int i = 0; i < pages; ++i) {

@@ -226,5 +226,54 @@ TEST(PassportLayout, NoHeadingStandsAloneAtAPageFoot) {
     EXPECT_GT(pagesChecked, 20U);
 }
 
+std::size_t occurrences(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+// A table that breaks over a page starts the next page with its real column header, or with none:
+// the processing parameters (a key/value table) once repeated their first row, "Rate estimator /
+// least squares (LSQ)", at the top of the next page, the bundled sample's Russian passport among
+// them. Every row of the parameters appears exactly once, and the check runs on passports whose
+// parameters do break over a page (at least one of them), so that it can fail.
+TEST(PassportLayout, ABrokenTableRepeatsItsColumnHeaderAndNeverADataRow) {
+    if (!have("pdftotext"))
+        GTEST_SKIP() << "poppler-utils not installed";
+    const std::map<std::string, std::vector<std::string>> rows = {
+        {"en",
+         {"Rate estimator", "Azimuth formula", "Continuous output step", "Trajectory start",
+          "Dogleg severity per", "Tool model (1σ)", "Processed on"}},
+        {"ru",
+         {"Оценка составляющих скорости", "Формула азимута", "Шаг точек непрерывной съёмки",
+          "Начало траектории", "Интенсивность искривления на", "Модель прибора (1σ)",
+          "Дата обработки"}}};
+    // A column of the inclinometry's header that does not wrap in either language.
+    const std::map<std::string, std::string> inclinometryHeader = {{"en", "Abs. depth, m"},
+                                                                   {"ru", "Удлинение, м"}};
+    const std::string data = std::string(APSIDA_TEST_DATA_DIR) + "/rawlog/warn/";
+    std::size_t broken = 0;
+    for (const std::string& log :
+         {kSample, data + "truncated-mid-row.las", data + "time-repeated.las"}) {
+        for (const auto& [lang, names] : rows) {
+            SCOPED_TRACE(fs::path(log).filename().string() + " (" + lang + ")");
+            const std::string pdf = passport(log, lang, "rows");
+            const std::string text = tool("pdftotext -layout '" + pdf + "' -", "rows");
+            for (const std::string& name : names)
+                EXPECT_EQ(occurrences(text, name), 1U) << name;
+            // The parameters broke over a page: a form feed between their first and last row (the
+            // last is "Processed on").
+            const std::size_t first = text.find(names.front()), last = text.find(names.back());
+            if (first != std::string::npos && last != std::string::npos &&
+                text.find('\f', first) < last)
+                ++broken;
+            // The inclinometry's real header does repeat: the sample's table fills two pages.
+            EXPECT_GE(occurrences(text, inclinometryHeader.at(lang)), log == kSample ? 2U : 1U);
+        }
+    }
+    EXPECT_GE(broken, 1U) << "no passport broke its parameters over a page: the check bit nothing";
+}
+
 }  // namespace
 }  // namespace apsida::cli::test
