@@ -1,6 +1,6 @@
 // apsida-cli summary DIR (shared/spec/cli.md): several logs processed each into its own folder —
-// spread over processes by GNU parallel (or xargs -P when parallel is not installed), as
-// docs/MANY-LOGS.md says — then every result.json below DIR gathered into one CSV row per run with
+// spread over processes by GNU parallel and by xargs -P with docs/MANY-LOGS.md's own lines, taken
+// from the file — then every result.json below DIR gathered into one CSV row per run with
 // the spec's columns; the numbers are the runs' own; a folder without a run, or a result.json that
 // is not one, is bad input (exit 2, FILE: what).
 
@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "CliRunner.h"
 
@@ -24,31 +25,58 @@ bool have(const char* tool) {
     return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
 }
 
-TEST(Summary, LogsProcessedInParallelGatherIntoOneCsv) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("apsida-summary-" + std::to_string(::getpid()));
+/// The ```sh blocks of docs/MANY-LOGS.md, in order, as written.
+std::vector<std::string> documentedBlocks() {
+    const std::string doc = readText(std::string(APSIDA_RESOURCES_DIR) + "/../docs/MANY-LOGS.md");
+    EXPECT_FALSE(doc.empty());
+    std::vector<std::string> blocks;
+    const std::string open = "```sh\n", close = "```\n";
+    for (std::size_t at = doc.find(open); at != std::string::npos; at = doc.find(open, at)) {
+        at += open.size();
+        const std::size_t end = doc.find(close, at);
+        if (end == std::string::npos)
+            break;
+        blocks.push_back(doc.substr(at, end - at));
+        at = end + close.size();
+    }
+    return blocks;
+}
+
+/// The block of the documented blocks that holds `what`; empty when none does.
+std::string blockWith(const std::string& what) {
+    for (const std::string& b : documentedBlocks())
+        if (b.find(what) != std::string::npos)
+            return b;
+    return {};
+}
+
+/// Runs a documented block as it stands with sh -e in a fresh folder `dir` that holds only logs/
+/// (two logs: the bundled sample and one with a repeated timestamp), apsida-cli first on the PATH.
+void runDocumented(const std::string& block, const fs::path& dir) {
     fs::remove_all(dir);
     fs::create_directories(dir / "logs");
     fs::copy_file(std::string(APSIDA_RESOURCES_DIR) + "/samples/sample-stations.las",
                   dir / "logs" / "a.las");
     fs::copy_file(std::string(APSIDA_TEST_DATA_DIR) + "/rawlog/warn/time-repeated.las",
                   dir / "logs" / "b.las");
-    // The documented line (docs/MANY-LOGS.md): each log to its own folder under runs/.
-    const std::string cli = APSIDA_CLI;
-    const std::string spread =
-        have("parallel")
-            ? "parallel --will-cite -j 2 '" + cli + " process {} --out " + (dir / "runs").string() +
-                  "/{/.} > /dev/null 2>&1' ::: " + (dir / "logs").string() + "/*.las"
-            : "ls " + (dir / "logs").string() + "/*.las | xargs -P 2 -I{} sh -c '" + cli +
-                  " process {} --out " + (dir / "runs").string() +
-                  "/$(basename {} .las) > /dev/null 2>&1'";
-    ASSERT_EQ(std::system(spread.c_str()), 0) << spread;
+    const fs::path script = dir.parent_path() / (dir.filename().string() + ".sh");
+    std::ofstream(script) << block;
+    const std::string bin = fs::path(APSIDA_CLI).parent_path().string();
+    const std::string command =
+        "cd '" + dir.string() + "' && PATH='" + bin + "':\"$PATH\" sh -e '" + script.string() + "'";
+    EXPECT_EQ(std::system(command.c_str()), 0) << block;
+    fs::remove(script);
+}
+
+/// The summary.csv the block wrote against the runs' result.json files.
+void expectSummary(const fs::path& dir) {
     ASSERT_TRUE(fs::exists(dir / "runs" / "a" / "result.json"));
     ASSERT_TRUE(fs::exists(dir / "runs" / "b" / "result.json"));
-
+    // Each run's own printout beside its folder.
+    EXPECT_NE(readText((dir / "runs" / "a.log").string()).find("a.las"), std::string::npos);
+    EXPECT_NE(readText((dir / "runs" / "b.log").string()).find("warning: time-repeated"),
+              std::string::npos);
     const std::string out = (dir / "summary.csv").string();
-    const CliRun r = runCli({"summary", (dir / "runs").string(), "--out", out});
-    ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto rows = readCsvRows(readText(out));
     ASSERT_EQ(rows.size(), 2U);
     EXPECT_EQ(splitLines(readText(out)).front(),
@@ -80,6 +108,31 @@ TEST(Summary, LogsProcessedInParallelGatherIntoOneCsv) {
     const CliRun s = runCli({"summary", (dir / "runs").string()});
     EXPECT_EQ(s.exitCode, 0);
     EXPECT_EQ(s.out, readText(out));
+}
+
+// docs/MANY-LOGS.md's lines exactly as written (taken from the file at test time), each in a
+// fresh folder: the GNU parallel line once failed there ("runs/a.log: No such file or directory",
+// the redirection opened before anything had made runs/), which a test that wrote its own line
+// (to /dev/null) never saw.
+TEST(Summary, TheDocumentedGnuParallelLinesRunAsWrittenOnAFreshFolder) {
+    if (!have("parallel"))
+        GTEST_SKIP() << "GNU parallel not installed";
+    const std::string block = blockWith("parallel --will-cite");
+    ASSERT_FALSE(block.empty()) << "docs/MANY-LOGS.md has no GNU parallel block";
+    ASSERT_NE(block.find("apsida-cli summary runs --out summary.csv"), std::string::npos);
+    const fs::path dir =
+        fs::temp_directory_path() / ("apsida-summary-par-" + std::to_string(::getpid()));
+    runDocumented(block, dir);
+    expectSummary(dir);
+}
+
+TEST(Summary, TheDocumentedXargsLinesRunAsWrittenOnAFreshFolder) {
+    const std::string block = blockWith("xargs -P");
+    ASSERT_FALSE(block.empty()) << "docs/MANY-LOGS.md has no xargs block";
+    const fs::path dir =
+        fs::temp_directory_path() / ("apsida-summary-xargs-" + std::to_string(::getpid()));
+    runDocumented(block, dir);
+    expectSummary(dir);
 }
 
 TEST(Summary, AFolderWithoutRunsOrABadResultIsBadInput) {
