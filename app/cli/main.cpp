@@ -17,6 +17,7 @@
 #include "SummaryCommand.h"
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
+#include "core/simulation/SimulationScenarios.h"
 #include "core/station/RateSolver.h"
 #include "io/InputError.h"
 #include "io/ToolModelFile.h"
@@ -123,8 +124,15 @@ int main(int argc, char** argv) {
     std::optional<double> simulateRate;
     CLI::App* simulateCmd = app.add_subcommand(
         "simulate", "Write the raw log of a simulated run and its truth (<FILE>.truth.csv)");
-    simulateCmd->add_option("SCENARIO", simulate.scenario, "stations, whipstock or bystrinskoye")
-        ->required();
+    // Every scenario the simulator knows, named from its own list (a new one cannot be left out).
+    std::string scenarios;
+    const auto names = apsida::core::scenarioNames();
+    for (std::size_t i = 0; i < names.size(); ++i)
+        scenarios += std::string(i == 0                  ? ""
+                                 : i + 1 == names.size() ? " or "
+                                                         : ", ") +
+                     std::string(names[i]);
+    simulateCmd->add_option("SCENARIO", simulate.scenario, scenarios)->required();
     simulateCmd->add_option("--out", simulate.outPath, "the log to write (default SCENARIO.las)");
     simulateCmd->add_option("--seed", simulateSeed, "random seed of the sensor errors and noise");
     simulateCmd->add_option("--rate", simulateRate, "sampling rate [Hz]")

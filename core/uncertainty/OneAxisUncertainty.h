@@ -1,25 +1,25 @@
 #pragma once
-// The one-axis tool's own position-uncertainty model, `apsida-1ax` (conventions §3–§7): the angle
-// budget of a survey and its propagation (processing/RunUncertainty builds the budget of a
-// processed run). Every survey point carries the σ its own processing
-// predicted — a five-position station the σ_A of the formula selected for it (§4) and its σ_θ; a
-// continuous point the σ_A after the closure (§6) — and those angle errors are propagated through
-// the minimum-curvature courses (§7) to the covariance of north, east and vertical.
+// The one-axis tool's own position-uncertainty model, `apsida-1ax` (conventions §3–§8): a survey's
+// angle budget and its propagation. A budget (OneAxisBudget) is the survey, each point's
+// independent 1σ azimuth and inclination error, and the errors several points share
+// (OneAxisErrorSource: a 1σ effect on every point's angles, and a depth scale factor that stretches
+// every course). propagateOneAxis takes each through the minimum-curvature courses (§7) to the
+// covariance of north, east and vertical, relative to the first survey point: the course from a
+// tie-on above it, and a depth offset (which moves every point alike), are not included.
 //
-// Correlation from point to point:
-// * a station's azimuth error is split into the part from the run's residual gyro scale factor
-//   (one value per run, so shared by every station: δA_i = ∂A_i/∂k · k) and the rest (the noise
-//   of the position means, the accelerometers), independent from station to station;
-// * the latitude's share likewise (one value per run);
-// * a continuous span's azimuth error is dominated by the initial (and closing) station's azimuth,
-//   carried along the span: it is taken as one common error over the span, σ per point the
-//   point's own; the span's bounding stations join it. Its inclination error (the accelerometers'
-//   residual bias after the start station's fit) likewise, with the start station's σ_θ, as a
-//   second source independent of the first;
-// * a station's inclination error is independent from station to station.
-//
-// The covariance is relative to the first survey point (the trajectory tied there): the course
-// from a tie-on above the first station is not included.
+// Two builders fill a budget:
+// * processing/RunUncertainty (oneAxisBudget) for a processed run, from its stations' states and
+//   its spans' integrals: each of the tool model's errors one source common to the run, each
+//   station's own azimuth and drift, the gyro's random walk along each span, each bridged stretch,
+//   the cable depth's scale factor — see RunUncertainty.h;
+// * oneAxisBudgetFromSurvey here, for a survey as a file has it (trajectory.csv's σ columns,
+// without
+//   the states): the tool parts of the points' σ as one source common to the run, the rest
+//   independent per station, a continuous span with its bounding stations one common azimuth
+//   error and its continuous points one common inclination error, and the depth scale factor as a
+//   source of its own.
+// OneAxisSettings{false, false} makes every point independent with its whole σ (the comparison the
+// tests make: it underestimates the plan error).
 
 #include <Eigen/Core>
 #include <span>
@@ -57,11 +57,10 @@ struct OneAxisBudget {
 };
 
 struct OneAxisSettings {
-    /// Split the stations' σ_A into the shared scale-factor / latitude part and the rest (false:
-    /// every station's whole σ_A independent).
+    /// The run's shared sources kept as such (the tool's errors common to the run, the stations'
+    /// errors reaching their spans). False in either: every point independent with its whole σ
+    /// (oneAxisBudget drops every shared source into the points' own errors).
     bool sharedScaleFactor = true;
-    /// A continuous span's azimuth (and inclination) error as one error common to the span
-    /// (false: independent per point, which underestimates the plan error).
     bool correlatedSpans = true;
 };
 

@@ -253,5 +253,15 @@ TEST(SimulateCommand, UnknownScenarioIsAUsageError) {
     EXPECT_NE(run.err.find("no-such-well"), std::string::npos) << run.err;
 }
 
+// `simulate --help` names every scenario the simulator knows (it once left out `inout`, the
+// in-run / out-run sample's).
+TEST(SimulateCommand, TheHelpNamesEveryScenario) {
+    const CliRun run = runCli({"simulate", "--help"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    for (const char* name : {"stations", "whipstock", "bystrinskoye", "inout"})
+        EXPECT_NE(run.out.find(name), std::string::npos) << name << " not in\n" << run.out;
+    EXPECT_NE(run.out.find("bystrinskoye or inout"), std::string::npos) << run.out;
+}
+
 }  // namespace
 }  // namespace apsida::cli::test
