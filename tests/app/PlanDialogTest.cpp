@@ -161,7 +161,7 @@ fs::path writeTool(const fs::path& dir) {
             json.replace(at, from.size(), to);
         return at != std::string::npos;
     };
-    EXPECT_TRUE(replace("\"name\": \"apsida-1ax\"", "\"name\": \"rig-7 probe\""));
+    EXPECT_TRUE(replace("\"name\": \"datasheet-1ax\"", "\"name\": \"rig-7 probe\""));
     EXPECT_TRUE(replace("\"arw_deg_per_sqrt_h\": 0.01", "\"arw_deg_per_sqrt_h\": 0.02"));
     const fs::path path = dir / "rig-7.json";
     std::ofstream(path, std::ios::binary) << json;
@@ -243,7 +243,7 @@ TEST(PlanDialog, SaveProgrammeWritesWhatTheCliWrites) {
     ASSERT_TRUE(other.savePlan(QString::fromStdString(otherDir.string()), QStringLiteral("en")));
     EXPECT_NE(bytesOf(otherDir / "predicted-accuracy.csv"),
               bytesOf(cliDir / "predicted-accuracy.csv"));
-    EXPECT_NE(pdfText(otherDir / "programme.pdf").find("apsida-1ax"), std::string::npos);
+    EXPECT_NE(pdfText(otherDir / "programme.pdf").find("datasheet-1ax"), std::string::npos);
 }
 
 // The tool model picker: empty, the project's model; a file, read as `plan --tool` reads it; a

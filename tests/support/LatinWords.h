@@ -42,8 +42,13 @@ inline const std::set<std::string>& fixedLatinAllowList() {
 /// The Latin words of `text` (UTF-8) that are neither in the fixed list nor in `extra`.
 inline std::set<std::string> latinWordsOutside(std::string text,
                                                const std::set<std::string>& extra = {}) {
-    // Not words: SHA-256 digests, placeholders (%1, %n, %L1), keyboard shortcuts (Ctrl+E).
+    // Not words: SHA-256 digests, placeholders (%1, %n, %L1), keyboard shortcuts (Ctrl+E), the
+    // names of the files the program writes (predicted-accuracy.csv: a name, as the CLI gives it),
+    // the command-line program's name with its command (apsida-cli plan).
     text = std::regex_replace(text, std::regex("[0-9a-f]{64}"), " ");
+    text =
+        std::regex_replace(text, std::regex("[A-Za-z0-9_-]+\\.(csv|pdf|las|json|xml|png)\\b"), " ");
+    text = std::regex_replace(text, std::regex("apsida-cli( [a-z]+)?"), " ");
     text = std::regex_replace(text, std::regex("%L?[0-9n]"), " ");
     text = std::regex_replace(text, std::regex("(Ctrl|Shift|Alt)\\+[A-Za-z0-9]+"), " ");
     std::set<std::string> out;

@@ -108,6 +108,11 @@ TEST(LatinWords, FindsTheWordsOutsideTheList) {
     EXPECT_TRUE(test::latinWordsOutside(std::string(64, 'a')).empty());
     EXPECT_EQ(test::latinWordsOutside("скважина Bystrinskoye", {"Bystrinskoye"}),
               std::set<std::string>{});
+    // A file's name is a name; the same word outside one is a word.
+    EXPECT_TRUE(test::latinWordsOutside("в predicted-accuracy.csv и programme.pdf").empty());
+    EXPECT_TRUE(test::latinWordsOutside("что пишет apsida-cli plan").empty());
+    EXPECT_EQ(test::latinWordsOutside("predicted accuracy"),
+              (std::set<std::string>{"accuracy", "predicted"}));
 }
 
 }  // namespace
