@@ -30,7 +30,7 @@ PassportWords passportWords(const QString& lang) {
             QString::fromUtf8("Глубина по стволу, м"),
             QString::fromUtf8("Зенитный угол, °"),
             QString::fromUtf8("Азимут истинный, °"),
-            QString::fromUtf8("Дирекционный угол, °"),
+            QString::fromUtf8("Дирек\u00adци\u00adон\u00adный угол, °"),  // soft hyphens
             QString::fromUtf8("Вертикальная глубина, м"),
             QString::fromUtf8("Удлинение, м"),
             QString::fromUtf8("Абс. отметка, м"),
