@@ -133,12 +133,12 @@ std::vector<OutputFile> renderOutputs(const Run& run, const OutputRequest& reque
     return files;
 }
 
-std::vector<std::string> writeOutputs(const Run& run, const OutputRequest& request) {
-    const std::vector<OutputFile> files = renderOutputs(run, request);
+std::vector<std::string> commitFiles(const std::string& folder,
+                                     const std::vector<OutputFile>& files) {
     std::error_code ec;
-    fs::create_directories(request.folder, ec);
+    fs::create_directories(folder, ec);
     if (ec)
-        throw std::runtime_error(request.folder + ": cannot create the folder: " + ec.message());
+        throw std::runtime_error(folder + ": cannot create the folder: " + ec.message());
     io::AtomicFileSet set;
     std::vector<std::string> paths;
     for (const OutputFile& f : files) {
@@ -147,6 +147,10 @@ std::vector<std::string> writeOutputs(const Run& run, const OutputRequest& reque
     }
     set.commit();
     return paths;
+}
+
+std::vector<std::string> writeOutputs(const Run& run, const OutputRequest& request) {
+    return commitFiles(request.folder, renderOutputs(run, request));
 }
 
 }  // namespace apsida::run

@@ -58,8 +58,12 @@ struct OutputFile {
 /// run/PassportModule.h. Throws std::runtime_error when one cannot be made.
 std::vector<OutputFile> renderOutputs(const Run& run, const OutputRequest& request);
 
-/// renderOutputs, then every file committed together (io::AtomicFileSet): all or none. Creates
-/// the folder. Returns the paths written, in order. Throws std::runtime_error naming the file.
+/// Files computed beforehand committed together (io::AtomicFileSet): all or none. Creates the
+/// folder. Returns the paths written, in order. Throws std::runtime_error naming the file.
+std::vector<std::string> commitFiles(const std::string& folder,
+                                     const std::vector<OutputFile>& files);
+
+/// renderOutputs, then commitFiles into the request's folder.
 std::vector<std::string> writeOutputs(const Run& run, const OutputRequest& request);
 
 /// The processing time of a request: its own, else SOURCE_DATE_EPOCH, else now.

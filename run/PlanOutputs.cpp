@@ -2,10 +2,8 @@
 
 #include <filesystem>
 #include <stdexcept>
-#include <system_error>
 
 #include "core/base/Units.h"
-#include "io/AtomicFile.h"
 #include "io/CsvFormat.h"
 #include "run/PassportModule.h"
 
@@ -100,19 +98,7 @@ std::vector<OutputFile> renderPlanOutputs(const core::SurveyPlan& plan, const Pl
 
 std::vector<std::string> writePlanOutputs(const core::SurveyPlan& plan, const PlanInputs& inputs,
                                           const PlanOutputRequest& request) {
-    const std::vector<OutputFile> files = renderPlanOutputs(plan, inputs, request);
-    std::error_code ec;
-    fs::create_directories(request.folder, ec);
-    if (ec)
-        throw std::runtime_error(request.folder + ": cannot create the folder: " + ec.message());
-    io::AtomicFileSet set;
-    std::vector<std::string> paths;
-    for (const OutputFile& f : files) {
-        set.add(f.path, f.bytes);
-        paths.push_back(f.path);
-    }
-    set.commit();
-    return paths;
+    return commitFiles(request.folder, renderPlanOutputs(plan, inputs, request));
 }
 
 }  // namespace apsida::run

@@ -22,6 +22,7 @@
 #include <string>
 
 #include "MainWindow.h"
+#include "support/FileText.h"
 
 namespace apsida::app {
 namespace {
@@ -30,21 +31,8 @@ namespace fs = std::filesystem;
 
 const QString kSample = QStringLiteral(APSIDA_RESOURCES_DIR "/samples/sample-stations.las");
 
-std::string bytesOf(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string pdfText(const fs::path& pdf) {
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"),
-            {QStringLiteral("-layout"), QString::fromStdString(pdf.string()), QStringLiteral("-")});
-    if (!p.waitForFinished(60000) || p.exitCode() != 0)
-        return {};
-    return p.readAllStandardOutput().toStdString();
-}
+using test::bytesOf;
+using test::pdfText;
 
 bool waitProcessed(MainWindow& w) {
     QSignalSpy spy(&w, &MainWindow::processed);

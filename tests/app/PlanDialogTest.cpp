@@ -27,6 +27,7 @@
 #include "PlanDialog.h"
 #include "core/base/Units.h"
 #include "io/TrajectoryTable.h"
+#include "support/FileText.h"
 #include "text/Wording.h"
 
 namespace apsida::app {
@@ -115,21 +116,8 @@ TEST(PlanDialog, APlanCoreRefusesIsSaidInTheUsersLanguage) {
 
 namespace fs = std::filesystem;
 
-std::string bytesOf(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string pdfText(const fs::path& pdf) {
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"),
-            {QStringLiteral("-layout"), QString::fromStdString(pdf.string()), QStringLiteral("-")});
-    if (!p.waitForFinished(60000) || p.exitCode() != 0)
-        return {};
-    return p.readAllStandardOutput().toStdString();
-}
+using test::bytesOf;
+using test::pdfText;
 
 struct CliResult {
     int exitCode = -1;
