@@ -30,6 +30,7 @@
 #include <cmath>
 
 #include "AppTestSupport.h"
+#include "tests/support/MouseClick.h"
 #include "views/AzimuthErrorView.h"
 #include "views/PlanView.h"
 #include "views/RawLogView.h"
@@ -203,13 +204,7 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     plan->renderImage();
     plan->renderImage();
     const QPointF at = plan->widgetPointOf(plan->scene().stationPoints()[9]);
-    QWidget* gl = plan->vtkWidget();
-    QMouseEvent press(QEvent::MouseButtonPress, at, gl->mapToGlobal(at), Qt::LeftButton,
-                      Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(gl, &press);
-    QMouseEvent release(QEvent::MouseButtonRelease, at, gl->mapToGlobal(at), Qt::LeftButton,
-                        Qt::NoButton, Qt::NoModifier);
-    QApplication::sendEvent(gl, &release);
+    apsida::test::click(plan->vtkWidget(), at);
     EXPECT_EQ(o.window.stationTable().currentIndex().row(), 9);
     EXPECT_EQ(trajectory->highlight().station, 9);
 
@@ -221,15 +216,7 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     o.window.viewTabs().setCurrentWidget(azimuth);
     azimuth->renderImage();
     azimuth->renderImage();
-    const auto clickAt = [](QWidget* w, QPointF p) {
-        QMouseEvent down(QEvent::MouseButtonPress, p, w->mapToGlobal(p), Qt::LeftButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(w, &down);
-        QMouseEvent up(QEvent::MouseButtonRelease, p, w->mapToGlobal(p), Qt::LeftButton,
-                       Qt::NoButton, Qt::NoModifier);
-        QApplication::sendEvent(w, &up);
-    };
-    clickAt(azimuth->vtkWidget(), azimuth->stationPosition(3));
+    apsida::test::click(azimuth->vtkWidget(), azimuth->stationPosition(3));
     EXPECT_EQ(o.window.stationTable().currentIndex().row(), 3);
     EXPECT_EQ(azimuth->highlight().station, 3);
     EXPECT_EQ(trajectory->highlight().station, 3);
@@ -239,7 +226,7 @@ TEST(Interaction, TheSelectionIsLinkedBothWays) {
     rose->renderImage();
     rose->renderImage();
     const int marked = rose->scene().markers().back().station;
-    clickAt(rose->vtkWidget(), rose->markerPosition(marked));
+    apsida::test::click(rose->vtkWidget(), rose->markerPosition(marked));
     EXPECT_EQ(o.window.stationTable().currentIndex().row(), marked);
     EXPECT_EQ(azimuth->highlight().station, marked);
 }

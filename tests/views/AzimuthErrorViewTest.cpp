@@ -13,6 +13,7 @@
 #include "ViewTestSupport.h"
 #include "core/base/Units.h"
 #include "io/TruthTable.h"
+#include "tests/support/MouseClick.h"
 #include "views/AzimuthErrorView.h"
 #include "views/VtkWidget.h"
 
@@ -149,14 +150,7 @@ bool selectedAmber(QRgb c) {
     return qRed(c) > 235 && qGreen(c) > 165 && qGreen(c) < 215 && qBlue(c) < 60;
 }
 
-void click(QWidget* gl, QPointF at) {
-    QMouseEvent press(QEvent::MouseButtonPress, at, gl->mapToGlobal(at), Qt::LeftButton,
-                      Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(gl, &press);
-    QMouseEvent release(QEvent::MouseButtonRelease, at, gl->mapToGlobal(at), Qt::LeftButton,
-                        Qt::NoButton, Qt::NoModifier);
-    QApplication::sendEvent(gl, &release);
-}
+using apsida::test::click;
 
 // A station selected is drawn as an amber diamond on its own σ marker (and nowhere else); the
 // tooltip there names it with its MD and σ; a click on it picks it; the selection outlives a new

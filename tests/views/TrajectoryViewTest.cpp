@@ -10,6 +10,7 @@
 #include <QTest>
 
 #include "ViewTestSupport.h"
+#include "tests/support/MouseClick.h"
 #include "views/TrajectoryView.h"
 #include "views/VtkWidget.h"
 
@@ -25,14 +26,7 @@ bool saturatedBlueOrRed(QRgb c) {
     return hi - lo > 120 && !greenish(c);
 }
 
-void click(QWidget* w, QPointF at) {
-    QMouseEvent press(QEvent::MouseButtonPress, at, w->mapToGlobal(at), Qt::LeftButton,
-                      Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(w, &press);
-    QMouseEvent release(QEvent::MouseButtonRelease, at, w->mapToGlobal(at), Qt::LeftButton,
-                        Qt::NoButton, Qt::NoModifier);
-    QApplication::sendEvent(w, &release);
-}
+using apsida::test::click;
 
 TEST(TrajectoryView, RendersTubeAndStations) {
     const auto& sample = test::sampleRun("stations", 10.0);
