@@ -52,7 +52,7 @@ endif()
 # The file list.
 run(dpkg-deb -c ${deb})
 set(listing "${out}")
-set(wanted ./usr/bin/apsida-cli ./usr/share/apsida/samples/sample-stations.las
+set(wanted ./usr/bin/apsida-cli ./usr/lib/apsida/libapsida_cli.so ./usr/share/apsida/samples/sample-stations.las
     ./usr/share/apsida/samples/sample-stations.truth.csv
     ./usr/share/apsida/samples/sample-inout.las ./usr/share/apsida/samples/sample-inout.truth.csv)
 if(WITH_DESKTOP)
@@ -75,6 +75,17 @@ if(NOT out MATCHES "apsida-cli ${VERSION}")
   message(FATAL_ERROR "apsida-cli --version printed '${out}'")
 endif()
 message(STATUS "${out}")
+# Anything but --version runs in the module the launcher loads from the package's ../lib/apsida
+# (not the build tree's: the dynamic loader's trace names the file it maps).
+execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files ${root}/usr/bin/apsida-cli --help
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE trace)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "process")
+  message(FATAL_ERROR "apsida-cli --help failed (${rc}): '${out}'")
+endif()
+string(FIND "${trace}" "${root}/usr/bin/../lib/apsida/libapsida_cli.so" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "apsida-cli did not load the package's libapsida_cli.so:\n${trace}")
+endif()
 if(WITH_DESKTOP)
   set(ENV{QT_QPA_PLATFORM} offscreen)
   run(${root}/usr/bin/apsida --version)

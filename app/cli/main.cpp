@@ -1,5 +1,6 @@
 // apsida-cli: the batch face of the core (shared/spec/cli.md). Exit codes: 0 success, 2 bad input
-// or usage (one line on stderr), 1 any other failure.
+// or usage (one line on stderr), 1 any other failure. This is the module libapsida_cli.so; the
+// program file apsida-cli (Launcher.cpp) loads it and calls apsida_cli_main.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -28,7 +29,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 1;
 }  // namespace
 
-int main(int argc, char** argv) {
+extern "C" __attribute__((visibility("default"))) int apsida_cli_main(int argc, char** argv) {
     CLI::App app{"Apsida: post-processing of one-axis gyroscopic inclinometer logs", "apsida-cli"};
     app.set_version_flag("--version", std::string("apsida-cli ") + apsida::kVersion);
     app.require_subcommand(1);

@@ -23,10 +23,11 @@ fs::path scratch(const std::string& name) {
     return scratchPath("proj", name);
 }
 
-TEST(ProjLoad, VersionMapsNeitherProjNorItsNetworkLibraries) {
-    const CliRun r = tracedRun({"--version"});
+TEST(ProjLoad, TheModuleStartsWithoutProjOrItsNetworkLibraries) {
+    // --help runs in the module libapsida_cli.so (--version is the launcher's alone).
+    const CliRun r = tracedRun({"--help"});
     ASSERT_EQ(r.exitCode, 0) << r.err.substr(0, 2000);
-    EXPECT_NE(r.out.find("apsida-cli "), std::string::npos);
+    EXPECT_NE(r.err.find("libapsida_cli.so"), std::string::npos);
     EXPECT_NE(r.err.find("libQt6Core"), std::string::npos) << "the trace is not the loader's";
     for (const char* lib :
          {"libproj", "libcurl", "libgnutls", "libsqlite3", "libtiff", "libQt6Gui", "libQt6DBus"})
