@@ -66,11 +66,11 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("допуск по горизонтали"),
             QStringLiteral("допуск по вертикали"),
             QStringLiteral("На ступень дешевле"),
-            QStringLiteral("выдержка короче"),
+            QStringLiteral("программа точки дешевле"),
             QStringLiteral("на одну точку меньше"),
             QStringLiteral("начальная точка"),
             QStringLiteral("замыкающая точка на забое"),
-            QStringLiteral("слабый квадрант: добавить шестое положение"),
+            QStringLiteral("слабый квадрант: добавить ещё одно положение"),
             QStringLiteral("слабый квадрант: ближе надёжная соседняя точка"),
             QStringLiteral("промежуточная точка: ограничивает дрейф"),
             QStringLiteral("после почти вертикального участка"),
@@ -119,11 +119,11 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("the horizontal tolerance"),
             QStringLiteral("the TVD tolerance"),
             QStringLiteral("One notch cheaper"),
-            QStringLiteral("shorter dwell"),
+            QStringLiteral("a cheaper station programme"),
             QStringLiteral("one station fewer"),
             QStringLiteral("initial station"),
             QStringLiteral("closing station at TD"),
-            QStringLiteral("quadrant-weak: add a sixth position"),
+            QStringLiteral("quadrant-weak: add one more position"),
             QStringLiteral("quadrant-weak: a firm station nearer"),
             QStringLiteral("intermediate station: bounds the drift"),
             QStringLiteral("after the near-vertical stretch"),
@@ -264,12 +264,13 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
                          QStringLiteral(" %");
         h += QStringLiteral("<p>%1: %2.</p>").arg(w.chance, parts.join(QStringLiteral(", ")));
     }
-    if (p.meets && (p.shorterDwell || p.fewerStations)) {
+    if (p.meets && (p.cheaperStation || p.fewerStations)) {
         h += QStringLiteral("<p>%1:").arg(w.cheaper);
-        if (p.shorterDwell)
-            h += QStringLiteral(" %1 (%2 %5) — %3 %4 %6;")
-                     .arg(w.shorterDwell, fixed(p.shorterDwellValue, 0), w.horizontal,
-                          fixed(p.shorterDwell->horizontal95, 3), w.second, w.metre);
+        if (p.cheaperStation)
+            h += QStringLiteral(" %1 (%2 × %3 %4) — %5 %6 %7;")
+                     .arg(w.shorterDwell, QString::number(p.cheaperStationProgramme.positions),
+                          fixed(p.cheaperStationProgramme.dwell, 0), w.second, w.horizontal,
+                          fixed(p.cheaperStation->horizontal95, 3), w.metre);
         if (p.fewerStations)
             h += QStringLiteral(" %1 — %2 %3 %4.")
                      .arg(w.fewerStations, w.horizontal, fixed(p.fewerStations->horizontal95, 3),

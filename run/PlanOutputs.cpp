@@ -22,6 +22,7 @@ core::PlanSettings planSettings(const PlanInputs& inputs) {
     if (inputs.toleranceAzimuthDeg)
         s.toleranceAzimuth = core::units::degToRad(*inputs.toleranceAzimuthDeg);
     s.spacing = inputs.spacing;
+    s.positions = inputs.positions;
     return s;
 }
 
@@ -33,7 +34,8 @@ std::string programmeNote(const core::PlannedStop& s) {
             return "closing station at TD";
         case core::StopNote::QuadrantExtra:
             return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
-                   " sigma): add a sixth position";
+                   " sigma): add a position (" + std::to_string(s.programme.positions + 1) +
+                   " in all)";
         case core::StopNote::QuadrantNeighbour:
             return "quadrant-weak (" + formatFixed(s.quadrantSigmas, 1) +
                    " sigma): survey a firm station nearer, the processing takes the branch from it";

@@ -23,6 +23,7 @@ struct PlanInputs {
     /// Every station's predicted 1σ azimuth [deg]; none: not bounded.
     std::optional<double> toleranceAzimuthDeg;
     std::optional<double> spacing;  ///< point survey [m]; none: the planner's choice
+    std::optional<int> positions;   ///< per station; none: the planner's choice
 };
 
 /// core::PlanSettings of the inputs (radians where core takes them).

@@ -70,6 +70,7 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
     inputs.toleranceVertical = options.toleranceVertical;
     inputs.toleranceAzimuthDeg = options.toleranceAzimuthDeg;
     inputs.spacing = options.spacing;
+    inputs.positions = options.positions;
     const core::PlanSettings settings = run::planSettings(inputs);
     const std::vector<core::SurveyStation> plan = table.stations();
     const core::Result<core::SurveyPlan> result = core::planSurvey(plan, options.tool, settings);
@@ -95,7 +96,8 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
         out << (options.spacing ? " at the given spacing " : " every ") << formatFixed(p.spacing, 0)
             << " m";
     out << ", " << sp.positions << " positions x " << formatFixed(sp.dwell, 0)
-        << " s dwell (the gyro's Allan dwell " << formatFixed(p.allanDwell, 0) << " s); rig time "
+        << " s dwell (" << (options.positions ? "positions as given; " : "")
+        << "the gyro's Allan dwell " << formatFixed(p.allanDwell, 0) << " s); rig time "
         << duration(e.rigTime) << '\n';
     for (const core::PlannedStop& s : e.stops) {
         out << "  station " << formatFixed(s.measuredDepth, 2) << " m  " << s.programme.positions
@@ -161,10 +163,11 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
                     << " %";
             out << '\n';
         }
-        if (p.meets && p.shorterDwell)
-            out << "  one notch cheaper, " << formatFixed(p.shorterDwellValue, 0)
-                << " s dwell: horizontal " << formatFixed(p.shorterDwell->horizontal95, 3)
-                << " m, TVD " << formatFixed(p.shorterDwell->vertical95, 3) << " m\n";
+        if (p.meets && p.cheaperStation)
+            out << "  one notch cheaper, " << p.cheaperStationProgramme.positions
+                << " positions x " << formatFixed(p.cheaperStationProgramme.dwell, 0)
+                << " s dwell: horizontal " << formatFixed(p.cheaperStation->horizontal95, 3)
+                << " m, TVD " << formatFixed(p.cheaperStation->vertical95, 3) << " m\n";
         if (p.meets && p.fewerStations)
             out << "  one notch cheaper, one station fewer: horizontal "
                 << formatFixed(p.fewerStations->horizontal95, 3) << " m, TVD "

@@ -1,6 +1,7 @@
 #pragma once
 // `apsida-cli plan PLAN.csv --latitude DEG [--tool MODEL.json] [--tolerance-h M]
-// [--tolerance-tvd M] [--tolerance-azimuth DEG] [--mode point|continuous] [--spacing M] [--out DIR]
+// [--tolerance-tvd M] [--tolerance-azimuth DEG] [--mode point|continuous] [--spacing M]
+// [--positions K] [--out DIR]
 // [--report FILE.pdf] [--lang en|ru]` (shared/spec/cli.md, extended): the survey programme a
 // planned well needs with a tool, its predicted accuracy, the rig time and the verdict against the
 // tolerances (core/planning).
@@ -24,6 +25,7 @@ struct PlanOptions {
     std::optional<double> toleranceAzimuthDeg;  ///< every station's predicted 1σ azimuth [deg]
     std::string mode = "point";
     std::optional<double> spacing;  ///< [m]; none: the planner's choice
+    std::optional<int> positions;   ///< per station (≥ 4); none: the planner's choice (5…8)
     std::string outDir;             ///< empty: `<plan name>-plan/` beside the plan
     std::string reportPath;         ///< empty: no PDF
     std::string language = "en";

@@ -192,6 +192,11 @@ extern "C" __attribute__((visibility("default"))) int apsida_cli_main(int argc, 
         ->add_option("--spacing", plan.spacing,
                      "point survey: stations every M metres (default: the fewest that meet)")
         ->check(CLI::PositiveNumber);
+    planCmd
+        ->add_option("--positions", plan.positions,
+                     "frame positions per station, K >= 4 (default: the planner's choice of 5 to 8 "
+                     "with the dwell, by the tool's Allan parameters)")
+        ->check(CLI::Range(4, 36));
     planCmd->add_option("--out", plan.outDir,
                         "folder for programme.csv and predicted-accuracy.csv");
     planCmd->add_option("--report", plan.reportPath, "write the one-page programme (PDF)");

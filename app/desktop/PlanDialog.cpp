@@ -423,7 +423,7 @@ void PlanDialog::showResult() {
                 note = tr("closing station at TD");
                 break;
             case core::StopNote::QuadrantExtra:
-                note = tr("quadrant-weak: add a sixth position");
+                note = tr("quadrant-weak: add one more position");
                 break;
             case core::StopNote::QuadrantNeighbour:
                 note = tr("quadrant-weak: survey a firm station nearer");

@@ -379,6 +379,19 @@ std::vector<double> dwellsTried(const std::vector<double>& list, double lo, doub
     return dwells;
 }
 
+/// The positions tried: the user's, or the settings' list (those ≥ 4; 5 if none is).
+std::vector<int> positionsTried(const PlanSettings& settings) {
+    if (settings.positions)
+        return {*settings.positions};
+    std::vector<int> out;
+    for (int k : settings.positionsTried)
+        if (k >= 4 && std::find(out.begin(), out.end(), k) == out.end())
+            out.push_back(k);
+    if (out.empty())
+        out.push_back(5);
+    return out;
+}
+
 /// The stations of a continuous programme with `intermediate` stations spread evenly between the
 /// initial and the closing one, and a station after each bridged stretch.
 std::vector<double> continuousDepths(const std::vector<SurveyStation>& plan, int intermediate) {
@@ -399,7 +412,8 @@ std::vector<double> continuousDepths(const std::vector<SurveyStation>& plan, int
     return out;
 }
 
-/// One programme tried: its outer step (a spacing, or a number of intermediate stations) and dwell.
+/// One programme tried: its outer step (a spacing, or a number of intermediate stations) and its
+/// station programme (the index in stationProgrammesTried).
 struct Tried {
     std::size_t outer, dwell;
     ProgrammeEvaluation eval;
@@ -410,8 +424,8 @@ struct Search {
     std::optional<std::size_t> best;  ///< the first that meets, or the least ratio
 };
 
-/// The search both modes make: outer steps from the cheapest, at each the dwells from the shortest
-/// until one meets; it stops at the first outer step where one meets.
+/// The search both modes make: outer steps from the cheapest, at each the station programmes from
+/// the cheapest until one meets; it stops at the first outer step where one meets.
 template <class Evaluate>
 Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, Evaluate evaluate) {
     Search out;
@@ -433,15 +447,17 @@ Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, 
 Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                                   const PlanSettings& settings, SurveyPlan out) {
     const OperationalLimits& lim = tool.limits;
-    const std::vector<double> dwells = dwellsTried(settings.continuousDwells, lim.minDwell,
-                                                   std::min(lim.maxDwell, out.allanDwell));
+    const std::vector<StationProgramme> programmes = stationProgrammesTried(
+        positionsTried(settings),
+        dwellsTried(settings.continuousDwells, lim.minDwell,
+                    std::min(lim.maxDwell, out.allanDwell)),
+        lim);
     out.speed = continuousSpeedLimit(tool);
     const auto search = searchProgrammes(static_cast<std::size_t>(settings.maxIntermediate) + 1,
-                                         dwells.size(), [&](std::size_t m, std::size_t di) {
+                                         programmes.size(), [&](std::size_t m, std::size_t di) {
                                              return evaluateContinuousProgramme(
                                                  plan, continuousDepths(plan, static_cast<int>(m)),
-                                                 StationProgramme{settings.positions, dwells[di]},
-                                                 out.speed, tool, settings);
+                                                 programmes[di], out.speed, tool, settings);
                                          });
     if (!search)
         return search.failure();
@@ -454,8 +470,8 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
         out.limit = Limit::Dwell;
     for (const Tried& t : tried)
         if (t.outer == chosen.outer && t.dwell + 1 == chosen.dwell) {
-            out.shorterDwell = t.eval;
-            out.shorterDwellValue = dwells[t.dwell];
+            out.cheaperStation = t.eval;
+            out.cheaperStationProgramme = programmes[t.dwell];
         }
     for (const Tried& t : tried)
         if (t.outer + 1 == chosen.outer && t.dwell == chosen.dwell)
@@ -472,6 +488,23 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
 
 }  // namespace
 
+std::vector<StationProgramme> stationProgrammesTried(const std::vector<int>& positions,
+                                                     const std::vector<double>& dwells,
+                                                     const OperationalLimits& limits) {
+    std::vector<StationProgramme> out;
+    for (int k : positions)
+        for (double d : dwells)
+            out.push_back({k, d});
+    std::stable_sort(out.begin(), out.end(),
+                     [&limits](const StationProgramme& a, const StationProgramme& b) {
+                         const double ta = stationRigTime(a, limits), tb = stationRigTime(b, limits);
+                         if (ta != tb)
+                             return ta < tb;
+                         return a.positions < b.positions;
+                     });
+    return out;
+}
+
 Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                               const PlanSettings& settings) {
     if (plan.size() < 2)
@@ -483,19 +516,19 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
     if (settings.mode == SurveyMode::Continuous)
         return planContinuous(plan, tool, settings, std::move(out));
 
-    const std::vector<double> dwells =
-        dwellsTried(settings.dwells, lim.minDwell, std::min(lim.maxDwell, out.allanDwell));
+    const std::vector<StationProgramme> programmes = stationProgrammesTried(
+        positionsTried(settings),
+        dwellsTried(settings.dwells, lim.minDwell, std::min(lim.maxDwell, out.allanDwell)), lim);
     std::vector<double> spacings =
         settings.spacing ? std::vector<double>{*settings.spacing} : settings.spacings;
 
     const double first = plan.front().measuredDepth, last = plan.back().measuredDepth;
-    // The fewest stations that meet (the widest spacing), at the shortest dwell that meets there;
-    // with none that meets, the least ratio.
+    // The fewest stations that meet (the widest spacing), at the cheapest station programme that
+    // meets there; with none that meets, the least ratio.
     const auto search =
-        searchProgrammes(spacings.size(), dwells.size(), [&](std::size_t si, std::size_t di) {
+        searchProgrammes(spacings.size(), programmes.size(), [&](std::size_t si, std::size_t di) {
             return evaluatePointProgramme(plan, stationDepths(first, last, spacings[si]),
-                                          StationProgramme{settings.positions, dwells[di]}, tool,
-                                          settings);
+                                          programmes[di], tool, settings);
         });
     if (!search)
         return search.failure();
@@ -516,8 +549,8 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
     // One notch cheaper.
     for (const Tried& t : tried) {
         if (t.outer == chosen.outer && t.dwell + 1 == chosen.dwell) {
-            out.shorterDwell = t.eval;
-            out.shorterDwellValue = dwells[t.dwell];
+            out.cheaperStation = t.eval;
+            out.cheaperStationProgramme = programmes[t.dwell];
         }
     }
     if (chosen.outer > 0) {

@@ -16,7 +16,8 @@
 // meets the tolerance; the dwell per position from the tool's Allan parameters (no longer than
 // the dwell at which the gyro's Allan deviation — angle random walk and the Gauss–Markov bias
 // instability, conventions §8 — stops falling, within the tool's shortest and longest dwell);
-// every station's formula (sin or tg by the predicted σ) and the quadrant-weak ones with what to
+// the number of positions with it (the station programmes, positions × dwell, tried from the
+// least rig time a station takes); every station's formula (sin or tg by the predicted σ) and the quadrant-weak ones with what to
 // do. The cheapest programme is the one of least rig time.
 
 #include <cstdint>
@@ -48,7 +49,12 @@ struct PlanSettings {
     std::vector<double> spacings{500.0, 300.0, 200.0, 150.0, 100.0, 60.0, 30.0};
     /// The dwells it tries [s] (clipped to the tool's limits and the Allan dwell).
     std::vector<double> dwells{20.0, 30.0, 40.0, 60.0, 90.0, 120.0, 180.0, 240.0, 300.0};
-    int positions = 5;
+    /// The positions per station [K ≥ 4]; none: the planner's choice among `positionsTried`.
+    std::optional<int> positions;
+    /// The numbers of positions it tries. Each with each dwell tried is a station programme; the
+    /// programmes are tried in the order of a station's rig time, so that where a longer dwell no
+    /// longer pays (beyond the Allan dwell) more positions are tried instead.
+    std::vector<int> positionsTried{5, 6, 7, 8};
     /// Continuous survey: the stations' dwells tried [s], the most intermediate stations tried,
     /// and the seed of the simulated run whose stated accuracy is the prediction.
     std::vector<double> continuousDwells{20.0, 40.0, 90.0, 180.0};
@@ -134,10 +140,12 @@ struct SurveyPlan {
     double allanDwell = 0.0;    ///< the dwell at which the gyro's Allan deviation is least [s]
     double spacing = 0.0;       ///< of the recommended programme [m]; continuous: 0
     double speed = 0.0;         ///< continuous: the run speed [m/s]
-    /// One notch cheaper: the next shorter dwell at the same spacing, and one station fewer (the
-    /// next wider spacing) at the same dwell; none where there is no such notch.
-    std::optional<ProgrammeEvaluation> shorterDwell, fewerStations;
-    double shorterDwellValue = 0.0, fewerStationsSpacing = 0.0;
+    /// One notch cheaper: the next cheaper station programme (positions × dwell, by a station's
+    /// rig time) at the same spacing, and one station fewer (the next wider spacing) at the same
+    /// station programme; none where there is no such notch.
+    std::optional<ProgrammeEvaluation> cheaperStation, fewerStations;
+    StationProgramme cheaperStationProgramme;
+    double fewerStationsSpacing = 0.0;
 };
 
 /// The Allan deviation [rad/s] of the tool's gyro at averaging time τ [s]: angle random walk and
@@ -145,6 +153,12 @@ struct SurveyPlan {
 double gyroAllanDeviation(const GyroDataSheet& gyro, double tau);
 /// The τ within [lo, hi] of least gyroAllanDeviation [s].
 double allanDwell(const GyroDataSheet& gyro, double lo, double hi);
+
+/// The station programmes tried, in the order of a station's rig time (stationRigTime; on a tie
+/// the fewer positions first): each of `positions` with each of `dwells`.
+std::vector<StationProgramme> stationProgrammesTried(const std::vector<int>& positions,
+                                                     const std::vector<double>& dwells,
+                                                     const OperationalLimits& limits);
 
 /// The stations' MDs of a spacing from the plan's first MD to its last (the last always one).
 std::vector<double> stationDepths(double first, double last, double spacing);

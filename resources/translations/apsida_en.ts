@@ -1136,7 +1136,7 @@ Qt %2, VTK %3.</source>
     </message>
     <message>
         <location filename="../../app/desktop/PlanDialog.cpp" line="298"/>
-        <source>quadrant-weak: add a sixth position</source>
+        <source>quadrant-weak: add one more position</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

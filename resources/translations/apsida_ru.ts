@@ -1180,8 +1180,8 @@ grid %4
     </message>
     <message>
         <location filename="../../app/desktop/PlanDialog.cpp" line="298"/>
-        <source>quadrant-weak: add a sixth position</source>
-        <translation>слабый квадрант: добавить шестое положение</translation>
+        <source>quadrant-weak: add one more position</source>
+        <translation>слабый квадрант: добавить ещё одно положение</translation>
     </message>
     <message>
         <location filename="../../app/desktop/PlanDialog.cpp" line="301"/>

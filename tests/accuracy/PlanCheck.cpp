@@ -319,17 +319,19 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::vector<Programme> programmes{programmeOf("recommended", p->programme, o.tolerance)};
-    if (p->shorterDwell)
-        programmes.push_back(programmeOf("shorter dwell", *p->shorterDwell, o.tolerance));
+    if (p->cheaperStation)
+        programmes.push_back(programmeOf("cheaper station programme", *p->cheaperStation,
+                                         o.tolerance));
     if (p->fewerStations)
         programmes.push_back(programmeOf("one station fewer", *p->fewerStations, o.tolerance));
-    // The cheapest programme the planner tries (its widest spacing, the shortest dwell): where its
+    // The cheapest programme the planner tries (its widest spacing, the fewest positions at the
+    // shortest dwell): where its
     // prediction says the share falls well below, the simulation must say so too.
     if (o.mode == SurveyMode::Point) {
         const std::vector<double> depths = stationDepths(
             plan->front().measuredDepth, plan->back().measuredDepth, s.spacings.front());
         Result<ProgrammeEvaluation> cheapest = evaluatePointProgramme(
-            *plan, depths, StationProgramme{s.positions, tool.limits.minDwell}, tool, s);
+            *plan, depths, StationProgramme{s.positions.value_or(s.positionsTried.front()), tool.limits.minDwell}, tool, s);
         if (cheapest)
             programmes.push_back(programmeOf("cheapest tried", *cheapest, o.tolerance));
     }

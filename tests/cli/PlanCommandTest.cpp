@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -50,9 +51,13 @@ TEST(PlanCommand, PaperWellMeetsTheToleranceWithTheContractsColumns) {
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows.front().at("md_m"), "0.0000");
     EXPECT_EQ(rows.back().at("md_m"), "690.0000");
+    // The planner's choice of positions (5 to 8, with the dwell), the same at every station.
+    const int k = std::stoi(rows.front().at("positions"));
+    EXPECT_GE(k, 5);
+    EXPECT_LE(k, 8);
     for (const auto& r : rows) {
         EXPECT_EQ(r.at("kind"), "station");
-        EXPECT_EQ(r.at("positions"), "5");
+        EXPECT_EQ(r.at("positions"), std::to_string(k));
         const double dwell = std::stod(r.at("dwell_s"));
         EXPECT_GE(dwell, 20.0);
         EXPECT_LE(dwell, 300.0);
@@ -112,6 +117,24 @@ TEST(PlanCommand, TvdToleranceCanBind) {
     const auto points = readCsvRows(readText((dir / "predicted-accuracy.csv").string()));
     ASSERT_FALSE(points.empty());
     EXPECT_LE(std::stod(points.back().at("tvd95_m")), 0.9);
+}
+
+// --positions K fixes the positions per station (the planner then chooses the dwell alone); fewer
+// than 4 is bad input.
+TEST(PlanCommand, GivenPositions) {
+    const fs::path dir = freshDir("apsida-plan-positions");
+    const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                               "--tolerance-h", "1.1", "--positions", "7", "--out", dir.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.err << run.out;
+    EXPECT_NE(run.out.find("7 positions x "), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("positions as given"), std::string::npos) << run.out;
+    const auto rows = readCsvRows(readText((dir / "programme.csv").string()));
+    ASSERT_GE(rows.size(), 2u);
+    for (const auto& r : rows)
+        EXPECT_EQ(r.at("positions"), "7");
+    const CliRun bad = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                               "--positions", "3", "--out", dir.string()});
+    EXPECT_EQ(bad.exitCode, 2) << bad.err;
 }
 
 TEST(PlanCommand, GivenSpacing) {
@@ -263,7 +286,11 @@ TEST(PlanCommand, TheAzimuthToleranceBindsAndIsStated) {
     const auto l = readCsvRows(readText((looseDir / "programme.csv").string()));
     const auto t = readCsvRows(readText((tightDir / "programme.csv").string()));
     ASSERT_FALSE(l.empty() || t.empty());
-    EXPECT_GT(std::stod(t.front().at("dwell_s")), std::stod(l.front().at("dwell_s")));
+    // A dearer station programme: a longer dwell or more positions.
+    const auto standing = [](const std::map<std::string, std::string>& r) {
+        return std::stod(r.at("positions")) * std::stod(r.at("dwell_s"));
+    };
+    EXPECT_GT(standing(t.front()), standing(l.front()));
 
     const auto [noneDir, none] = plan("0.0001", "none");
     EXPECT_EQ(none.exitCode, 3) << none.err << none.out;
