@@ -24,7 +24,7 @@ struct PlanWords {
     QString title, well, latitude, tool, mode, point, continuous, tolerance, horizontal, tvd, none,
         programme, kind, station, span, md, positions, dwell, formula, note, predicted, ellipse,
         method, rigTime, hours, minutes, verdict, meets, fails, binding, bindingH, bindingV,
-        cheaper, shorterDwell, fewerStations, initial, closing, quadrantExtra, quadrantNeighbour,
+        cheaper, cheaperStation, fewerStations, initial, closing, quadrantExtra, quadrantNeighbour,
         intermediate, afterBridge, spanNote, more, sigmaA, allan, relative, chance, metre, second,
         depth, azimuthTolerance, bindingA, worstAzimuth;
 };
@@ -66,7 +66,7 @@ PlanWords planWords(const QString& language) {
             QStringLiteral("допуск по горизонтали"),
             QStringLiteral("допуск по вертикали"),
             QStringLiteral("На ступень дешевле"),
-            QStringLiteral("программа точки дешевле"),
+            QStringLiteral("программа на точке дешевле"),
             QStringLiteral("на одну точку меньше"),
             QStringLiteral("начальная точка"),
             QStringLiteral("замыкающая точка на забое"),
@@ -268,7 +268,7 @@ QString html(const PlanReportInput& in, const PlanWords& w) {
         h += QStringLiteral("<p>%1:").arg(w.cheaper);
         if (p.cheaperStation)
             h += QStringLiteral(" %1 (%2 × %3 %4) — %5 %6 %7;")
-                     .arg(w.shorterDwell, QString::number(p.cheaperStationProgramme.positions),
+                     .arg(w.cheaperStation, QString::number(p.cheaperStationProgramme.positions),
                           fixed(p.cheaperStationProgramme.dwell, 0), w.second, w.horizontal,
                           fixed(p.cheaperStation->horizontal95, 3), w.metre);
         if (p.fewerStations)

@@ -95,10 +95,9 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
     else
         out << (options.spacing ? " at the given spacing " : " every ") << formatFixed(p.spacing, 0)
             << " m";
-    out << ", " << sp.positions << " positions x " << formatFixed(sp.dwell, 0)
-        << " s dwell (" << (options.positions ? "positions as given; " : "")
-        << "the gyro's Allan dwell " << formatFixed(p.allanDwell, 0) << " s); rig time "
-        << duration(e.rigTime) << '\n';
+    out << ", " << sp.positions << " positions x " << formatFixed(sp.dwell, 0) << " s dwell ("
+        << (options.positions ? "positions as given; " : "") << "the gyro's Allan dwell "
+        << formatFixed(p.allanDwell, 0) << " s); rig time " << duration(e.rigTime) << '\n';
     for (const core::PlannedStop& s : e.stops) {
         out << "  station " << formatFixed(s.measuredDepth, 2) << " m  " << s.programme.positions
             << " x " << formatFixed(s.programme.dwell, 0) << " s  " << formulaName(s)
@@ -164,10 +163,10 @@ int runPlan(const PlanOptions& options, std::ostream& out, std::ostream& err) {
             out << '\n';
         }
         if (p.meets && p.cheaperStation)
-            out << "  one notch cheaper, " << p.cheaperStationProgramme.positions
-                << " positions x " << formatFixed(p.cheaperStationProgramme.dwell, 0)
-                << " s dwell: horizontal " << formatFixed(p.cheaperStation->horizontal95, 3)
-                << " m, TVD " << formatFixed(p.cheaperStation->vertical95, 3) << " m\n";
+            out << "  one notch cheaper, " << p.cheaperStationProgramme.positions << " positions x "
+                << formatFixed(p.cheaperStationProgramme.dwell, 0) << " s dwell: horizontal "
+                << formatFixed(p.cheaperStation->horizontal95, 3) << " m, TVD "
+                << formatFixed(p.cheaperStation->vertical95, 3) << " m\n";
         if (p.meets && p.fewerStations)
             out << "  one notch cheaper, one station fewer: horizontal "
                 << formatFixed(p.fewerStations->horizontal95, 3) << " m, TVD "

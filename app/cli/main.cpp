@@ -18,6 +18,7 @@
 #include "SummaryCommand.h"
 #include "TrajectoryCommand.h"
 #include "UncertaintyCommand.h"
+#include "core/planning/StationPrediction.h"
 #include "core/simulation/SimulationScenarios.h"
 #include "core/station/RateSolver.h"
 #include "io/InputError.h"
@@ -194,9 +195,10 @@ extern "C" __attribute__((visibility("default"))) int apsida_cli_main(int argc, 
         ->check(CLI::PositiveNumber);
     planCmd
         ->add_option("--positions", plan.positions,
-                     "frame positions per station, K >= 4 (default: the planner's choice of 5 to 8 "
+                     "frame positions per station, 4 to 11: K - 1 angles 360/(K - 1) degrees "
+                     "apart and the return to the first (default: the planner's choice of 5 to 9 "
                      "with the dwell, by the tool's Allan parameters)")
-        ->check(CLI::Range(4, 36));
+        ->check(CLI::Range(4, apsida::core::maximumPositions({})));
     planCmd->add_option("--out", plan.outDir,
                         "folder for programme.csv and predicted-accuracy.csv");
     planCmd->add_option("--report", plan.reportPath, "write the one-page programme (PDF)");

@@ -33,6 +33,10 @@ Result<Scenario> programmeScenario(const std::vector<SurveyStation>& plan,
     s.seed = seed;
     s.dwell = tool.limits.settleTime + programme.dwell;
     s.turnTimePer90 = tool.limits.turnTime;
+    // The tool's turn time is per position (stationRigTime), the simulator's per 90°: a station's
+    // turns of 360° / (K − 1) each take the tool's turn time.
+    const double stationTurnPer90 =
+        tool.limits.turnTime * (units::kPi / 2.0) / programme.positionStep();
     s.positions = programme.positions;
     s.stationDepths = depths;
     s.travelSpeed = tool.limits.maxSpeed;
@@ -67,8 +71,9 @@ Result<Scenario> programmeScenario(const std::vector<SurveyStation>& plan,
         PointStation st;
         st.measuredDepth = depths[i];
         st.positions = programme.positions;
+        st.positionStep = programme.positionStep();
         st.dwell = s.dwell;
-        st.turnTimePer90 = s.turnTimePer90;
+        st.turnTimePer90 = stationTurnPer90;
         st.wiggleAmplitude = s.wiggle;
         if (!continuous)
             st.startFrameAngle = 2.0 * units::kPi * uniform(rng);

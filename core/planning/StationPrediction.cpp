@@ -15,6 +15,17 @@ double stationRigTime(const StationProgramme& programme, const OperationalLimits
     return k * (limits.settleTime + programme.dwell) + (k - 1.0) * limits.turnTime;
 }
 
+double StationProgramme::positionStep() const {
+    return 2.0 * units::kPi / static_cast<double>(std::max(positions - 1, 1));
+}
+
+int maximumPositions(const SegmentationSettings& segmentation) {
+    // K − 1 turns of 2π / (K − 1) each, at least the separation plus the return tolerance apart:
+    // a frame that misses its angle by up to the tolerance still keeps the segmenter's separation.
+    const double least = segmentation.minimumSeparation + segmentation.returnTolerance;
+    return static_cast<int>(std::floor(2.0 * units::kPi / least + 1e-9)) + 1;
+}
+
 namespace {
 
 Result<StationPrediction> predictAt(const SurveyStation& at, const StationProgramme& programme,
@@ -25,6 +36,11 @@ Result<StationPrediction> predictAt(const SurveyStation& at, const StationProgra
         return Error{"a station needs at least 4 positions"};
     const OperationalLimits& lim = tool.limits;
     const SegmentationSettings& seg = settings.segmentation;
+    if (programme.positions > maximumPositions(seg))
+        return Error{
+            "a station of " + std::to_string(programme.positions) +
+            " positions turns the frame by less than the segmenter's separation and return "
+            "tolerance"};
     const EarthModel earth(latitude);
     const double fs = lim.sampleRate;
     if (!(fs > 0.0))
@@ -49,7 +65,7 @@ Result<StationPrediction> predictAt(const SurveyStation& at, const StationProgra
         if (!(used >= seg.minimumPositionDuration))
             return Error{"a dwell of " + std::to_string(programme.dwell) +
                          " s leaves less than the segmenter's shortest position"};
-        const double frameAngle = settings.firstFrameAngle + units::kPi / 2.0 * k;
+        const double frameAngle = settings.firstFrameAngle + programme.positionStep() * k;
         const double psi = housingToolface + frameAngle;
         const Eigen::Matrix3d c = conventions::bodyToEnu(at.azimuth, at.inclination, psi);
         PositionMean m;

@@ -23,9 +23,19 @@ namespace apsida::core {
 
 /// What the crew does at one station.
 struct StationProgramme {
-    int positions = 5;    ///< frame positions 90° apart, the last back at the first (K ≥ 4)
+    /// Frame positions K ≥ 4: K − 1 angles spread evenly over the circle, then back at the first
+    /// (raw-log.md: a station ends when the frame has been back at its first angle). The paper's
+    /// five are four 90° apart and the return.
+    int positions = 5;
     double dwell = 40.0;  ///< per position, after the settle [s]
+    /// The frame's turn from one position to the next: 360° / (K − 1) [rad].
+    [[nodiscard]] double positionStep() const;
 };
+
+/// The most positions a station can have whose turns stay at least the segmenter's separation
+/// plus its return tolerance apart (raw-log.md: 30° and 5°, so 11 positions 36° apart): a frame
+/// that misses its angle still keeps the separation.
+int maximumPositions(const SegmentationSettings& segmentation);
 
 /// The time one station takes at the rig [s]: K (settle + dwell) + (K − 1) turns.
 double stationRigTime(const StationProgramme& programme, const OperationalLimits& limits);
@@ -60,7 +70,8 @@ struct PredictionSettings {
 };
 
 /// Predicts one station. `startTime` places it in the run's clock (the drift's trend and the
-/// budget's times are relative to it). Errors: K < 4, a dwell the segmenter would reject.
+/// budget's times are relative to it). Errors: K < 4, K beyond maximumPositions, a dwell the
+/// segmenter would reject.
 Result<StationPrediction> predictStation(const SurveyStation& at, const StationProgramme& programme,
                                          double latitude, const ToolModel& tool,
                                          const PredictionSettings& settings = {},

@@ -447,11 +447,11 @@ Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, 
 Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const ToolModel& tool,
                                   const PlanSettings& settings, SurveyPlan out) {
     const OperationalLimits& lim = tool.limits;
-    const std::vector<StationProgramme> programmes = stationProgrammesTried(
-        positionsTried(settings),
-        dwellsTried(settings.continuousDwells, lim.minDwell,
-                    std::min(lim.maxDwell, out.allanDwell)),
-        lim);
+    const std::vector<StationProgramme> programmes =
+        stationProgrammesTried(positionsTried(settings),
+                               dwellsTried(settings.continuousDwells, lim.minDwell,
+                                           std::min(lim.maxDwell, out.allanDwell)),
+                               lim);
     out.speed = continuousSpeedLimit(tool);
     const auto search = searchProgrammes(static_cast<std::size_t>(settings.maxIntermediate) + 1,
                                          programmes.size(), [&](std::size_t m, std::size_t di) {
@@ -495,13 +495,13 @@ std::vector<StationProgramme> stationProgrammesTried(const std::vector<int>& pos
     for (int k : positions)
         for (double d : dwells)
             out.push_back({k, d});
-    std::stable_sort(out.begin(), out.end(),
-                     [&limits](const StationProgramme& a, const StationProgramme& b) {
-                         const double ta = stationRigTime(a, limits), tb = stationRigTime(b, limits);
-                         if (ta != tb)
-                             return ta < tb;
-                         return a.positions < b.positions;
-                     });
+    std::stable_sort(
+        out.begin(), out.end(), [&limits](const StationProgramme& a, const StationProgramme& b) {
+            const double ta = stationRigTime(a, limits), tb = stationRigTime(b, limits);
+            if (ta != tb)
+                return ta < tb;
+            return a.positions < b.positions;
+        });
     return out;
 }
 

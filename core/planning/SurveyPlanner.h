@@ -17,8 +17,8 @@
 // the dwell at which the gyro's Allan deviation — angle random walk and the Gauss–Markov bias
 // instability, conventions §8 — stops falling, within the tool's shortest and longest dwell);
 // the number of positions with it (the station programmes, positions × dwell, tried from the
-// least rig time a station takes); every station's formula (sin or tg by the predicted σ) and the quadrant-weak ones with what to
-// do. The cheapest programme is the one of least rig time.
+// least rig time a station takes); every station's formula (sin or tg by the predicted σ) and the
+// quadrant-weak ones with what to do. The cheapest programme is the one of least rig time.
 
 #include <cstdint>
 #include <optional>
@@ -54,7 +54,7 @@ struct PlanSettings {
     /// The numbers of positions it tries. Each with each dwell tried is a station programme; the
     /// programmes are tried in the order of a station's rig time, so that where a longer dwell no
     /// longer pays (beyond the Allan dwell) more positions are tried instead.
-    std::vector<int> positionsTried{5, 6, 7, 8};
+    std::vector<int> positionsTried{5, 6, 7, 8, 9};
     /// Continuous survey: the stations' dwells tried [s], the most intermediate stations tried,
     /// and the seed of the simulated run whose stated accuracy is the prediction.
     std::vector<double> continuousDwells{20.0, 40.0, 90.0, 180.0};

@@ -1,11 +1,11 @@
 // apsida_plan_check: does the survey programme the planner recommends keep its promise? For a
 // planned well and a tolerance: the recommended programme (core::planSurvey) and the programmes
-// one notch cheaper (the next shorter dwell; one station fewer), each run N times in the
-// simulator with a new tool drawn per run from the tool model (core/simulation, its own code
-// path), processed as a user processes them (core::processLog with the tool model), and scored
-// against the simulator's truth: the TRUE horizontal error at TD relative to the first station
-// (the probe's true positions at the depths the log read). A programme keeps its promise when at
-// least 93 of 100 runs fall within the tolerance.
+// one notch cheaper (the next cheaper station programme, positions × dwell; one station fewer),
+// each run N times in the simulator with a new tool drawn per run from the tool model
+// (core/simulation, its own code path), processed as a user processes them (core::processLog with
+// the tool model), and scored against the simulator's truth: the TRUE horizontal error at TD
+// relative to the first station (the probe's true positions at the depths the log read). A
+// programme keeps its promise when at least 93 of 100 runs fall within the tolerance.
 //
 //   apsida_plan_check PLAN.csv --latitude DEG --tolerance-h M [--mode point|continuous]
 //                     [--runs N] [--seed S] [--rate HZ] [--check] [--min-share P] [--ladder]
@@ -320,18 +320,20 @@ int main(int argc, char** argv) {
     }
     std::vector<Programme> programmes{programmeOf("recommended", p->programme, o.tolerance)};
     if (p->cheaperStation)
-        programmes.push_back(programmeOf("cheaper station programme", *p->cheaperStation,
-                                         o.tolerance));
+        programmes.push_back(
+            programmeOf("cheaper station programme", *p->cheaperStation, o.tolerance));
     if (p->fewerStations)
         programmes.push_back(programmeOf("one station fewer", *p->fewerStations, o.tolerance));
     // The cheapest programme the planner tries (its widest spacing, the fewest positions at the
-    // shortest dwell): where its
-    // prediction says the share falls well below, the simulation must say so too.
+    // shortest dwell): where its prediction says the share falls well below, the simulation must
+    // say so too.
     if (o.mode == SurveyMode::Point) {
         const std::vector<double> depths = stationDepths(
             plan->front().measuredDepth, plan->back().measuredDepth, s.spacings.front());
         Result<ProgrammeEvaluation> cheapest = evaluatePointProgramme(
-            *plan, depths, StationProgramme{s.positions.value_or(s.positionsTried.front()), tool.limits.minDwell}, tool, s);
+            *plan, depths,
+            StationProgramme{s.positions.value_or(s.positionsTried.front()), tool.limits.minDwell},
+            tool, s);
         if (cheapest)
             programmes.push_back(programmeOf("cheapest tried", *cheapest, o.tolerance));
     }
@@ -370,8 +372,8 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(o.seed),
         p->meets ? "meets" : "finds no programme that meets");
     std::printf(
-        "| programme | stations | dwell s | rig time h | predicted 95 %% m | predicted "
-        "within | simulated within | rms true error m |\n");
+        "| programme | stations | positions × dwell s | rig time h | predicted 95 %% m | "
+        "predicted within | simulated within | rms true error m |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     int calibrated = 0, outside = 0;
     bool ok = true;
@@ -379,10 +381,10 @@ int main(int argc, char** argv) {
         const Programme& pr = programmes[k];
         const Outcome out = simulate(*plan, pr, tool, o);
         const double share = out.scored > 0 ? static_cast<double>(out.within) / o.runs : 0.0;
-        std::printf("| %s | %zu | %.0f | %.2f | %.3f | %.1f %% | %d / %d | %.3f |\n",
-                    pr.name.c_str(), pr.depths.size(), pr.station.dwell, pr.rigTime / 3600.0,
-                    pr.predicted, 100.0 * pr.predictedShare, out.within, o.runs,
-                    out.scored > 0 ? std::sqrt(out.sumSquares / out.scored) : 0.0);
+        std::printf("| %s | %zu | %d × %.0f | %.2f | %.3f | %.1f %% | %d / %d | %.3f |\n",
+                    pr.name.c_str(), pr.depths.size(), pr.station.positions, pr.station.dwell,
+                    pr.rigTime / 3600.0, pr.predicted, 100.0 * pr.predictedShare, out.within,
+                    o.runs, out.scored > 0 ? std::sqrt(out.sumSquares / out.scored) : 0.0);
         // The recommended programme keeps its promise; a cheaper notch whose prediction says it
         // falls below the share must fall below it in simulation too.
         if (k == 0 && p->meets && share < o.minShare)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -120,13 +121,35 @@ TEST_P(PredictedStation, WithoutTheToolfaceAgreesWithTheRunsRms) {
 INSTANTIATE_TEST_SUITE_P(Stations, PredictedStation,
                          ::testing::Values(Case{5, 40, 40}, Case{30, 120, 40}, Case{60, 200, 20},
                                            Case{60, 300, 90}, Case{80, 15, 40}, Case{45, 75, 60}));
-// K ≠ 5 (issue 16, the planner's choice of positions): NOT YET AGREEING. With K = 6 the fixed
-// toolface case agrees, but the prediction over toolfaces is 14 % below the runs' rms; with K = 8
-// the processed log finds 2 stations where the programme made one, and over toolfaces the
-// prediction is 24 % below. Disabled until StationPrediction / the segmentation are reconciled
-// for K > 5; run with --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_MorePositions, PredictedStation,
-                         ::testing::Values(Case{30, 120, 40, 6}, Case{30, 120, 40, 8}));
+// More positions than the paper's five (the planner's choice of K, issue 16): the frame turns by
+// 360° / (K − 1) and ends back at its first angle, one station each in the processed log.
+INSTANTIATE_TEST_SUITE_P(MorePositions, PredictedStation,
+                         ::testing::Values(Case{30, 120, 40, 6}, Case{30, 120, 40, 7},
+                                           Case{60, 200, 20, 9}, Case{80, 15, 30, 11}));
+
+TEST(PredictedStation, PositionsSpreadOverTheCircleAndBackAtTheFirst) {
+    EXPECT_NEAR((StationProgramme{5, 40.0}.positionStep()), degToRad(90.0), 1e-12);
+    EXPECT_NEAR((StationProgramme{7, 40.0}.positionStep()), degToRad(60.0), 1e-12);
+    EXPECT_NEAR((StationProgramme{4, 40.0}.positionStep()), degToRad(120.0), 1e-12);
+    SegmentationSettings seg;
+    EXPECT_EQ(maximumPositions(seg), 11);  // 36° apart: 30° and the 5° a frame may miss by
+    seg.minimumSeparation = degToRad(40.0);
+    EXPECT_EQ(maximumPositions(seg), 9);
+    const ToolModel tool = defaultToolModel();
+    for (int k : {5, 7, 9}) {
+        Result<StationPrediction> p = predictStation({500.0, degToRad(30.0), degToRad(120.0)},
+                                                     {k, 40.0}, degToRad(60.0), tool);
+        ASSERT_TRUE(p) << p.error();
+        ASSERT_EQ(p->positions.size(), static_cast<std::size_t>(k));
+        EXPECT_NEAR(units::wrapPi(p->positions.back().frameAngle - p->positions.front().frameAngle),
+                    0.0, 1e-9);
+        EXPECT_NEAR(units::wrapPi(p->positions[1].frameAngle - p->positions[0].frameAngle),
+                    units::wrapPi(degToRad(360.0 / (k - 1))), 1e-9);
+    }
+    // Past 11 the turns could come nearer than the segmenter's 30°: refused.
+    EXPECT_FALSE(
+        predictStation({500.0, degToRad(30.0), degToRad(120.0)}, {12, 40.0}, degToRad(60.0), tool));
+}
 
 TEST(PredictedStation, LongerDwellLowersTheSigma) {
     const ToolModel tool = defaultToolModel();
@@ -428,23 +451,22 @@ TEST(SurveyPlanner, StationProgrammesByRigTime) {
         EXPECT_LE(stationRigTime(ps[i - 1], lim), stationRigTime(ps[i], lim));
 }
 
-// A tool whose bias instability makes long dwells pointless (a short Allan dwell): where five
-// positions at the Allan dwell are not enough, the planner takes more positions at the Allan dwell
-// rather than a longer dwell; the user's positions count fixes K.
-TEST(SurveyPlanner, BeyondTheAllanDwellMorePositions) {
+// A tool whose dwell is capped short — its longest dwell, or the gyro's Allan dwell beyond which
+// averaging no longer pays (the planner takes the lesser): where five positions at the cap are not
+// enough, the planner takes more positions rather than a dwell past it; the user's positions
+// count fixes K.
+TEST(SurveyPlanner, BeyondTheLongestDwellMorePositions) {
     ToolModel tool = defaultToolModel();
-    // A slow bias wander (τ = 2000 s) of about 1.4 ARW: the Allan deviation is least near 40 s.
-    tool.gyro.instabilityTime = 2000.0;
-    tool.gyro.instabilitySigma = 1.4 * tool.gyro.angleRandomWalk;
+    tool.limits.maxDwell = 40.0;
     PlanSettings s;
     s.latitude = degToRad(60.0);
     s.spacing = 100.0;
     const auto plan = straightPlan(30.0, 120.0);
-    const double allan = allanDwell(tool.gyro, tool.limits.minDwell, tool.limits.maxDwell);
-    ASSERT_LT(allan, 0.5 * tool.limits.maxDwell);
+    const double cap = std::min(tool.limits.maxDwell,
+                                allanDwell(tool.gyro, tool.limits.minDwell, tool.limits.maxDwell));
     const std::vector<double> depths = stationDepths(0.0, 1000.0, 100.0);
-    Result<ProgrammeEvaluation> five = evaluatePointProgramme(plan, depths, {5, allan}, tool, s);
-    Result<ProgrammeEvaluation> eight = evaluatePointProgramme(plan, depths, {8, allan}, tool, s);
+    Result<ProgrammeEvaluation> five = evaluatePointProgramme(plan, depths, {5, cap}, tool, s);
+    Result<ProgrammeEvaluation> eight = evaluatePointProgramme(plan, depths, {8, cap}, tool, s);
     ASSERT_TRUE(five && eight);
     ASSERT_LT(eight->horizontal95, five->horizontal95);
     s.toleranceHorizontal = 0.5 * (five->horizontal95 + eight->horizontal95);
@@ -453,7 +475,8 @@ TEST(SurveyPlanner, BeyondTheAllanDwellMorePositions) {
     ASSERT_TRUE(p->meets);
     const StationProgramme chosen = p->programme.stops.front().programme;
     EXPECT_GT(chosen.positions, 5);
-    EXPECT_LE(chosen.dwell, allan + 1e-9);
+    EXPECT_LE(chosen.positions, 8);
+    EXPECT_LE(chosen.dwell, cap + 1e-9);
     for (const PlannedStop& stop : p->programme.stops)
         EXPECT_EQ(stop.programme.positions, chosen.positions);
     // The notch cheaper is the previous programme by a station's rig time, and it fails.
@@ -461,8 +484,9 @@ TEST(SurveyPlanner, BeyondTheAllanDwellMorePositions) {
     EXPECT_LT(stationRigTime(p->cheaperStationProgramme, tool.limits),
               stationRigTime(chosen, tool.limits));
     EXPECT_FALSE(p->cheaperStation->meets);
+    EXPECT_GT(p->cheaperStation->horizontal95, *s.toleranceHorizontal);
 
-    // Five positions given: no longer dwell is tried past the Allan dwell, so none meets.
+    // Five positions given: no dwell is tried past the cap, so none meets.
     s.positions = 5;
     Result<SurveyPlan> fixed = planSurvey(plan, tool, s);
     ASSERT_TRUE(fixed) << fixed.error();
@@ -470,7 +494,24 @@ TEST(SurveyPlanner, BeyondTheAllanDwellMorePositions) {
     EXPECT_EQ(fixed->limit, Limit::Dwell);
     for (const PlannedStop& stop : fixed->programme.stops)
         EXPECT_EQ(stop.programme.positions, 5);
-    EXPECT_LE(fixed->programme.stops.front().programme.dwell, allan + 1e-9);
+    EXPECT_LE(fixed->programme.stops.front().programme.dwell, cap + 1e-9);
+}
+
+// Where the white noise is all there is, the dwell pays as well as the positions do and costs no
+// turns: up to the dwell cap five positions are the cheapest for any tolerance they can meet.
+TEST(SurveyPlanner, WithinTheDwellCapFivePositions) {
+    const ToolModel tool = defaultToolModel();
+    PlanSettings s;
+    s.latitude = degToRad(60.0);
+    s.spacing = 100.0;
+    const auto plan = straightPlan(30.0, 120.0);
+    const std::vector<double> depths = stationDepths(0.0, 1000.0, 100.0);
+    Result<ProgrammeEvaluation> loose = evaluatePointProgramme(plan, depths, {5, 60.0}, tool, s);
+    ASSERT_TRUE(loose);
+    s.toleranceHorizontal = 1.05 * loose->horizontal95;
+    Result<SurveyPlan> p = planSurvey(plan, tool, s);
+    ASSERT_TRUE(p && p->meets);
+    EXPECT_EQ(p->programme.stops.front().programme.positions, 5);
 }
 
 // The run's covariance split into the stations' own azimuth errors (the alignment) and the rest:
