@@ -51,10 +51,10 @@ TEST(PlanCommand, PaperWellMeetsTheToleranceWithTheContractsColumns) {
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows.front().at("md_m"), "0.0000");
     EXPECT_EQ(rows.back().at("md_m"), "690.0000");
-    // The planner's choice of positions (5 to 8, with the dwell), the same at every station.
+    // The planner's choice of positions (5 to 9, with the dwell), the same at every station.
     const int k = std::stoi(rows.front().at("positions"));
     EXPECT_GE(k, 5);
-    EXPECT_LE(k, 8);
+    EXPECT_LE(k, 9);
     for (const auto& r : rows) {
         EXPECT_EQ(r.at("kind"), "station");
         EXPECT_EQ(r.at("positions"), std::to_string(k));
@@ -120,7 +120,7 @@ TEST(PlanCommand, TvdToleranceCanBind) {
 }
 
 // --positions K fixes the positions per station (the planner then chooses the dwell alone); fewer
-// than 4 is bad input.
+// than 4 or more than 11 (turns under 30° + 5°) is bad input.
 TEST(PlanCommand, GivenPositions) {
     const fs::path dir = freshDir("apsida-plan-positions");
     const CliRun run = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
@@ -135,6 +135,10 @@ TEST(PlanCommand, GivenPositions) {
     const CliRun bad = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
                                "--positions", "3", "--out", dir.string()});
     EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    const CliRun many = runCli({"plan", kPlans + "bystrinskoye-690.csv", "--latitude", "61.1",
+                                "--positions", "12", "--out", dir.string()});
+    EXPECT_EQ(many.exitCode, 2) << many.err;
+    EXPECT_NE(many.err.find("--positions"), std::string::npos) << many.err;
 }
 
 TEST(PlanCommand, GivenSpacing) {

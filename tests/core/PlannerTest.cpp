@@ -497,9 +497,10 @@ TEST(SurveyPlanner, BeyondTheLongestDwellMorePositions) {
     EXPECT_LE(fixed->programme.stops.front().programme.dwell, cap + 1e-9);
 }
 
-// Where the white noise is all there is, the dwell pays as well as the positions do and costs no
-// turns: up to the dwell cap five positions are the cheapest for any tolerance they can meet.
-TEST(SurveyPlanner, WithinTheDwellCapFivePositions) {
+// More positions are taken only where they are the cheaper way to meet: with a tolerance that
+// five positions of 60 s just meet (the data-sheet tool, white noise ruling at that dwell), no
+// programme of less rig time meets and the planner keeps five.
+TEST(SurveyPlanner, FivePositionsWhereTheyAreTheCheapestThatMeets) {
     const ToolModel tool = defaultToolModel();
     PlanSettings s;
     s.latitude = degToRad(60.0);
@@ -512,6 +513,7 @@ TEST(SurveyPlanner, WithinTheDwellCapFivePositions) {
     Result<SurveyPlan> p = planSurvey(plan, tool, s);
     ASSERT_TRUE(p && p->meets);
     EXPECT_EQ(p->programme.stops.front().programme.positions, 5);
+    EXPECT_EQ(p->programme.stops.front().programme.dwell, 60.0);
 }
 
 // The run's covariance split into the stations' own azimuth errors (the alignment) and the rest:
