@@ -25,7 +25,7 @@ struct PlanOptions {
     std::optional<double> toleranceAzimuthDeg;  ///< every station's predicted 1σ azimuth [deg]
     std::string mode = "point";
     std::optional<double> spacing;  ///< [m]; none: the planner's choice
-    std::optional<int> positions;   ///< per station (≥ 4); none: the planner's choice (5…8)
+    std::optional<int> positions;   ///< per station (4…11); none: the planner's choice (5…9)
     std::string outDir;             ///< empty: `<plan name>-plan/` beside the plan
     std::string reportPath;         ///< empty: no PDF
     std::string language = "en";
