@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "core/planning/ProgrammeSimulation.h"
@@ -425,22 +426,65 @@ struct Search {
 };
 
 /// The search both modes make: outer steps from the cheapest, at each the station programmes from
-/// the cheapest until one meets; it stops at the first outer step where one meets.
+/// the cheapest until one meets; it stops at the first outer step where one meets. `frontier`: for
+/// each number of positions the programme of its longest dwell. A longer dwell, up to the Allan
+/// dwell the dwells are capped at, never predicts worse at the same positions, so where none of
+/// the frontier meets at an outer step no programme there does, and the step is passed after
+/// those few (an impossible tolerance took 315 evaluations on the 2.7 km well, 8 s; now 35).
 template <class Evaluate>
-Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount, Evaluate evaluate) {
+Result<Search> searchProgrammes(std::size_t outerCount, std::size_t dwellCount,
+                                const std::vector<std::size_t>& frontier, Evaluate evaluate) {
     Search out;
-    for (std::size_t o = 0; o < outerCount && !(out.best && out.tried[*out.best].eval.meets); ++o)
-        for (std::size_t d = 0; d < dwellCount; ++d) {
-            Result<ProgrammeEvaluation> e = evaluate(o, d);
+    const auto record = [&out](std::size_t o, std::size_t d, ProgrammeEvaluation e) {
+        out.tried.push_back({o, d, std::move(e)});
+        const ProgrammeEvaluation& t = out.tried.back().eval;
+        if (!out.best || t.meets || t.ratio < out.tried[*out.best].eval.ratio)
+            out.best = out.tried.size() - 1;
+        return t.meets;
+    };
+    for (std::size_t o = 0; o < outerCount && !(out.best && out.tried[*out.best].eval.meets); ++o) {
+        std::map<std::size_t, ProgrammeEvaluation> known;
+        bool any = frontier.empty();
+        for (std::size_t f : frontier) {
+            Result<ProgrammeEvaluation> e = evaluate(o, f);
             if (!e)
                 return e.failure();
-            out.tried.push_back({o, d, std::move(e).value()});
-            const ProgrammeEvaluation& t = out.tried.back().eval;
-            if (!out.best || t.meets || t.ratio < out.tried[*out.best].eval.ratio)
-                out.best = out.tried.size() - 1;
-            if (t.meets)
+            any = any || e->meets;
+            known.emplace(f, std::move(e).value());
+        }
+        if (!any) {
+            for (auto& [d, e] : known)
+                record(o, d, std::move(e));
+            continue;
+        }
+        for (std::size_t d = 0; d < dwellCount; ++d) {
+            ProgrammeEvaluation e;
+            if (const auto k = known.find(d); k != known.end()) {
+                e = std::move(k->second);
+            } else {
+                Result<ProgrammeEvaluation> r = evaluate(o, d);
+                if (!r)
+                    return r.failure();
+                e = std::move(r).value();
+            }
+            if (record(o, d, std::move(e)))
                 break;
         }
+    }
+    return out;
+}
+
+/// For each number of positions among `programmes`, the index of its longest dwell.
+std::vector<std::size_t> longestDwellOfEach(const std::vector<StationProgramme>& programmes) {
+    std::map<int, std::size_t> longest;
+    for (std::size_t i = 0; i < programmes.size(); ++i) {
+        const auto at = longest.find(programmes[i].positions);
+        if (at == longest.end() || programmes[i].dwell > programmes[at->second].dwell)
+            longest[programmes[i].positions] = i;
+    }
+    std::vector<std::size_t> out;
+    for (const auto& [k, i] : longest)
+        out.push_back(i);
     return out;
 }
 
@@ -453,15 +497,16 @@ Result<SurveyPlan> planContinuous(const std::vector<SurveyStation>& plan, const 
                                            std::min(lim.maxDwell, out.allanDwell)),
                                lim);
     out.speed = continuousSpeedLimit(tool);
-    const auto search = searchProgrammes(static_cast<std::size_t>(settings.maxIntermediate) + 1,
-                                         programmes.size(), [&](std::size_t m, std::size_t di) {
-                                             return evaluateContinuousProgramme(
-                                                 plan, continuousDepths(plan, static_cast<int>(m)),
-                                                 programmes[di], out.speed, tool, settings);
-                                         });
+    const auto search = searchProgrammes(
+        static_cast<std::size_t>(settings.maxIntermediate) + 1, programmes.size(),
+        longestDwellOfEach(programmes), [&](std::size_t m, std::size_t di) {
+            return evaluateContinuousProgramme(plan, continuousDepths(plan, static_cast<int>(m)),
+                                               programmes[di], out.speed, tool, settings);
+        });
     if (!search)
         return search.failure();
     const std::vector<Tried>& tried = search->tried;
+    out.programmesEvaluated = tried.size();
     const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];
     out.programme = chosen.eval;
@@ -525,14 +570,16 @@ Result<SurveyPlan> planSurvey(const std::vector<SurveyStation>& plan, const Tool
     const double first = plan.front().measuredDepth, last = plan.back().measuredDepth;
     // The fewest stations that meet (the widest spacing), at the cheapest station programme that
     // meets there; with none that meets, the least ratio.
-    const auto search =
-        searchProgrammes(spacings.size(), programmes.size(), [&](std::size_t si, std::size_t di) {
+    const auto search = searchProgrammes(
+        spacings.size(), programmes.size(), longestDwellOfEach(programmes),
+        [&](std::size_t si, std::size_t di) {
             return evaluatePointProgramme(plan, stationDepths(first, last, spacings[si]),
                                           programmes[di], tool, settings);
         });
     if (!search)
         return search.failure();
     const std::vector<Tried>& tried = search->tried;
+    out.programmesEvaluated = tried.size();
     const std::optional<std::size_t> best = search->best;
     const Tried& chosen = tried[*best];
     out.programme = chosen.eval;

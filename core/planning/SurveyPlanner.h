@@ -146,6 +146,8 @@ struct SurveyPlan {
     std::optional<ProgrammeEvaluation> cheaperStation, fewerStations;
     StationProgramme cheaperStationProgramme;
     double fewerStationsSpacing = 0.0;
+    /// How many programmes the search evaluated (the notch of one station fewer apart).
+    std::size_t programmesEvaluated = 0;
 };
 
 /// The Allan deviation [rad/s] of the tool's gyro at averaging time τ [s]: angle random walk and

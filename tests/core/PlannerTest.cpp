@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -514,6 +515,47 @@ TEST(SurveyPlanner, FivePositionsWhereTheyAreTheCheapestThatMeets) {
     ASSERT_TRUE(p && p->meets);
     EXPECT_EQ(p->programme.stops.front().programme.positions, 5);
     EXPECT_EQ(p->programme.stops.front().programme.dwell, 60.0);
+}
+
+// The search's premise: at the same positions a longer dwell, up to the Allan dwell the dwells are
+// capped at, never predicts worse (so that a step whose longest dwells all fail can be passed).
+TEST(SurveyPlanner, ALongerDwellNeverPredictsWorse) {
+    const ToolModel tool = defaultToolModel();
+    PlanSettings s;
+    s.latitude = degToRad(60.0);
+    const auto plan = straightPlan(30.0, 120.0);
+    const std::vector<double> depths = stationDepths(0.0, 1000.0, 200.0);
+    const double cap = std::min(tool.limits.maxDwell,
+                                allanDwell(tool.gyro, tool.limits.minDwell, tool.limits.maxDwell));
+    for (int k : s.positionsTried) {
+        double previous = std::numeric_limits<double>::infinity();
+        for (double dwell : s.dwells) {
+            if (dwell > cap)
+                break;
+            Result<ProgrammeEvaluation> e =
+                evaluatePointProgramme(plan, depths, {k, dwell}, tool, s);
+            ASSERT_TRUE(e) << e.error();
+            EXPECT_LE(e->horizontal95, previous * (1.0 + 1e-9)) << k << " x " << dwell << " s";
+            previous = e->horizontal95;
+        }
+    }
+}
+
+// An impossible tolerance costs the longest dwell of each number of positions at each spacing,
+// not every programme: 7 spacings x 5 positions' counts.
+TEST(SurveyPlanner, AnImpossibleToleranceIsPassedQuickly) {
+    const ToolModel tool = defaultToolModel();
+    PlanSettings s;
+    s.latitude = degToRad(60.0);
+    s.toleranceHorizontal = 0.01;
+    const auto plan = straightPlan(30.0, 120.0);
+    Result<SurveyPlan> p = planSurvey(plan, tool, s);
+    ASSERT_TRUE(p) << p.error();
+    EXPECT_FALSE(p->meets);
+    EXPECT_EQ(p->programmesEvaluated, s.spacings.size() * s.positionsTried.size());
+    // The least ratio among them: the most positions at the longest dwell, the closest spacing.
+    EXPECT_EQ(p->programme.stops.front().programme.positions, s.positionsTried.back());
+    EXPECT_EQ(p->spacing, s.spacings.back());
 }
 
 // The run's covariance split into the stations' own azimuth errors (the alignment) and the rest:
