@@ -172,7 +172,8 @@ QImage VtkView::renderImage(QSize size) {
         if (size.isValid())
             resize(size);
         if (!isVisible()) {
-            // A screenshot of a view that is not on screen: QOpenGLWidget needs a shown window.
+            // A screenshot of a view that is not on screen: shown off screen, so that its layout
+            // and its native window exist.
             setAttribute(Qt::WA_DontShowOnScreen, true);
             show();
         }

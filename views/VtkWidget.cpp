@@ -11,21 +11,74 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <QCursor>
+#include <QHBoxLayout>
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <QWindow>
+#include <algorithm>
+#include <QPainter>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QToolTip>
 #include <QWheelEvent>
 
 namespace apsida::views {
 
+/// The native window VTK draws into, with its own GL context: painting, and the input it gets,
+/// go to the VtkWidget that owns it.
+class VtkSurface final : public QWindow {
+  public:
+    explicit VtkSurface(VtkWidget* owner) : owner_(owner) { setSurfaceType(QSurface::OpenGLSurface); }
+
+    /// The context, made current on this window (created on first use; the owner initialises
+    /// VTK on it then). False when no context can be made.
+    bool makeCurrent();
+    void doneCurrent() {
+        if (context_)
+            context_->doneCurrent();
+    }
+    [[nodiscard]] QOpenGLContext* context() const { return context_; }
+    /// A frame at the next update request (coalesced, as QWidget::update).
+    void scheduleFrame() { requestUpdate(); }
+
+  protected:
+    bool event(QEvent* e) override;
+    void exposeEvent(QExposeEvent*) override {
+        if (isExposed())
+            renderNow();
+    }
+    void mousePressEvent(QMouseEvent* e) override {
+        hideTip();
+        owner_->mousePressEvent(e);
+    }
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override { owner_->mouseReleaseEvent(e); }
+    void mouseDoubleClickEvent(QMouseEvent* e) override { owner_->mouseDoubleClickEvent(e); }
+    void wheelEvent(QWheelEvent* e) override {
+        hideTip();
+        owner_->wheelEvent(e);
+    }
+    void keyPressEvent(QKeyEvent* e) override { owner_->keyPressEvent(e); }
+    void keyReleaseEvent(QKeyEvent* e) override { owner_->keyReleaseEvent(e); }
+
+  private:
+    void renderNow();
+    void hideTip();
+    VtkWidget* owner_;
+    QOpenGLContext* context_ = nullptr;  // a child of the window
+    QTimer* tip_ = nullptr;  // the hover before a tooltip (Qt makes ToolTip events for widgets only)
+    QPoint hoverAt_;
+};
+
 struct VtkWidget::Impl {
     vtkNew<vtkGenericOpenGLRenderWindow> window;
     vtkNew<vtkGenericRenderWindowInteractor> interactor;
     vtkNew<vtkCallbackCommand> makeCurrent, isCurrent, frame;
+    VtkSurface* native = nullptr;  // owned by its window container, a child of the widget
     QSurface* surface = nullptr;
     QOpenGLContext* context = nullptr;
     QPoint pressAt;
@@ -43,10 +96,16 @@ int modifiersOf(Qt::KeyboardModifiers m, int flag) {
 
 }  // namespace
 
-VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_unique<Impl>()) {
+VtkWidget::VtkWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     Impl& d = *impl_;
+    d.native = new VtkSurface(this);
+    QWidget* container = QWidget::createWindowContainer(d.native, this);
+    container->setFocusPolicy(Qt::StrongFocus);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(container);
     d.window->SetReadyForRendering(false);
     d.window->SetMultiSamples(0);
     d.interactor->SetRenderWindow(d.window);
@@ -77,17 +136,18 @@ VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent), impl_(std::make_u
     d.frame->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
         auto* self = static_cast<VtkWidget*>(client);
         if (!self->impl_->painting)
-            self->update();
+            self->scheduleRender();
     });
     d.window->AddObserver(vtkCommand::WindowFrameEvent, d.frame);
 }
 
 VtkWidget::~VtkWidget() {
-    // Release VTK's GL resources while the context still exists.
+    // Release VTK's GL resources while the context still exists (the native window, a child,
+    // is not destroyed yet).
     if (impl_->context) {
-        makeCurrent();
-        impl_->window->Finalize();
-        doneCurrent();
+        if (impl_->native->makeCurrent())
+            impl_->window->Finalize();
+        impl_->native->doneCurrent();
     }
 }
 
@@ -113,7 +173,7 @@ bool VtkWidget::event(QEvent* e) {
             QToolTip::showText(help->globalPos(), text, this);
         return true;
     }
-    return QOpenGLWidget::event(e);
+    return QWidget::event(e);
 }
 
 void VtkWidget::mouseDoubleClickEvent(QMouseEvent* e) {
@@ -122,15 +182,57 @@ void VtkWidget::mouseDoubleClickEvent(QMouseEvent* e) {
         e->accept();
         return;
     }
-    QOpenGLWidget::mouseDoubleClickEvent(e);
+    QWidget::mouseDoubleClickEvent(e);
 }
 
 void VtkWidget::requestRender() {
-    update();
+    scheduleRender();
+}
+
+void VtkWidget::scheduleRender() {
+    impl_->native->scheduleFrame();
 }
 
 QImage VtkWidget::grabScene() {
-    return grabFramebuffer();
+    Impl& d = *impl_;
+    // The native window's context, made even where the window was never on screen (a view
+    // rendered to an image): GLX binds an unmapped window, and VTK draws into its own
+    // framebuffer, which is what is read back.
+    if (!d.native->makeCurrent())  // the first time: the context is made, initializeSurface runs
+        return {};
+    const qreal ratio = devicePixelRatioF();
+    const int pw = std::max(1, static_cast<int>(width() * ratio));
+    const int ph = std::max(1, static_cast<int>(height() * ratio));
+    const int* size = d.window->GetSize();
+    if (size[0] != pw || size[1] != ph)
+        resizeSurface(width(), height());
+    renderScene();
+    QImage image(pw, ph, QImage::Format_RGBA8888);
+    QOpenGLExtraFunctions* gl = d.context->extraFunctions();
+    d.window->GetState()->PushFramebufferBindings();
+    d.window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
+    gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl->glReadPixels(0, 0, pw, ph, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
+    d.window->GetState()->PopFramebufferBindings();
+    d.window->GetState()->Pop();
+    d.native->doneCurrent();
+    // GL's rows run bottom up.
+    image = image.mirrored(false, true).convertToFormat(QImage::Format_RGB32);
+    image.setDevicePixelRatio(ratio);
+    return image;
+}
+
+QImage VtkWidget::grabWithScenes(QWidget* top) {
+    QImage out = top->grab().toImage();
+    QPainter painter(&out);
+    for (VtkWidget* w : top->findChildren<VtkWidget*>()) {
+        if (!w->isVisible() || w->window() != top->window())
+            continue;
+        const QImage scene = w->grabScene();
+        if (!scene.isNull())
+            painter.drawImage(QRectF(w->mapTo(top, QPoint(0, 0)), QSizeF(w->size())), scene);
+    }
+    return out;
 }
 
 void VtkWidget::setDefaultSurfaceFormat() {
@@ -144,10 +246,10 @@ void VtkWidget::setDefaultSurfaceFormat() {
     QSurfaceFormat::setDefaultFormat(format);
 }
 
-void VtkWidget::initializeGL() {
+void VtkWidget::initializeSurface() {
     Impl& d = *impl_;
-    d.context = context();
-    d.surface = d.context->surface();
+    d.context = d.native->context();
+    d.surface = d.native;
     d.window->SetOwnContext(false);
     d.window->SetReadyForRendering(true);
     d.window->OpenGLInitContext();
@@ -157,7 +259,15 @@ void VtkWidget::initializeGL() {
     d.interactor->SetSize(d.window->GetSize());
 }
 
-void VtkWidget::resizeGL(int w, int h) {
+void VtkWidget::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    // VTK's size follows the widget even before the native window is exposed (a view rendered to
+    // an image, the layout of a tab not shown yet).
+    if (impl_->context)
+        resizeSurface(width(), height());
+}
+
+void VtkWidget::resizeSurface(int w, int h) {
     Impl& d = *impl_;
     const qreal ratio = devicePixelRatioF();
     const int pw = static_cast<int>(w * ratio), ph = static_cast<int>(h * ratio);
@@ -166,7 +276,7 @@ void VtkWidget::resizeGL(int w, int h) {
     d.interactor->ConfigureEvent();
 }
 
-void VtkWidget::paintGL() {
+void VtkWidget::renderScene() {
     Impl& d = *impl_;
     vtkOpenGLState* state = d.window->GetState();
     state->Reset();
@@ -175,16 +285,21 @@ void VtkWidget::paintGL() {
     d.painting = true;
     d.window->Render();
     d.painting = false;
-    // Blit VTK's frame into the widget's framebuffer.
+}
+
+void VtkWidget::paintSurface() {
+    Impl& d = *impl_;
+    renderScene();
+    // Blit VTK's frame into the native window's back buffer.
     QOpenGLExtraFunctions* gl = d.context->extraFunctions();
     const int* size = d.window->GetSize();
     d.window->GetState()->PushFramebufferBindings();
     d.window->GetDisplayFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
-    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.context->defaultFramebufferObject());
     gl->glBlitFramebuffer(0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT,
                           GL_NEAREST);
     d.window->GetState()->PopFramebufferBindings();
-    state->Pop();
+    d.window->GetState()->Pop();
 }
 
 namespace {
@@ -221,7 +336,7 @@ void VtkWidget::mousePressEvent(QMouseEvent* e) {
         default:
             break;
     }
-    update();
+    scheduleRender();
 }
 
 void VtkWidget::mouseMoveEvent(QMouseEvent* e) {
@@ -230,7 +345,7 @@ void VtkWidget::mouseMoveEvent(QMouseEvent* e) {
         d.dragged = true;
     setEvent(d.interactor, this, e->position(), e->modifiers());
     d.interactor->MouseMoveEvent();
-    update();
+    scheduleRender();
 }
 
 void VtkWidget::mouseReleaseEvent(QMouseEvent* e) {
@@ -265,7 +380,7 @@ void VtkWidget::mouseReleaseEvent(QMouseEvent* e) {
             }
         }
     }
-    update();
+    scheduleRender();
 }
 
 void VtkWidget::wheelEvent(QWheelEvent* e) {
@@ -281,7 +396,7 @@ void VtkWidget::wheelEvent(QWheelEvent* e) {
         d.wheelDelta += 120;
     }
     e->accept();
-    update();
+    scheduleRender();
 }
 
 void VtkWidget::keyPressEvent(QKeyEvent* e) {
@@ -298,7 +413,7 @@ void VtkWidget::keyPressEvent(QKeyEvent* e) {
     d.interactor->SetKeySym(text.isEmpty() ? nullptr : text.constData());
     d.interactor->KeyPressEvent();
     d.interactor->CharEvent();
-    update();
+    scheduleRender();
 }
 
 void VtkWidget::keyReleaseEvent(QKeyEvent* e) {
@@ -309,11 +424,86 @@ void VtkWidget::keyReleaseEvent(QKeyEvent* e) {
 }
 
 void VtkWidget::enterEvent(QEnterEvent*) {
+    interactorEnter();
+}
+
+void VtkWidget::interactorEnter() {
     impl_->interactor->EnterEvent();
 }
 
 void VtkWidget::leaveEvent(QEvent*) {
     impl_->interactor->LeaveEvent();
+}
+
+void VtkSurface::mouseMoveEvent(QMouseEvent* e) {
+    owner_->mouseMoveEvent(e);
+    if (e->buttons() != Qt::NoButton) {
+        hideTip();
+        return;
+    }
+    // A tooltip after the pointer rests, as Qt does for widgets: the native window gets no
+    // ToolTip events, so the owner is sent one.
+    hoverAt_ = e->position().toPoint();
+    if (!tip_) {
+        tip_ = new QTimer(this);
+        tip_->setSingleShot(true);
+        QObject::connect(tip_, &QTimer::timeout, this, [this] {
+            QHelpEvent help(QEvent::ToolTip, hoverAt_, owner_->mapToGlobal(hoverAt_));
+            owner_->event(&help);
+        });
+    }
+    tip_->start(700);
+}
+
+void VtkSurface::hideTip() {
+    if (tip_)
+        tip_->stop();
+}
+
+bool VtkSurface::makeCurrent() {
+    if (!handle())
+        create();
+    if (!context_) {
+        context_ = new QOpenGLContext(this);
+        context_->setFormat(requestedFormat());
+        if (!context_->create()) {
+            delete context_;
+            context_ = nullptr;
+            return false;
+        }
+        if (!context_->makeCurrent(this))
+            return false;
+        owner_->initializeSurface();
+        return true;
+    }
+    return context_->makeCurrent(this);
+}
+
+void VtkSurface::renderNow() {
+    if (!isExposed() || !makeCurrent())
+        return;
+    owner_->paintSurface();
+    context_->swapBuffers(this);
+    emit owner_->frameSwapped();
+}
+
+bool VtkSurface::event(QEvent* e) {
+    switch (e->type()) {
+        case QEvent::UpdateRequest:
+            renderNow();
+            return true;
+        case QEvent::Enter:
+            owner_->interactorEnter();
+            break;
+        case QEvent::Leave:
+            hideTip();
+            QToolTip::hideText();
+            owner_->leaveEvent(e);
+            break;
+        default:
+            break;
+    }
+    return QWindow::event(e);
 }
 
 }  // namespace apsida::views

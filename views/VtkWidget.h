@@ -1,12 +1,17 @@
 #pragma once
-// A QOpenGLWidget that hosts a VTK render window (shared/notes/vtk-in-qt6.md: Debian's VTK Qt
-// module is built for Qt5, so this is our own small host). Qt drives painting; mouse, wheel and
-// keys go to VTK's interactor with the device pixel ratio and VTK's flipped y; a click that does
-// not drag emits `picked` with the world point under it. Every VTK view of the app sits in one.
-// VTK types are only forward-declared here; the state lives in the private implementation.
+// A widget that hosts a VTK render window (shared/notes/vtk-in-qt6.md: Debian's VTK Qt module is
+// built for Qt5, so this is our own small host). VTK draws into a native child window of its own
+// (a QWindow with its own GL context, in a window container), so that a frame swaps only the view's pixels: a
+// QOpenGLWidget's frame made Qt compose the whole top-level window again, ~40 % of a raw-log pan
+// frame (docs/PERFORMANCE.md, issue 17). Qt drives painting; mouse, wheel and keys — those of the
+// native window and those sent to this widget — go to VTK's interactor with the device pixel ratio
+// and VTK's flipped y; a click that does not drag emits `picked` with the world point under it.
+// Every VTK view of the app sits in one. VTK types are only forward-declared here; the state lives
+// in the private implementation.
 
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QString>
+#include <QWidget>
 #include <array>
 #include <functional>
 #include <memory>
@@ -17,7 +22,9 @@ class vtkInteractorObserver;
 
 namespace apsida::views {
 
-class VtkWidget : public QOpenGLWidget {
+class VtkSurface;
+
+class VtkWidget : public QWidget {
     Q_OBJECT
   public:
     explicit VtkWidget(QWidget* parent = nullptr);
@@ -29,8 +36,12 @@ class VtkWidget : public QOpenGLWidget {
     void setInteractorStyle(vtkInteractorObserver* style);
     /// Redraws at the next paint.
     void requestRender();
-    /// Renders now and returns the frame (for --screenshot and tests).
+    /// Renders now and returns the frame (for --screenshot and tests); works on a widget that is
+    /// not on screen.
     QImage grabScene();
+    /// `top`'s own image (QWidget::grab) with every visible VtkWidget inside it drawn in: a native
+    /// window's pixels are not part of QWidget::grab.
+    static QImage grabWithScenes(QWidget* top);
 
     /// What the tooltip says at a point of the widget (empty: no tooltip); asked on Qt's ToolTip
     /// event, so it follows the mouse.
@@ -49,11 +60,11 @@ class VtkWidget : public QOpenGLWidget {
     void resetRequested();
     /// A right click without a drag (a right drag zooms the camera): the view's context menu.
     void contextMenuAt(QPoint at);
+    /// A frame is on screen (the native window swapped its buffers).
+    void frameSwapped();
 
   protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
-    void paintGL() override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
@@ -66,6 +77,15 @@ class VtkWidget : public QOpenGLWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
+    friend class VtkSurface;
+    void initializeSurface();
+    void resizeSurface(int w, int h);
+    void paintSurface();
+    /// Renders VTK's scene into its own framebuffer (the context current).
+    void renderScene();
+    void scheduleRender();
+    void interactorEnter();
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -20,6 +20,7 @@
 #include "core/base/Units.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
+#include "views/VtkWidget.h"
 #include "views/AllanView.h"
 #include "views/AzimuthErrorView.h"
 #include "views/ContinuousTableModel.h"
@@ -159,7 +160,7 @@ int windowScreenshot(const QString& input, QSize size, const QString& output) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
         QThread::msleep(20);
     }
-    return writeImage(window.grab().toImage(), output);
+    return writeImage(views::VtkWidget::grabWithScenes(&window), output);
 }
 
 }  // namespace

@@ -130,7 +130,7 @@ void expectRawLogTicks(MainWindow& w, const QString& tag) {
 
 void expectFirstScreen(MainWindow& w, const QString& tag) {
     test::settle(300);
-    const QImage shot = w.grab().toImage();
+    const QImage shot = views::VtkWidget::grabWithScenes(&w);
     savePng(shot, QStringLiteral("window-%1").arg(tag));
     // The views' share of the window's height.
     const double share = static_cast<double>(w.viewTabs().height()) / w.height();

@@ -14,7 +14,7 @@
 //       frames each of: a pan of the whole log (a left-button drag, 4 px a frame, there and
 //       back), a zoom (the wheel at the centre, in then out), and a pan of a 10-minute range. Each
 //       frame is one mouse or wheel event through the widget to VTK's chart and the time until
-//       that frame was swapped on screen (QOpenGLWidget::frameSwapped). Prints per phase and in
+//       that frame was swapped on screen (VtkWidget::frameSwapped). Prints per phase and in
 //       all the frame time's mean, median and 95th percentile and the frames per second.
 
 #include <QApplication>
@@ -134,7 +134,7 @@ int firstView(const QString& log, const QString& viewName, double mainMs) {
         if (!success)
             QApplication::exit(1);
     });
-    QObject::connect(view->vtkWidget(), &QOpenGLWidget::frameSwapped, [&] {
+    QObject::connect(view->vtkWidget(), &apsida::views::VtkWidget::frameSwapped, [&] {
         const double now = sinceProcessStartMs();
         const double open = static_cast<double>(sinceOpen.nsecsElapsed()) * 1e-6;
         if (windowFrame < 0)
@@ -178,7 +178,7 @@ int firstView(const QString& log, const QString& viewName, double mainMs) {
 template <typename Send>
 double frame(apsida::views::VtkWidget* gl, Send&& send) {
     bool swapped = false;
-    const auto c = QObject::connect(gl, &QOpenGLWidget::frameSwapped, [&] { swapped = true; });
+    const auto c = QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&] { swapped = true; });
     QElapsedTimer t;
     t.start();
     send();
@@ -214,7 +214,7 @@ int panZoom(const QString& log, int steps) {
     frame(gl, [] {});
     // Left alone, a view draws nothing (no frame asks for the next one).
     int idle = 0;
-    const auto counting = QObject::connect(gl, &QOpenGLWidget::frameSwapped, [&idle] { ++idle; });
+    const auto counting = QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&idle] { ++idle; });
     QElapsedTimer rest;
     rest.start();
     while (rest.elapsed() < 1000)

@@ -231,7 +231,7 @@ TEST(RawLogView, LeftAloneItDrawsNoMoreFrames) {
     view.setRun(sample.processed, sample.simulation.log);
     view.renderImage(QSize(800, 600));
     int frames = 0;
-    QObject::connect(view.vtkWidget(), &QOpenGLWidget::frameSwapped, [&frames] { ++frames; });
+    QObject::connect(view.vtkWidget(), &VtkWidget::frameSwapped, [&frames] { ++frames; });
     const auto wait = [](int ms) {
         QElapsedTimer t;
         t.start();
