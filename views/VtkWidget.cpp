@@ -11,6 +11,7 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <QCoreApplication>
 #include <QCursor>
 #include <QHBoxLayout>
 #include <QHelpEvent>
@@ -18,13 +19,13 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
-#include <QWindow>
-#include <algorithm>
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolTip>
 #include <QWheelEvent>
+#include <QWindow>
+#include <algorithm>
 
 namespace apsida::views {
 
@@ -32,7 +33,9 @@ namespace apsida::views {
 /// go to the VtkWidget that owns it.
 class VtkSurface final : public QWindow {
   public:
-    explicit VtkSurface(VtkWidget* owner) : owner_(owner) { setSurfaceType(QSurface::OpenGLSurface); }
+    explicit VtkSurface(VtkWidget* owner) : owner_(owner) {
+        setSurfaceType(QSurface::OpenGLSurface);
+    }
 
     /// The context, made current on this window (created on first use; the owner initialises
     /// VTK on it then). False when no context can be made.
@@ -43,7 +46,13 @@ class VtkSurface final : public QWindow {
     }
     [[nodiscard]] QOpenGLContext* context() const { return context_; }
     /// A frame at the next update request (coalesced, as QWidget::update).
-    void scheduleFrame() { requestUpdate(); }
+    void scheduleFrame() {
+        if (pending_)
+            return;
+        pending_ = true;
+        // Posted, not requestUpdate(): the platform's update timer held each frame back.
+        QCoreApplication::postEvent(this, new QEvent(QEvent::UpdateRequest), Qt::LowEventPriority);
+    }
 
   protected:
     bool event(QEvent* e) override;
@@ -70,8 +79,10 @@ class VtkSurface final : public QWindow {
     void hideTip();
     VtkWidget* owner_;
     QOpenGLContext* context_ = nullptr;  // a child of the window
-    QTimer* tip_ = nullptr;  // the hover before a tooltip (Qt makes ToolTip events for widgets only)
+    QTimer* tip_ =
+        nullptr;  // the hover before a tooltip (Qt makes ToolTip events for widgets only)
     QPoint hoverAt_;
+    bool pending_ = false;  // an UpdateRequest posted and not yet delivered
 };
 
 struct VtkWidget::Impl {
@@ -222,6 +233,10 @@ QImage VtkWidget::grabScene() {
     return image;
 }
 
+QWindow* VtkWidget::nativeWindow() const {
+    return impl_->native;
+}
+
 QImage VtkWidget::grabWithScenes(QWidget* top) {
     QImage out = top->grab().toImage();
     QPainter painter(&out);
@@ -257,6 +272,10 @@ void VtkWidget::initializeSurface() {
     const qreal ratio = devicePixelRatioF();
     d.window->SetSize(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
     d.interactor->SetSize(d.window->GetSize());
+}
+
+void VtkWidget::paintEvent(QPaintEvent*) {
+    scheduleRender();
 }
 
 void VtkWidget::resizeEvent(QResizeEvent* e) {
@@ -490,6 +509,7 @@ void VtkSurface::renderNow() {
 bool VtkSurface::event(QEvent* e) {
     switch (e->type()) {
         case QEvent::UpdateRequest:
+            pending_ = false;
             renderNow();
             return true;
         case QEvent::Enter:

@@ -1,17 +1,18 @@
 #pragma once
 // A widget that hosts a VTK render window (shared/notes/vtk-in-qt6.md: Debian's VTK Qt module is
 // built for Qt5, so this is our own small host). VTK draws into a native child window of its own
-// (a QWindow with its own GL context, in a window container), so that a frame swaps only the view's pixels: a
-// QOpenGLWidget's frame made Qt compose the whole top-level window again, ~40 % of a raw-log pan
-// frame (docs/PERFORMANCE.md, issue 17). Qt drives painting; mouse, wheel and keys — those of the
-// native window and those sent to this widget — go to VTK's interactor with the device pixel ratio
-// and VTK's flipped y; a click that does not drag emits `picked` with the world point under it.
-// Every VTK view of the app sits in one. VTK types are only forward-declared here; the state lives
-// in the private implementation.
+// (a QWindow with its own GL context, in a window container), so that a frame swaps only the view's
+// pixels: a QOpenGLWidget's frame made Qt compose the whole top-level window again, ~40 % of a
+// raw-log pan frame (docs/PERFORMANCE.md, issue 17). Qt drives painting; mouse, wheel and keys —
+// those of the native window and those sent to this widget — go to VTK's interactor with the device
+// pixel ratio and VTK's flipped y; a click that does not drag emits `picked` with the world point
+// under it. Every VTK view of the app sits in one. VTK types are only forward-declared here; the
+// state lives in the private implementation.
 
 #include <QImage>
 #include <QString>
 #include <QWidget>
+#include <QWindow>
 #include <array>
 #include <functional>
 #include <memory>
@@ -42,6 +43,8 @@ class VtkWidget : public QWidget {
     /// `top`'s own image (QWidget::grab) with every visible VtkWidget inside it drawn in: a native
     /// window's pixels are not part of QWidget::grab.
     static QImage grabWithScenes(QWidget* top);
+    /// The native window VTK draws into (what the platform sends the mouse and keys to).
+    [[nodiscard]] QWindow* nativeWindow() const;
 
     /// What the tooltip says at a point of the widget (empty: no tooltip); asked on Qt's ToolTip
     /// event, so it follows the mouse.
@@ -65,6 +68,8 @@ class VtkWidget : public QWidget {
 
   protected:
     void resizeEvent(QResizeEvent* event) override;
+    /// An update() of the widget asks VTK for a frame (the native window draws it).
+    void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

@@ -20,7 +20,6 @@
 #include "core/base/Units.h"
 #include "io/InputError.h"
 #include "io/StaticRecordAnalysis.h"
-#include "views/VtkWidget.h"
 #include "views/AllanView.h"
 #include "views/AzimuthErrorView.h"
 #include "views/ContinuousTableModel.h"
@@ -29,6 +28,7 @@
 #include "views/SectionView.h"
 #include "views/StationTableModel.h"
 #include "views/TrajectoryView.h"
+#include "views/VtkWidget.h"
 #include "views/WhipstockView.h"
 
 namespace apsida::app {

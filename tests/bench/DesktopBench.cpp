@@ -178,11 +178,12 @@ int firstView(const QString& log, const QString& viewName, double mainMs) {
 template <typename Send>
 double frame(apsida::views::VtkWidget* gl, Send&& send) {
     bool swapped = false;
-    const auto c = QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&] { swapped = true; });
+    const auto c =
+        QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&] { swapped = true; });
     QElapsedTimer t;
     t.start();
     send();
-    gl->update();
+    gl->requestRender();
     while (!swapped)
         QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
     QObject::disconnect(c);
@@ -214,7 +215,8 @@ int panZoom(const QString& log, int steps) {
     frame(gl, [] {});
     // Left alone, a view draws nothing (no frame asks for the next one).
     int idle = 0;
-    const auto counting = QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&idle] { ++idle; });
+    const auto counting =
+        QObject::connect(gl, &apsida::views::VtkWidget::frameSwapped, [&idle] { ++idle; });
     QElapsedTimer rest;
     rest.start();
     while (rest.elapsed() < 1000)

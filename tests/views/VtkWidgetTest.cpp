@@ -1,6 +1,9 @@
 // The VTK host widget under Xvfb + Mesa (shared/notes/vtk-in-qt6.md): a scene renders into the
 // widget's framebuffer (not black: the trap of the wrong makeCurrent), a click picks the actor
-// under it, a drag turns the camera, and the widget tears down cleanly.
+// under it, a drag turns the camera, and the widget tears down cleanly. VTK draws into a native
+// child window: the mouse the platform sends that window reaches VTK, a resting pointer gets the
+// tooltip, each frame is swapped on the window, a window's grab has the scene in it, and a widget
+// never shown still renders to an image.
 
 #include <gtest/gtest.h>
 
@@ -13,8 +16,13 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QTest>
+#include <QToolTip>
+#include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include "views/VtkWidget.h"
 
@@ -107,6 +115,125 @@ TEST(VtkWidget, ManyWidgetsComeAndGo) {
         Scene s;
         EXPECT_GT(litShare(s.widget.grabScene()), 0.05);
     }
+}
+
+TEST(VtkWidget, TheNativeWindowsMouseReachesVtk) {
+    Scene s;
+    QWindow* native = s.widget.nativeWindow();
+    ASSERT_NE(native, nullptr);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(native));
+    int picks = 0;
+    QPoint clickedAt;
+    QObject::connect(&s.widget, &VtkWidget::picked,
+                     [&](vtkRenderer*, std::array<double, 3>) { ++picks; });
+    QObject::connect(&s.widget, &VtkWidget::clicked, [&](QPoint at) { clickedAt = at; });
+    // Through the platform's path (QWindowSystemInterface), as X delivers a click to the window.
+    QTest::mouseClick(native, Qt::LeftButton, Qt::NoModifier, QPoint(160, 120));
+    QCoreApplication::processEvents();
+    EXPECT_EQ(picks, 1);
+    EXPECT_EQ(clickedAt, QPoint(160, 120));
+    // A wheel on the window zooms the camera.
+    const double before = s.renderer->GetActiveCamera()->GetDistance();
+    QWheelEvent wheel(QPointF(160, 120), native->mapToGlobal(QPointF(160, 120)), QPoint(),
+                      QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(native, &wheel);
+    EXPECT_NE(s.renderer->GetActiveCamera()->GetDistance(), before);
+    // Home on the focused window: back to the whole view.
+    int resets = 0;
+    QObject::connect(&s.widget, &VtkWidget::resetRequested, [&resets] { ++resets; });
+    QTest::keyClick(native, Qt::Key_Home);
+    EXPECT_EQ(resets, 1);
+}
+
+TEST(VtkWidget, ARestingPointerOnTheNativeWindowGetsTheTooltip) {
+    Scene s;
+    QWindow* native = s.widget.nativeWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(native));
+    QPoint asked;
+    s.widget.setToolTipProvider([&asked](QPoint at) {
+        asked = at;
+        return QStringLiteral("the sphere");
+    });
+    QTest::mouseMove(native, QPoint(150, 110));
+    QTest::mouseMove(native, QPoint(160, 120));
+    QElapsedTimer wait;
+    wait.start();
+    while (wait.elapsed() < 3000 && !QToolTip::isVisible())
+        QTest::qWait(50);
+    EXPECT_TRUE(QToolTip::isVisible());
+    EXPECT_EQ(QToolTip::text(), QStringLiteral("the sphere"));
+    EXPECT_EQ(asked, QPoint(160, 120));
+    QToolTip::hideText();
+}
+
+TEST(VtkWidget, EachFrameIsSwappedOnTheWindow) {
+    Scene s;
+    int frames = 0;
+    QObject::connect(&s.widget, &VtkWidget::frameSwapped, [&frames] { ++frames; });
+    for (int k = 0; k < 3; ++k) {
+        const int was = frames;
+        s.widget.requestRender();
+        s.widget.requestRender();  // coalesced with the one before
+        QElapsedTimer wait;
+        wait.start();
+        while (wait.elapsed() < 2000 && frames == was)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        EXPECT_EQ(frames, was + 1);
+    }
+    // Left alone, nothing is drawn.
+    const int idle = frames;
+    QTest::qWait(300);
+    EXPECT_EQ(frames, idle);
+}
+
+TEST(VtkWidget, AWindowsGrabHasTheSceneInIt) {
+    QWidget top;
+    auto* layout = new QVBoxLayout(&top);
+    auto* label = new QLabel(QStringLiteral("a label above"), &top);
+    layout->addWidget(label);
+    auto* widget = new VtkWidget(&top);
+    layout->addWidget(widget);
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkSphereSource> sphere;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
+    renderer->AddActor(actor);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    widget->renderWindow()->AddRenderer(renderer);
+    top.resize(320, 300);
+    top.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&top));
+    QTest::qWait(100);
+    const QImage shot = VtkWidget::grabWithScenes(&top);
+    const QImage scene = widget->grabScene();
+    const QPoint at = widget->mapTo(&top, QPoint(0, 0));
+    ASSERT_GT(at.y(), 0);
+    // The scene's centre in the window's image is the sphere's colour, as in the scene's own.
+    const QPoint centre(widget->width() / 2, widget->height() / 2);
+    EXPECT_EQ(shot.pixel(at + centre), scene.pixel(centre));
+    EXPECT_GT(qRed(shot.pixel(at + centre)), 100);
+}
+
+TEST(VtkWidget, AWidgetNeverShownRendersToAnImage) {
+    VtkWidget widget;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkSphereSource> sphere;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
+    renderer->AddActor(actor);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    widget.renderWindow()->AddRenderer(renderer);
+    widget.resize(200, 150);
+    const QImage image = widget.grabScene();
+    ASSERT_FALSE(image.isNull());
+    EXPECT_EQ(image.size(), QSize(200, 150));
+    EXPECT_GT(litShare(image), 0.05);
 }
 
 }  // namespace
