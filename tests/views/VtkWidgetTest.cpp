@@ -170,6 +170,13 @@ TEST(VtkWidget, EachFrameIsSwappedOnTheWindow) {
     Scene s;
     int frames = 0;
     QObject::connect(&s.widget, &VtkWidget::frameSwapped, [&frames] { ++frames; });
+    // The frames of showing the window (its exposes, late under load) first.
+    for (int quiet = 0, last = -1; quiet < 6; ++quiet) {
+        QTest::qWait(50);
+        if (frames != last)
+            quiet = 0;
+        last = frames;
+    }
     for (int k = 0; k < 3; ++k) {
         const int was = frames;
         s.widget.requestRender();
