@@ -79,8 +79,8 @@ class VtkSurface final : public QWindow {
     void hideTip();
     VtkWidget* owner_;
     QOpenGLContext* context_ = nullptr;  // a child of the window
-    QTimer* tip_ =
-        nullptr;  // the hover before a tooltip (Qt makes ToolTip events for widgets only)
+    // The hover before a tooltip (Qt makes ToolTip events for widgets only).
+    QTimer* tip_ = nullptr;
     QPoint hoverAt_;
     bool pending_ = false;  // an UpdateRequest posted and not yet delivered
 };
@@ -96,7 +96,7 @@ struct VtkWidget::Impl {
     bool dragged = false;
     std::function<QString(QPoint)> toolTip;
     int wheelDelta = 0;
-    bool painting = false;  // inside paintGL: the frame VTK finishes is the one being painted
+    bool painting = false;  // inside renderScene: the frame VTK finishes is the one being drawn
 };
 
 namespace {
@@ -124,8 +124,9 @@ VtkWidget::VtkWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
     vtkNew<vtkInteractorStyleTrackballCamera> style;
     d.interactor->SetInteractorStyle(style);
 
-    // VTK asks for its context: make Qt's current on the surface of initializeGL. Not the widget's
-    // makeCurrent(), which rebinds Qt's framebuffer behind VTK's state cache (a black image).
+    // VTK asks for its context: make the native window's context current on that window. (With
+    // the QOpenGLWidget of before, its own makeCurrent() rebound Qt's framebuffer behind VTK's
+    // state cache: a black image.)
     d.makeCurrent->SetClientData(this);
     d.makeCurrent->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
         auto* self = static_cast<VtkWidget*>(client);
@@ -141,9 +142,10 @@ VtkWidget::VtkWidget(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
     });
     d.window->AddObserver(vtkCommand::WindowIsCurrentEvent, d.isCurrent);
     d.frame->SetClientData(this);
-    // A frame VTK rendered of its own accord (outside paintGL) is painted by Qt. Not the frame of
-    // paintGL itself: that asked for the next one, and the view drew ~40 frames a second, left
-    // alone, for ever (a core and the rasteriser busy; the worker's processing took twice as long).
+    // A frame VTK rendered of its own accord (outside paintSurface) is put on screen. Not the
+    // frame of paintSurface itself: that asked for the next one, and the view drew ~40 frames a
+    // second, left alone, for ever (a core and the rasteriser busy; the processing took twice as
+    // long).
     d.frame->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
         auto* self = static_cast<VtkWidget*>(client);
         if (!self->impl_->painting)
