@@ -14,6 +14,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <QApplication>
 #include <QElapsedTimer>
@@ -29,19 +30,25 @@
 namespace apsida::views {
 namespace {
 
+/// A red unit sphere on black, in a new renderer of `window`.
+vtkSmartPointer<vtkRenderer> addSphere(vtkGenericOpenGLRenderWindow* window) {
+    vtkNew<vtkSphereSource> sphere;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
+    auto renderer = vtkSmartPointer<vtkRenderer>::New();
+    renderer->AddActor(actor);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    window->AddRenderer(renderer);
+    return renderer;
+}
+
 struct Scene {
     VtkWidget widget;
-    vtkNew<vtkRenderer> renderer;
-    Scene() {
-        vtkNew<vtkSphereSource> sphere;
-        vtkNew<vtkPolyDataMapper> mapper;
-        mapper->SetInputConnection(sphere->GetOutputPort());
-        vtkNew<vtkActor> actor;
-        actor->SetMapper(mapper);
-        actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
-        renderer->AddActor(actor);
-        renderer->SetBackground(0.0, 0.0, 0.0);
-        widget.renderWindow()->AddRenderer(renderer);
+    vtkSmartPointer<vtkRenderer> renderer;
+    Scene() : renderer(addSphere(widget.renderWindow())) {
         widget.resize(320, 240);
         widget.show();
         EXPECT_TRUE(QTest::qWaitForWindowExposed(&widget));
@@ -200,16 +207,7 @@ TEST(VtkWidget, AWindowsGrabHasTheSceneInIt) {
     layout->addWidget(label);
     auto* widget = new VtkWidget(&top);
     layout->addWidget(widget);
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkSphereSource> sphere;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
-    renderer->AddActor(actor);
-    renderer->SetBackground(0.0, 0.0, 0.0);
-    widget->renderWindow()->AddRenderer(renderer);
+    addSphere(widget->renderWindow());
     top.resize(320, 300);
     top.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&top));
@@ -226,16 +224,7 @@ TEST(VtkWidget, AWindowsGrabHasTheSceneInIt) {
 
 TEST(VtkWidget, AWidgetNeverShownRendersToAnImage) {
     VtkWidget widget;
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkSphereSource> sphere;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(1.0, 0.2, 0.1);
-    renderer->AddActor(actor);
-    renderer->SetBackground(0.0, 0.0, 0.0);
-    widget.renderWindow()->AddRenderer(renderer);
+    addSphere(widget.renderWindow());
     widget.resize(200, 150);
     const QImage image = widget.grabScene();
     ASSERT_FALSE(image.isNull());
