@@ -53,6 +53,7 @@ if(APSIDA_BUILD_BENCHMARKS)
 endif()
 
 include(cmake/ApsidaWarnings.cmake)
+include(cmake/ApsidaModule.cmake)
 
 add_subdirectory(core)
 add_subdirectory(geodesy)

@@ -20,9 +20,4 @@ apsida_target_options(apsida_report)
 # hidden inside it.
 add_library(apsida_passport MODULE PassportModule.cpp)
 target_link_libraries(apsida_passport PRIVATE apsida_report)
-set_target_properties(apsida_passport PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/apsida)
-target_link_options(apsida_passport PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
-apsida_target_options(apsida_passport)
-install(TARGETS apsida_passport LIBRARY DESTINATION lib/apsida)
+apsida_program_module(apsida_passport)

@@ -18,13 +18,8 @@ add_library(apsida_cli MODULE
 target_include_directories(apsida_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(apsida_cli PRIVATE apsida_run apsida_text apsida_io apsida_geodesy apsida_core CLI11::CLI11
                       nlohmann_json::nlohmann_json)
-# One exported symbol (apsida_cli_main); the copies of core and io inside stay hidden.
-set_target_properties(apsida_cli PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/apsida)
-target_link_options(apsida_cli PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
-apsida_target_options(apsida_cli)
-install(TARGETS apsida_cli LIBRARY DESTINATION lib/apsida)
+# One exported symbol (apsida_cli_main).
+apsida_program_module(apsida_cli)
 
 add_executable(apsida-cli Launcher.cpp ${PROJECT_SOURCE_DIR}/app/LargeBlocks.cpp)
 target_include_directories(apsida-cli PRIVATE ${PROJECT_BINARY_DIR}/generated)
