@@ -276,10 +276,6 @@ void VtkWidget::initializeSurface() {
     d.interactor->SetSize(d.window->GetSize());
 }
 
-void VtkWidget::paintEvent(QPaintEvent*) {
-    scheduleRender();
-}
-
 void VtkWidget::resizeEvent(QResizeEvent* e) {
     QWidget::resizeEvent(e);
     // VTK's size follows the widget even before the native window is exposed (a view rendered to

@@ -68,8 +68,6 @@ class VtkWidget : public QWidget {
 
   protected:
     void resizeEvent(QResizeEvent* event) override;
-    /// An update() of the widget asks VTK for a frame (the native window draws it).
-    void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

@@ -25,6 +25,8 @@ constexpr const char* kModule = "libapsida_cli.so";
 constexpr int kExitFailure = 1;  // cli.md: any failure other than bad input or usage
 
 /// The directory of the running program file (/proc/self/exe: symlinks resolved); empty if unknown.
+/// (run/PassportModule.cpp has its twin; the launcher links no library of ours, so it keeps its
+/// own.)
 std::string programDirectory() {
     std::vector<char> buffer(4096);
     const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
